@@ -1,0 +1,38 @@
+"""Text views of a loaded knowledge base: the policy table and the rule listing."""
+
+from __future__ import annotations
+
+from qlkb.knowledge.kbfile import rule_text
+from qlkb.knowledge.rules import Rule
+from qlkb.learning.abstraction import N_STATES, REGION_NAMES, state_regions
+
+
+def _action(rule: Rule) -> str:
+    return "target direction" if rule.action is None else rule.action
+
+
+def policy_table(kb) -> str:
+    """The 16 not-safe states with the action and CF of their rule, then rules 17–19."""
+    by_state = {r.state: r for r in kb.rules if r.state is not None}
+    lines = [f"{kb.name}: goal {kb.meta.get('goal')}, {kb.meta.get('episodes')} episodes, "
+             f"seed {kb.meta.get('seed')}",
+             f"{'state':>5}  {'target':<6}  {'obstacle':<8}  {'action':<10}  {'CF':>6}  rule",
+             "-" * 50]
+    for s in range(1, N_STATES + 1):
+        g, o = state_regions(s)
+        rule = by_state.get(s)
+        if rule is None:
+            lines.append(f"{s:>5}  {REGION_NAMES[g - 1]:<6}  {REGION_NAMES[o - 1]:<8}  (no rule)")
+            continue
+        lines.append(f"{s:>5}  {rule.target:<6}  {rule.obstacle:<8}  {_action(rule):<10}  "
+                     f"{rule.cf:>6.4f}  {rule.id}")
+    lines.append("-" * 50)
+    for rule in kb.rules:
+        if rule.state is None:
+            lines.append(f"{'zone ' + rule.zone:<24}  {_action(rule):<16}  {rule.cf:>6.4f}  {rule.id}")
+    return "\n".join(lines)
+
+
+def rules_listing(kb) -> str:
+    """The rules as the Prolog facts of a KB file, in KB order."""
+    return "".join(rule_text(r) for r in kb.rules).rstrip("\n")

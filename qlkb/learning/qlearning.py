@@ -1,0 +1,308 @@
+"""Q-learning of the navigation policy: eq. 4 and the learning process of section 3.4.
+
+Episodes
+    Each episode places the robot, the goal and one static obstacle uniformly at random on the
+    field (robot and obstacle wholly inside it), rejecting placements that start in the victory or
+    collision zone or whose goal lies within rad_col + rad_vz of the obstacle (where no move could
+    reach the goal without entering the collision zone).
+Moves
+    In the safe zone the robot takes the compass move closest to the goal's direction (rule 17)
+    and nothing is learned. In the not-safe zone it explores ε-greedily: with probability ε a
+    uniformly random move, otherwise the greedy move of the current Q-table (ties to the first
+    move in ACTIONS order); the Q-table is updated only for these moves. The field's walls are
+    walls: a move is clipped at them.
+Episode end
+    The victory or collision zone, or ``max_steps`` moves (a timeout).
+Update (eq. 4)
+    The target of a move from state s by action a is r + γ·max_a' Q(s', a'), or just r when the
+    move ends the episode (victory or collision). A move out of the not-safe zone into the safe
+    zone is valued by ``exit_update``: with 'carry' (the default) its target is the discounted
+    sum of the rewards until the robot is next in the not-safe zone, plus the discounted value
+    of the state it re-enters (or until the episode ends): the safe-zone moves are fixed by
+    rule 17, so the Q-table steps over them as one action of several moves. With 'end' the
+    target is the exit reward alone, as if the episode had ended there; that reading rewards
+    stepping out and straight back in, and its greedy policy oscillates on the zone boundary
+    (docs/method.md has the figures). ``learning_rate`` = 1 gives the paper's
+    update Q(s, a) ← target; a number α in (0, 1) gives Q ← Q + α·(target − Q); '1/n' gives
+    α = 1/visits(s, a), the running average of the targets.
+
+All the loops are compiled with numba and draw their random numbers from :mod:`qlkb.learning.rng`,
+so the same parameters and seed give the same Q-table, bit for bit.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from qlkb.learning import rng as _rng
+from qlkb.learning.abstraction import (
+    ACTION_VECTORS,
+    COLLISION,
+    N_ACTIONS,
+    N_STATES,
+    NOT_SAFE,
+    SAFE,
+    VICTORY,
+    compass,
+    distance,
+    region,
+    state_index,
+    zone,
+)
+from qlkb.learning.reward import reward
+from qlkb.params import Params
+
+# counters[] slots
+C_VICTORIES, C_COLLISIONS, C_TIMEOUTS, C_NZ_MOVES, C_SZ_MOVES = range(5)
+N_COUNTERS = 5
+
+
+@njit(cache=True)
+def q_update(q, visits, s, a, r, s1, terminal, gamma, alpha):
+    """Eq. 4: update Q(s, a) with reward r for a move to state s1 (indices 0..15, 0..7).
+
+    target = r if ``terminal`` else r + gamma·max Q(s1, ·). With alpha == 1 the entry becomes the
+    target (the paper's form); with 0 < alpha < 1 it moves alpha of the way to it; alpha == 0
+    stands for 1/visits(s, a). Counts the visit in ``visits``.
+    """
+    visits[s, a] += 1
+    target = r
+    if not terminal:
+        best = q[s1, 0]
+        for b in range(1, q.shape[1]):
+            if q[s1, b] > best:
+                best = q[s1, b]
+        target = r + gamma * best
+    if alpha == 1.0:
+        q[s, a] = target
+    elif alpha == 0.0:
+        q[s, a] += (target - q[s, a]) / visits[s, a]
+    else:
+        q[s, a] += alpha * (target - q[s, a])
+
+
+@njit(cache=True)
+def greedy_action(q, s):
+    """The first action of largest Q-value in state s (index 0..15)."""
+    best = 0
+    for b in range(1, q.shape[1]):
+        if q[s, b] > q[s, best]:
+            best = b
+    return best
+
+
+@njit(cache=True)
+def _observe(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz):
+    d_rg = distance(rx, ry, gx, gy)
+    d_ro = distance(rx, ry, ox, oy)
+    z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
+    s = state_index(region(gx - rx, gy - ry), region(ox - rx, oy - ry)) - 1
+    return d_rg, d_ro, z, s
+
+
+@njit(cache=True)
+def _place(g, lo, hi_x, hi_y):
+    return lo + (hi_x - lo) * _rng.uniform(g), lo + (hi_y - lo) * _rng.uniform(g)
+
+
+@njit(cache=True)
+def sample_scenario(g, length, width, robot_r, obst_r, rad_vz, rad_col):
+    """Robot, goal and obstacle centres for one training episode, drawn from generator g."""
+    while True:
+        rx, ry = _place(g, robot_r, length - robot_r, width - robot_r)
+        gx, gy = _place(g, robot_r, length - robot_r, width - robot_r)
+        ox, oy = _place(g, obst_r, length - obst_r, width - obst_r)
+        if (
+            distance(rx, ry, gx, gy) > rad_vz
+            and distance(rx, ry, ox, oy) > rad_col
+            and distance(gx, gy, ox, oy) > rad_col + rad_vz
+        ):
+            return rx, ry, gx, gy, ox, oy
+
+
+@njit(cache=True)
+def run_episodes(
+    q, visits, reward_sum, safe_stats, counters, g, n_episodes, policy, learn,
+    length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, gamma, alpha, epsilon, max_steps, carry,
+):
+    """Run ``n_episodes`` episodes, learning into q/visits/reward_sum when ``learn`` is true.
+
+    When ``learn`` is false the not-safe moves are ``policy[s]`` and nothing is updated: that
+    evaluates a fixed policy on the training task. ``safe_stats`` = [moves, reward sum] of the
+    safe-zone moves; ``counters`` are indexed by the C_* slots.
+    """
+    lo_x = robot_r
+    hi_x = length - robot_r
+    lo_y = robot_r
+    hi_y = width - robot_r
+    for _ in range(n_episodes):
+        rx, ry, gx, gy, ox, oy = sample_scenario(g, length, width, robot_r, obst_r, rad_vz, rad_col)
+        d_rg, d_ro, z, s = _observe(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz)
+        steps = 0
+        pending = False
+        p_s = 0
+        p_a = 0
+        p_ret = 0.0
+        p_disc = 1.0
+        while z != VICTORY and z != COLLISION and steps < max_steps:
+            if z == SAFE:
+                a = compass(gx - rx, gy - ry)
+            elif not learn:
+                a = policy[s]
+            elif epsilon >= 1.0 or _rng.uniform(g) < epsilon:
+                a = _rng.below(g, N_ACTIONS)
+            else:
+                a = greedy_action(q, s)
+            rx = min(max(rx + step * ACTION_VECTORS[a, 0], lo_x), hi_x)
+            ry = min(max(ry + step * ACTION_VECTORS[a, 1], lo_y), hi_y)
+            d_rg1, d_ro1, z1, s1 = _observe(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz)
+            r = reward(z, z1, d_ro, d_ro1, d_rg, d_rg1)
+            if z == NOT_SAFE:
+                counters[C_NZ_MOVES] += 1
+                if learn:
+                    reward_sum[s, a] += r
+                    if carry and z1 == SAFE:
+                        pending = True
+                        p_s = s
+                        p_a = a
+                        p_ret = r
+                        p_disc = gamma
+                    else:
+                        q_update(q, visits, s, a, r, s1, z1 != NOT_SAFE, gamma, alpha)
+            else:
+                counters[C_SZ_MOVES] += 1
+                safe_stats[0] += 1.0
+                safe_stats[1] += r
+                if pending:
+                    p_ret += p_disc * r
+                    if z1 == NOT_SAFE:
+                        q_update(q, visits, p_s, p_a, p_ret, s1, False, p_disc, alpha)
+                        pending = False
+                    elif z1 != SAFE:
+                        q_update(q, visits, p_s, p_a, p_ret, s1, True, p_disc, alpha)
+                        pending = False
+                    else:
+                        p_disc *= gamma
+            d_rg, d_ro, z, s = d_rg1, d_ro1, z1, s1
+            steps += 1
+        if z == VICTORY:
+            counters[C_VICTORIES] += 1
+        elif z == COLLISION:
+            counters[C_COLLISIONS] += 1
+        else:
+            counters[C_TIMEOUTS] += 1
+
+
+@dataclass(frozen=True)
+class TrainingResult:
+    """What a training run learned after ``episodes`` episodes.
+
+    ``q`` is the 16 × 8 Q-table (row s−1 is state s, columns in ACTIONS order); ``visits`` counts
+    the updates of each entry; ``reward_sum`` sums the rewards received for them; ``safe_moves``
+    and ``safe_reward_sum`` do the same for the safe-zone moves of rule 17. ``seconds`` is the
+    wall time so far and is never written into a KB.
+    """
+
+    params: Params
+    episodes: int
+    q: np.ndarray
+    visits: np.ndarray
+    reward_sum: np.ndarray
+    safe_moves: int
+    safe_reward_sum: float
+    victories: int
+    collisions: int
+    timeouts: int
+    not_safe_moves: int
+    seconds: float
+
+    def greedy_policy(self) -> np.ndarray:
+        """The greedy action (index into ACTIONS) of each state 1..16, ties to the first."""
+        return np.array([greedy_action(self.q, s) for s in range(N_STATES)], dtype=np.int64)
+
+
+def _physics(p: Params) -> tuple:
+    return (p.field_length, p.field_width, p.robot_radius, p.obstacle_radius, p.step_length,
+            p.rad_vz, p.rad_col, p.rad_nz)
+
+
+def train(
+    params: Params,
+    checkpoints: Sequence[int] = (),
+    progress: Callable[[int], None] | None = None,
+    chunk: int = 10_000,
+) -> list[TrainingResult]:
+    """Learn a Q-table over ``params.episodes`` episodes.
+
+    Returns one result for each checkpoint (an episode count below ``params.episodes``, in
+    increasing order) and one for the end. A checkpoint's result is exactly what training with
+    that many episodes and the same seed gives. ``progress(n)`` is called with the number of
+    episodes just run.
+    """
+    stops = sorted({int(c) for c in checkpoints if 0 < int(c) < params.episodes} | {params.episodes})
+    q = np.zeros((N_STATES, N_ACTIONS), dtype=np.float64)
+    visits = np.zeros((N_STATES, N_ACTIONS), dtype=np.int64)
+    reward_sum = np.zeros((N_STATES, N_ACTIONS), dtype=np.float64)
+    safe_stats = np.zeros(2, dtype=np.float64)
+    counters = np.zeros(N_COUNTERS, dtype=np.int64)
+    g = _rng.seed_state(params.seed)
+    policy = np.zeros(N_STATES, dtype=np.int64)
+    physics = _physics(params)
+    done = 0
+    start = time.perf_counter()
+    results = []
+    for stop in stops:
+        while done < stop:
+            n = min(chunk, stop - done)
+            run_episodes(q, visits, reward_sum, safe_stats, counters, g, n, policy, True, *physics,
+                         params.gamma, params.alpha, params.epsilon, params.max_steps,
+                         params.exit_update == "carry")
+            done += n
+            if progress is not None:
+                progress(n)
+        results.append(TrainingResult(
+            params=params.replace(episodes=stop), episodes=stop, q=q.copy(), visits=visits.copy(),
+            reward_sum=reward_sum.copy(), safe_moves=int(safe_stats[0]),
+            safe_reward_sum=float(safe_stats[1]), victories=int(counters[C_VICTORIES]),
+            collisions=int(counters[C_COLLISIONS]), timeouts=int(counters[C_TIMEOUTS]),
+            not_safe_moves=int(counters[C_NZ_MOVES]), seconds=time.perf_counter() - start,
+        ))
+    return results
+
+
+@dataclass(frozen=True)
+class PolicyScore:
+    """Outcomes of a fixed policy over ``episodes`` training-task episodes."""
+
+    episodes: int
+    victories: int
+    collisions: int
+    timeouts: int
+
+    @property
+    def success_rate(self) -> float:
+        return self.victories / self.episodes
+
+
+def score_policy(policy: np.ndarray, params: Params, episodes: int, seed: int) -> PolicyScore:
+    """Run a fixed not-safe policy (16 action indices) on the training task: one static obstacle.
+
+    This is the learner's own check of a policy; the agent's evaluation with many moving
+    obstacles is :mod:`qlkb.experiments`.
+    """
+    policy = np.asarray(policy, dtype=np.int64)
+    if policy.shape != (N_STATES,) or policy.min() < 0 or policy.max() >= N_ACTIONS:
+        raise ValueError("a policy is 16 action indices in 0..7")
+    counters = np.zeros(N_COUNTERS, dtype=np.int64)
+    dummy_q = np.zeros((N_STATES, N_ACTIONS))
+    dummy_v = np.zeros((N_STATES, N_ACTIONS), dtype=np.int64)
+    run_episodes(dummy_q, dummy_v, np.zeros((N_STATES, N_ACTIONS)), np.zeros(2), counters,
+                 _rng.seed_state(seed), episodes, policy, False, *_physics(params),
+                 params.gamma, params.alpha, 0.0, params.max_steps, False)
+    return PolicyScore(episodes, int(counters[C_VICTORIES]), int(counters[C_COLLISIONS]),
+                       int(counters[C_TIMEOUTS]))

@@ -1,0 +1,60 @@
+"""The reward of eq. 3, and the tasks a knowledge base can be learned for.
+
+A task is the goal g_i of the paper: it decides the reward of a transition and which zones end an
+episode. The paper's only task is going to the ball (``goto_ball``).
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
+
+#: The largest and smallest reward of eq. 3, used to normalise rewards into certainty factors.
+R_MAX = 4.0
+R_MIN = -4.0
+
+
+@njit(cache=True)
+def reward(z0: int, z1: int, d_ro0: float, d_ro1: float, d_rg0: float, d_rg1: float) -> float:
+    """Eq. 3: the reward of one move from zone z0 to zone z1.
+
+    d_ro0/d_ro1 are the robot–closest-obstacle distances before/after the move, d_rg0/d_rg1 the
+    robot–goal distances (the paper's "d_rb(n+1)" is d_rg(n+1)). The paper's cases:
+
+    ======================  =========================================================  ======
+    transition              condition                                                  reward
+    ======================  =========================================================  ======
+    SZ → VZ, NZ → VZ                                                                    4
+    NZ → SZ                                                                             1
+    SZ → NZ                                                                             −1
+    NZ → NZ                 d_ro fell, d_rg fell, d_ro(n+1) ≥ d_rg(n+1)                 3
+    NZ → NZ                 d_ro fell, d_rg fell, d_ro(n+1) < d_rg(n+1)                 −3
+    NZ → NZ                 d_ro fell, d_rg did not fall                                −2
+    NZ → NZ                 d_ro did not fall, d_rg fell                                2
+    NZ → NZ                 d_ro did not fall, d_rg did not fall                        −1
+    SZ → SZ                                                                             0
+    NZ → CZ                                                                             −4
+    ======================  =========================================================  ======
+
+    The paper leaves some transitions out; so that the reward is total they get (documented in
+    docs/method.md): any move into VZ gives 4 and any move into CZ gives −4 (so SZ → CZ is −4);
+    a move out of VZ is scored as a move out of SZ, and a move out of CZ as a move out of NZ.
+    """
+    if z1 == VICTORY:
+        return 4.0
+    if z1 == COLLISION:
+        return -4.0
+    from_danger = z0 == NOT_SAFE or z0 == COLLISION
+    if z1 == SAFE:
+        return 1.0 if from_danger else 0.0
+    # z1 is the not-safe zone
+    if not from_danger:
+        return -1.0
+    if d_ro1 < d_ro0:
+        if d_rg1 < d_rg0:
+            return 3.0 if d_ro1 >= d_rg1 else -3.0
+        return -2.0
+    if d_rg1 < d_rg0:
+        return 2.0
+    return -1.0

@@ -1,0 +1,129 @@
+"""Every parameter of qlkb, with its one default, in one frozen dataclass.
+
+The command line builds its options from these fields (``qlkb train --help`` lists them all) and
+every knowledge base records them as ``kb_meta/2`` facts, so a KB says how it was made.
+
+Units are SI: metres, seconds, metres per second. The field's origin is its south-west corner,
+x grows to the east and y to the north.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+#: Tasks the learner knows. A task is the goal g_i whose knowledge base KB_i the learner writes.
+TASKS = ("goto_ball",)
+
+
+@dataclass(frozen=True)
+class Params:
+    """The world, the abstraction and the learner's parameters (paper sections 2 and 3)."""
+
+    # -- the world (section 3.1: RoboCup F180 field, omnidirectional robot) --
+    field_length: float = field(default=6.05, metadata={"doc": "field length along x (m), F180 field"})
+    field_width: float = field(default=4.05, metadata={"doc": "field width along y (m), F180 field"})
+    robot_radius: float = field(default=0.09, metadata={"doc": "robot radius (m): fits a 0.18 m circle"})
+    obstacle_radius: float = field(default=0.09, metadata={"doc": "obstacle radius (m)"})
+    speed: float = field(default=0.5, metadata={"doc": "robot speed (m/s) of every compass move"})
+    dt: float = field(default=0.1, metadata={"doc": "time step (s); one move covers speed*dt"})
+    # -- the zones of eq. 2 (distances between centres) --
+    rad_vz: float = field(default=0.10, metadata={"doc": "victory-zone radius around the goal (m)"})
+    rad_col: float = field(default=0.25, metadata={"doc": "collision-zone radius around the closest obstacle (m)"})
+    rad_nz: float = field(default=0.50, metadata={"doc": "not-safe-zone radius around the closest obstacle (m)"})
+    # -- the learner (eq. 4 and section 3.4) --
+    task: str = field(default="goto_ball", metadata={"doc": "the goal whose KB is learned", "choices": TASKS})
+    gamma: float = field(default=0.9, metadata={"doc": "discount factor of eq. 4, in [0, 1]"})
+    learning_rate: str = field(
+        default="1/n",
+        metadata={"doc": "'1/n' (average of targets, 1/visits) or a number in (0, 1]; 1 is the paper's eq. 4"},
+    )
+    exit_update: str = field(
+        default="carry",
+        metadata={"doc": "value of a move from the not-safe into the safe zone: 'carry' on to the next"
+                  " not-safe state (or episode end) through the safe-zone moves, or 'end' with its reward",
+                  "choices": ("carry", "end")},
+    )
+    epsilon: float = field(
+        default=1.0,
+        metadata={"doc": "exploration in the not-safe zone: probability of a uniformly random move, else greedy"},
+    )
+    max_steps: int = field(default=600, metadata={"doc": "episode step cap"})
+    episodes: int = field(default=500_000, metadata={"doc": "training episodes"})
+    seed: int = field(default=1, metadata={"doc": "random seed; same seed, same bytes"})
+
+    def __post_init__(self) -> None:
+        problems = validate(self)
+        if problems:
+            raise ValueError("; ".join(problems))
+
+    @property
+    def step_length(self) -> float:
+        """Distance covered by one compass move (m)."""
+        return self.speed * self.dt
+
+    @property
+    def alpha(self) -> float:
+        """The learning rate as a number; 0.0 stands for 1/visits."""
+        return 0.0 if self.learning_rate == "1/n" else float(self.learning_rate)
+
+    def replace(self, **changes: Any) -> "Params":
+        return dataclasses.replace(self, **changes)
+
+    def as_dict(self) -> dict[str, Any]:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def validate(p: Params) -> list[str]:
+    """Return the reasons ``p`` is not a usable parameter set (empty when it is)."""
+    out: list[str] = []
+    for f in fields(p):
+        v = getattr(p, f.name)
+        if isinstance(v, float) and not math.isfinite(v):
+            out.append(f"{f.name} must be finite, not {v}")
+    if out:
+        return out
+    for name in ("field_length", "field_width", "robot_radius", "obstacle_radius", "speed", "dt", "rad_vz"):
+        if getattr(p, name) <= 0:
+            out.append(f"{name} must be > 0, not {getattr(p, name)}")
+    contact = p.robot_radius + p.obstacle_radius
+    if not contact < p.rad_col < p.rad_nz:
+        out.append(
+            f"need robot_radius + obstacle_radius ({contact:g}) < rad_col ({p.rad_col:g}) < rad_nz ({p.rad_nz:g}):"
+            " the collision zone is a safety band outside physical contact, inside the not-safe zone"
+        )
+    if p.step_length >= p.rad_nz - p.rad_col:
+        out.append(
+            f"one move (speed*dt = {p.step_length:g} m) must be shorter than the not-safe band"
+            f" (rad_nz - rad_col = {p.rad_nz - p.rad_col:g} m), or the robot could jump over it"
+        )
+    room = 2 * max(p.robot_radius, p.obstacle_radius) + p.rad_nz
+    if min(p.field_length, p.field_width) <= room:
+        out.append(f"the field ({p.field_length:g} x {p.field_width:g} m) is too small for the radii")
+    if p.task not in TASKS:
+        out.append(f"task must be one of {', '.join(TASKS)}, not {p.task!r}")
+    if not 0.0 <= p.gamma <= 1.0:
+        out.append(f"gamma must be in [0, 1], not {p.gamma}")
+    if p.learning_rate != "1/n":
+        try:
+            a = float(p.learning_rate)
+        except ValueError:
+            a = math.nan
+        if not (0.0 < a <= 1.0):
+            out.append(f"learning_rate must be '1/n' or a number in (0, 1], not {p.learning_rate!r}")
+    if p.exit_update not in ("carry", "end"):
+        out.append(f"exit_update must be 'carry' or 'end', not {p.exit_update!r}")
+    if not 0.0 <= p.epsilon <= 1.0:
+        out.append(f"epsilon must be in [0, 1], not {p.epsilon}")
+    if p.max_steps < 1:
+        out.append(f"max_steps must be >= 1, not {p.max_steps}")
+    if p.episodes < 1:
+        out.append(f"episodes must be >= 1, not {p.episodes}")
+    if not 0 <= p.seed < 2**63:
+        out.append(f"seed must be in [0, 2**63), not {p.seed}")
+    return out
+
+
+DEFAULTS = Params()
