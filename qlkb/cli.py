@@ -45,15 +45,15 @@ def _params(**values: Any) -> Params:
         raise click.UsageError(str(err)) from None
 
 
-def _episode_list(text: str | None) -> list[int]:
+def _int_list(text: str | None, what: str = "episode counts", minimum: int = 1) -> list[int]:
     if not text:
         return []
     try:
         values = [int(x.replace("_", "")) for x in text.split(",") if x.strip()]
     except ValueError:
-        raise click.BadParameter(f"{text!r} is not a comma-separated list of episode counts") from None
-    if any(v < 1 for v in values):
-        raise click.BadParameter("episode counts must be positive")
+        raise click.BadParameter(f"{text!r} is not a comma-separated list of {what}") from None
+    if any(v < minimum for v in values):
+        raise click.BadParameter(f"{what} must be at least {minimum}")
     return values
 
 
@@ -82,7 +82,7 @@ def train(episodes: int, seed: int, out: str, checkpoints: str, qtable: str | No
     from qlkb.learning.qlearning import train as learn
 
     params = _params(episodes=episodes, seed=seed, **values)
-    stops = _episode_list(checkpoints)
+    stops = _int_list(checkpoints)
     if any(c >= episodes for c in stops):
         raise click.BadParameter("checkpoints must be below --episodes", param_hint="--checkpoints")
     if stops and "{episodes}" not in out:
@@ -97,6 +97,32 @@ def train(episodes: int, seed: int, out: str, checkpoints: str, qtable: str | No
         if qtable:
             click.echo(f"wrote {write_qtable(qtable.format(episodes=result.episodes), result)}")
     click.echo(f"trained {episodes} episodes in {time.perf_counter() - start:.2f} s")
+
+
+@main.command()
+@click.option("--learning-rate", "learning_rates", multiple=True, default=("1", "1/n"), show_default=True,
+              help="learning rates to compare (repeat the option)")
+@click.option("--exit-update", "exit_updates", multiple=True, type=click.Choice(["carry", "end"]),
+              default=("end", "carry"), show_default=True, help="exit updates to compare (repeat the option)")
+@click.option("--seeds", default="1,2", show_default=True, help="training seeds, comma-separated")
+@click.option("--episodes", type=click.IntRange(min=1), default=500_000, show_default=True)
+@click.option("--checkpoints", default="10000,25000,50000,100000,250000", show_default=True)
+@click.option("--score-episodes", type=click.IntRange(min=1), default=20_000, show_default=True,
+              help="training-task episodes that score each checkpoint's policy")
+@click.option("--score-seed", type=click.IntRange(min=0), default=99, show_default=True)
+def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], seeds: str, episodes: int,
+                checkpoints: str, score_episodes: int, score_seed: int) -> None:
+    """Compare learner variants: does the greedy policy settle, and how well does it do?"""
+    from qlkb.knowledge.report import convergence_table
+    from qlkb.learning.convergence import study
+
+    base = _params(episodes=episodes)
+    for lr in learning_rates:
+        _params(learning_rate=lr)
+    seed_list = _int_list(seeds, "seeds", minimum=0) or [1]
+    rows = study(base, learning_rates, exit_updates, seed_list, _int_list(checkpoints),
+                 score_episodes, score_seed)
+    click.echo(convergence_table(rows))
 
 
 def _load(kb: str) -> Any:

@@ -36,3 +36,22 @@ def policy_table(kb) -> str:
 def rules_listing(kb) -> str:
     """The rules as the Prolog facts of a KB file, in KB order."""
     return "".join(rule_text(r) for r in kb.rules).rstrip("\n")
+
+
+def convergence_table(rows) -> str:
+    """A markdown table of :func:`qlkb.learning.convergence.study` rows."""
+    from qlkb.learning.abstraction import ACTIONS
+    from qlkb.learning.convergence import seed_disagreement
+
+    short = {a: "".join(w[0].upper() for w in a.replace("north", "north ").replace("south", "south ").split())
+             for a in ACTIONS}
+    out = ["| learning rate | exit update | seed | episodes | changed states | seeds disagree | success | collision | timeout | policy (states 1-16) |",
+           "|---|---|---|---:|---:|---:|---:|---:|---:|---|"]
+    for r in rows:
+        disagree = seed_disagreement(rows, r.learning_rate, r.exit_update, r.episodes)
+        out.append(
+            f"| {r.learning_rate} | {r.exit_update} | {r.seed} | {r.episodes} | "
+            f"{'' if r.changed is None else r.changed} | {'' if disagree is None else disagree} | "
+            f"{100 * r.success_rate:.2f}% | {100 * r.collision_rate:.2f}% | {100 * r.timeout_rate:.2f}% | "
+            f"{' '.join(short[ACTIONS[a]] for a in r.policy)} |")
+    return "\n".join(out)
