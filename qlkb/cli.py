@@ -104,13 +104,15 @@ def train(episodes: int, seed: int, out: str, checkpoints: str, qtable: str | No
               help="learning rates to compare (repeat the option)")
 @click.option("--exit-update", "exit_updates", multiple=True, type=click.Choice(["carry", "end"]),
               default=("end", "carry"), show_default=True, help="exit updates to compare (repeat the option)")
+@click.option("--epsilon", "epsilons", multiple=True, type=click.FloatRange(0, 1), default=(DEFAULTS.epsilon,),
+              show_default=True, help="exploration rates to compare (repeat the option)")
 @click.option("--seeds", default="1,2", show_default=True, help="training seeds, comma-separated")
 @click.option("--episodes", type=click.IntRange(min=1), default=500_000, show_default=True)
 @click.option("--checkpoints", default="10000,25000,50000,100000,250000", show_default=True)
 @click.option("--score-episodes", type=click.IntRange(min=1), default=20_000, show_default=True,
               help="training-task episodes that score each checkpoint's policy")
 @click.option("--score-seed", type=click.IntRange(min=0), default=99, show_default=True)
-def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], seeds: str, episodes: int,
+def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], epsilons: tuple[float, ...], seeds: str, episodes: int,
                 checkpoints: str, score_episodes: int, score_seed: int) -> None:
     """Compare learner variants: does the greedy policy settle, and how well does it do?"""
     from qlkb.knowledge.report import convergence_table
@@ -120,7 +122,7 @@ def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], 
     for lr in learning_rates:
         _params(learning_rate=lr)
     seed_list = _int_list(seeds, "seeds", minimum=0) or [1]
-    rows = study(base, learning_rates, exit_updates, seed_list, _int_list(checkpoints),
+    rows = study(base, learning_rates, exit_updates, epsilons, seed_list, _int_list(checkpoints),
                  score_episodes, score_seed)
     click.echo(convergence_table(rows))
 

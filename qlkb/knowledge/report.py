@@ -45,12 +45,12 @@ def convergence_table(rows) -> str:
 
     short = {a: "".join(w[0].upper() for w in a.replace("north", "north ").replace("south", "south ").split())
              for a in ACTIONS}
-    out = ["| learning rate | exit update | seed | episodes | changed states | seeds disagree | success | collision | timeout | policy (states 1-16) |",
-           "|---|---|---|---:|---:|---:|---:|---:|---:|---|"]
+    out = ["| learning rate | exit update | ε | seed | episodes | changed states | seeds disagree | success | collision | timeout | policy (states 1-16) |",
+           "|---|---|---|---|---:|---:|---:|---:|---:|---:|---|"]
     for r in rows:
-        disagree = seed_disagreement(rows, r.learning_rate, r.exit_update, r.episodes)
+        disagree = seed_disagreement(rows, r)
         out.append(
-            f"| {r.learning_rate} | {r.exit_update} | {r.seed} | {r.episodes} | "
+            f"| {r.learning_rate} | {r.exit_update} | {r.epsilon:g} | {r.seed} | {r.episodes} | "
             f"{'' if r.changed is None else r.changed} | {'' if disagree is None else disagree} | "
             f"{100 * r.success_rate:.2f}% | {100 * r.collision_rate:.2f}% | {100 * r.timeout_rate:.2f}% | "
             f"{' '.join(short[ACTIONS[a]] for a in r.policy)} |")

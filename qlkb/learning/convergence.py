@@ -24,6 +24,7 @@ class CheckpointRow:
 
     learning_rate: str
     exit_update: str
+    epsilon: float
     seed: int
     episodes: int
     policy: tuple[int, ...]
@@ -37,36 +38,36 @@ def study(
     base: Params,
     learning_rates: Sequence[str],
     exit_updates: Sequence[str],
+    epsilons: Sequence[float],
     seeds: Sequence[int],
     checkpoints: Sequence[int],
     score_episodes: int,
     score_seed: int,
 ) -> list[CheckpointRow]:
-    """Train every (learning rate, exit update, seed) and score its checkpoints' policies."""
+    """Train every (learning rate, exit update, ε, seed) and score its checkpoints' policies."""
     rows: list[CheckpointRow] = []
-    for lr in learning_rates:
-        for exit_update in exit_updates:
-            for seed in seeds:
-                params = base.replace(learning_rate=lr, exit_update=exit_update, seed=seed)
-                previous = None
-                for result in train(params, checkpoints=checkpoints):
-                    policy = result.greedy_policy()
-                    score = score_policy(policy, params, score_episodes, score_seed)
-                    changed = None if previous is None else int(np.sum(policy != previous))
-                    rows.append(CheckpointRow(
-                        lr, exit_update, seed, result.episodes, tuple(int(a) for a in policy), changed,
-                        score.success_rate, score.collisions / score.episodes,
-                        score.timeouts / score.episodes,
-                    ))
-                    previous = policy
+    variants = [(lr, ex, eps) for lr in learning_rates for ex in exit_updates for eps in epsilons]
+    for lr, exit_update, epsilon in variants:
+        for seed in seeds:
+            params = base.replace(learning_rate=lr, exit_update=exit_update, epsilon=epsilon, seed=seed)
+            previous = None
+            for result in train(params, checkpoints=checkpoints):
+                policy = result.greedy_policy()
+                score = score_policy(policy, params, score_episodes, score_seed)
+                changed = None if previous is None else int(np.sum(policy != previous))
+                rows.append(CheckpointRow(
+                    lr, exit_update, epsilon, seed, result.episodes, tuple(int(a) for a in policy),
+                    changed, score.success_rate, score.collisions / score.episodes,
+                    score.timeouts / score.episodes,
+                ))
+                previous = policy
     return rows
 
 
-def seed_disagreement(rows: Sequence[CheckpointRow], learning_rate: str, exit_update: str,
-                      episodes: int) -> int | None:
-    """States in which the first two seeds' policies differ at ``episodes`` (None: < 2 seeds)."""
-    policies = [r.policy for r in rows if (r.learning_rate, r.exit_update, r.episodes)
-                == (learning_rate, exit_update, episodes)]
+def seed_disagreement(rows: Sequence[CheckpointRow], row: CheckpointRow) -> int | None:
+    """States in which the first two seeds of ``row``'s variant differ at its checkpoint."""
+    key = (row.learning_rate, row.exit_update, row.epsilon, row.episodes)
+    policies = [r.policy for r in rows if (r.learning_rate, r.exit_update, r.epsilon, r.episodes) == key]
     if len(policies) < 2:
         return None
     return int(sum(a != b for a, b in zip(policies[0], policies[1])))
