@@ -17,10 +17,16 @@
             why_not/3,                  % +Facts, +RuleId, -Unmet
             why_not/4                   % +KB, +Facts, +RuleId, -Unmet
           ]).
-:- autoload(library(apply), [exclude/3, include/3, maplist/2, maplist/3]).
-:- autoload(library(error), [must_be/2, existence_error/2]).
-:- autoload(library(lists), [append/3, last/2, member/2, nth1/3]).
-:- autoload(library(utf8), [utf8_codes//1]).
+:- use_module(library(aggregate), [aggregate_all/3]).
+:- use_module(library(apply), [exclude/3, include/3, maplist/3, maplist/4]).
+:- use_module(library(error), [must_be/2, existence_error/2]).
+:- use_module(library(lists), [append/2, append/3, member/2]).
+:- use_module(library(pairs), [pairs_values/2]).
+:- use_module(library(utf8), [utf8_codes//1]).
+
+% Libraries are imported with use_module/2 rather than autoload/2: the
+% hook user:prolog_load_file/2 below runs inside load_files/2, and
+% autoloading a library from there would re-enter the hook.
 
 /** <module> Instinctive level: certainty-factor rule engine for qlkb
 
@@ -169,11 +175,15 @@ check_kb(File, Abs, Problems, Rules, Metas) :-
     must_be(nonvar, File),
     kb_file_text(File, Abs, Text, FileProblems),
     (   var(Text)
-    ->  Items = []
-    ;   text_items(Text, Items)
+    ->  Items = [],
+        Complete = false
+    ;   text_items(Text, Items, Complete)
     ),
     items_entries(Items, Rules, Metas, TermProblems),
-    kb_structure_problems(Rules, Metas, StructureProblems),
+    (   Complete == true
+    ->  kb_structure_problems(Rules, Metas, StructureProblems)
+    ;   StructureProblems = []          % coverage of a partial read is moot
+    ),
     append([FileProblems, TermProblems, StructureProblems], Problems0),
     sort(1, @=<, Problems0, Problems).
 
@@ -269,18 +279,19 @@ newlines([C|Cs], Line0, Line) :-
     newlines(Cs, Line1, Line).
 
 
-%   text_items(+Text, -Items) is det.
+%   text_items(+Text, -Items, -Complete) is det.
 %
 %   Items is a list of term(Line, Term, VarNames, QuasiQuotations) and
-%   problem(Line, Message) for the terms of Text, in order.
+%   problem(Line, Message) for the terms of Text, in order.  Complete
+%   is `false` if reading stopped before the end of Text.
 
-text_items(Text, Items) :-
+text_items(Text, Items, Complete) :-
     setup_call_cleanup(
         open_string(Text, In),
-        read_items(In, 0, Items),
+        read_items(In, 0, Items, Complete),
         close(In)).
 
-read_items(In, Count, Items) :-
+read_items(In, Count, Items, Complete) :-
     character_count(In, Start),
     catch(read_term(In, Term,
                     [ term_position(Pos),
@@ -300,20 +311,23 @@ read_items(In, Count, Items) :-
         character_count(In, End),
         (   End > Start,
             Error = error(syntax_error(_), _)
-        ->  read_items(In, Count1, More)
-        ;   More = []                           % cannot resynchronise
+        ->  read_items(In, Count1, More, Complete)
+        ;   More = [],                          % cannot resynchronise
+            Complete = false
         )
     ;   Term == end_of_file,
         at_end_of_stream(In)
-    ->  Items = []
+    ->  Items = [],
+        Complete = true
     ;   stream_position_data(line_count, Pos, Line),
         (   Count1 > MaxTerms
         ->  format(string(Msg),
                    "more than ~D terms; the rest of the file is not read",
                    [MaxTerms]),
-            Items = [problem(Line, Msg)]
+            Items = [problem(Line, Msg)],
+            Complete = false
         ;   Items = [term(Line, Term, VarNames, QQ)|More],
-            read_items(In, Count1, More)
+            read_items(In, Count1, More, Complete)
         )
     ).
 
@@ -334,13 +348,30 @@ error_context_line(stream(_, Line, _, _), Line).
 error_context_line(file(_, Line, _, _), Line).
 error_context_line(string(_, _), 1).
 
+%   syntax_error_text(+What, -Text) is det.
+%
+%   Text describes the syntax error What as SWI-Prolog does, starting
+%   in lower case (e.g. "operator expected").
+
 syntax_error_text(What, Text) :-
-    atom(What),
-    !,
-    atomic_list_concat(Words, '_', What),
-    atomic_list_concat(Words, ' ', Text).
-syntax_error_text(What, Text) :-
-    format(string(Text), "~q", [What]).
+    message_string(error(syntax_error(What), _), Full),
+    (   sub_string(Full, Before, _, After, ": "),
+        Before > 0
+    ->  sub_string(Full, _, After, 0, Detail)
+    ;   Detail = Full
+    ),
+    (   sub_string(Detail, _, _, _, " ")
+    ->  Detail1 = Detail
+    ;   split_string(Detail, "_", "", Words),   % e.g. float_overflow
+        atomic_list_concat(Words, ' ', Detail1)
+    ),
+    (   sub_atom(Detail1, 0, 1, Rest, First),
+        sub_atom(Detail1, 1, Rest, 0, Tail)
+    ->  downcase_atom(First, Lower),
+        atomic_list_concat([Lower, Tail], Text0)
+    ;   Text0 = Detail1
+    ),
+    atom_string(Text0, Text).
 
 
                  /*******************************
@@ -393,16 +424,18 @@ term_check(Term, _, none, [Msg]) :-
     Msg = "a clause of another shape (a variable); a KB holds only rule/4 and kb_meta/2 facts".
 term_check((:- Goal), VarNames, none, [Msg]) :-
     !,
-    term_text((:- Goal), VarNames, Text),
-    format(string(Msg), "directive refused, not run: ~w", [Text]).
+    term_text(Goal, VarNames, Text),
+    format(string(Msg), "directive refused, not run: :- ~w", [Text]).
 term_check((?- Goal), VarNames, none, [Msg]) :-
     !,
-    term_text((?- Goal), VarNames, Text),
-    format(string(Msg), "directive refused, not run: ~w", [Text]).
+    term_text(Goal, VarNames, Text),
+    format(string(Msg), "directive refused, not run: ?- ~w", [Text]).
 term_check((Head :- Body), VarNames, none, [Msg]) :-
     !,
-    term_text((Head :- Body), VarNames, Text),
-    format(string(Msg), "clause with a body refused: ~w", [Text]).
+    term_text(Head, VarNames, HeadText),
+    term_text(Body, VarNames, BodyText),
+    format(string(Msg), "clause with a body refused: ~w :- ~w",
+           [HeadText, BodyText]).
 term_check(rule(Id, Conds, Concl, CF), VarNames,
            rule(Id, Conds, Concl, CF, Key), Msgs) :-
     !,
@@ -422,13 +455,18 @@ term_check(Term, VarNames, none, [Msg]) :-
 
 %   term_text(+Term, +VarNames, -Text) is det.
 %
-%   Text shows Term with its variable names, shortened for messages.
+%   Text shows Term with the variable names of the file (`_` for
+%   anonymous variables), shortened for messages.
 
 term_text(Term, VarNames, Text) :-
+    copy_term(Term-VarNames, Shown-ShownNames),
+    maplist(bind_variable_name, ShownNames),
+    term_variables(Shown, Anonymous),
+    maplist(=('$VAR'('_')), Anonymous),
     format(string(Text0), "~W",
-           [ Term,
+           [ Shown,
              [ quoted(true), portray(false), max_depth(12),
-               variable_names(VarNames), spacing(next_argument)
+               numbervars(true), spacing(next_argument)
              ]
            ]),
     (   string_length(Text0, Length),
@@ -436,6 +474,12 @@ term_text(Term, VarNames, Text) :-
     ->  sub_string(Text0, 0, 117, _, Start),
         string_concat(Start, "...", Text)
     ;   Text = Text0
+    ).
+
+bind_variable_name(Name = Var) :-
+    (   var(Var)
+    ->  Var = '$VAR'(Name)
+    ;   true
     ).
 
 %   Problem messages are collected by DCGs as strings.
@@ -453,11 +497,13 @@ meta_problems(Key, Value, VarNames) -->
     ;   { term_text(Key, VarNames, KeyText) },
         problem("kb_meta key must be an atom, got ~w", [KeyText])
     ),
-    (   { atomic(Value) }
-    ->  meta_value_problems(Key, Value)
-    ;   { term_text(Value, VarNames, ValueText) },
+    (   { \+ atomic(Value) }
+    ->  { term_text(Value, VarNames, ValueText) },
         problem("kb_meta value must be atomic (number, atom or string), got ~w",
                 [ValueText])
+    ;   { atom(Key) }
+    ->  meta_value_problems(Key, Value)
+    ;   []
     ).
 
 meta_value_problems(format, Value) -->
@@ -517,25 +563,42 @@ conditions_problems(Conds, VarNames, Key) -->
 %   Kind is zone(Z), target_quadrant(Q), obstacle_quadrant(Q),
 %   direction(D), or one of malformed, bad(Message-Args).
 
-condition_kind(C, malformed) :-
-    var(C),
-    !.
-condition_kind(robot(zone, Z), Kind) :-
+condition_kind(C, Kind) :-
+    (   condition_form(C, Form, Value)
+    ->  form_kind(Form, Value, Kind)
+    ;   Kind = malformed
+    ).
+
+%   condition_form(@Condition, -Form, -Value) is semidet.
+%
+%   Condition is Object(Attribute, Value) with Object and Attribute
+%   atoms; Form is Object-Attribute.  Call with Form unbound and
+%   compare it with ==/2, so that robot(_, safe) is never taken for
+%   (and bound to) robot(zone, safe).
+
+condition_form(C, Object-Attribute, Value) :-
+    compound(C),
+    compound_name_arity(C, Object, 2),
+    arg(1, C, Attribute),
+    atom(Attribute),
+    arg(2, C, Value).
+
+form_kind(robot-zone, Z, Kind) :-
     !,
     vocabulary_kind(Z, zone, zone(Z), Kind).
-condition_kind(target(quadrant, Q), Kind) :-
+form_kind(target-quadrant, Q, Kind) :-
     !,
     vocabulary_kind(Q, quadrant, target_quadrant(Q), Kind).
-condition_kind(obstacle(quadrant, Q), Kind) :-
+form_kind(obstacle-quadrant, Q, Kind) :-
     !,
     vocabulary_kind(Q, quadrant, obstacle_quadrant(Q), Kind).
-condition_kind(target(direction, D), Kind) :-
+form_kind(target-direction, D, Kind) :-
     !,
     (   var(D)
     ->  Kind = direction(D)
     ;   vocabulary_kind(D, direction, direction(D), Kind)
     ).
-condition_kind(_, malformed).
+form_kind(_, _, malformed).
 
 vocabulary_kind(Value, Type, Kind0, Kind) :-
     (   atom(Value),
@@ -557,14 +620,19 @@ kinds_problems([C|Cs], [K|Ks], VarNames) -->
     kinds_problems(Cs, Ks, VarNames).
 
 condition_problem(C, VarNames) -->
-    { term_text(C, VarNames, Text) },
-    (   { nonvar(C), C = robot(zone, _) }
+    { term_text(C, VarNames, Text),
+      (   condition_form(C, Form, _)
+      ->  true
+      ;   Form = none
+      )
+    },
+    (   { Form == robot-zone }
     ->  problem("unknown zone in condition ~w; zones are ~w",
                 [Text, "safe, not_safe, victory, collision"])
-    ;   { nonvar(C), ( C = target(quadrant, _) ; C = obstacle(quadrant, _) ) }
+    ;   { Form == target-quadrant ; Form == obstacle-quadrant }
     ->  problem("unknown quadrant in condition ~w; quadrants are ~w",
                 [Text, "r1, r2, r3, r4"])
-    ;   { nonvar(C), C = target(direction, _) }
+    ;   { Form == target-direction }
     ->  problem("unknown direction in condition ~w; directions are the compass actions",
                 [Text])
     ;   problem("malformed condition ~w; expected robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) or target(direction, D)",
@@ -619,7 +687,9 @@ zone_structure(Zone, TQs, OQs, Key) -->
     ).
 
 conclusion_problems(Concl, Conds, VarNames) -->
-    (   { nonvar(Concl), Concl = robot(action, A) }
+    (   { condition_form(Concl, Form, A),
+          Form == robot-action
+        }
     ->  (   { var(A) }
         ->  (   { term_variables(Conds, CondVars),
                   member(V, CondVars), V == A
@@ -670,28 +740,25 @@ duplicate_meta_keys(Metas) -->
 
 %   duplicates(+KeyLinePairs, +Format)//
 %
-%   A problem on the line of every later occurrence of a key.
+%   A problem on the line of every later occurrence of a key, naming
+%   the line of the first.  KeyLinePairs is in file order.
 
-duplicates([], _) --> [].
-duplicates([Key-Line|Pairs], Format) -->
-    (   { member(Key0-First, Pairs), Key0 == Key, First < Line }
-    ->  []
-    ;   []
-    ),
-    later_duplicates(Pairs, Key, Line, Format),
-    { exclude(same_key(Key), Pairs, Rest) },
-    duplicates(Rest, Format).
+duplicates(Pairs, Format) -->
+    { sort(1, @=<, Pairs, ByKey) },             % stable: file order per key
+    duplicate_groups(ByKey, Format).
 
-later_duplicates([], _, _, _) --> [].
-later_duplicates([Key0-Line|Pairs], Key, First, Format) -->
-    (   { Key0 == Key }
-    ->  line_problem(Line, Format, [Key, First])
-    ;   []
-    ),
-    later_duplicates(Pairs, Key, First, Format).
+duplicate_groups([], _) --> [].
+duplicate_groups([Key-First|Pairs], Format) -->
+    later_duplicates(Pairs, Key, First, Format, Rest),
+    duplicate_groups(Rest, Format).
 
-same_key(Key, Key0-_) :-
-    Key0 == Key.
+later_duplicates([Key0-Line|Pairs], Key, First, Format, Rest) -->
+    { Key0 == Key },
+    !,
+    line_problem(Line, Format, [Key, First]),
+    later_duplicates(Pairs, Key, First, Format, Rest).
+later_duplicates(Pairs, _, _, _, Pairs) -->
+    [].
 
 required_meta(Metas) -->
     (   { memberchk(meta(_, format, _), Metas) }
@@ -756,14 +823,13 @@ extra_rules([Line-Id|More], Line0-Id0, What) -->
 
 %!  load_kb(+File) is det.
 %
-%   Check and load the KB in File under the name given by the base name
-%   of File without extension (e.g. `goto_ball_500000` for
-%   `kbs/goto_ball_500000.pl`), and make it the current KB.  See
-%   load_kb/2.
+%   Check and load the KB in File under its default name, and make it
+%   the current KB.  The default name is the base name of the file
+%   without extension, e.g. `goto_ball_500000` for
+%   `kbs/goto_ball_500000.pl`.  See load_kb/2 for errors.
 
 load_kb(File) :-
-    kb_default_name(File, Name),
-    load_kb(File, Name).
+    load_kb_(File, _Name).
 
 %!  load_kb(+File, +Name) is det.
 %
@@ -780,9 +846,21 @@ load_kb(File) :-
 
 load_kb(File, Name) :-
     must_be(atom, Name),
+    load_kb_(File, Name).
+
+%   load_kb_(+File, ?Name) is det.
+%
+%   Load File as Name, or under its default name if Name is unbound
+%   (and then bind Name).
+
+load_kb_(File, Name) :-
     check_kb(File, Abs, Problems, Rules, Metas),
     (   Problems == []
-    ->  store_kb(Name, Abs, Rules, Metas)
+    ->  (   var(Name)
+        ->  kb_default_name(Abs, Name)
+        ;   true
+        ),
+        store_kb(Name, Abs, Rules, Metas)
     ;   throw(error(kb_invalid(File, Problems), _))
     ).
 
@@ -797,7 +875,7 @@ load_kb(File, Name) :-
 %   load_kb/1 is used and Name is bound to it.
 
 load_kb_result(File, Name, Result) :-
-    catch(load_kb_named(File, Name), Error, true),
+    catch(load_kb_result_(File, Name), Error, true),
     (   var(Error)
     ->  Result = ok
     ;   Error == '$aborted'
@@ -808,27 +886,16 @@ load_kb_result(File, Name, Result) :-
         Result = invalid([problem(0, Msg)])
     ).
 
-load_kb_named(File, Name) :-
+load_kb_result_(File, Name) :-
     (   var(Name)
-    ->  kb_default_name(File, Name)
-    ;   true
-    ),
-    load_kb(File, Name).
-
-%   kb_default_name(+File, -Name) is det.
-
-kb_default_name(File, Name) :-
-    must_be(nonvar, File),
-    (   catch(absolute_file_name(File, Abs,
-                                 [ file_type(prolog),
-                                   access(exist),
-                                   file_errors(fail)
-                                 ]),
-              _, fail)
     ->  true
-    ;   text_to_string(File, Abs0),
-        atom_string(Abs, Abs0)
+    ;   must_be(atom, Name)
     ),
+    load_kb_(File, Name).
+
+%   kb_default_name(+AbsFile, -Name) is det.
+
+kb_default_name(Abs, Name) :-
     file_base_name(Abs, Base),
     file_name_extension(Name, _, Base).
 
@@ -842,7 +909,9 @@ store_kb_(Name, Abs, Rules, Metas, Ranked, Table) :-
     assertz(kb_source_(Name, Abs)),
     forall(member(meta(_, Key, Value), Metas),
            assertz(kb_meta_(Name, Key, Value))),
-    forall(member(rule(_, Id, Conds, Concl, CF, _), Rules),
+    forall(( member(rule(_, Id, Conds, Concl, CF0, _), Rules),
+             CF is float(CF0)
+           ),
            assertz(kb_rule_(Name, Id, Conds, Concl, CF))),
     forall(member(ranked(Zone, TQ, OQ, Rule), Ranked),
            assertz(kb_ranked_(Name, Zone, TQ, OQ, Rule))),
@@ -879,7 +948,7 @@ kb_index(Rules, Ranked, Table) :-
             ),
             Keyed),
     sort(1, @>=, Keyed, Sorted),                % stable: ties keep KB order
-    pairs_values_(Sorted, Ranked),
+    pairs_values(Sorted, Ranked),
     findall(candidates(Zone, TQ, OQ, Candidates),
             ( zone(Zone),
               quadrant_key(TQ),
@@ -892,10 +961,6 @@ kb_index(Rules, Ranked, Table) :-
             ),
             Table).
 
-pairs_values_([], []).
-pairs_values_([_-V|T0], [V|T]) :-
-    pairs_values_(T0, T).
-
 index_value(any, _) :- !.
 index_value(Q, Q).
 
@@ -906,8 +971,6 @@ key_matches(RuleQ, _) :-
     var(RuleQ),
     !.
 key_matches(Q, Q).
-
-%   Stored conclusions are robot(action, A) terms, as in the file.
 
 %!  use_kb(+Name) is det.
 %
@@ -1103,13 +1166,13 @@ unifiable_fact(Pattern, Fact) :-
 
 explain(Facts) :-
     explain(Facts, Explanation),
-    phrase(explanation_lines(Explanation), Lines),
+    phrase(explanation_lines(Explanation), Lines, [nl]),
     print_message_lines(current_output, '', Lines).
 
 %!  explain(+Facts, -Explanation) is det.
 %
-%   Explanation is a term describing the decision of the current KB for
-%   Facts:
+%   Explanation describes the decision of the current KB for Facts.
+%   It is a term
 %
 %       explanation(KB, Winner, Losers)
 %
@@ -1148,11 +1211,8 @@ explain(KB, Facts, explanation(KB, Winner, Losers)) :-
 
 rule_match(KB, Facts, match(Id, Action, CF, Support)) :-
     matching_rule(KB, Facts, r(Id, Conds, Action, CF)),
-    kb_rule_(KB, Id, Conds0, _, _),
-    !,
+    once(kb_rule_(KB, Id, Conds0, _, _)),
     maplist(condition_support, Conds0, Conds, Support).
-rule_match(_, _, _) :-
-    fail.
 
 condition_support(Condition, Fact, met(Condition, Fact)).
 
@@ -1206,23 +1266,31 @@ user:prolog_load_file(Spec, _Options) :-
     load_command_line_kb(File).
 
 command_line_kb(File) :-
-    (   atom(File)
-    ->  true
-    ;   string(File)
-    ),
+    ground(File),
+    command_line_kb_files(KBFiles),
+    catch(absolute_file_name(File, Abs,
+                             [ file_type(prolog),
+                               access(read),
+                               file_errors(fail)
+                             ]),
+          _, fail),
+    memberchk(Abs, KBFiles).
+
+%   command_line_kb_files(-Files) is semidet.
+%
+%   Files are the absolute names of the files on the command line after
+%   this file or after the command-line file that loaded it.  Fails if
+%   there are none, which is the common case (e.g. a library load).
+
+command_line_kb_files(Files) :-
     current_prolog_flag(os_argv, Argv),
     module_property(instinctive, file(Self)),
     load_ancestors(Self, Loaders),
     argv_files(Argv, ArgFiles),
-    append(_, [Loader|After], ArgFiles),
+    append(_, [Loader|Files], ArgFiles),
     memberchk(Loader, Loaders),
     !,
-    absolute_file_name(File, Abs,
-                       [ file_type(prolog),
-                         access(read),
-                         file_errors(fail)
-                       ]),
-    memberchk(Abs, After).
+    Files \== [].
 
 %   load_ancestors(+File, -Files) is det.
 %
@@ -1261,8 +1329,7 @@ argv_files([Arg|Args], Files) :-
     argv_files(Args, Files1).
 
 load_command_line_kb(File) :-
-    kb_default_name(File, Name),
-    catch(load_kb(File, Name), Error, true),
+    catch(load_kb_(File, Name), Error, true),
     (   var(Error)
     ->  aggregate_all(count, kb_rule_(Name, _, _, _, _), Count),
         print_message(informational, instinctive(kb_loaded(Name, Count, File)))
@@ -1276,17 +1343,24 @@ load_command_line_kb(File) :-
 
 %   message_string(+Message, -String) is det.
 %
-%   A one-line text for an unexpected error, for problem messages.
+%   String is the text that print_message/2 would print for Message,
+%   on one line, for use in a problem.
 
-message_string(Error, String) :-
-    (   catch(message_to_codes_(Error, Codes), _, fail)
-    ->  string_codes(String, Codes)
-    ;   format(string(String), "~q", [Error])
+message_string(Message, String) :-
+    (   catch(message_to_codes_(Message, Codes), _, fail)
+    ->  split_string(Codes, "\n", " \t", Parts0),
+        exclude(==(""), Parts0, Parts),
+        atomic_list_concat(Parts, ' ', Atom),
+        atom_string(Atom, String)
+    ;   format(string(String), "~q", [Message])
     ).
 
+%   There is no public predicate to render a message as text in
+%   SWI-Prolog 9.0; translate_message//1 is the one print_message/2
+%   uses.  If it is not there, message_string/2 falls back to ~q.
+
 message_to_codes_(Error, Codes) :-
-    phrase(prolog:message(Error), Lines),
-    !,
+    '$messages':translate_message(Error, Lines, []),
     with_output_to(codes(Codes),
                    print_message_lines(current_output, '', Lines)).
 
@@ -1338,9 +1412,10 @@ support_lines([]) -->
     [].
 support_lines([met(Condition, Fact)|Support]) -->
     { copy_term(Condition, Shown),
-      numbervars(Shown, 0, _)
+      numbervars(Shown, 0, _),
+      Options = [quoted(true), numbervars(true), spacing(next_argument)]
     },
-    [ nl, '    ~p  satisfied by  ~q'-[Shown, Fact] ],
+    [ nl, '    ~W  satisfied by  ~W'-[Shown, Options, Fact, Options] ],
     support_lines(Support).
 
 loser_lines([], _) -->

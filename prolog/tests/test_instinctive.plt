@@ -1,0 +1,855 @@
+/*  Tests for the instinctive engine (prolog/instinctive.pl).
+
+    Run from any directory with
+
+        swipl -g run_tests -t halt prolog/tests/test_instinctive.plt
+
+    Fixtures are in fixtures/ next to this file.  Files that must not
+    exist (targets of hostile directives) and files too large to keep
+    as fixtures are created in the temporary directory at test time.
+*/
+
+:- module(test_instinctive, []).
+
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(readutil)).
+:- use_module(library(process)).
+:- use_module('../instinctive').
+
+:- dynamic test_dir/1.
+
+:- prolog_load_context(directory, Dir),
+   retractall(test_dir(_)),
+   assertz(test_dir(Dir)).
+
+
+                 /*******************************
+                 *           HELPERS            *
+                 *******************************/
+
+fixture(Name, Path) :-
+    test_dir(Dir),
+    atomic_list_concat([Dir, '/fixtures/', Name, '.pl'], Path).
+
+engine_file(Path) :-
+    test_dir(Dir),
+    atomic_list_concat([Dir, '/../instinctive.pl'], Path0),
+    absolute_file_name(Path0, Path).
+
+unload_all_kbs :-
+    forall(loaded_kb(Name, _), unload_kb(Name)).
+
+load_fixture(Name) :-
+    fixture(Name, Path),
+    load_kb(Path).
+
+approx(X, Y) :-
+    abs(X - Y) < 1.0e-6.
+
+%   has_problem(+Problems, +Line, +Substring)
+
+has_problem(Problems, Line, Sub) :-
+    member(problem(Line, Msg), Problems),
+    sub_string(Msg, _, _, _, Sub),
+    !.
+
+well_formed_problems(Problems) :-
+    must_be(list, Problems),
+    forall(member(P, Problems),
+           ( P = problem(Line, Msg), integer(Line), Line >= 0, string(Msg) )),
+    msort_lines(Problems).
+
+msort_lines(Problems) :-
+    findall(L, member(problem(L, _), Problems), Lines),
+    msort(Lines, Lines).
+
+%   with_tmp_kb(+Lines, -File, :Goal)
+%
+%   Write Lines (a list of strings) to a fresh .pl file and run Goal.
+
+:- meta_predicate with_tmp_kb(+, -, 0).
+
+with_tmp_kb(Lines, File, Goal) :-
+    setup_call_cleanup(
+        write_tmp_kb(Lines, File),
+        Goal,
+        delete_file(File)).
+
+write_tmp_kb(Lines, File) :-
+    tmp_file_stream(File, Out, [extension(pl), encoding(utf8)]),
+    forall(member(Line, Lines), format(Out, "~w~n", [Line])),
+    close(Out).
+
+valid_lines(Lines) :-
+    fixture(valid, Path),
+    read_file_to_string(Path, String, []),
+    split_string(String, "\n", "", Lines0),
+    exclude(==(""), Lines0, Lines).
+
+%   fresh_target(-Path): a path in the temporary directory that does
+%   not exist.
+
+fresh_target(Path) :-
+    tmp_file(qlkb_pwned, Path),
+    \+ exists_file(Path).
+
+%   hostile_lines(+Target, -Lines): a valid KB with directives that
+%   create Target if they run.
+
+hostile_lines(Target, Lines) :-
+    valid_lines(Valid),
+    format(string(D1), ":- shell('touch ~w').", [Target]),
+    format(string(D2), ":- initialization(shell('touch ~w')).", [Target]),
+    format(string(D3), "?- open('~w', write, S), close(S).", [Target]),
+    format(string(D4), "rule(x, [], robot(action, stop), 0.5) :- shell('touch ~w').",
+           [Target]),
+    append([[D1, D2, D3, D4], Valid], Lines).
+
+%   swipl(+Args, -Output, -Status)
+%
+%   Run a fresh swipl with Args and no standard input; Output is what
+%   it wrote to stdout and stderr.
+
+swipl(Args, Output, Status) :-
+    current_prolog_flag(executable, Exe),
+    process_create(Exe, Args,
+                   [ stdin(null),
+                     stdout(pipe(Out)),
+                     stderr(pipe(Err)),
+                     process(Pid)
+                   ]),
+    read_string(Out, _, StdOut),
+    read_string(Err, _, StdErr),
+    close(Out),
+    close(Err),
+    process_wait(Pid, Status),
+    string_concat(StdOut, StdErr, Output).
+
+%   The expected decisions of fixtures/valid.pl.
+
+valid_state_action(r1, r1, east,      rule_1,  0.84).
+valid_state_action(r1, r2, north,     rule_2,  0.78).
+valid_state_action(r1, r3, northeast, rule_3,  0.91).
+valid_state_action(r1, r4, northwest, rule_4,  0.66).
+valid_state_action(r2, r1, south,     rule_5,  0.72).
+valid_state_action(r2, r2, west,      rule_6,  0.81).
+valid_state_action(r2, r3, northwest, rule_7,  0.69).
+valid_state_action(r2, r4, southwest, rule_8,  0.88).
+valid_state_action(r3, r1, southwest, rule_9,  0.75).
+valid_state_action(r3, r2, southeast, rule_10, 0.64).
+valid_state_action(r3, r3, south,     rule_11, 0.83).
+valid_state_action(r3, r4, west,      rule_12, 0.70).
+valid_state_action(r4, r1, southeast, rule_13, 0.79).
+valid_state_action(r4, r2, northeast, rule_14, 0.86).
+valid_state_action(r4, r3, east,      rule_15, 0.73).
+valid_state_action(r4, r4, north,     rule_16, 0.68).
+
+compass(D) :-
+    member(D, [north, northeast, east, southeast,
+               south, southwest, west, northwest]).
+
+%   reference_decide(+KB, +Facts, -Action, -CF, -Id)
+%
+%   The specification of decide/5, without any indexing: scan all
+%   rules in KB order and keep the first with the highest CF.
+
+reference_decide(KB, Facts, Action, CF, Id) :-
+    findall(CF0-(Id0-Action0),
+            ( kb_rule(KB, Id0, Conds, robot(action, Action0), CF0),
+              once(all_hold(Conds, Facts))
+            ),
+            Matches),
+    Matches = [_|_],
+    max_first(Matches, CF-(Id-Action)).
+
+all_hold([], _).
+all_hold([C|Cs], Facts) :-
+    member(C, Facts),
+    all_hold(Cs, Facts).
+
+max_first([M|Ms], Best) :-
+    foldl(better, Ms, M, Best).
+
+better(CF-X, CF0-X0, Best) :-
+    (   CF > CF0
+    ->  Best = CF-X
+    ;   Best = CF0-X0
+    ).
+
+%   odd_percept(-Facts): many percepts, including ones that no real
+%   sensor produces (several zones, no zone, unknown values).
+
+odd_percept(Facts) :-
+    member(Zones, [[], [safe], [not_safe], [victory], [collision],
+                   [safe, victory], [victory, collision],
+                   [collision, victory], [not_safe, safe], [foo]]),
+    member(TQs, [[], [r1], [r4], [r2, r3], [r9]]),
+    member(OQs, [[], [r1], [r3], [r1, r4]]),
+    member(Ds, [[], [west], [east, north], [up]]),
+    findall(robot(zone, Z), member(Z, Zones), F1),
+    findall(target(quadrant, Q), member(Q, TQs), F2),
+    findall(obstacle(quadrant, Q), member(Q, OQs), F3),
+    findall(target(direction, D), member(D, Ds), F4),
+    append([F3, F1, F4, F2], Facts).
+
+
+                 /*******************************
+                 *            LOADING           *
+                 *******************************/
+
+:- begin_tests(load, [setup(unload_all_kbs), cleanup(unload_all_kbs)]).
+
+test(check_valid, Problems == []) :-
+    fixture(valid, Path),
+    check_kb(Path, Problems).
+
+test(load_valid, [setup(unload_all_kbs), true(KB == valid)]) :-
+    load_fixture(valid),
+    current_kb(KB).
+
+test(default_name_from_file, [setup(unload_all_kbs), true(Name-File == valid-Path)]) :-
+    fixture(valid, Path),
+    load_kb(Path),
+    loaded_kb(Name, File).
+
+test(extension_optional, [setup(unload_all_kbs), true(KB == valid)]) :-
+    test_dir(Dir),
+    atomic_list_concat([Dir, '/fixtures/valid'], Spec),
+    load_kb(Spec),
+    current_kb(KB).
+
+test(named, [setup(unload_all_kbs), true(KBs == [goto_ball])]) :-
+    fixture(valid, Path),
+    load_kb(Path, goto_ball),
+    findall(KB, loaded_kb(KB, _), KBs).
+
+test(rules_in_kb_order, [setup(load_fixture(valid)), true(Ids == Expected)]) :-
+    findall(Id, kb_rule(valid, Id, _, _, _), Ids),
+    numlist(1, 19, Ns),
+    maplist([N, Id]>>atom_concat(rule_, N, Id), Ns, Expected).
+
+test(cf_are_floats, [setup(load_fixture(valid))]) :-
+    forall(kb_rule(valid, _, _, _, CF), float(CF)),
+    kb_rule(valid, rule_1, _, robot(action, east), CF1),
+    assertion(approx(CF1, 0.84)),
+    kb_rule(valid, rule_18, [robot(zone, victory)], robot(action, success), CF18),
+    assertion(approx(CF18, 1.0)).
+
+test(rule_17_shares_variable, [setup(load_fixture(valid))]) :-
+    kb_rule(valid, rule_17, [robot(zone, safe), target(direction, X)],
+            robot(action, A), _),
+    assertion(var(X)),
+    assertion(X == A).
+
+test(meta, [setup(load_fixture(valid))]) :-
+    assertion(kb_meta(valid, format, 1)),
+    assertion(kb_meta(valid, goal, goto_ball)),
+    assertion(kb_meta(valid, episodes, 500000)),
+    assertion(kb_meta(valid, learning_rate, '1/n')),
+    assertion(kb_meta(valid, note, "hand written")),
+    kb_meta(valid, gamma, Gamma),
+    assertion(approx(Gamma, 0.9)),
+    findall(K, kb_meta(valid, K, _), Keys),
+    assertion(Keys == [format, goal, episodes, seed, gamma, learning_rate, note]).
+
+test(result_ok, [setup(unload_all_kbs), true(R-KB == ok-bridge)]) :-
+    fixture(valid, Path),
+    load_kb_result(Path, bridge, R),
+    current_kb(KB).
+
+test(result_default_name, [setup(unload_all_kbs), true(R-Name == ok-valid)]) :-
+    fixture(valid, Path),
+    load_kb_result(Path, Name, R).
+
+test(reload_replaces, [setup(unload_all_kbs), true(N == 19)]) :-
+    fixture(valid, Path),
+    load_kb(Path, kb),
+    load_kb(Path, kb),
+    aggregate_all(count, kb_rule(kb, _, _, _, _), N).
+
+test(replace_by_other_file, [setup(unload_all_kbs)]) :-
+    fixture(valid, Valid),
+    fixture(tie_order, Tie),
+    load_kb(Valid, kb),
+    load_kb(Tie, kb),
+    assertion(loaded_kb(kb, Tie)),
+    assertion(\+ loaded_kb(kb, Valid)),
+    findall(Id, kb_rule(kb, Id, _, _, _), Ids),
+    assertion(last(Ids, rule_18)).
+
+:- end_tests(load).
+
+
+                 /*******************************
+                 *           DECIDING           *
+                 *******************************/
+
+:- begin_tests(decide, [setup(load_fixture(valid)), cleanup(unload_all_kbs)]).
+
+test(not_safe_state,
+     [ forall(valid_state_action(TQ, OQ, Expected, ExpectedId, ExpectedCF)),
+       true(Action-Id == Expected-ExpectedId)
+     ]) :-
+    decide([robot(zone, not_safe), target(quadrant, TQ), obstacle(quadrant, OQ)],
+           Action, CF, Id),
+    assertion(approx(CF, ExpectedCF)).
+
+test(not_safe_full_percept,
+     [ forall(( valid_state_action(TQ, OQ, Expected, _, _), compass(D) )),
+       true(Action == Expected)
+     ]) :-
+    decide([robot(zone, not_safe), target(quadrant, TQ),
+            obstacle(quadrant, OQ), target(direction, D)],
+           Action, _, _).
+
+test(not_safe_any_fact_order, true(Action-Id == northeast-rule_3)) :-
+    decide([target(direction, south), obstacle(quadrant, r3),
+            target(quadrant, r1), robot(zone, not_safe)],
+           Action, _, Id).
+
+test(safe_direction, [forall(compass(D)), true(Action-Id == D-rule_17)]) :-
+    decide([robot(zone, safe), target(direction, D)], Action, CF, Id),
+    assertion(approx(CF, 0.9)).
+
+test(safe_with_quadrants, true(Action-Id == southwest-rule_17)) :-
+    decide([robot(zone, safe), target(quadrant, r3), obstacle(quadrant, r1),
+            target(direction, southwest)],
+           Action, _, Id).
+
+test(victory, true(Action-Id == success-rule_18)) :-
+    decide([robot(zone, victory), target(direction, east)], Action, CF, Id),
+    assertion(approx(CF, 1.0)).
+
+test(collision, true(Action-Id == stop-rule_19)) :-
+    decide([robot(zone, collision), target(quadrant, r2), obstacle(quadrant, r2)],
+           Action, CF, Id),
+    assertion(approx(CF, 1.0)).
+
+test(decide_5, true(Action-Id == east-rule_15)) :-
+    decide(valid, [robot(zone, not_safe), target(quadrant, r4),
+                   obstacle(quadrant, r3)],
+           Action, _, Id).
+
+test(no_match_empty, fail) :-
+    decide([], _, _, _).
+
+test(no_match_unknown_zone, fail) :-
+    decide([robot(zone, danger), target(direction, east)], _, _, _).
+
+test(no_match_safe_without_direction, fail) :-
+    decide([robot(zone, safe)], _, _, _).
+
+test(no_match_not_safe_without_obstacle, fail) :-
+    decide([robot(zone, not_safe), target(quadrant, r1)], _, _, _).
+
+test(no_match_unknown_quadrant, fail) :-
+    decide([robot(zone, not_safe), target(quadrant, r9), obstacle(quadrant, r1)],
+           _, _, _).
+
+test(steadfast, fail) :-
+    % the decision is northeast; a caller's guess must not select rules
+    decide([robot(zone, not_safe), target(quadrant, r1), obstacle(quadrant, r3)],
+           east, _, _).
+
+test(deterministic) :-
+    % plunit also reports a choicepoint, but make the property explicit
+    call_cleanup(decide([robot(zone, safe), target(direction, west)], _, _, _),
+                 Det = true),
+    assertion(Det == true),
+    call_cleanup(decide([robot(zone, victory), robot(zone, collision)], _, _, _),
+                 Det2 = true),
+    assertion(Det2 == true).
+
+test(bad_facts, error(type_error(list, _))) :-
+    decide(robot(zone, safe), _, _, _).
+
+test(partial_facts, error(instantiation_error)) :-
+    decide([robot(zone, safe)|_], _, _, _).
+
+test(unknown_kb, error(existence_error(knowledge_base, nokb))) :-
+    decide(nokb, [robot(zone, safe), target(direction, west)], _, _, _).
+
+test(no_current_kb, [setup(unload_all_kbs), error(no_current_kb)]) :-
+    decide([robot(zone, safe), target(direction, west)], _, _, _).
+
+:- end_tests(decide).
+
+
+                 /*******************************
+                 *     CONFLICT RESOLUTION      *
+                 *******************************/
+
+% In a valid KB every rule tests exactly one zone, so rules only compete
+% for percepts with several zone facts.
+
+:- begin_tests(conflict, [ setup((load_fixture(tie_order), load_fixture(valid))),
+                           cleanup(unload_all_kbs)
+                         ]).
+
+test(highest_cf_wins, true(Action-Id == success-rule_18)) :-
+    % rule_17 (0.90) comes first in the KB, rule_18 (1.00) wins
+    decide([robot(zone, safe), target(direction, west), robot(zone, victory)],
+           Action, CF, Id),
+    assertion(approx(CF, 1.0)).
+
+test(highest_cf_wins_fact_order, true(Id == rule_18)) :-
+    decide([robot(zone, victory), target(direction, west), robot(zone, safe)],
+           _, _, Id).
+
+test(tie_first_in_kb, true(Action-Id == success-rule_18)) :-
+    % valid: rule_18 before rule_19, both 1.0
+    decide(valid, [robot(zone, collision), robot(zone, victory)], Action, _, Id).
+
+test(tie_first_in_kb_other_order, true(Action-Id == stop-rule_19)) :-
+    % tie_order: rule_19 before rule_18, both 1.0
+    decide(tie_order, [robot(zone, victory), robot(zone, collision)],
+           Action, _, Id).
+
+test(index_agrees_with_reference,
+     [forall(member(KB, [valid, tie_order]))]) :-
+    forall(odd_percept(Facts),
+           (   reference_decide(KB, Facts, A, CF, Id)
+           ->  assertion(decide(KB, Facts, A, CF, Id))
+           ;   assertion(\+ decide(KB, Facts, _, _, _))
+           )).
+
+:- end_tests(conflict).
+
+
+                 /*******************************
+                 *          EXPLAINING          *
+                 *******************************/
+
+:- begin_tests(explain, [setup((load_fixture(valid))), cleanup(unload_all_kbs)]).
+
+test(explain_safe) :-
+    explain([robot(zone, safe), target(direction, west)], E),
+    assertion(E = explanation(valid, match(rule_17, west, _, _), [])),
+    E = explanation(_, match(_, _, CF, Support), _),
+    assertion(approx(CF, 0.9)),
+    assertion(Support = [ met(robot(zone, safe), robot(zone, safe)),
+                          met(target(direction, X), target(direction, west))
+                        ]),
+    assertion(var(X)).
+
+test(explain_agrees_with_decide,
+     [forall(valid_state_action(TQ, OQ, _, _, _))]) :-
+    Facts = [robot(zone, not_safe), target(quadrant, TQ),
+             obstacle(quadrant, OQ), target(direction, north)],
+    decide(Facts, Action, CF, Id),
+    explain(Facts, explanation(valid, match(Id1, Action1, CF1, Support), [])),
+    assertion(Id1-Action1-CF1 == Id-Action-CF),
+    assertion(Support = [ met(robot(zone, not_safe), robot(zone, not_safe)),
+                          met(target(quadrant, TQ), target(quadrant, TQ)),
+                          met(obstacle(quadrant, OQ), obstacle(quadrant, OQ))
+                        ]).
+
+test(explain_losers) :-
+    explain([robot(zone, collision), robot(zone, safe),
+             target(direction, east), robot(zone, victory)],
+            explanation(valid, Winner, Losers)),
+    assertion(Winner = match(rule_18, success, _, [met(robot(zone, victory), _)])),
+    findall(Id-A, member(match(Id, A, _, _), Losers), Lost),
+    assertion(Lost == [rule_19-stop, rule_17-east]).
+
+test(explain_none, true(E == explanation(valid, none, []))) :-
+    explain([robot(zone, safe)], E).
+
+test(explain_3, [ setup(load_fixture(tie_order)),
+                  cleanup(use_kb(valid)),
+                  true(Id == rule_19)
+                ]) :-
+    assertion(current_kb(tie_order)),
+    explain(valid, [robot(zone, victory), robot(zone, collision)],
+            explanation(valid, match(rule_18, _, _, _), [match(Id, _, _, _)])).
+
+test(explain_prints) :-
+    with_output_to(string(S),
+                   explain([robot(zone, safe), target(direction, west),
+                            robot(zone, victory)])),
+    assertion(sub_string(S, _, _, _, "KB valid")),
+    assertion(sub_string(S, _, _, _, "rule_18 fired")),
+    assertion(sub_string(S, _, _, _, "robot(zone, victory)  satisfied by")),
+    assertion(sub_string(S, _, _, _, "rule_17")),
+    assertion(sub_string(S, _, _, _, "lower CF")).
+
+test(explain_prints_none) :-
+    with_output_to(string(S), explain([])),
+    assertion(sub_string(S, _, _, _, "No rule matches")).
+
+test(why_not_unmet, true(Unmet == [robot(zone, not_safe), obstacle(quadrant, r1)])) :-
+    why_not([robot(zone, safe), target(quadrant, r1), target(direction, east)],
+            rule_1, Unmet).
+
+test(why_not_met, true(Unmet == [])) :-
+    why_not([robot(zone, safe), target(direction, east)], rule_17, Unmet).
+
+test(why_not_variable_condition) :-
+    why_not([robot(zone, safe)], rule_17, Unmet),
+    assertion(Unmet = [target(direction, X)]),
+    assertion(var(X)).
+
+test(why_not_4, true(Unmet == [robot(zone, victory)])) :-
+    why_not(valid, [robot(zone, collision)], rule_18, Unmet).
+
+test(why_not_unknown_rule, error(existence_error(kb_rule, rule_99))) :-
+    why_not([], rule_99, _).
+
+:- end_tests(explain).
+
+
+                 /*******************************
+                 *        REFUSING FILES        *
+                 *******************************/
+
+%   expected_problem(?Fixture, ?Line, ?Substring)
+
+expected_problem(hostile_shell, 12, "directive refused, not run: :- shell('touch /tmp/qlkb_pwned')").
+expected_problem(hostile_directives, 10, "directive refused, not run: :- initialization").
+expected_problem(hostile_directives, 11, "directive refused, not run: ?- shell").
+expected_problem(hostile_directives, 12, "directive refused, not run: :- op(").
+expected_problem(hostile_directives, 13, "directive refused, not run: :- use_module").
+expected_problem(hostile_directives, 14, "directive refused, not run: :- X=1").
+expected_problem(hostile_clauses, 12, "clause with a body refused: rule(rule_20").
+expected_problem(hostile_clauses, 13, "clause with a body refused: user:term_expansion").
+expected_problem(hostile_clauses, 14, "a clause of another shape: kb_meta(a, b)-->").
+expected_problem(hostile_clauses, 15, "a clause of another shape: foo(bar)").
+expected_problem(hostile_clauses, 16, "a clause of another shape: kb_meta(key, value, extra)").
+expected_problem(hostile_clauses, 17, "a clause of another shape").
+expected_problem(hostile_clauses, 18, "a clause of another shape: \"a string\"").
+expected_problem(syntax_error, 25, "syntax error").
+expected_problem(syntax_error, 37, "directive refused").
+expected_problem(syntax_error, 38, "syntax error").
+expected_problem(syntax_error, 66, "syntax error: end of file in quoted").
+expected_problem(syntax_error, 0, "no rule for not-safe state target r2, obstacle r1").
+expected_problem(bad_rules, 13, "certainty factor must be a number in [0, 1], got 1.5").
+expected_problem(bad_rules, 16, "certainty factor must be a number in [0, 1], got -0.1").
+expected_problem(bad_rules, 19, "certainty factor must be a number in [0, 1], got high").
+expected_problem(bad_rules, 22, "unknown action jump").
+expected_problem(bad_rules, 28, "malformed conclusion robot(move, west)").
+expected_problem(bad_rules, 31, "conclusion variable Y is not bound by a condition").
+expected_problem(bad_rules, 34, "unknown quadrant in condition obstacle(quadrant, r5)").
+expected_problem(bad_rules, 40, "unknown zone in condition robot(zone, danger)").
+expected_problem(bad_rules, 43, "malformed condition target(distance, 3)").
+expected_problem(bad_rules, 46, "conditions must be a list").
+expected_problem(bad_rules, 49, "duplicate rule id rule_1 (first defined at line 13)").
+expected_problem(bad_rules, 52, "rule id must be an atom, got 14").
+expected_problem(bad_rules, 55, "certainty factor must be a number in [0, 1]").
+expected_problem(bad_rules, 61, "unknown direction in condition target(direction, up)").
+expected_problem(bad_rules, 64, "more than one robot(zone, Z) condition").
+expected_problem(bad_rules, 65, "a not_safe rule must test target(quadrant, Q) and obstacle(quadrant, Q)").
+expected_problem(bad_rules, 66, "a victory rule must not test quadrants").
+expected_problem(bad_rules, 67, "conditions must be a list, got [robot(zone, collision)|_]").
+expected_problem(bad_rules, 68, "more than one target(direction, D) condition").
+expected_problem(bad_rules, 0, "no rule for not-safe state target r2, obstacle r4").
+expected_problem(bad_rules, 0, "no rule for zone safe").
+expected_problem(bad_meta, 0, "missing kb_meta(goal, G)").
+expected_problem(bad_meta, 4, "unsupported KB format 2").
+expected_problem(bad_meta, 5, "kb_meta key must be an atom, got \"key\"").
+expected_problem(bad_meta, 6, "kb_meta value must be atomic").
+expected_problem(bad_meta, 7, "kb_meta value must be atomic (number, atom or string), got X").
+expected_problem(bad_meta, 9, "duplicate kb_meta key seed (first defined at line 6)").
+expected_problem(bad_meta, 10, "duplicate kb_meta key gamma (first defined at line 7)").
+expected_problem(bad_meta, 13, "duplicate kb_meta key seed (first defined at line 6)").
+expected_problem(bad_meta, 14, "kb_meta key must be an atom, got Key").
+expected_problem(bad_coverage, 0, "missing kb_meta(format, 1)").
+expected_problem(bad_coverage, 0, "no rule for not-safe state target r2, obstacle r3").
+expected_problem(bad_coverage, 0, "no rule for not-safe state target r3, obstacle r4").
+expected_problem(bad_coverage, 0, "no rule for zone victory").
+expected_problem(bad_coverage, 42, "not-safe state target r1, obstacle r1 has more than one rule: rule_1 (line 12) and rule_12 (line 42)").
+expected_problem(bad_coverage, 59, "zone safe has more than one rule: rule_17 (line 57) and rule_20 (line 59)").
+expected_problem(quasi_quotation, 10, "quasi-quotation refused").
+expected_problem(end_of_file, 64, "a clause of another shape: end_of_file").
+expected_problem(end_of_file, 65, "directive refused, not run: :- shell('touch /tmp/qlkb_pwned_eof')").
+expected_problem(invalid_utf8, 10, "invalid UTF-8").
+
+%   The number of problems of each fixture, so that no unexpected
+%   problem goes unnoticed.
+
+expected_problem_count(hostile_shell, 1).
+expected_problem_count(hostile_directives, 5).
+expected_problem_count(hostile_clauses, 7).
+expected_problem_count(syntax_error, 5).
+expected_problem_count(bad_rules, 24).
+expected_problem_count(bad_meta, 9).
+expected_problem_count(bad_coverage, 6).
+expected_problem_count(quasi_quotation, 1).
+expected_problem_count(end_of_file, 2).
+expected_problem_count(invalid_utf8, 1).
+
+:- begin_tests(refuse, [cleanup(unload_all_kbs)]).
+
+test(expected_problem, [forall(expected_problem(Fixture, Line, Sub))]) :-
+    fixture(Fixture, Path),
+    check_kb(Path, Problems),
+    assertion(has_problem(Problems, Line, Sub)).
+
+test(problem_count, [forall(expected_problem_count(Fixture, Count)), true(N == Count)]) :-
+    fixture(Fixture, Path),
+    check_kb(Path, Problems),
+    assertion(well_formed_problems(Problems)),
+    length(Problems, N).
+
+test(load_throws, [forall(expected_problem_count(Fixture, _))]) :-
+    fixture(Fixture, Path),
+    catch(load_kb(Path), error(kb_invalid(File, Problems), _), true),
+    assertion(File == Path),
+    assertion(Problems = [_|_]),
+    assertion(\+ loaded_kb(Fixture, _)).
+
+test(result_invalid, [forall(expected_problem_count(Fixture, Count))]) :-
+    fixture(Fixture, Path),
+    load_kb_result(Path, Fixture, Result),
+    assertion(Result = invalid(_)),
+    Result = invalid(Problems),
+    assertion(well_formed_problems(Problems)),
+    assertion(length(Problems, Count)).
+
+test(result_bad_name) :-
+    fixture(valid, Path),
+    load_kb_result(Path, 42, Result),
+    assertion(Result = invalid([problem(0, _)])).
+
+test(message_lines) :-
+    fixture(hostile_directives, Path),
+    catch(load_kb(Path), E, true),
+    message_to_codes(E, Lines),
+    split_string(Lines, "\n", "", [First|_]),
+    atomic_list_concat([Path, ':10: directive refused'], Start),
+    assertion(sub_string(First, 0, _, _, Start)),
+    aggregate_all(count, sub_string(Lines, _, _, _, Path), N),
+    assertion(N == 5).
+
+message_to_codes(E, String) :-
+    message_to_lines(E, Lines),
+    with_output_to(string(String),
+                   print_message_lines(current_output, '', Lines)).
+
+message_to_lines(E, Lines) :-
+    once(phrase(prolog:message(E), Lines)).
+
+:- end_tests(refuse).
+
+
+                 /*******************************
+                 *     NOTHING IN A KB RUNS     *
+                 *******************************/
+
+:- begin_tests(hostile, [cleanup(unload_all_kbs)]).
+
+test(check_does_not_run_directives) :-
+    fresh_target(Target),
+    hostile_lines(Target, Lines),
+    with_tmp_kb(Lines, File, check_kb(File, Problems)),
+    assertion(has_problem(Problems, 1, "directive refused")),
+    assertion(has_problem(Problems, 2, "directive refused")),
+    assertion(has_problem(Problems, 3, "directive refused")),
+    assertion(has_problem(Problems, 4, "clause with a body refused")),
+    assertion(\+ exists_file(Target)).
+
+test(load_does_not_run_directives) :-
+    fresh_target(Target),
+    hostile_lines(Target, Lines),
+    with_tmp_kb(Lines, File,
+                catch(load_kb(File), error(kb_invalid(_, _), _), true)),
+    assertion(\+ exists_file(Target)).
+
+test(command_line_refuses_hostile_kb) :-
+    % swipl ENGINE HOSTILE would consult HOSTILE without the hook
+    fresh_target(Target),
+    hostile_lines(Target, Lines),
+    engine_file(Engine),
+    with_tmp_kb(Lines, File, swipl([Engine, File], Output, _Status)),
+    assertion(\+ exists_file(Target)),
+    atomic_list_concat([File, ':1: directive refused'], Expected),
+    assertion(sub_string(Output, _, _, _, Expected)).
+
+test(command_line_via_loader_file) :-
+    % swipl LOADER HOSTILE, where LOADER loads the engine
+    fresh_target(Target),
+    hostile_lines(Target, Lines),
+    engine_file(Engine),
+    format(string(UseEngine), ":- use_module('~w').", [Engine]),
+    with_tmp_kb([UseEngine], Loader,
+                with_tmp_kb(Lines, File, swipl([Loader, File], Output, _))),
+    assertion(\+ exists_file(Target)),
+    atomic_list_concat([File, ':1: directive refused'], Expected),
+    assertion(sub_string(Output, _, _, _, Expected)).
+
+test(command_line_loads_valid_kb) :-
+    engine_file(Engine),
+    fixture(valid, Valid),
+    swipl([ '-g', 'decide([robot(zone,safe),target(direction,west)],A,C,R),print(A-C-R),nl',
+            '-t', halt, Engine, Valid
+          ], Output, Status),
+    assertion(Status == exit(0)),
+    assertion(sub_string(Output, _, _, _, "west-0.9-rule_17")),
+    assertion(sub_string(Output, _, _, _, "% loaded KB valid (19 rules) from")).
+
+test(quasi_quotation_not_evaluated) :-
+    % with quasi_quotations(-List), the reader returns them unparsed
+    fresh_target(Target),
+    format(string(QQ), "kb_meta(note, {|shell||touch ~w|}).", [Target]),
+    valid_lines(Valid),
+    with_tmp_kb([QQ|Valid], File, check_kb(File, Problems)),
+    assertion(has_problem(Problems, 1, "quasi-quotation refused")),
+    assertion(\+ exists_file(Target)).
+
+:- end_tests(hostile).
+
+
+                 /*******************************
+                 *        NO HALF LOADS         *
+                 *******************************/
+
+:- begin_tests(no_half_load, [setup(unload_all_kbs), cleanup(unload_all_kbs)]).
+
+test(failed_load_keeps_current) :-
+    load_fixture(valid),
+    fixture(bad_coverage, Bad),
+    catch(load_kb(Bad), error(kb_invalid(_, _), _), true),
+    assertion(current_kb(valid)),
+    assertion(\+ loaded_kb(bad_coverage, _)),
+    decide([robot(zone, safe), target(direction, west)], A, _, Id),
+    assertion(A-Id == west-rule_17).
+
+test(failed_replace_keeps_old) :-
+    load_fixture(valid),
+    fixture(valid, Valid),
+    fixture(bad_rules, Bad),
+    fixture(tie_order, Tie),
+    load_kb(Tie),
+    catch(load_kb(Bad, valid), error(kb_invalid(_, _), _), true),
+    assertion(current_kb(tie_order)),
+    assertion(loaded_kb(valid, Valid)),
+    aggregate_all(count, kb_rule(valid, _, _, _, _), N),
+    assertion(N == 19),
+    aggregate_all(count, kb_meta(valid, _, _), M),
+    assertion(M == 7),
+    decide(valid, [robot(zone, not_safe), target(quadrant, r1),
+                   obstacle(quadrant, r1)], A, _, _),
+    assertion(A == east).
+
+test(failed_result_keeps_old) :-
+    load_fixture(valid),
+    fixture(hostile_shell, Bad),
+    load_kb_result(Bad, valid, Result),
+    assertion(Result = invalid(_)),
+    assertion(current_kb(valid)),
+    aggregate_all(count, kb_rule(valid, _, _, _, _), N),
+    assertion(N == 19).
+
+:- end_tests(no_half_load).
+
+
+                 /*******************************
+                 *         FILE LIMITS          *
+                 *******************************/
+
+:- begin_tests(limits, [cleanup(unload_all_kbs)]).
+
+test(missing_file, Problems = [problem(0, _)]) :-
+    test_dir(Dir),
+    atomic_list_concat([Dir, '/fixtures/no_such_kb.pl'], Path),
+    check_kb(Path, Problems),
+    assertion(has_problem(Problems, 0, "no such file")).
+
+test(directory, Problems = [problem(0, _)]) :-
+    test_dir(Dir),
+    check_kb(Dir, Problems),
+    assertion(has_problem(Problems, 0, "directory")).
+
+test(too_large) :-
+    valid_lines(Valid),
+    length(Comments, 12000),
+    maplist(=("% padding padding padding padding padding padding padding padding padding padding padding"),
+            Comments),
+    append(Valid, Comments, Lines),
+    with_tmp_kb(Lines, File, check_kb(File, Problems)),
+    assertion(Problems = [problem(0, _)]),
+    assertion(has_problem(Problems, 0, "larger than 1 MB")).
+
+test(too_many_terms) :-
+    valid_lines(Valid),
+    numlist(1, 10000, Ns),
+    maplist([N, L]>>format(string(L), "kb_meta(k~d, ~d).", [N, N]), Ns, Extra),
+    append(Valid, Extra, Lines),
+    with_tmp_kb(Lines, File, check_kb(File, Problems)),
+    assertion(Problems = [problem(_, _)]),
+    assertion(has_problem(Problems, _, "more than 10,000 terms")).
+
+test(many_terms_allowed, Problems == []) :-
+    valid_lines(Valid),
+    numlist(1, 9974, Ns),                       % 26 terms in valid.pl
+    maplist([N, L]>>format(string(L), "kb_meta(k~d, ~d).", [N, N]), Ns, Extra),
+    append(Valid, Extra, Lines),
+    with_tmp_kb(Lines, File, check_kb(File, Problems)).
+
+test(unknown_vocabulary_is_data, Problems == []) :-
+    % kb_meta values may be any atomic value, including operators
+    valid_lines(Valid),
+    with_tmp_kb(["kb_meta(odd, (:-)).", "kb_meta(s, \"x :- y\")."|Valid], File,
+                check_kb(File, Problems)).
+
+test(variable_in_zone_refused) :-
+    % robot(_, safe) must not be taken for robot(zone, safe)
+    valid_lines(Valid),
+    with_tmp_kb(["rule(r, [robot(_, victory)], robot(_, stop), 0.5)."|Valid], File,
+                check_kb(File, Problems)),
+    assertion(has_problem(Problems, 1, "malformed condition robot(_, victory)")),
+    assertion(has_problem(Problems, 1, "malformed conclusion robot(_, stop)")).
+
+test(escape_kb_structure, Problems == []) :-
+    % another task may conclude success in the safe zone
+    valid_lines(Valid0),
+    maplist([L0, L]>>( sub_string(L0, 0, _, _, "rule(rule_17,")
+                     -> L = "rule(rule_17, [robot(zone, safe)], robot(action, success), 0.9)."
+                     ;  L = L0
+                     ),
+            Valid0, Valid),
+    with_tmp_kb(Valid, File, check_kb(File, Problems)).
+
+:- end_tests(limits).
+
+
+                 /*******************************
+                 *         KB MANAGEMENT        *
+                 *******************************/
+
+:- begin_tests(manage, [setup(unload_all_kbs), cleanup(unload_all_kbs)]).
+
+test(use_kb) :-
+    load_fixture(valid),
+    load_fixture(tie_order),
+    assertion(current_kb(tie_order)),
+    use_kb(valid),
+    assertion(current_kb(valid)),
+    decide([robot(zone, collision), robot(zone, victory)], _, _, Id),
+    assertion(Id == rule_18),
+    use_kb(tie_order),
+    decide([robot(zone, collision), robot(zone, victory)], _, _, Id2),
+    assertion(Id2 == rule_19).
+
+test(use_unknown, error(existence_error(knowledge_base, nokb))) :-
+    use_kb(nokb).
+
+test(unload_current) :-
+    load_fixture(valid),
+    unload_kb(valid),
+    assertion(\+ current_kb(_)),
+    assertion(\+ loaded_kb(valid, _)),
+    assertion(\+ kb_rule(valid, _, _, _, _)),
+    assertion(\+ kb_meta(valid, _, _)).
+
+test(unload_other_keeps_current, true(KB == valid)) :-
+    load_fixture(tie_order),
+    load_fixture(valid),
+    unload_kb(tie_order),
+    current_kb(KB).
+
+test(unload_unknown, error(existence_error(knowledge_base, nokb))) :-
+    unload_kb(nokb).
+
+:- end_tests(manage).
