@@ -20,9 +20,7 @@ apt_install() {
     echo "bootstrap: qlkb needs the Debian package(s) $*: run 'sudo apt-get install $*', then make again." >&2
     exit 1
   fi
-  if [ ! -f /var/lib/apt/.qlkb-updated ] || ! apt-cache show "$1" >/dev/null 2>&1; then
-    as_root apt-get update -qq && touch /var/lib/apt/.qlkb-updated
-  fi
+  as_root apt-get update -qq
   DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq --no-install-recommends "$@" >/dev/null
 }
 
