@@ -54,6 +54,16 @@ class Params:
     episodes: int = field(default=500_000, metadata={"doc": "training episodes"})
     seed: int = field(default=1, metadata={"doc": "random seed; same seed, same bytes"})
 
+    @classmethod
+    def from_meta(cls, meta: dict[str, Any]) -> "Params":
+        """The parameters a KB records in its kb_meta/2 facts (missing ones take the defaults)."""
+        values: dict[str, Any] = {}
+        for f in fields(cls):
+            if f.name in meta:
+                kind = type(getattr(DEFAULTS, f.name))
+                values[f.name] = kind(meta[f.name])
+        return cls(**values)
+
     def __post_init__(self) -> None:
         problems = validate(self)
         if problems:
@@ -127,3 +137,58 @@ def validate(p: Params) -> list[str]:
 
 
 DEFAULTS = Params()
+
+
+@dataclass(frozen=True)
+class SimParams:
+    """The simulated world of section 4 and the agent's cognitive level.
+
+    The robot itself (radius, speed, time step, zone radii) is described by the :class:`Params`
+    recorded in the KB that drives it, so a KB always runs in the world it was trained for.
+    """
+
+    ball_radius: float = field(default=0.0215, metadata={"doc": "ball radius (m), a golf ball as in F180"})
+    clearance: float = field(
+        default=0.35,
+        metadata={"doc": "minimum gap (m) between the surfaces of robot, ball and obstacles at the start"},
+    )
+    obstacle_speed_min: float = field(default=0.1, metadata={"doc": "slowest moving obstacle (m/s)"})
+    obstacle_speed_max: float = field(default=0.3, metadata={"doc": "fastest moving obstacle (m/s)"})
+    max_time: float = field(default=90.0, metadata={"doc": "time limit of an episode (s); then a timeout"})
+    surround_quadrants: int = field(
+        default=3,
+        metadata={"doc": "surrounded: obstacles in the not-safe zone in at least this many quadrants"},
+    )
+    stop_patience: int = field(
+        default=15,
+        metadata={"doc": "ticks of stop in the collision zone after which the agent escapes instead of waiting"},
+    )
+    oscillation_window: int = field(
+        default=24,
+        metadata={"doc": "ticks without getting closer to the goal, with safe/not-safe flips, that count as oscillation"},
+    )
+    detour_ticks: int = field(default=40, metadata={"doc": "longest detour around an obstacle (ticks)"})
+    scenario_seed: int = field(default=0, metadata={"doc": "seed of random scenarios"})
+
+    def __post_init__(self) -> None:
+        problems = []
+        for name in ("ball_radius", "max_time"):
+            if not getattr(self, name) > 0:
+                problems.append(f"{name} must be > 0")
+        if self.clearance < 0:
+            problems.append("clearance must be >= 0")
+        if not 0 <= self.obstacle_speed_min <= self.obstacle_speed_max:
+            problems.append("need 0 <= obstacle_speed_min <= obstacle_speed_max")
+        if not 1 <= self.surround_quadrants <= 4:
+            problems.append("surround_quadrants must be 1..4")
+        for name in ("stop_patience", "oscillation_window", "detour_ticks"):
+            if getattr(self, name) < 1:
+                problems.append(f"{name} must be >= 1")
+        if problems:
+            raise ValueError("; ".join(problems))
+
+    def replace(self, **changes: Any) -> "SimParams":
+        return dataclasses.replace(self, **changes)
+
+
+SIM_DEFAULTS = SimParams()

@@ -1,0 +1,170 @@
+"""The reactive level's simulator: the omnidirectional robot executing compass behaviours.
+
+Each tick of ``params.dt`` seconds:
+
+1. the reactive level senses (:func:`qlkb.reactive.sensing.sense`) for the current goal;
+2. the controller decides: for the knowledge-based agent the instinctive level picks the
+   behaviour from the KB and the cognitive level's meta-rules may change the goal or the KB;
+3. the reactive level executes: the robot takes one compass move of ``speed · dt`` (clipped at
+   the walls) or holds still; obstacles and the ball move;
+4. physical contact of the robot's and an obstacle's circles ends the episode as a collision.
+
+The episode is a success when the controller has reached every goal, a timeout after
+``sim.max_time`` seconds.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, VICTORY
+from qlkb.params import Params, SimParams
+from qlkb.reactive.sensing import Sensed, sense
+from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
+
+STOP = -1  # hold still (the "stop" and "success" conclusions, and waiting)
+
+
+@dataclass(frozen=True)
+class Command:
+    """A controller's answer for one tick.
+
+    action: a compass index or STOP; advance: the current goal is reached, pursue the next one;
+    rule/cf/kb: which rule of which KB chose the action (empty for baselines); events: what the
+    cognitive level did this tick, as (meta_rule, description) pairs.
+    """
+
+    action: int
+    advance: bool = False
+    rule: str = ""
+    cf: float = 0.0
+    kb: str = ""
+    mode: str = ""
+    events: tuple[tuple[str, str], ...] = ()
+
+
+class Controller(Protocol):
+    """Anything that can drive the robot: the KB agent and the baselines."""
+
+    name: str
+
+    def reset(self, scenario: Scenario, params: Params, sim: SimParams) -> None: ...
+
+    def act(self, tick: int, sensed: Sensed, robot: np.ndarray, goal_index: int) -> Command: ...
+
+
+@dataclass
+class Episode:
+    """One run: its outcome and everything needed to draw and explain it."""
+
+    outcome: str                      # success, collision or timeout
+    ticks: int
+    time: float
+    goals_reached: int
+    robot: np.ndarray                 # (ticks + 1, 2)
+    goal: np.ndarray                  # (ticks + 1, 2): the goal pursued at each tick
+    obstacles: np.ndarray             # (ticks + 1, n, 2)
+    zones: np.ndarray                 # (ticks,) zone at each tick
+    actions: np.ndarray               # (ticks,) compass index or STOP
+    goal_index: np.ndarray            # (ticks,)
+    rules: list[str] = field(default_factory=list)
+    kbs: list[str] = field(default_factory=list)
+    modes: list[str] = field(default_factory=list)
+    events: list[tuple[int, str, str]] = field(default_factory=list)  # (tick, meta_rule, what)
+    contact_obstacle: int = -1
+    controller: str = ""
+    scenario: str = ""
+
+    def rule_counts(self) -> dict[str, int]:
+        return dict(sorted(Counter(r for r in self.rules if r).items(),
+                           key=lambda kv: (-kv[1], kv[0])))
+
+    def summary(self) -> dict:
+        """A JSON-ready summary (no trajectories)."""
+        return {
+            "scenario": self.scenario, "controller": self.controller, "outcome": self.outcome,
+            "ticks": self.ticks, "time": round(self.time, 3), "goals_reached": self.goals_reached,
+            "rules_fired": self.rule_counts(),
+            "switches": [{"tick": t, "meta_rule": m, "what": w} for t, m, w in self.events],
+            "contact_obstacle": self.contact_obstacle,
+        }
+
+
+def run_episode(scenario: Scenario, controller: Controller, params: Params, sim: SimParams) -> Episode:
+    """Run ``controller`` in ``scenario`` until success, collision or timeout."""
+    controller.reset(scenario, params, sim)
+    obstacles = ObstacleField(scenario)
+    goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
+    goal_vel = [np.array([g.vx, g.vy], dtype=np.float64) for g in scenario.goals]
+    robot = np.array(scenario.robot, dtype=np.float64)
+    lo = np.array([params.robot_radius, params.robot_radius])
+    hi = np.array([scenario.field_length - params.robot_radius, scenario.field_width - params.robot_radius])
+    contact = params.robot_radius + obstacles.radius
+    step = params.step_length
+    max_ticks = int(round(sim.max_time / params.dt))
+    robot_track, goal_track, obstacle_track = [robot.copy()], [goals[0].copy()], [obstacles.pos.copy()]
+    zones, actions, goal_index_track = [], [], []
+    rules, kbs, modes, events = [], [], [], []
+    goal_index = 0
+    outcome, contact_with = "timeout", -1
+    ball_radius = np.array([sim.ball_radius])
+    tick = 0
+    while tick < max_ticks:
+        sensed = sense(robot, goals[goal_index], obstacles.pos, obstacles.radius, obstacles.vel,
+                       obstacles.moving, params)
+        cmd = controller.act(tick, sensed, robot, goal_index)
+        zones.append(sensed.zone)
+        actions.append(cmd.action)
+        goal_index_track.append(goal_index)
+        rules.append(cmd.rule)
+        kbs.append(cmd.kb)
+        modes.append(cmd.mode)
+        events.extend((tick, m, w) for m, w in cmd.events)
+        if cmd.advance:
+            goal_index += 1
+            if goal_index == len(goals):
+                outcome = "success"
+                tick += 1
+                robot_track.append(robot.copy())
+                goal_track.append(goals[-1].copy())
+                obstacle_track.append(obstacles.pos.copy())
+                break
+        if cmd.action != STOP:
+            robot = np.minimum(np.maximum(robot + step * ACTION_VECTORS[cmd.action], lo), hi)
+        obstacles.step(params.dt)
+        for g, v in zip(goals, goal_vel):
+            if v.any():
+                g += v * params.dt
+                bounce_walls(g[None, :], v[None, :], ball_radius, scenario.field_length,
+                             scenario.field_width)
+        tick += 1
+        robot_track.append(robot.copy())
+        goal_track.append(goals[goal_index].copy())
+        obstacle_track.append(obstacles.pos.copy())
+        if len(contact):
+            gaps = np.hypot(*(obstacles.pos - robot).T) - contact
+            if (gaps < 0).any():
+                outcome, contact_with = "collision", int(np.argmin(gaps))
+                break
+    return Episode(
+        outcome=outcome, ticks=tick, time=tick * params.dt, goals_reached=goal_index,
+        robot=np.array(robot_track), goal=np.array(goal_track),
+        obstacles=np.array(obstacle_track).reshape(len(obstacle_track), -1, 2),
+        zones=np.array(zones, dtype=np.int64), actions=np.array(actions, dtype=np.int64),
+        goal_index=np.array(goal_index_track, dtype=np.int64), rules=rules, kbs=kbs, modes=modes,
+        events=events, contact_obstacle=contact_with, controller=controller.name,
+        scenario=scenario.name,
+    )
+
+
+def action_name(action: int) -> str:
+    return "stop" if action == STOP else ACTIONS[action]
+
+
+def reached(sensed: Sensed) -> bool:
+    """The goal is reached: the robot is in its victory zone."""
+    return sensed.zone == VICTORY
