@@ -6,7 +6,8 @@ QLKB  := $(VENV)/bin/qlkb
 STAMP := $(VENV)/.qlkb-installed
 OUT   := out
 
-# The shipped KBs: one training run of 500,000 episodes, written at each checkpoint.
+# The shipped KBs: one goto_ball training run of 500,000 episodes, written at each checkpoint
+# (with its Q-tables, for the raw Q-table baseline), and the escape KB of the cognitive level.
 KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
@@ -31,8 +32,10 @@ test: $(STAMP)
 	$(PY) -m pytest
 
 kbs: $(STAMP)
-	$(QLKB) train --episodes $(KB_EPISODES) --checkpoints $(KB_CHECKPOINTS) --seed $(KB_SEED) \
-		--out 'kbs/goto_ball_{episodes}.pl'
+	$(QLKB) train --quiet --task goto_ball --episodes $(KB_EPISODES) --checkpoints $(KB_CHECKPOINTS) \
+		--seed $(KB_SEED) --out 'kbs/goto_ball_{episodes}.pl' --qtable 'kbs/goto_ball_{episodes}.qtable.json'
+	$(QLKB) train --quiet --task escape --episodes $(KB_EPISODES) --seed $(KB_SEED) \
+		--out 'kbs/escape_{episodes}.pl' --qtable 'kbs/escape_{episodes}.qtable.json'
 
 clean:
 	rm -rf $(OUT) .pytest_cache .hypothesis

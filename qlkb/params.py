@@ -15,7 +15,7 @@ from dataclasses import dataclass, field, fields
 from typing import Any
 
 #: Tasks the learner knows. A task is the goal g_i whose knowledge base KB_i the learner writes.
-TASKS = ("goto_ball",)
+TASKS = ("goto_ball", "escape")
 
 
 @dataclass(frozen=True)

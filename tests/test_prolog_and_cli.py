@@ -1,6 +1,7 @@
 """The plunit suite, the shipped KBs against `make kbs`, and `qlkb lint/show/repl` end to end."""
 
 import re
+import shlex
 import subprocess
 import sys
 from pathlib import Path
@@ -21,23 +22,30 @@ def test_plunit_suite_passes(swipl, tmp_path):
     assert re.search(r"All \d+ tests passed", output), output
 
 
-def make_variable(name):
-    text = (ROOT / "Makefile").read_text()
-    return re.search(rf"^{name}\s*:=\s*(\S+)\s*$", text, re.M).group(1)
+def kbs_commands():
+    """The `qlkb train` commands of `make kbs`, as make expands them (make -n runs nothing)."""
+    run = subprocess.run(["make", "-n", "-s", "kbs", "STAMP="], cwd=ROOT, capture_output=True, text=True,
+                         timeout=60)
+    assert run.returncode == 0, run.stderr
+    text = run.stdout.replace("\\\n", " ")
+    commands = [shlex.split(line) for line in text.splitlines() if " train " in line]
+    assert len(commands) == 2, run.stdout
+    return commands
 
 
 def test_shipped_kbs_are_what_make_kbs_makes(tmp_path):
-    """Runs the very command of `make kbs` (its variables read from the Makefile)."""
-    recipe = (ROOT / "Makefile").read_text().split("\nkbs:")[1].split("\n\n")[0]
-    assert "--out 'kbs/goto_ball_{episodes}.pl'" in recipe
-    args = ["train", "--episodes", make_variable("KB_EPISODES"), "--checkpoints", make_variable("KB_CHECKPOINTS"),
-            "--seed", make_variable("KB_SEED"), "--out", str(tmp_path / "goto_ball_{episodes}.pl"), "--quiet"]
-    res = CliRunner().invoke(main, args, catch_exceptions=False)
-    assert res.exit_code == 0, res.output
-    made = sorted(p.name for p in tmp_path.glob("*.pl"))
-    assert made == sorted(p.name for p in KBS)
-    for p in KBS:
-        assert (tmp_path / p.name).read_bytes() == p.read_bytes(), f"{p} is not what `make kbs` makes"
+    """Runs the very commands of `make kbs`, writing into tmp_path instead of kbs/."""
+    for argv in kbs_commands():
+        assert argv[0].endswith("qlkb") and argv[1] == "train"
+        args = [a.replace("kbs/", f"{tmp_path}/") for a in argv[1:]]
+        res = CliRunner().invoke(main, args, catch_exceptions=False)
+        assert res.exit_code == 0, res.output
+    shipped = sorted(p.name for p in (ROOT / "kbs").iterdir())
+    assert sorted(p.name for p in tmp_path.iterdir()) == shipped
+    assert len(shipped) == 14  # six goto_ball KBs and one escape KB, each with its Q-table
+    for name in shipped:
+        assert (tmp_path / name).read_bytes() == (ROOT / "kbs" / name).read_bytes(), \
+            f"kbs/{name} is not what `make kbs` makes"
 
 
 def test_lint_accepts_a_shipped_kb():

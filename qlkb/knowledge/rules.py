@@ -12,6 +12,9 @@ Certainty factors ("the received reward for an action of the optimal policy is n
 * rule 17: the same for every safe-zone move towards the target during training;
 * rules 18 and 19: 1, since they follow from the zone definitions of eq. 2 and not from a
   learned choice.
+
+A KB of the ``escape`` task concludes ``success`` in the safe zone instead (rule 17, CF 1): there
+the escape is complete.
 """
 
 from __future__ import annotations
@@ -83,18 +86,25 @@ def rules_from_training(result: TrainingResult) -> list[Rule]:
             target=REGION_NAMES[goal_region - 1], obstacle=REGION_NAMES[obstacle_region - 1],
             note=f"state {s + 1}: {note}\n  Q: {q_text}",
         ))
-    if result.safe_moves:
-        mean = result.safe_reward_sum / result.safe_moves
-        cf = normalise_reward(mean)
-        note = f"safe zone: {result.safe_moves} moves towards the target, mean reward {mean:.4f}"
-    else:
-        cf, note = 0.0, "safe zone: no safe-zone move in training, CF 0"
-    rules.append(Rule(id="rule_17", zone="safe", action=None, cf=round(cf, 4), note=note))
+    rules.append(_safe_rule(result))
     rules.append(Rule(id="rule_18", zone="victory", action="success", cf=1.0,
                       note="victory zone (eq. 2): the goal is reached; certain by definition"))
     rules.append(Rule(id="rule_19", zone="collision", action="stop", cf=1.0,
                       note="collision zone (eq. 2): stop and tell the cognitive level; certain by definition"))
     return rules
+
+
+def _safe_rule(result: TrainingResult) -> Rule:
+    """Rule 17: move towards the target in the safe zone (escape task: the escape is complete)."""
+    if result.params.task == "escape":
+        return Rule(id="rule_17", zone="safe", action="success", cf=1.0,
+                    note="safe zone: the escape is complete; certain by definition")
+    if not result.safe_moves:
+        return Rule(id="rule_17", zone="safe", action=None, cf=0.0,
+                    note="safe zone: no safe-zone move in training, CF 0")
+    mean = result.safe_reward_sum / result.safe_moves
+    return Rule(id="rule_17", zone="safe", action=None, cf=round(normalise_reward(mean), 4),
+                note=f"safe zone: {result.safe_moves} moves towards the target, mean reward {mean:.4f}")
 
 
 def policy_of(rules: list[Rule]) -> np.ndarray:

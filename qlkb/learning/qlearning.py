@@ -32,6 +32,7 @@ so the same parameters and seed give the same Q-table, bit for bit.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -54,8 +55,8 @@ from qlkb.learning.abstraction import (
     state_index,
     zone,
 )
-from qlkb.learning.reward import reward
-from qlkb.params import Params
+from qlkb.learning.reward import ESCAPE, task_reward
+from qlkb.params import TASKS, Params
 
 # counters[] slots
 C_VICTORIES, C_COLLISIONS, C_TIMEOUTS, C_NZ_MOVES, C_SZ_MOVES = range(5)
@@ -111,12 +112,26 @@ def _place(g, lo, hi_x, hi_y):
 
 
 @njit(cache=True)
-def sample_scenario(g, length, width, robot_r, obst_r, rad_vz, rad_col):
-    """Robot, goal and obstacle centres for one training episode, drawn from generator g."""
+def sample_scenario(g, task, length, width, robot_r, obst_r, rad_vz, rad_col, rad_nz):
+    """Robot, goal and obstacle centres for one training episode, drawn from generator g.
+
+    For the escape task the robot starts in the obstacle's not-safe zone (uniform in angle and
+    in distance over (rad_col, rad_nz]) and the goal is the point it flees towards.
+    """
     while True:
-        rx, ry = _place(g, robot_r, length - robot_r, width - robot_r)
-        gx, gy = _place(g, robot_r, length - robot_r, width - robot_r)
-        ox, oy = _place(g, obst_r, length - obst_r, width - obst_r)
+        if task == ESCAPE:
+            gx, gy = _place(g, robot_r, length - robot_r, width - robot_r)
+            ox, oy = _place(g, obst_r, length - obst_r, width - obst_r)
+            angle = 2.0 * math.pi * _rng.uniform(g)
+            d = rad_col + (rad_nz - rad_col) * (1.0 - _rng.uniform(g))
+            rx = ox + d * math.cos(angle)
+            ry = oy + d * math.sin(angle)
+            if not (robot_r <= rx <= length - robot_r and robot_r <= ry <= width - robot_r):
+                continue
+        else:
+            rx, ry = _place(g, robot_r, length - robot_r, width - robot_r)
+            gx, gy = _place(g, robot_r, length - robot_r, width - robot_r)
+            ox, oy = _place(g, obst_r, length - obst_r, width - obst_r)
         if (
             distance(rx, ry, gx, gy) > rad_vz
             and distance(rx, ry, ox, oy) > rad_col
@@ -127,7 +142,7 @@ def sample_scenario(g, length, width, robot_r, obst_r, rad_vz, rad_col):
 
 @njit(cache=True)
 def run_episodes(
-    q, visits, reward_sum, safe_stats, counters, g, n_episodes, policy, learn,
+    q, visits, reward_sum, safe_stats, counters, g, n_episodes, policy, learn, task,
     length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, gamma, alpha, epsilon, max_steps, carry,
 ):
     """Run ``n_episodes`` episodes, learning into q/visits/reward_sum when ``learn`` is true.
@@ -141,7 +156,8 @@ def run_episodes(
     lo_y = robot_r
     hi_y = width - robot_r
     for _ in range(n_episodes):
-        rx, ry, gx, gy, ox, oy = sample_scenario(g, length, width, robot_r, obst_r, rad_vz, rad_col)
+        rx, ry, gx, gy, ox, oy = sample_scenario(g, task, length, width, robot_r, obst_r, rad_vz, rad_col,
+                                                 rad_nz)
         d_rg, d_ro, z, s = _observe(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz)
         steps = 0
         pending = False
@@ -149,7 +165,7 @@ def run_episodes(
         p_a = 0
         p_ret = 0.0
         p_disc = 1.0
-        while z != VICTORY and z != COLLISION and steps < max_steps:
+        while z != VICTORY and z != COLLISION and not (task == ESCAPE and z == SAFE) and steps < max_steps:
             if z == SAFE:
                 a = compass(gx - rx, gy - ry)
             elif not learn:
@@ -161,12 +177,12 @@ def run_episodes(
             rx = min(max(rx + step * ACTION_VECTORS[a, 0], lo_x), hi_x)
             ry = min(max(ry + step * ACTION_VECTORS[a, 1], lo_y), hi_y)
             d_rg1, d_ro1, z1, s1 = _observe(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz)
-            r = reward(z, z1, d_ro, d_ro1, d_rg, d_rg1)
+            r = task_reward(task, z, z1, d_ro, d_ro1, d_rg, d_rg1)
             if z == NOT_SAFE:
                 counters[C_NZ_MOVES] += 1
                 if learn:
                     reward_sum[s, a] += r
-                    if carry and z1 == SAFE:
+                    if carry and z1 == SAFE and task != ESCAPE:
                         pending = True
                         p_s = s
                         p_a = a
@@ -190,7 +206,7 @@ def run_episodes(
                         p_disc *= gamma
             d_rg, d_ro, z, s = d_rg1, d_ro1, z1, s1
             steps += 1
-        if z == VICTORY:
+        if z == VICTORY or (task == ESCAPE and z == SAFE):
             counters[C_VICTORIES] += 1
         elif z == COLLISION:
             counters[C_COLLISIONS] += 1
@@ -253,13 +269,14 @@ def train(
     g = _rng.seed_state(params.seed)
     policy = np.zeros(N_STATES, dtype=np.int64)
     physics = _physics(params)
+    task = TASKS.index(params.task)
     done = 0
     start = time.perf_counter()
     results = []
     for stop in stops:
         while done < stop:
             n = min(chunk, stop - done)
-            run_episodes(q, visits, reward_sum, safe_stats, counters, g, n, policy, True, *physics,
+            run_episodes(q, visits, reward_sum, safe_stats, counters, g, n, policy, True, task, *physics,
                          params.gamma, params.alpha, params.epsilon, params.max_steps,
                          params.exit_update == "carry")
             done += n
@@ -302,7 +319,7 @@ def score_policy(policy: np.ndarray, params: Params, episodes: int, seed: int) -
     dummy_q = np.zeros((N_STATES, N_ACTIONS))
     dummy_v = np.zeros((N_STATES, N_ACTIONS), dtype=np.int64)
     run_episodes(dummy_q, dummy_v, np.zeros((N_STATES, N_ACTIONS)), np.zeros(2), counters,
-                 _rng.seed_state(seed), episodes, policy, False, *_physics(params),
+                 _rng.seed_state(seed), episodes, policy, False, TASKS.index(params.task), *_physics(params),
                  params.gamma, params.alpha, 0.0, params.max_steps, False)
     return PolicyScore(episodes, int(counters[C_VICTORIES]), int(counters[C_COLLISIONS]),
                        int(counters[C_TIMEOUTS]))

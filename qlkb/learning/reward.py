@@ -1,7 +1,9 @@
 """The reward of eq. 3, and the tasks a knowledge base can be learned for.
 
-A task is the goal g_i of the paper: it decides the reward of a transition and which zones end an
-episode. The paper's only task is going to the ball (``goto_ball``).
+A task is the goal g_i of the paper: it decides the reward of a transition, where an episode
+starts and which zones end it. The paper's task is going to the ball (``goto_ball``, eq. 3);
+``escape`` (leave the not-safe zone without collision) is the task of the cognitive level's
+escape KB: "for a different goal g_j a new learning process generates KB_j".
 """
 
 from __future__ import annotations
@@ -58,3 +60,44 @@ def reward(z0: int, z1: int, d_ro0: float, d_ro1: float, d_rg0: float, d_rg1: fl
     if d_rg1 < d_rg0:
         return 2.0
     return -1.0
+
+
+@njit(cache=True)
+def escape_reward(z0: int, z1: int, d_ro0: float, d_ro1: float, d_rg0: float, d_rg1: float) -> float:
+    """The reward of the ``escape`` task: leave the not-safe zone for the safe zone, never collide.
+
+    ======================  ==============================================  ======
+    transition              condition                                       reward
+    ======================  ==============================================  ======
+    → SZ or → VZ            escaped (or reached the escape point)           4
+    → CZ                                                                    −4
+    NZ → NZ                 d_ro rose and d_rg (to the escape point) fell   2
+    NZ → NZ                 d_ro rose, d_rg did not fall                    1
+    NZ → NZ                 d_ro fell                                       −2
+    NZ → NZ                 d_ro unchanged (e.g. against a wall)            −1
+    ======================  ==============================================  ======
+
+    (z0 is not used: an escape episode is in the not-safe zone until it ends.)
+    """
+    if z1 == SAFE or z1 == VICTORY:
+        return 4.0
+    if z1 == COLLISION:
+        return -4.0
+    if d_ro1 > d_ro0:
+        return 2.0 if d_rg1 < d_rg0 else 1.0
+    if d_ro1 < d_ro0:
+        return -2.0
+    return -1.0
+
+
+#: Task codes of the compiled learner, indexed like qlkb.params.TASKS.
+GOTO_BALL = 0
+ESCAPE = 1
+
+
+@njit(cache=True)
+def task_reward(task: int, z0: int, z1: int, d_ro0: float, d_ro1: float, d_rg0: float, d_rg1: float) -> float:
+    """The reward of a move for ``task`` (GOTO_BALL: eq. 3; ESCAPE: :func:`escape_reward`)."""
+    if task == ESCAPE:
+        return escape_reward(z0, z1, d_ro0, d_ro1, d_rg0, d_rg1)
+    return reward(z0, z1, d_ro0, d_ro1, d_rg0, d_rg1)

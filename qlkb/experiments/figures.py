@@ -1,0 +1,403 @@
+"""The figures of the paper's section 4, drawn from simulated episodes and test results.
+
+- :func:`plot_field` — Figure 4, "a success path execution with 8 obstacles": the field to
+  scale, the obstacles, the robot's path coloured by zone, the goals and the cognitive level's
+  events.
+- :func:`plot_timeline` — Figure 7, "temporal evolution of positions": x(t) and y(t) of the robot
+  and of the goal it pursues.
+- :func:`plot_success` — Figure 6, "number of obstacles vs. success rate", one line per
+  knowledge base or baseline.
+
+Everything is drawn with matplotlib's object-oriented API on an Agg canvas (no pyplot, no global
+state) and written as PNG without a "Software" stamp, so the same inputs give the same bytes.
+:func:`draw_field` draws Figure 4's content on any axes, for composite figures.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+from matplotlib import colormaps
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import LineCollection
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, Patch, Rectangle
+from matplotlib.ticker import MaxNLocator, PercentFormatter
+
+from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
+from qlkb.params import Params
+from qlkb.reactive.simulator import Episode
+from qlkb.reactive.world import Scenario
+
+DPI = 120
+
+#: Colour of a path segment by the zone the robot was in (eq. 2).
+ZONE_COLOURS = {SAFE: "tab:green", NOT_SAFE: "tab:orange", VICTORY: "tab:blue", COLLISION: "tab:red"}
+ZONE_LABELS = {SAFE: "safe", NOT_SAFE: "not safe", VICTORY: "victory", COLLISION: "collision zone"}
+
+GOAL_COLOUR = "darkgoldenrod"
+STATIC_COLOUR = "0.35"
+MOVING_COLOUR = "slateblue"
+# Styles of the cognitive level's meta-rules, given in order of first appearance.
+_EVENT_COLOURS = ("tab:purple", "tab:brown", "tab:pink", "tab:cyan", "tab:olive", "black", "tab:gray")
+_EVENT_MARKERS = ("*", "D", "P", "^", "v", "s", "X", "<", ">", "h")
+_BASELINE_GREYS = ("0.45", "0.6", "0.3", "0.7")
+_BASELINE_MARKERS = ("s", "^", "v", "D")
+
+
+# -- shared plumbing -------------------------------------------------------------------------------
+
+def _new_figure(width: float, height: float) -> Figure:
+    fig = Figure(figsize=(width, height), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _save(fig: Figure, path: str | os.PathLike) -> Path:
+    """Write ``fig`` as a reproducible PNG (no software stamp) at :data:`DPI`; return the path."""
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, format="png", dpi=DPI, metadata={"Software": None})
+    return out
+
+
+def _event_styles(episode: Episode) -> dict[str, tuple[str, str]]:
+    """(colour, marker) of each meta-rule that fired, in order of first appearance."""
+    names = list(dict.fromkeys(name for _, name, _ in episode.events))
+    return {name: (_EVENT_COLOURS[i % len(_EVENT_COLOURS)], _EVENT_MARKERS[i % len(_EVENT_MARKERS)])
+            for i, name in enumerate(names)}
+
+
+def _runs(values: np.ndarray) -> list[tuple[int, int, int]]:
+    """Maximal runs of equal values as (value, start, stop) with ``values[start:stop]`` constant."""
+    if len(values) == 0:
+        return []
+    cuts = np.flatnonzero(np.diff(values)) + 1
+    starts = np.concatenate(([0], cuts))
+    stops = np.concatenate((cuts, [len(values)]))
+    return [(int(values[a]), int(a), int(b)) for a, b in zip(starts, stops)]
+
+
+def _goal_changes(episode: Episode) -> list[int]:
+    """Ticks at which the robot starts pursuing a new goal."""
+    return [int(t) for t in np.flatnonzero(np.diff(episode.goal_index)) + 1]
+
+
+def _pursued_goals(episode: Episode) -> list[tuple[int, np.ndarray, np.ndarray]]:
+    """Each pursued goal as (index, its track while pursued, its position when reached or at the end)."""
+    out = []
+    for k, start, stop in _runs(episode.goal_index):
+        track = episode.goal[start:stop + 1] if stop == episode.ticks else episode.goal[start:stop]
+        out.append((k, track, track[-1]))
+    return out
+
+
+def _title(episode: Episode, scenario_name: str) -> str:
+    who = episode.controller or "controller"
+    return f"{scenario_name} · {who} · {episode.outcome} at t = {episode.time:.1f} s"
+
+
+# -- Figure 4: the field ---------------------------------------------------------------------------
+
+def _draw_obstacles(ax: Axes, episode: Episode, scenario: Scenario, params: Params, field: Rectangle) -> None:
+    """Obstacles at their start, their not-safe rings (clipped to the field); moving ones with
+    their track and their end position."""
+    for i, obstacle in enumerate(scenario.obstacles):
+        start = episode.obstacles[0, i]
+        ring = params.rad_nz + obstacle.radius - params.obstacle_radius  # as sensing measures it
+        for patch in (Circle(start, ring, facecolor="tab:orange", alpha=0.05, edgecolor="none", zorder=1),
+                      Circle(start, ring, fill=False, edgecolor="tab:orange", alpha=0.3, lw=0.6, zorder=1)):
+            ax.add_patch(patch)
+            patch.set_clip_path(field)
+        colour = MOVING_COLOUR if obstacle.moving else STATIC_COLOUR
+        if obstacle.moving:
+            track = episode.obstacles[:, i]
+            ax.plot(track[:, 0], track[:, 1], ls="--", lw=0.8, color=colour, alpha=0.8, zorder=2)
+            ax.add_patch(Circle(track[-1], obstacle.radius, facecolor=colour, alpha=0.25,
+                                edgecolor=colour, lw=0.8, zorder=2))
+        ax.add_patch(Circle(start, obstacle.radius, facecolor=colour, edgecolor="black", lw=0.6, zorder=3))
+
+
+def _draw_goals(ax: Axes, episode: Episode, scenario: Scenario, params: Params) -> None:
+    """Each goal where it was reached (or where it was at the end); goals never pursued at their start."""
+    pursued = _pursued_goals(episode)
+    many = len(scenario.goals) > 1
+    for k, track, where in pursued:
+        if len(track) > 1 and np.ptp(track, axis=0).any():
+            ax.plot(track[:, 0], track[:, 1], ls=":", lw=1.0, color=GOAL_COLOUR, zorder=2)
+        ax.add_patch(Circle(where, params.rad_vz, fill=False, edgecolor="tab:blue", ls="--", lw=0.7,
+                            alpha=0.7, zorder=4))
+        ax.plot(*where, marker="o", ms=7, mfc="gold", mec="black", mew=0.8, zorder=7, ls="none")
+        if many:
+            ax.annotate(f"g{k + 1}", where, xytext=(5, 5), textcoords="offset points", fontsize=8, zorder=7)
+    last = pursued[-1][0] if pursued else -1
+    for k, goal in enumerate(scenario.goals):
+        if k > last:
+            ax.plot(goal.x, goal.y, marker="o", ms=7, mfc="none", mec=GOAL_COLOUR, mew=1.2, zorder=7, ls="none")
+            if many:
+                ax.annotate(f"g{k + 1}", (goal.x, goal.y), xytext=(5, 5), textcoords="offset points",
+                            fontsize=8, zorder=7)
+
+
+def _draw_path(ax: Axes, episode: Episode, params: Params) -> None:
+    """The robot's path coloured by zone per segment, its start and its final circle."""
+    robot = episode.robot
+    segments = np.stack([robot[:-1], robot[1:]], axis=1)
+    colours = [ZONE_COLOURS.get(int(z), "black") for z in episode.zones]
+    ax.add_collection(LineCollection(segments, colors=colours, linewidths=2.0, capstyle="round", zorder=5))
+    ax.plot(*robot[0], marker="s", ms=7, mfc="black", mec="black", zorder=6, ls="none")
+    ax.add_patch(Circle(robot[-1], params.robot_radius, fill=False, edgecolor="black", lw=1.4, zorder=6))
+
+
+def _draw_contact(ax: Axes, episode: Episode, scenario: Scenario, params: Params) -> None:
+    """The contact obstacle at its final position and the point where the circles touched."""
+    k = episode.contact_obstacle
+    if episode.outcome != "collision" or not 0 <= k < len(scenario.obstacles):
+        return
+    robot, obstacle = episode.robot[-1], episode.obstacles[-1, k]
+    r_robot, r_obstacle = params.robot_radius, scenario.obstacles[k].radius
+    ax.add_patch(Circle(obstacle, r_obstacle, fill=False, edgecolor="tab:red", lw=1.5, zorder=7))
+    point = robot + (obstacle - robot) * r_robot / (r_robot + r_obstacle)
+    ax.plot(*point, marker="X", ms=10, mfc="tab:red", mec="black", mew=0.8, zorder=8, ls="none")
+
+
+def _draw_events(ax: Axes, episode: Episode, styles: Mapping[str, tuple[str, str]]) -> None:
+    """A marker at the robot's position for each cognitive-level event."""
+    for name, (colour, marker) in styles.items():
+        ticks = [t for t, meta, _ in episode.events if meta == name]
+        where = episode.robot[np.clip(ticks, 0, len(episode.robot) - 1)]
+        ax.plot(where[:, 0], where[:, 1], marker=marker, ms=7, mfc=colour, mec="black", mew=0.6,
+                ls="none", zorder=8)
+
+
+def _field_legend(episode: Episode, scenario: Scenario, styles: Mapping[str, tuple[str, str]]) -> list:
+    handles: list = [Line2D([], [], color=ZONE_COLOURS[z], lw=2.0, label=f"path: {ZONE_LABELS[z]}")
+                     for z in (SAFE, NOT_SAFE, COLLISION, VICTORY)]
+    handles += [
+        Line2D([], [], marker="s", ms=7, mfc="black", mec="black", ls="none", label="start"),
+        Line2D([], [], marker="o", ms=10, mfc="none", mec="black", mew=1.4, ls="none", label="robot at the end"),
+        Line2D([], [], marker="o", ms=7, mfc="gold", mec="black", ls="none", label="goal"),
+        Line2D([], [], marker="o", ms=8, mfc=STATIC_COLOUR, mec="black", ls="none", label="static obstacle"),
+    ]
+    if any(o.moving for o in scenario.obstacles):
+        handles.append(Line2D([], [], marker="o", ms=8, mfc=MOVING_COLOUR, mec="black", ls="--",
+                              color=MOVING_COLOUR, lw=0.8, label="moving obstacle, track"))
+        handles.append(Line2D([], [], marker="o", ms=8, mfc=MOVING_COLOUR, mec=MOVING_COLOUR, alpha=0.3,
+                              ls="none", label="moving obstacle at the end"))
+    handles.append(Patch(facecolor="tab:orange", alpha=0.25, edgecolor="tab:orange", label="not-safe radius"))
+    if episode.outcome == "collision" and episode.contact_obstacle >= 0:
+        handles.append(Line2D([], [], marker="X", ms=9, mfc="tab:red", mec="black", ls="none", label="contact"))
+    handles += [Line2D([], [], marker=m, ms=9, mfc=c, mec="black", ls="none", label=name)
+                for name, (c, m) in styles.items()]
+    return handles
+
+
+def draw_field(ax: Axes, episode: Episode, scenario: Scenario, params: Params) -> list:
+    """Draw Figure 4's content on ``ax``: field, obstacles, goals, path, contact, events.
+
+    Returns the legend handles (zones, markers, one per meta-rule that fired).
+    """
+    length, width = scenario.field_length, scenario.field_width
+    field = Rectangle((0.0, 0.0), length, width, facecolor="#f4f8f2", edgecolor="0.2", lw=1.2, zorder=0)
+    ax.add_patch(field)
+    margin = 0.1
+    ax.set_xlim(-margin, length + margin)
+    ax.set_ylim(-margin, width + margin)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    styles = _event_styles(episode)
+    _draw_obstacles(ax, episode, scenario, params, field)
+    _draw_goals(ax, episode, scenario, params)
+    _draw_path(ax, episode, params)
+    _draw_contact(ax, episode, scenario, params)
+    _draw_events(ax, episode, styles)
+    return _field_legend(episode, scenario, styles)
+
+
+def plot_field(episode: Episode, scenario: Scenario, params: Params, path: str | os.PathLike,
+               title: str | None = None) -> Path:
+    """The paper's Figure 4 ("a success path execution with 8 obstacles") for one episode.
+
+    The field to scale, every obstacle at its start (moving ones with their track and a faint
+    final circle), the not-safe radius around each, the robot's path coloured by zone, its start
+    and final circle, the goals, the contact point of a collision and a marker per cognitive-level
+    event. Written as a PNG at ``path`` (folders created); returns the path.
+    """
+    fig = _new_figure(10.0, 5.4)
+    ax = fig.add_subplot()
+    handles = draw_field(ax, episode, scenario, params)
+    ax.set_title(title if title is not None else _title(episode, episode.scenario or scenario.name), fontsize=10)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False,
+              borderaxespad=0.0)
+    return _save(fig, path)
+
+
+# -- Figure 7: positions against time --------------------------------------------------------------
+
+def _shade_zones(ax: Axes, zones: np.ndarray, dt: float) -> None:
+    for z, start, stop in _runs(zones):
+        if z in (NOT_SAFE, COLLISION):
+            ax.axvspan(start * dt, stop * dt, color=ZONE_COLOURS[z], alpha=0.15 if z == NOT_SAFE else 0.25,
+                       lw=0, zorder=0)
+
+
+def _label_events(ax: Axes, events: Iterable[tuple[int, str, str]], dt: float, min_gap: float,
+                  styles: Mapping[str, tuple[str, str]]) -> None:
+    """Write each event's meta-rule above ``ax``, skipping labels closer than ``min_gap`` seconds."""
+    last = -math.inf
+    for tick, name, _ in sorted(events, key=lambda e: e[0]):
+        t = tick * dt
+        if t - last < min_gap:
+            continue
+        last = t
+        ax.annotate(name, (t, 1.0), xycoords=ax.get_xaxis_transform(), xytext=(0, 2),
+                    textcoords="offset points", rotation=90, ha="center", va="bottom", fontsize=6,
+                    color=styles[name][0])
+
+
+def plot_timeline(episode: Episode, params: Params, path: str | os.PathLike, title: str | None = None) -> Path:
+    """The paper's Figure 7 ("temporal evolution of positions") for one episode.
+
+    Two stacked axes over t = tick · dt: x(t), then y(t), of the robot and of the goal it pursues;
+    dotted lines at goal changes and at the cognitive level's events (labelled with the meta-rule),
+    faint bands where the robot was in the not-safe or collision zone. Written as a PNG at ``path``;
+    returns the path.
+    """
+    fig = _new_figure(9.0, 5.6)
+    ax_x, ax_y = fig.subplots(2, 1, sharex=True)
+    t = np.arange(len(episode.robot)) * params.dt
+    end = max(t[-1], params.dt)
+    styles = _event_styles(episode)
+    changes = [k * params.dt for k in _goal_changes(episode)]
+    for ax, axis, name in ((ax_x, 0, "x"), (ax_y, 1, "y")):
+        _shade_zones(ax, episode.zones, params.dt)
+        ax.plot(t, episode.goal[:, axis], color=GOAL_COLOUR, ls="--", lw=1.4, drawstyle="steps-post", zorder=3)
+        ax.plot(t, episode.robot[:, axis], color="0.1", lw=1.6, zorder=4)
+        for c in changes:
+            ax.axvline(c, color="0.3", ls=":", lw=1.2, zorder=2)
+        for tick, meta, _ in episode.events:
+            ax.axvline(tick * params.dt, color=styles[meta][0], ls=":", lw=0.9, zorder=2)
+        ax.set_ylabel(f"{name} (m)")
+        ax.grid(alpha=0.3, lw=0.5)
+        ax.set_xlim(0.0, end)
+    ax_x.set_ylim(-0.1, params.field_length + 0.1)
+    ax_y.set_ylim(-0.1, params.field_width + 0.1)
+    ax_y.set_xlabel("t (s)")
+    _label_events(ax_x, episode.events, params.dt, 0.02 * end, styles)
+    fig.suptitle(title if title is not None else _title(episode, episode.scenario), fontsize=10)
+    fig.legend(handles=_timeline_legend(episode, styles), loc="outside right upper", fontsize=8, frameon=False)
+    return _save(fig, path)
+
+
+def _timeline_legend(episode: Episode, styles: Mapping[str, tuple[str, str]]) -> list:
+    handles: list = [Line2D([], [], color="0.1", lw=1.6, label="robot"),
+                     Line2D([], [], color=GOAL_COLOUR, ls="--", lw=1.4, label="goal pursued")]
+    if _goal_changes(episode):
+        handles.append(Line2D([], [], color="0.3", ls=":", lw=1.2, label="goal change"))
+    present = set(int(z) for z in episode.zones)
+    handles += [Patch(color=ZONE_COLOURS[z], alpha=0.25, lw=0, label=ZONE_LABELS[z])
+                for z in (NOT_SAFE, COLLISION) if z in present]
+    handles += [Line2D([], [], color=c, ls=":", lw=1.2, label=name) for name, (c, _) in styles.items()]
+    return handles
+
+
+# -- Figure 6: success rate against the number of obstacles ----------------------------------------
+
+def _series_key(controller: str, kb: str) -> tuple:
+    """Sort by controller, then by the episode count a KB name ends with, then by name."""
+    digits = re.search(r"(\d+)$", kb)
+    return (controller, int(digits.group(1)) if digits else math.inf, kb)
+
+
+def _group_series(rows: Sequence[Mapping]) -> dict[tuple[str, str], list[Mapping]]:
+    series: dict[tuple[str, str], dict[int, Mapping]] = {}
+    for row in rows:
+        key = (str(row["controller"]), str(row.get("kb") or ""))
+        points = series.setdefault(key, {})
+        n = int(row["obstacles"])
+        if n in points:
+            raise ValueError(f"two rows for controller {key[0]!r}, kb {key[1]!r} with {n} obstacles")
+        points[n] = row
+    return {key: [points[n] for n in sorted(points)] for key, points in
+            sorted(series.items(), key=lambda kv: _series_key(*kv[0]))}
+
+
+def _series_labels(keys: Sequence[tuple[str, str]]) -> list[str]:
+    """A KB series is named by its KB, a baseline by its controller; clashes get both."""
+    short = [kb or controller for controller, kb in keys]
+    return [s if short.count(s) == 1 or not kb else f"{controller}: {kb}"
+            for s, (controller, kb) in zip(short, keys)]
+
+
+def plot_success(rows: Sequence[Mapping], path: str | os.PathLike, title: str | None = None) -> Path:
+    """The paper's Figure 6 ("number of obstacles vs. success rate").
+
+    ``rows``: one dict per (controller, kb, obstacle count) with keys ``controller``, ``kb`` ("" for
+    a baseline without KB), ``obstacles``, ``success`` (rate in [0, 1]) and, optionally,
+    ``success_lo``/``success_hi`` (95 % bounds, drawn as error bars) and ``scenarios`` (named in
+    the subtitle when equal on every row); other keys are ignored. One line per (controller, kb):
+    KB series solid with markers, baselines dashed in greys. Written as a PNG at ``path``;
+    returns the path.
+    """
+    if not rows:
+        raise ValueError("plot_success needs at least one row")
+    series = _group_series(rows)
+    keys = list(series)
+    labels = _series_labels(keys)
+    n_kb = sum(1 for _, kb in keys if kb)
+    kb_colours = _kb_colours(n_kb)
+    spread = min(0.3, 0.08 * (len(keys) - 1))
+    fig = _new_figure(8.0, 4.8)
+    ax = fig.add_subplot()
+    lowest, i_kb, i_base = 1.0, 0, 0
+    for i, ((controller, kb), points) in enumerate(series.items()):
+        x = np.array([p["obstacles"] for p in points], dtype=float)
+        offset = (i / (len(keys) - 1) - 0.5) * spread if len(keys) > 1 else 0.0
+        y = np.array([p["success"] for p in points], dtype=float)
+        lo = np.array([p.get("success_lo", p["success"]) for p in points], dtype=float)
+        hi = np.array([p.get("success_hi", p["success"]) for p in points], dtype=float)
+        lowest = min(lowest, float(np.min(lo)), float(np.min(y)))
+        yerr = 100 * np.vstack([np.clip(y - lo, 0, None), np.clip(hi - y, 0, None)])
+        if kb:
+            style = dict(color=kb_colours[i_kb], ls="-", marker="o", lw=1.6, ms=5)
+            i_kb += 1
+        else:
+            style = dict(color=_BASELINE_GREYS[i_base % 4], ls="--", marker=_BASELINE_MARKERS[i_base % 4],
+                         lw=1.3, ms=5)
+            i_base += 1
+        ax.errorbar(x + offset, 100 * y, yerr=yerr, capsize=3, elinewidth=0.9, label=labels[i], **style)
+    bottom = max(0.0, min(90.0, 10 * math.floor((100 * lowest - 2) / 10)))
+    ax.set_ylim(bottom, 101.5)
+    ax.yaxis.set_major_formatter(PercentFormatter(100))
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_xlabel("number of obstacles")
+    ax.set_ylabel("success rate")
+    ax.grid(alpha=0.3, lw=0.5)
+    ax.set_title(title if title is not None else _success_title(rows), fontsize=10)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False, borderaxespad=0.0)
+    return _save(fig, path)
+
+
+def _kb_colours(n: int) -> list:
+    """Distinct colours for ``n`` KB series: tab10 without its grey up to nine, a viridis ramp beyond."""
+    if n <= 9:
+        return [colormaps["tab10"](i) for i in (0, 1, 2, 3, 4, 5, 6, 8, 9)[:n]]
+    return [colormaps["viridis"](v) for v in np.linspace(0.0, 0.9, n)]
+
+
+def _success_title(rows: Sequence[Mapping]) -> str:
+    title = "Number of obstacles vs. success rate"
+    counts = {row.get("scenarios") for row in rows}
+    if len(counts) == 1 and None not in counts:
+        title += f" ({counts.pop()} scenarios per point, 95 % intervals)"
+    elif any("success_lo" in row for row in rows):
+        title += " (95 % intervals)"
+    return title

@@ -1,0 +1,237 @@
+"""The Gymnasium environment: compliance, registration, determinism, eq. 3 rewards, the autopilot."""
+
+import subprocess
+import sys
+import warnings
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from qlkb.learning.abstraction import ZONE_NAMES, compass
+from qlkb.learning.reward import reward
+from qlkb.params import SimParams
+from qlkb.reactive.gym_env import ENV_ID, NavigationEnv, register_envs
+
+#: Every value eq. 3 can take.
+EQ3_VALUES = {4.0, 3.0, 2.0, 1.0, 0.0, -1.0, -2.0, -3.0, -4.0}
+ZONE = {name: i for i, name in enumerate(ZONE_NAMES)}
+WORLDS = [dict(n_obstacles=1, n_dynamic=0), dict(n_obstacles=5, n_dynamic=2)]
+
+
+def run(env, seed, actions=None, rng_seed=0):
+    """One episode with the given actions (then random ones): [(obs, reward, terminated, truncated, info)]."""
+    rng = np.random.default_rng(rng_seed)
+    obs, info = env.reset(seed=seed)
+    out = [(obs, 0.0, False, False, info)]
+    k = 0
+    while not (out[-1][2] or out[-1][3]):
+        a = actions[k] if actions is not None and k < len(actions) else int(rng.integers(8))
+        out.append(env.step(a))
+        k += 1
+    return out
+
+
+@pytest.mark.parametrize("autopilot", [True, False])
+@pytest.mark.parametrize("world", WORLDS, ids=["1obs", "5obs2dyn"])
+def test_check_env_passes(world, autopilot):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the checker reports problems as warnings
+        check_env(NavigationEnv(safe_autopilot=autopilot, **world).unwrapped)
+
+
+def test_check_env_passes_with_ansi_render():
+    env = NavigationEnv(render_mode="ansi")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env)
+    env.reset(seed=3)
+    text = env.render()
+    assert text.count("R") + text.count("X") >= 1 and "zone not_safe" in text
+
+
+def test_make_by_id_after_import():
+    env = gymnasium.make(ENV_ID, n_obstacles=5, n_dynamic=2)
+    assert isinstance(env.unwrapped, NavigationEnv)
+    assert env.unwrapped.n_obstacles == 5 and env.unwrapped.n_dynamic == 2
+    obs, info = env.reset(seed=1)
+    assert env.observation_space.contains(obs)
+    obs, r, terminated, truncated, info = env.step(0)
+    assert env.observation_space.contains(obs)
+    assert env.spec.max_episode_steps is None  # the env's own time limit, in simulated time
+
+
+def test_register_envs_is_idempotent():
+    spec = gymnasium.spec(ENV_ID)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # gymnasium warns when an id is registered twice
+        register_envs()
+        register_envs()
+    assert gymnasium.spec(ENV_ID) == spec
+
+
+def test_make_with_module_prefix_in_a_fresh_interpreter():
+    code = ("import sys, gymnasium\n"
+            "env = gymnasium.make('qlkb.reactive.gym_env:qlkb/Navigation-v0')\n"
+            "obs, info = env.reset(seed=0)\n"
+            "assert 0 <= obs < 16 and info['zone'] == 'not_safe'\n")
+    subprocess.run([sys.executable, "-c", code], check=True, timeout=120)
+
+
+@pytest.mark.parametrize("autopilot", [True, False])
+@pytest.mark.parametrize("world", WORLDS, ids=["1obs", "5obs2dyn"])
+def test_same_seed_same_trajectory(world, autopilot):
+    def trajectory(seed):
+        env = NavigationEnv(safe_autopilot=autopilot, **world)
+        return [(o, r, te, tr, i["tick"], i["d_rg"], i["d_ro"]) for o, r, te, tr, i in run(env, seed)]
+
+    assert trajectory(11) == trajectory(11)
+    assert len({tuple(trajectory(s)) for s in (11, 12, 13)}) == 3
+
+
+def test_reset_without_seed_continues_the_stream():
+    env = NavigationEnv()
+    env.reset(seed=5)
+    first = env.unwrapped.scenario
+    env.reset()
+    assert env.unwrapped.scenario != first
+    env.reset(seed=5)
+    assert env.unwrapped.scenario == first
+
+
+@pytest.mark.parametrize("autopilot", [True, False])
+@pytest.mark.parametrize("world", WORLDS, ids=["1obs", "5obs2dyn"])
+def test_random_episodes_end_within_the_time_limit(world, autopilot):
+    sim = SimParams(max_time=20.0)
+    env = NavigationEnv(sim=sim, safe_autopilot=autopilot, **world)
+    limit = env.max_ticks
+    assert limit == 200
+    outcomes = set()
+    for seed in range(8):
+        steps = run(env, seed)
+        obs, r, terminated, truncated, info = steps[-1]
+        assert len(steps) - 1 <= limit and info["tick"] <= limit
+        assert terminated != truncated
+        assert info["outcome"] == ("timeout" if truncated else "success" if info["zone"] == "victory"
+                                   else "collision")
+        if truncated:
+            assert info["tick"] == limit
+        for o, *_ in steps:
+            assert isinstance(o, int) and 0 <= o < 16
+        with pytest.raises(RuntimeError):
+            env.step(0)
+        outcomes.add(info["outcome"])
+    if not autopilot:
+        assert "timeout" in outcomes  # a random walk rarely gets anywhere in 20 s
+
+
+@pytest.mark.parametrize("world", WORLDS, ids=["1obs", "5obs2dyn"])
+def test_rewards_are_eq3_of_each_move(world):
+    """Without the autopilot one step is one move: its reward is eq. 3 of the two percepts."""
+    env = NavigationEnv(safe_autopilot=False, **world)
+    for seed in range(5):
+        steps = run(env, seed)
+        for (_, _, _, _, i0), (_, r, _, _, i1) in zip(steps, steps[1:]):
+            expected = reward(ZONE[i0["zone"]], ZONE[i1["zone"]], i0["d_ro"], i1["d_ro"], i0["d_rg"], i1["d_rg"])
+            assert r == expected and i1["move_rewards"] == (expected,)
+            assert i1["tick"] == i0["tick"] + 1 and i1["autopilot_moves"] == 0
+
+
+@pytest.mark.parametrize("world", WORLDS, ids=["1obs", "5obs2dyn"])
+def test_autopilot_is_rule_17_between_the_agents_moves(world):
+    """The autopilot env is the manual env driven towards the goal in the safe zone, steps summed."""
+    auto = NavigationEnv(safe_autopilot=True, **world)
+    manual = NavigationEnv(safe_autopilot=False, **world)
+    for seed in range(4):
+        steps = run(auto, seed, rng_seed=seed)
+        actions = [int(a) for a in np.random.default_rng(seed).integers(8, size=len(steps))]
+        obs, info = manual.reset(options={"scenario": auto.unwrapped.scenario})
+        for k in range(info["tick"] + 0, steps[0][4]["tick"]):  # reset's autopilot walk
+            assert info["zone"] == "safe"
+            obs, r, te, tr, info = manual.step(compass(*(manual._goal - manual._robot)))
+        assert (obs, info["tick"]) == (steps[0][0], steps[0][4]["tick"])
+        for a, (obs_a, r_a, te_a, tr_a, info_a) in zip(actions, steps[1:]):
+            obs, r, te, tr, info = manual.step(a)
+            total, moves = r, [r]
+            while info["zone"] == "safe" and not (te or tr):
+                obs, r, te, tr, info = manual.step(info["goal_direction"])
+                total += r
+                moves.append(r)
+            assert (obs, te, tr, info["tick"]) == (obs_a, te_a, tr_a, info_a["tick"])
+            assert info_a["move_rewards"] == tuple(moves) and r_a == pytest.approx(total)
+            assert len(moves) == 1 + info_a["autopilot_moves"]
+            assert set(moves) <= EQ3_VALUES
+
+
+@settings(max_examples=25)
+@given(seed=st.integers(0, 2**32 - 1), world=st.sampled_from(WORLDS),
+       actions=st.lists(st.integers(0, 7), max_size=40))
+def test_autopilot_observations_are_not_safe_states(seed, world, actions):
+    env = NavigationEnv(safe_autopilot=True, **world)
+    obs, info = env.reset(seed=seed)
+    assert info["zone"] == "not_safe"
+    for a in actions:
+        obs, r, terminated, truncated, info = env.step(a)
+        assert 0 <= obs < 16
+        assert sum(info["move_rewards"]) == pytest.approx(r)
+        assert set(info["move_rewards"]) <= EQ3_VALUES
+        if terminated or truncated:
+            assert not terminated or info["zone"] in ("victory", "collision")
+            break
+        assert info["zone"] == "not_safe"
+
+
+def test_given_scenario_that_never_needs_the_agent_is_refused():
+    env = NavigationEnv(n_obstacles=1)
+    seed = next(s for s in range(100) if env.reset(seed=s)[1]["redraws"] > 0)
+    env.reset(seed=seed)
+    # the first scenario drawn after reset(seed) was discarded: the autopilot reached the goal
+    first = np.random.default_rng(seed)
+    del first
+    rejected = None
+    gen = np.random.Generator(np.random.PCG64(seed))  # what reset(seed) seeds np_random with
+    from qlkb.reactive.world import random_scenario
+    rejected = random_scenario(1, 0, int(gen.integers(2**63)), env.params, env.sim)
+    assert rejected != env.unwrapped.scenario
+    with pytest.raises(ValueError, match="before the agent's first decision"):
+        env.reset(options={"scenario": rejected})
+
+
+def test_bad_arguments():
+    with pytest.raises(ValueError):
+        NavigationEnv(n_obstacles=1, n_dynamic=2)
+    with pytest.raises(ValueError):
+        NavigationEnv(n_obstacles=0)
+    with pytest.raises(ValueError):
+        NavigationEnv(render_mode="human")
+    env = NavigationEnv()
+    with pytest.raises(RuntimeError):
+        env.step(0)
+    env.reset(seed=0)
+    with pytest.raises(ValueError):
+        env.step(8)
+
+
+def test_tabular_q_learning_runs_end_to_end():
+    """A few hundred episodes of ε-greedy tabular Q-learning on the paper's training task."""
+    env = gymnasium.make(ENV_ID)
+    q = np.zeros((16, 8))
+    rng = np.random.default_rng(0)
+    alpha, gamma, epsilon = 0.1, 0.9, 0.2
+    outcomes = {}
+    for episode in range(300):
+        s, info = env.reset(seed=episode)
+        done = False
+        while not done:
+            a = int(rng.integers(8)) if rng.random() < epsilon else int(np.argmax(q[s]))
+            s1, r, terminated, truncated, info = env.step(a)
+            target = r if terminated else r + gamma * q[s1].max()
+            q[s, a] += alpha * (target - q[s, a])
+            s, done = s1, terminated or truncated
+        outcomes[info["outcome"]] = outcomes.get(info["outcome"], 0) + 1
+    assert sum(outcomes.values()) == 300 and "running" not in outcomes
+    assert np.count_nonzero(q) >= 16  # many (state, action) pairs were updated
+    assert outcomes.get("success", 0) > 0
