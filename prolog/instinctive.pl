@@ -9,6 +9,7 @@
             loaded_kb/2,                % ?Name, ?File
             kb_rule/5,                  % ?KB, ?Id, ?Conditions, ?Conclusion, ?CF
             kb_meta/3,                  % ?KB, ?Key, ?Value
+            kb_summary/3,               % +KB, -Meta, -Rules
             decide/4,                   % +Facts, -Action, -CF, -RuleId
             decide/5,                   % +KB, +Facts, -Action, -CF, -RuleId
             explain/1,                  % +Facts
@@ -1046,6 +1047,35 @@ the_current_kb(Name) :-
                  /*******************************
                  *           DECIDING           *
                  *******************************/
+
+%!  kb_summary(+KB, -Meta, -Rules) is det.
+%
+%   The loaded KB as flat data, for programs: Meta is the list of
+%   meta(Key, Value) in file order; Rules the list of
+%   rule(Id, Zone, TargetQuadrant, ObstacleQuadrant, Action, CF) in file
+%   order, with `none` for a quadrant the rule does not test and
+%   `target_direction` for an action taken from target(direction, X).
+
+kb_summary(KB, Meta, Rules) :-
+    known_kb(KB),
+    findall(meta(K, V), kb_meta(KB, K, V), Meta),
+    findall(rule(Id, Zone, TQ, OQ, Action, CF),
+            ( kb_rule(KB, Id, Conds, robot(action, A), CF),
+              summary_condition(Conds, robot(zone, Zone), none),
+              summary_condition(Conds, target(quadrant, TQ), none),
+              summary_condition(Conds, obstacle(quadrant, OQ), none),
+              (   var(A)
+              ->  Action = target_direction
+              ;   Action = A
+              )
+            ),
+            Rules).
+
+summary_condition(Conds, Pattern, Default) :-
+    (   member(C, Conds), C = Pattern
+    ->  true
+    ;   arg(2, Pattern, Default)
+    ).
 
 %!  decide(+Facts, -Action, -CF, -RuleId) is semidet.
 %

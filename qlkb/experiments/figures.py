@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 import os
 import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -184,17 +184,23 @@ def _field_legend(episode: Episode, scenario: Scenario, styles: Mapping[str, tup
         Line2D([], [], marker="s", ms=7, mfc="black", mec="black", ls="none", label="start"),
         Line2D([], [], marker="o", ms=10, mfc="none", mec="black", mew=1.4, ls="none", label="robot at the end"),
         Line2D([], [], marker="o", ms=7, mfc="gold", mec="black", ls="none", label="goal"),
-        Line2D([], [], marker="o", ms=8, mfc=STATIC_COLOUR, mec="black", ls="none", label="static obstacle"),
     ]
+    if len(_pursued_goals(episode)) < len(scenario.goals):
+        handles.append(Line2D([], [], marker="o", ms=7, mfc="none", mec=GOAL_COLOUR, mew=1.2, ls="none",
+                              label="goal not pursued"))
+    if any(not o.moving for o in scenario.obstacles):
+        handles.append(Line2D([], [], marker="o", ms=8, mfc=STATIC_COLOUR, mec="black", ls="none",
+                              label="static obstacle"))
     if any(o.moving for o in scenario.obstacles):
         handles.append(Line2D([], [], marker="o", ms=8, mfc=MOVING_COLOUR, mec="black", ls="--",
                               color=MOVING_COLOUR, lw=0.8, label="moving obstacle, track"))
         handles.append(Line2D([], [], marker="o", ms=8, mfc=MOVING_COLOUR, mec=MOVING_COLOUR, alpha=0.3,
-                              ls="none", label="moving obstacle at the end"))
-    handles.append(Patch(facecolor="tab:orange", alpha=0.25, edgecolor="tab:orange", label="not-safe radius"))
+                              ls="none", label="moving obstacle, end"))
+    if scenario.obstacles:
+        handles.append(Patch(facecolor="tab:orange", alpha=0.25, edgecolor="tab:orange", label="not-safe radius"))
     if episode.outcome == "collision" and episode.contact_obstacle >= 0:
         handles.append(Line2D([], [], marker="X", ms=9, mfc="tab:red", mec="black", ls="none", label="contact"))
-    handles += [Line2D([], [], marker=m, ms=9, mfc=c, mec="black", ls="none", label=name)
+    handles += [Line2D([], [], marker=m, ms=8, mfc=c, mec="black", ls="none", label=name)
                 for name, (c, m) in styles.items()]
     return handles
 
@@ -249,11 +255,16 @@ def _shade_zones(ax: Axes, zones: np.ndarray, dt: float) -> None:
                        lw=0, zorder=0)
 
 
-def _label_events(ax: Axes, events: Iterable[tuple[int, str, str]], dt: float, min_gap: float,
-                  styles: Mapping[str, tuple[str, str]]) -> None:
-    """Write each event's meta-rule above ``ax``, skipping labels closer than ``min_gap`` seconds."""
+def _label_events(ax: Axes, events: Sequence[tuple[int, str, str]], dt: float, min_gap: float,
+                  styles: Mapping[str, tuple[str, str]], max_labels: int = 12) -> None:
+    """Write the events' meta-rules above ``ax``: each event's when there are at most
+    ``max_labels``, else each meta-rule's first; never two closer than ``min_gap`` seconds
+    (the legend names every line's colour)."""
+    chosen = sorted(events, key=lambda e: e[0])
+    if len(chosen) > max_labels:
+        chosen = sorted({name: (tick, name, what) for tick, name, what in reversed(chosen)}.values())
     last = -math.inf
-    for tick, name, _ in sorted(events, key=lambda e: e[0]):
+    for tick, name, _ in chosen:
         t = tick * dt
         if t - last < min_gap:
             continue
@@ -276,10 +287,14 @@ def plot_timeline(episode: Episode, params: Params, path: str | os.PathLike, tit
     t = np.arange(len(episode.robot)) * params.dt
     end = max(t[-1], params.dt)
     styles = _event_styles(episode)
-    changes = [k * params.dt for k in _goal_changes(episode)]
+    ticks = np.array(_goal_changes(episode), dtype=np.int64)
+    changes = ticks * params.dt
+    # The goal jumps at a change: hold the old goal up to that tick, then draw the new one.
+    t_goal = np.insert(t, ticks, changes)
+    goal = np.insert(episode.goal, ticks, episode.goal[ticks - 1], axis=0)
     for ax, axis, name in ((ax_x, 0, "x"), (ax_y, 1, "y")):
         _shade_zones(ax, episode.zones, params.dt)
-        ax.plot(t, episode.goal[:, axis], color=GOAL_COLOUR, ls="--", lw=1.4, drawstyle="steps-post", zorder=3)
+        ax.plot(t_goal, goal[:, axis], color=GOAL_COLOUR, ls="--", lw=1.4, zorder=3)
         ax.plot(t, episode.robot[:, axis], color="0.1", lw=1.6, zorder=4)
         for c in changes:
             ax.axvline(c, color="0.3", ls=":", lw=1.2, zorder=2)
@@ -293,7 +308,8 @@ def plot_timeline(episode: Episode, params: Params, path: str | os.PathLike, tit
     ax_y.set_xlabel("t (s)")
     _label_events(ax_x, episode.events, params.dt, 0.02 * end, styles)
     fig.suptitle(title if title is not None else _title(episode, episode.scenario), fontsize=10)
-    fig.legend(handles=_timeline_legend(episode, styles), loc="outside right upper", fontsize=8, frameon=False)
+    handles = _timeline_legend(episode, styles)
+    fig.legend(handles=handles, loc="outside lower center", ncols=min(4, len(handles)), fontsize=8, frameon=False)
     return _save(fig, path)
 
 

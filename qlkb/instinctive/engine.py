@@ -5,12 +5,14 @@ answers back, through pyswip. What pyswip asks of its users, and how it is met h
 
 * one Prolog per process: :func:`engine` returns the process's single :class:`Engine`;
 * queries from several threads need a lock: every query holds the engine's lock;
-* every query must be closed: :meth:`Engine._once` opens, reads and closes in one place;
+* every query must be closed, and its term references freed: :meth:`Engine._call` runs each
+  call through :mod:`qlkb.instinctive.fastcall`, in a foreign frame it discards, and closes it;
 * a syntax error in a consulted file is only a warning: the engine file is consulted once and
   then checked for the predicates it must define, and KBs are never consulted at all: Prolog
   reads them as data (``load_kb_result/3``) and answers with a list of problems;
 * no foreign (Python) predicates are registered, so no Python exception can be lost in Prolog;
-* no Prolog text is ever built from data: goals are pyswip terms whose arguments are atoms.
+* no Prolog text is ever built from data: arguments are put as terms through the C interface;
+* Prolog is only called from the thread that started it (SWI-Prolog engines are per thread).
 """
 
 from __future__ import annotations
@@ -23,8 +25,13 @@ from typing import Any
 
 from qlkb.knowledge.rules import Rule
 
-ENGINE_FILE = Path(__file__).resolve().parents[2] / "prolog" / "instinctive.pl"
-_REQUIRED = ("decide/5", "load_kb_result/3", "check_kb/2", "kb_rule/5", "kb_meta/3", "unload_kb/1")
+PROLOG_DIR = Path(__file__).resolve().parents[2] / "prolog"
+ENGINE_FILE = PROLOG_DIR / "instinctive.pl"
+COGNITIVE_FILE = PROLOG_DIR / "cognitive.pl"
+_REQUIRED = {
+    ENGINE_FILE: ("instinctive", ("decide/5", "load_kb_result/3", "check_kb/2", "kb_summary/3", "unload_kb/1")),
+    COGNITIVE_FILE: ("cognitive", ("start_mission/3", "tick/4", "mission_log/2", "end_mission/1")),
+}
 
 
 class EngineError(RuntimeError):
@@ -84,142 +91,121 @@ class KnowledgeBase:
     rules: list[Rule]
 
 
-def _text(value: Any) -> str:
-    """A Prolog atom or string, as pyswip returns it, as a Python str."""
-    if isinstance(value, bytes):
-        return value.decode("utf-8")
-    if hasattr(value, "value") and not isinstance(value, (int, float)):
-        inner = value.value
-        return inner.decode("utf-8") if isinstance(inner, bytes) else str(inner)
-    return str(value)
-
-
-def _plain(value: Any) -> Any:
-    """A pyswip value (atom, number, string) as a plain Python value."""
-    if isinstance(value, (int, float)):
-        return value
-    return _text(value)
-
-
 class Engine:
-    """The process's SWI-Prolog with the instinctive level loaded. Use :func:`engine`."""
+    """The process's SWI-Prolog with the instinctive and cognitive levels loaded. Use :func:`engine`."""
 
     def __init__(self) -> None:
         try:
-            from pyswip import Functor, Prolog, Query, Variable
+            from pyswip import Prolog
+
+            from qlkb.instinctive.fastcall import FastProlog, PrologCallError
         except Exception as err:  # pyswip raises several kinds when libswipl is missing
             raise EngineError(
                 f"cannot start SWI-Prolog through pyswip ({err}); install SWI-Prolog "
                 "(Debian package swi-prolog-nox) and run 'make' again"
             ) from None
         self._lock = threading.RLock()
-        self._Functor, self._Query, self._Variable = Functor, Query, Variable
+        self._thread = threading.get_ident()
         Prolog()  # starts the one embedded SWI-Prolog of this process
-        f = self._f
-        if not ENGINE_FILE.is_file():
-            raise EngineError(f"the engine file {ENGINE_FILE} is missing")
-        self._once(f("ensure_loaded", 1)(str(ENGINE_FILE)))
-        for spec in _REQUIRED:
-            name, arity = spec.split("/")
-            if not self._once(f("current_predicate", 1)(f(":", 2)("instinctive", f("/", 2)(name, int(arity))))):
-                raise EngineError(f"{ENGINE_FILE} did not load: instinctive:{spec} is not defined")
-        self._robot = f("robot", 2)
-        self._target = f("target", 2)
-        self._obstacle = f("obstacle", 2)
-        self._decide = f("decide", 5)
+        self._pl = FastProlog()
+        self._call_error = PrologCallError
+        for path, (module, predicates) in _REQUIRED.items():
+            if not path.is_file():
+                raise EngineError(f"the Prolog file {path} is missing")
+            self._call("user", "use_module", [str(path)], 0)
+            for spec in predicates:
+                name, arity = spec.split("/")
+                indicator = (":", module, ("/", name, int(arity)))
+                if self._call("user", "current_predicate", [indicator], 0) is None:
+                    raise EngineError(f"{path} did not load: {module}:{spec} is not defined")
         self._loaded: dict[str, KnowledgeBase] = {}
 
-    def _f(self, name: str, arity: int) -> Any:
-        return self._Functor(name, arity)
-
-    def _once(self, goal: Any, *variables: Any) -> Any:
-        """Run ``goal`` once; return True / the variables' values, or None when it fails."""
+    def _call(self, module: str, name: str, inputs: list[Any], n_outputs: int) -> list[Any] | None:
+        """module:name(inputs..., outputs...) once, under the lock; outputs, or None if it fails."""
         with self._lock:
-            query = self._Query(goal)
+            if threading.get_ident() != self._thread:
+                raise EngineError("the Prolog engine may only be used from the thread that started it")
             try:
-                if not query.nextSolution():
-                    return None
-                if not variables:
-                    return True
-                values = tuple(v.value for v in variables)
-                return values[0] if len(values) == 1 else values
-            except Exception as err:
-                raise EngineError(f"Prolog raised: {err}") from None
-            finally:
-                query.closeQuery()
+                return self._pl.call(module, name, inputs, n_outputs)
+            except self._call_error as err:
+                raise EngineError(f"Prolog raised {err} in {module}:{name}") from None
 
     # -- knowledge bases -----------------------------------------------------------------
-    def _problems(self, raw: list[Any], file: str) -> list[Problem]:
-        out = []
-        for term in raw:
-            line, message = term.args
-            out.append(Problem(file, int(line), _text(message)))
-        return out
+    @staticmethod
+    def _problems(raw: list[Any], file: str) -> list[Problem]:
+        return [Problem(file, int(line), str(message)) for _, line, message in raw]
 
     def check_kb(self, path: str | os.PathLike[str]) -> list[Problem]:
         """Everything wrong with a KB file (empty when it is a valid KB). Runs nothing in it."""
-        v = self._Variable()
-        raw = self._once(self._f("check_kb", 2)(os.fspath(path), v), v)
-        return self._problems(raw or [], os.fspath(path))
+        (raw,) = self._call("instinctive", "check_kb", [os.fspath(path)], 1)
+        return self._problems(raw, os.fspath(path))
 
     def load_kb(self, path: str | os.PathLike[str], name: str | None = None) -> KnowledgeBase:
         """Load a KB file as data under ``name`` (default: the file's stem); raise KBError."""
         path = os.fspath(path)
         name = name or Path(path).stem
-        v = self._Variable()
-        result = self._once(self._f("load_kb_result", 3)(path, name, v), v)
-        if result is None:
+        out = self._call("instinctive", "load_kb_result", [path, name], 1)
+        if out is None:
             raise EngineError(f"load_kb_result/3 failed on {path}")
-        if not isinstance(result, str) and getattr(result, "name", None) is not None \
-                and _text(result.name) == "invalid":
-            raise KBError(self._problems(result.args[0], path))
-        kb = KnowledgeBase(name=name, path=path, meta=self._meta(name), rules=self._rules(name))
+        if out[0] != "ok":
+            raise KBError(self._problems(out[0][1], path))
+        meta, rules = self._call("instinctive", "kb_summary", [name], 2)
+        kb = KnowledgeBase(name=name, path=path, meta={k: v for _, k, v in meta},
+                           rules=[_rule(row) for row in rules])
         self._loaded[name] = kb
         return kb
 
     def unload_kb(self, name: str) -> None:
-        self._once(self._f("unload_kb", 1)(name))
+        self._call("instinctive", "unload_kb", [name], 0)
         self._loaded.pop(name, None)
-
-    def _meta(self, name: str) -> dict[str, Any]:
-        k, v, pairs = self._Variable(), self._Variable(), self._Variable()
-        goal = self._f("findall", 3)(self._f("-", 2)(k, v), self._f("kb_meta", 3)(name, k, v), pairs)
-        return {_text(p.args[0]): _plain(p.args[1]) for p in self._once(goal, pairs)}
-
-    def _rules(self, name: str) -> list[Rule]:
-        i, c, a, cf, rows = (self._Variable() for _ in range(5))
-        goal = self._f("findall", 3)(self._f("rule", 4)(i, c, a, cf),
-                                     self._f("kb_rule", 5)(name, i, c, a, cf), rows)
-        return [self._rule(row.args) for row in self._once(goal, rows)]
-
-    @staticmethod
-    def _rule(args: list[Any]) -> Rule:
-        rule_id, conditions, conclusion, cf = args
-        found: dict[str, str | None] = {}
-        for cond in conditions:
-            kind, (what, value) = _text(cond.name), cond.args
-            found[f"{kind}.{_text(what)}"] = None if not isinstance(value, (str, bytes)) and \
-                type(value).__name__ == "Variable" else _text(value)
-        action_value = conclusion.args[1]
-        action = None if type(action_value).__name__ == "Variable" else _text(action_value)
-        return Rule(id=_text(rule_id), zone=found.get("robot.zone") or "", action=action,
-                    cf=float(cf), target=found.get("target.quadrant"),
-                    obstacle=found.get("obstacle.quadrant"))
 
     # -- decisions ------------------------------------------------------------------------
     def decide(self, kb: str, percept: Percept) -> Decision | None:
         """The instinctive level's decision for ``percept`` with KB ``kb`` (None if no rule)."""
-        facts = [
-            self._robot("zone", percept.zone),
-            self._target("quadrant", percept.target),
-            self._obstacle("quadrant", percept.obstacle),
-            self._target("direction", percept.direction),
-        ]
-        a, cf, r = self._Variable(), self._Variable(), self._Variable()
-        got = self._once(self._decide(kb, facts, a, cf, r), a, cf, r)
-        if got is None:
-            return None
-        return Decision(_text(got[0]), float(got[1]), _text(got[2]))
+        facts = [("robot", "zone", percept.zone), ("target", "quadrant", percept.target),
+                 ("obstacle", "quadrant", percept.obstacle), ("target", "direction", percept.direction)]
+        out = self._call("instinctive", "decide", [kb, facts], 3)
+        return None if out is None else Decision(out[0], float(out[1]), out[2])
+
+    # -- the cognitive level (prolog/cognitive.pl) ----------------------------------------------
+    def start_mission(self, agent: str, goals: list[tuple[str, str]], options: dict[str, Any]) -> None:
+        """Start ``agent``'s mission: goals as (name, KB name) pairs, options as in cognitive.pl."""
+        goal_terms = [("goal", name, kb) for name, kb in goals]
+        option_terms = [(k, v) for k, v in options.items()]
+        if self._call("cognitive", "start_mission", [agent, goal_terms, option_terms], 0) is None:
+            raise EngineError(f"start_mission/3 failed for {agent}")
+
+    def cognitive_tick(self, agent: str, percept: list[Any], situation: list[Any]) -> tuple:
+        """One tick of the cognitive level: (action, advance, kb, rule, cf, mode, events)."""
+        out = self._call("cognitive", "tick", [agent, percept, situation], 1)
+        if out is None:
+            raise EngineError(f"cognitive tick/4 failed for {agent}")
+        _, action, advance, kb, rule, cf, mode, events = out[0]
+        return (action, advance == "true", kb, rule, float(cf), _term_text(mode),
+                [(e[1], str(e[2])) for e in events])
+
+    def mission_log(self, agent: str) -> list[tuple[int, str, str]]:
+        """Every switch of ``agent``'s mission so far: (tick, meta-rule, what)."""
+        (events,) = self._call("cognitive", "mission_log", [agent], 1)
+        return [(int(t), m, str(w)) for _, t, m, w in events]
+
+    def end_mission(self, agent: str) -> None:
+        self._call("cognitive", "end_mission", [agent], 0)
+
+
+def _rule(row: tuple) -> Rule:
+    """A Rule from instinctive:kb_summary/3's rule(Id, Zone, Target, Obstacle, Action, CF)."""
+    _, rule_id, zone, target, obstacle, action, cf = row
+    return Rule(id=rule_id, zone=zone, action=None if action == "target_direction" else action,
+                cf=float(cf), target=None if target == "none" else target,
+                obstacle=None if obstacle == "none" else obstacle)
+
+
+def _term_text(value: Any) -> str:
+    """A small ground term (an atom, or a tuple such as ('detour', 'left', 12)) as text."""
+    if isinstance(value, tuple):
+        return f"{value[0]}({', '.join(_term_text(a) for a in value[1:])})"
+    return str(value)
 
 
 _ENGINE: Engine | None = None
@@ -233,3 +219,4 @@ def engine() -> Engine:
         if _ENGINE is None:
             _ENGINE = Engine()
         return _ENGINE
+

@@ -171,6 +171,21 @@ class NavigationEnv(gymnasium.Env[int, int]):
         self._contact = False
         self._tick = 0
 
+    @property
+    def robot_xy(self) -> np.ndarray:
+        """The robot's centre (x, y) in metres (a copy)."""
+        return self._robot.copy()
+
+    @property
+    def goal_xy(self) -> np.ndarray:
+        """The goal's (the ball's) centre (x, y) in metres (a copy)."""
+        return self._goal.copy()
+
+    @property
+    def obstacles_xy(self) -> np.ndarray:
+        """The obstacles' centres, shape (n_obstacles, 2), in metres (a copy)."""
+        return self._obstacles.pos.copy() if self._obstacles is not None else np.zeros((0, 2))
+
     # -- the simulation -----------------------------------------------------------------------
 
     def _start(self, scenario: Scenario) -> None:

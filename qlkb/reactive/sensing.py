@@ -76,3 +76,28 @@ def sense(robot: np.ndarray, goal: np.ndarray, obs_pos: np.ndarray, obs_radius: 
         closest_approaching=approaching,
     )
 
+
+
+def escape_point(robot: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray, params: Params,
+                 length: float, width: float, reach: float = 1.0, horizon: float = 1.0) -> np.ndarray:
+    """The point the escape KB flees towards: ``reach`` metres away from the nearby obstacles.
+
+    The direction is the sum, over obstacles whose surface is within ``horizon`` of the robot's
+    centre (the closest one if none is), of unit vectors pointing away from them weighted by the
+    inverse square of that gap; the point is clipped into the field.
+    """
+    rel = robot - obs_pos
+    centre = np.hypot(rel[:, 0], rel[:, 1])
+    gap = np.maximum(centre - obs_radius, 1e-3)
+    near = gap <= horizon
+    if not near.any():
+        near = gap == gap.min()
+    unit = rel[near] / np.maximum(centre[near], 1e-9)[:, None]
+    push = (unit / gap[near, None] ** 2).sum(axis=0)
+    norm = float(np.hypot(*push))
+    if norm < 1e-9:  # perfectly balanced: head for the middle of the field
+        push, norm = np.array([length / 2, width / 2]) - robot, 1.0
+        norm = float(np.hypot(*push)) or 1.0
+    point = robot + reach * push / norm
+    r = params.robot_radius
+    return np.clip(point, [r, r], [length - r, width - r])

@@ -47,6 +47,18 @@ class Command:
     events: tuple[tuple[str, str], ...] = ()
 
 
+@dataclass(frozen=True)
+class View:
+    """What a controller is given each tick: the percept and the positions it came from."""
+
+    tick: int
+    sensed: Sensed
+    robot: np.ndarray
+    goal: np.ndarray
+    goal_index: int
+    obstacles: ObstacleField
+
+
 class Controller(Protocol):
     """Anything that can drive the robot: the KB agent and the baselines."""
 
@@ -54,7 +66,7 @@ class Controller(Protocol):
 
     def reset(self, scenario: Scenario, params: Params, sim: SimParams) -> None: ...
 
-    def act(self, tick: int, sensed: Sensed, robot: np.ndarray, goal_index: int) -> Command: ...
+    def act(self, view: View) -> Command: ...
 
 
 @dataclass
@@ -116,7 +128,7 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
     while tick < max_ticks:
         sensed = sense(robot, goals[goal_index], obstacles.pos, obstacles.radius, obstacles.vel,
                        obstacles.moving, params)
-        cmd = controller.act(tick, sensed, robot, goal_index)
+        cmd = controller.act(View(tick, sensed, robot, goals[goal_index], goal_index, obstacles))
         zones.append(sensed.zone)
         actions.append(cmd.action)
         goal_index_track.append(goal_index)
