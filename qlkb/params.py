@@ -168,7 +168,6 @@ class SimParams:
         metadata={"doc": "ticks without getting closer to the goal, with safe/not-safe flips, that count as oscillation"},
     )
     detour_ticks: int = field(default=40, metadata={"doc": "longest detour around an obstacle (ticks)"})
-    scenario_seed: int = field(default=0, metadata={"doc": "seed of random scenarios"})
 
     def __post_init__(self) -> None:
         problems = []

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from matplotlib.image import imread
 
-from qlkb.experiments.figures import plot_field, plot_success, plot_timeline
+from qlkb.experiments.figures import _group_series, plot_field, plot_success, plot_timeline
 from qlkb.params import Params, SimParams
-from qlkb.reactive.simulator import Command, STOP, Episode, reached, run_episode
+from qlkb.reactive.simulator import STOP, Command, Episode, View, reached, run_episode
 from qlkb.reactive.world import random_scenario
 
 PARAMS = Params()
@@ -29,7 +29,8 @@ class Straight:
     def reset(self, scenario, params, sim) -> None:
         pass
 
-    def act(self, tick, sensed, robot, goal_index) -> Command:
+    def act(self, view: View) -> Command:
+        tick, sensed = view.tick, view.sensed
         events = ()
         if self.every and tick and tick % self.every == 0:
             events = ((("escape", "wait_for_clear")[tick // self.every % 2], f"tick {tick}"),)
@@ -93,8 +94,20 @@ def test_field_changes_with_the_episode(eventful, collision, tmp_path):
 
 def test_field_draws_a_collision_and_events(eventful, collision, tmp_path):
     episode, scenario = eventful
-    assert episode.events and len(set(episode.goal_index)) == 2
-    assert plot_field(*collision, PARAMS, tmp_path / "collision.png", title="custom").stat().st_size > 0
+    assert {name for _, name, _ in episode.events} == {"escape", "wait_for_clear"}
+    assert len(set(episode.goal_index)) == 2 and scenario.n_dynamic == 3
+    assert collision[0].contact_obstacle >= 0
+    for name, (episode, scenario) in (("events", eventful), ("collision", collision)):
+        height, width = _png_shape(plot_field(episode, scenario, PARAMS, tmp_path / f"{name}.png", title=name))
+        assert width > height
+
+
+def test_success_series_order():
+    rows = [{"controller": c, "kb": kb, "obstacles": 3, "success": 0.5}
+            for c, kb in [("greedy", ""), ("agent", "goto_ball_500000"), ("agent", "goto_ball_5000"),
+                          ("agent", "goto_ball_50000"), ("agent", "custom")]]
+    assert list(_group_series(rows)) == [("agent", "goto_ball_5000"), ("agent", "goto_ball_50000"),
+                                         ("agent", "goto_ball_500000"), ("agent", "custom"), ("greedy", "")]
 
 
 def test_field_copes_with_an_empty_field(tmp_path):

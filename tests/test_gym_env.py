@@ -7,19 +7,28 @@ import warnings
 import gymnasium
 import numpy as np
 import pytest
+from gymnasium.utils import seeding
 from gymnasium.utils.env_checker import check_env
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from qlkb.learning.abstraction import ZONE_NAMES, compass
+from qlkb.learning.abstraction import ZONE_NAMES, compass, region, state_index
 from qlkb.learning.reward import reward
 from qlkb.params import SimParams
 from qlkb.reactive.gym_env import ENV_ID, NavigationEnv, register_envs
+from qlkb.reactive.world import random_scenario
 
 #: Every value eq. 3 can take.
 EQ3_VALUES = {4.0, 3.0, 2.0, 1.0, 0.0, -1.0, -2.0, -3.0, -4.0}
 ZONE = {name: i for i, name in enumerate(ZONE_NAMES)}
 WORLDS = [dict(n_obstacles=1, n_dynamic=0), dict(n_obstacles=5, n_dynamic=2)]
+
+
+def eq1_observation(env):
+    """Eq. 1 minus one, from the positions: goal quadrant and closest obstacle's (all of one radius)."""
+    robot, goal, obstacles = env.robot_xy, env.goal_xy, env.obstacles_xy
+    closest = obstacles[np.argmin(np.hypot(*(obstacles - robot).T))]
+    return state_index(region(*(goal - robot)), region(*(closest - robot))) - 1
 
 
 def run(env, seed, actions=None, rng_seed=0):
@@ -40,11 +49,11 @@ def run(env, seed, actions=None, rng_seed=0):
 def test_check_env_passes(world, autopilot):
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # the checker reports problems as warnings
-        check_env(NavigationEnv(safe_autopilot=autopilot, **world).unwrapped)
+        check_env(gymnasium.make(ENV_ID, safe_autopilot=autopilot, **world).unwrapped)
 
 
 def test_check_env_passes_with_ansi_render():
-    env = NavigationEnv(render_mode="ansi")
+    env = gymnasium.make(ENV_ID, render_mode="ansi").unwrapped
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         check_env(env)
@@ -95,20 +104,20 @@ def test_same_seed_same_trajectory(world, autopilot):
 def test_reset_without_seed_continues_the_stream():
     env = NavigationEnv()
     env.reset(seed=5)
-    first = env.unwrapped.scenario
+    first = env.scenario
     env.reset()
-    assert env.unwrapped.scenario != first
+    assert env.scenario != first
     env.reset(seed=5)
-    assert env.unwrapped.scenario == first
+    assert env.scenario == first
 
 
+@pytest.mark.parametrize("max_time", [5.0, 20.0])
 @pytest.mark.parametrize("autopilot", [True, False])
 @pytest.mark.parametrize("world", WORLDS, ids=["1obs", "5obs2dyn"])
-def test_random_episodes_end_within_the_time_limit(world, autopilot):
-    sim = SimParams(max_time=20.0)
-    env = NavigationEnv(sim=sim, safe_autopilot=autopilot, **world)
+def test_random_episodes_end_within_the_time_limit(world, autopilot, max_time):
+    env = NavigationEnv(sim=SimParams(max_time=max_time), safe_autopilot=autopilot, **world)
     limit = env.max_ticks
-    assert limit == 200
+    assert limit == round(max_time / env.params.dt)
     outcomes = set()
     for seed in range(8):
         steps = run(env, seed)
@@ -119,6 +128,7 @@ def test_random_episodes_end_within_the_time_limit(world, autopilot):
                                    else "collision")
         if truncated:
             assert info["tick"] == limit
+        assert all(i["tick"] <= limit for *_, i in steps)
         for o, *_ in steps:
             assert isinstance(o, int) and 0 <= o < 16
         with pytest.raises(RuntimeError):
@@ -146,12 +156,13 @@ def test_autopilot_is_rule_17_between_the_agents_moves(world):
     auto = NavigationEnv(safe_autopilot=True, **world)
     manual = NavigationEnv(safe_autopilot=False, **world)
     for seed in range(4):
-        steps = run(auto, seed, rng_seed=seed)
-        actions = [int(a) for a in np.random.default_rng(seed).integers(8, size=len(steps))]
-        obs, info = manual.reset(options={"scenario": auto.unwrapped.scenario})
-        for k in range(info["tick"] + 0, steps[0][4]["tick"]):  # reset's autopilot walk
+        actions = [int(a) for a in np.random.default_rng(seed).integers(8, size=2000)]
+        steps = run(auto, seed, actions)
+        obs, info = manual.reset(options={"scenario": auto.scenario})
+        while info["tick"] < steps[0][4]["tick"]:  # reset's autopilot walk
             assert info["zone"] == "safe"
-            obs, r, te, tr, info = manual.step(compass(*(manual._goal - manual._robot)))
+            assert info["goal_direction"] == compass(*(manual.goal_xy - manual.robot_xy))
+            obs, r, te, tr, info = manual.step(info["goal_direction"])
         assert (obs, info["tick"]) == (steps[0][0], steps[0][4]["tick"])
         for a, (obs_a, r_a, te_a, tr_a, info_a) in zip(actions, steps[1:]):
             obs, r, te, tr, info = manual.step(a)
@@ -173,9 +184,10 @@ def test_autopilot_observations_are_not_safe_states(seed, world, actions):
     env = NavigationEnv(safe_autopilot=True, **world)
     obs, info = env.reset(seed=seed)
     assert info["zone"] == "not_safe"
+    assert obs == eq1_observation(env)
     for a in actions:
         obs, r, terminated, truncated, info = env.step(a)
-        assert 0 <= obs < 16
+        assert obs == eq1_observation(env)
         assert sum(info["move_rewards"]) == pytest.approx(r)
         assert set(info["move_rewards"]) <= EQ3_VALUES
         if terminated or truncated:
@@ -184,20 +196,15 @@ def test_autopilot_observations_are_not_safe_states(seed, world, actions):
         assert info["zone"] == "not_safe"
 
 
-def test_given_scenario_that_never_needs_the_agent_is_refused():
-    env = NavigationEnv(n_obstacles=1)
+def test_a_given_scenario_the_autopilot_finishes_is_refused():
+    env = NavigationEnv()
     seed = next(s for s in range(100) if env.reset(seed=s)[1]["redraws"] > 0)
+    rng, _ = seeding.np_random(seed)  # what reset(seed=seed) seeds np_random with
+    first = random_scenario(1, 0, int(rng.integers(2**63)), env.params, env.sim)
     env.reset(seed=seed)
-    # the first scenario drawn after reset(seed) was discarded: the autopilot reached the goal
-    first = np.random.default_rng(seed)
-    del first
-    rejected = None
-    gen = np.random.Generator(np.random.PCG64(seed))  # what reset(seed) seeds np_random with
-    from qlkb.reactive.world import random_scenario
-    rejected = random_scenario(1, 0, int(gen.integers(2**63)), env.params, env.sim)
-    assert rejected != env.unwrapped.scenario
+    assert env.scenario != first  # the first draw was discarded
     with pytest.raises(ValueError, match="before the agent's first decision"):
-        env.reset(options={"scenario": rejected})
+        env.reset(options={"scenario": first})
 
 
 def test_bad_arguments():
@@ -235,3 +242,39 @@ def test_tabular_q_learning_runs_end_to_end():
     assert sum(outcomes.values()) == 300 and "running" not in outcomes
     assert np.count_nonzero(q) >= 16  # many (state, action) pairs were updated
     assert outcomes.get("success", 0) > 0
+
+
+def test_moves_are_the_simulators_and_obstacles_move_every_tick():
+    """One compass move is speed·dt, clipped at the walls with the robot's radius; dynamic obstacles move."""
+    from qlkb.reactive.world import Goal, Obstacle, Scenario
+
+    scenario = Scenario(6.05, 4.05, robot=(1.0, 3.8), goals=(Goal(5.0, 0.5),),
+                        obstacles=(Obstacle(5.5, 3.5), Obstacle(3.0, 1.0, vx=0.2, vy=0.1)))
+    env = NavigationEnv(n_obstacles=2, n_dynamic=1, safe_autopilot=False)
+    env.reset(options={"scenario": scenario})
+    step = env.params.step_length
+    env.step(2)  # east
+    assert env.robot_xy == pytest.approx([1.0 + step, 3.8])
+    env.step(1)  # northeast
+    assert env.robot_xy == pytest.approx([1.0 + step + step * 0.5**0.5, 3.8 + step * 0.5**0.5])
+    for _ in range(10):
+        env.step(0)  # north, into the wall
+    assert env.robot_xy[1] == 4.05 - env.params.robot_radius
+    obstacles = env.obstacles_xy
+    assert obstacles[0] == pytest.approx([5.5, 3.5])
+    assert obstacles[1] == pytest.approx([3.0 + 12 * 0.2 * env.params.dt, 1.0 + 12 * 0.1 * env.params.dt])
+
+
+def test_contact_is_a_collision_even_in_the_victory_zone():
+    from qlkb.reactive.world import Goal, Obstacle, Scenario
+
+    # the robot steps north into the ball's victory zone as a fast obstacle runs into it
+    scenario = Scenario(6.05, 4.05, robot=(1.0, 1.0), goals=(Goal(1.0, 1.13),),
+                        obstacles=(Obstacle(1.27, 1.05, vx=-1.0),))
+    env = NavigationEnv(safe_autopilot=False)
+    obs, info = env.reset(options={"scenario": scenario})
+    assert info["zone"] == "not_safe" and not info["contact"]
+    obs, r, terminated, truncated, info = env.step(0)
+    assert info["d_rg"] <= env.params.rad_vz  # eq. 2 alone would say victory
+    assert (terminated, truncated, r) == (True, False, -4.0)
+    assert (info["zone"], info["outcome"], info["contact"]) == ("collision", "collision", True)

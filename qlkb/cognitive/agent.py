@@ -66,7 +66,7 @@ class KBAgent:
             ("obstacle", "direction", ACTIONS[sensed.obstacle_direction]),
         ]
         if self.escape_kb is not None and len(obs.pos):
-            point = escape_point(robot, obs.pos, obs.radius, self.params, self.scenario.field_length,
+            point = escape_point(robot, obs.pos, obs.radius, obs.vel, self.params, self.scenario.field_length,
                                  self.scenario.field_width)
             escape = sense(robot, point, obs.pos, obs.radius, obs.vel, obs.moving, self.params)
             situation.append(("escape", self._facts(escape)))

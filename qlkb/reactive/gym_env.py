@@ -21,12 +21,12 @@ import numpy as np
 from gymnasium import spaces
 
 from qlkb.learning.abstraction import (
-    ACTION_VECTORS, ACTIONS, COLLISION, N_ACTIONS, N_STATES, REGION_NAMES, SAFE, VICTORY, ZONE_NAMES,
+    ACTIONS, COLLISION, N_ACTIONS, N_STATES, REGION_NAMES, SAFE, VICTORY, ZONE_NAMES,
 )
 from qlkb.learning.reward import reward
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, sense
-from qlkb.reactive.world import ObstacleField, Scenario, random_scenario
+from qlkb.reactive.world import ObstacleField, Scenario, move_robot, random_scenario
 
 #: The id under which :func:`register_envs` registers :class:`NavigationEnv`.
 ENV_ID = "qlkb/Navigation-v0"
@@ -164,8 +164,6 @@ class NavigationEnv(gymnasium.Env[int, int]):
         self._obstacles: ObstacleField | None = None
         self._robot = np.zeros(2)
         self._goal = np.zeros(2)
-        self._lo = np.zeros(2)
-        self._hi = np.zeros(2)
         self._sensed: Sensed | None = None
         self._zone = SAFE
         self._contact = False
@@ -195,8 +193,6 @@ class NavigationEnv(gymnasium.Env[int, int]):
         self._obstacles = ObstacleField(scenario)
         self._robot = np.array(scenario.robot, dtype=np.float64)
         self._goal = np.array([scenario.goals[0].x, scenario.goals[0].y], dtype=np.float64)
-        self._lo = np.array([p.robot_radius, p.robot_radius])
-        self._hi = np.array([scenario.field_length - p.robot_radius, scenario.field_width - p.robot_radius])
         self._tick = 0
         self._contact = self._touching()
         self._sensed = self._sense()
@@ -222,8 +218,8 @@ class NavigationEnv(gymnasium.Env[int, int]):
     def _move(self, action: int) -> float:
         """One tick: the robot's compass move (as in the simulator), then the obstacles'; eq. 3."""
         before, z0 = self._sensed, self._zone
-        step = self.params.step_length
-        self._robot = np.minimum(np.maximum(self._robot + step * ACTION_VECTORS[action], self._lo), self._hi)
+        self._robot = move_robot(self._robot, action, self.params, self.scenario.field_length,
+                                 self.scenario.field_width)
         self._obstacles.step(self.params.dt)
         self._tick += 1
         self._sensed = after = self._sense()

@@ -48,6 +48,7 @@ MAX_OBSTACLES = 200
 MAX_WAYPOINTS = 1000         # in the whole file
 MAX_GOALS = 100
 MAX_NAME = 100               # characters of a name
+MAX_SEED_WORDS = 32          # integers in an array seed
 MAX_REPORTED = 20            # problems listed in one ScenarioError message
 TOLERANCE = 1e-9             # m: "inside the field" and "no overlap" hold to within a nanometre
 GOAL_KINDS = ("ball", "point")
@@ -233,11 +234,12 @@ def _read_json(path: str | os.PathLike[str]) -> tuple[str, Any]:
 
 
 def _show(value: Any) -> str:
-    """A JSON value as the message quotes it: "fast", NaN, true, null, an object, an array."""
+    """A JSON value as a message quotes it: "fast", NaN, true, null, [4.0], an object."""
     if isinstance(value, dict):
         return "an object"
     if isinstance(value, list):
-        return "an array"
+        text = _show_short(value)
+        return text if text else f"an array of {len(value)} items"
     if isinstance(value, float) and not math.isfinite(value):
         return "NaN" if math.isnan(value) else ("Infinity" if value > 0 else "-Infinity")
     try:
@@ -245,6 +247,14 @@ def _show(value: Any) -> str:
     except (TypeError, ValueError):
         text = repr(value)
     return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _show_short(value: list) -> str:
+    try:
+        text = json.dumps(value, ensure_ascii=False)
+    except (TypeError, ValueError):
+        return ""
+    return text if len(text) <= 40 else ""
 
 
 def _join(loc: str, key: str | int) -> str:
@@ -405,7 +415,7 @@ def _goal(c: _Checker, raw: Any, loc: str, index: int, allow_kb: bool, point_ran
     if obj is None or "kind" not in obj:
         return None
     kind = obj["kind"]
-    if kind not in GOAL_KINDS or not isinstance(kind, str):
+    if not isinstance(kind, str) or kind not in GOAL_KINDS:
         c.add(_join(loc, "kind"), f"must be one of {_choices(GOAL_KINDS)}, got {_show(kind)}")
         return None
     before = len(c.problems)
@@ -459,19 +469,27 @@ def _waypoints(c: _Checker, raw: Any, loc: str, total: int
     return tuple(path), total
 
 
+def _seed(c: _Checker, raw: Any) -> int | tuple[int, ...] | None:
+    """A seed: null, an integer, or an array of integers (numpy's seed sequence), each in [0, 2**63)."""
+    def ok(v: Any) -> bool:
+        return isinstance(v, int) and not isinstance(v, bool) and 0 <= v < 2**63
+
+    if raw is None or ok(raw):
+        return raw
+    if isinstance(raw, list) and 0 < len(raw) <= MAX_SEED_WORDS and all(ok(v) for v in raw):
+        return tuple(raw)
+    c.add("seed", "must be null, an integer in [0, 2**63) or an array of 1 to "
+                  f"{MAX_SEED_WORDS} such integers, got {_show(raw)}")
+    return None
+
+
 def _parse_scenario(doc: Any, display: str, default_name: str, params: Params, sim: SimParams
                     ) -> Scenario:
     c = _Checker()
     _version(c, doc, display)
     c.object(doc, "", ("version", "robot", "ball"), _SCENARIO_KEYS[1:])
     name = c.name(doc, "name", "", default_name or "scenario")
-    seed = None
-    if doc.get("seed") is not None:
-        raw = doc["seed"]
-        if isinstance(raw, bool) or not isinstance(raw, int) or not 0 <= raw < 2**63:
-            c.add("seed", f"must be null or an integer in [0, 2**63), got {_show(raw)}")
-        else:
-            seed = raw
+    seed = _seed(c, doc.get("seed"))
 
     length, width = params.field_length, params.field_width
     if "field" in doc:
@@ -624,7 +642,8 @@ def _resolve_kb(c: _Checker, loc: str, raw: Any, base: Path) -> str | None:
         found = False
         path = base / raw
     if not found:
-        rule = "" if Path(raw).is_absolute() else f" (a relative path is taken from the mission file's folder, {base})"
+        rule = ("" if Path(raw).is_absolute()
+                else f" (a relative path is taken from the mission file's folder, {base})")
         c.add(loc, f"no KB file at {path}{rule}")
         return None
     return str(path)
@@ -638,7 +657,8 @@ def _scenario_text(s: Scenario, display: str, params: Params, sim: SimParams) ->
     ball = scenario_ball(s)
     doc: dict[str, Any] = {"version": FORMAT_VERSION, "name": s.name}
     if s.seed is not None:
-        doc["seed"] = s.seed if isinstance(s.seed, (bool, np.bool_)) else _int(s.seed)
+        seed = s.seed
+        doc["seed"] = [_int(v) for v in seed] if isinstance(seed, (tuple, list)) else _int(seed)
     doc["field"] = {"length": _num(s.field_length), "width": _num(s.field_width)}
     doc["robot"] = {"x": _num(s.robot[0]), "y": _num(s.robot[1])}
     if ball is None:
@@ -695,6 +715,9 @@ def _num(value: Any) -> Any:
 
 
 def _int(value: Any) -> Any:
+    """Integers (numpy's too) as Python ints; anything else as it is, for the checks to refuse."""
+    if isinstance(value, (bool, np.bool_)):
+        return value
     try:
         return operator.index(value)
     except TypeError:
@@ -713,7 +736,7 @@ def _dump(doc: dict[str, Any]) -> str:
     items = list(doc.items())
     for i, (key, value) in enumerate(items):
         comma = "," if i < len(items) - 1 else ""
-        if isinstance(value, list) and value:
+        if key in ("goals", "obstacles") and isinstance(value, list) and value:
             lines.append(f"  {json.dumps(key)}: [")
             lines += [f"    {_compact(v)}{',' if j < len(value) - 1 else ''}" for j, v in enumerate(value)]
             lines.append(f"  ]{comma}")

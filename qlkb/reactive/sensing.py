@@ -78,15 +78,20 @@ def sense(robot: np.ndarray, goal: np.ndarray, obs_pos: np.ndarray, obs_radius: 
 
 
 
-def escape_point(robot: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray, params: Params,
-                 length: float, width: float, reach: float = 1.0, horizon: float = 1.0) -> np.ndarray:
+def escape_point(robot: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray, obs_vel: np.ndarray,
+                 params: Params, length: float, width: float, reach: float = 1.0, horizon: float = 1.0,
+                 lookahead: float = 1.0) -> np.ndarray:
     """The point the escape KB flees towards: ``reach`` metres away from the nearby obstacles.
 
-    The direction is the sum, over obstacles whose surface is within ``horizon`` of the robot's
-    centre (the closest one if none is), of unit vectors pointing away from them weighted by the
-    inverse square of that gap; the point is clipped into the field.
+    Obstacles are taken where they will be in ``lookahead`` seconds at their current velocity.
+    The direction is the sum, over those whose surface is then within ``horizon`` of the
+    robot's centre (the closest one if none is), of unit vectors pointing away from them,
+    weighted by the inverse square of that gap. If the point would be outside the field the
+    direction is turned, 45° at a time alternately to either side, until it is inside (so that
+    a robot against a wall flees along it, not into it).
     """
-    rel = robot - obs_pos
+    ahead = obs_pos + lookahead * obs_vel
+    rel = robot - ahead
     centre = np.hypot(rel[:, 0], rel[:, 1])
     gap = np.maximum(centre - obs_radius, 1e-3)
     near = gap <= horizon
@@ -96,8 +101,13 @@ def escape_point(robot: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray,
     push = (unit / gap[near, None] ** 2).sum(axis=0)
     norm = float(np.hypot(*push))
     if norm < 1e-9:  # perfectly balanced: head for the middle of the field
-        push, norm = np.array([length / 2, width / 2]) - robot, 1.0
+        push = np.array([length / 2, width / 2]) - robot
         norm = float(np.hypot(*push)) or 1.0
-    point = robot + reach * push / norm
+    heading = math.atan2(push[1], push[0])
     r = params.robot_radius
-    return np.clip(point, [r, r], [length - r, width - r])
+    for turn in (0, 1, -1, 2, -2, 3, -3, 4):
+        angle = heading + turn * math.pi / 4
+        point = robot + reach * np.array([math.cos(angle), math.sin(angle)])
+        if r <= point[0] <= length - r and r <= point[1] <= width - r:
+            return point
+    return np.array([length / 2, width / 2])

@@ -21,10 +21,10 @@ from typing import Protocol
 
 import numpy as np
 
-from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, VICTORY
+from qlkb.learning.abstraction import ACTIONS, VICTORY
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, sense
-from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
+from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls, move_robot
 
 STOP = -1  # hold still (the "stop" and "success" conclusions, and waiting)
 
@@ -113,10 +113,7 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
     goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
     goal_vel = [np.array([g.vx, g.vy], dtype=np.float64) for g in scenario.goals]
     robot = np.array(scenario.robot, dtype=np.float64)
-    lo = np.array([params.robot_radius, params.robot_radius])
-    hi = np.array([scenario.field_length - params.robot_radius, scenario.field_width - params.robot_radius])
     contact = params.robot_radius + obstacles.radius
-    step = params.step_length
     max_ticks = int(round(sim.max_time / params.dt))
     robot_track, goal_track, obstacle_track = [robot.copy()], [goals[0].copy()], [obstacles.pos.copy()]
     zones, actions, goal_index_track = [], [], []
@@ -146,7 +143,7 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
                 obstacle_track.append(obstacles.pos.copy())
                 break
         if cmd.action != STOP:
-            robot = np.minimum(np.maximum(robot + step * ACTION_VECTORS[cmd.action], lo), hi)
+            robot = move_robot(robot, cmd.action, params, scenario.field_length, scenario.field_width)
         obstacles.step(params.dt)
         for g, v in zip(goals, goal_vel):
             if v.any():

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from qlkb.learning.abstraction import ACTION_VECTORS
 from qlkb.params import Params, SimParams
 
 
@@ -59,7 +60,7 @@ class Scenario:
     goals: tuple[Goal, ...]
     obstacles: tuple[Obstacle, ...]
     name: str = "scenario"
-    seed: int | None = None
+    seed: int | tuple[int, ...] | None = None
     extra: dict = field(default_factory=dict, compare=False)
 
     @property
@@ -96,6 +97,8 @@ class ObstacleField:
             if not path:
                 continue
             remaining = self.speeds[i] * dt
+            if all(tuple(w) == tuple(path[0]) for w in path) and tuple(self.pos[i]) == tuple(path[0]):
+                continue  # a path that is a single point: parked on it
             while remaining > 1e-12:
                 wp = np.array(path[self.next_wp[i]])
                 d = wp - self.pos[i]
@@ -133,13 +136,21 @@ def bounce_walls(pos: np.ndarray, vel: np.ndarray, radius: np.ndarray, length: f
         vel[high, axis] = -np.abs(vel[high, axis])
 
 
-def random_scenario(n_obstacles: int, n_dynamic: int, seed: int, params: Params, sim: SimParams,
-                    n_goals: int = 1) -> Scenario:
+def move_robot(robot: np.ndarray, action: int, params: Params, length: float, width: float) -> np.ndarray:
+    """The robot's position after one compass move (index into ACTIONS), clipped at the walls."""
+    r = params.robot_radius
+    moved = robot + params.step_length * ACTION_VECTORS[action]
+    return np.minimum(np.maximum(moved, (r, r)), (length - r, width - r))
+
+
+def random_scenario(n_obstacles: int, n_dynamic: int, seed: int | tuple[int, ...], params: Params,
+                    sim: SimParams, n_goals: int = 1) -> Scenario:
     """A seeded random scenario: robot, ``n_goals`` goals (the first the ball) and obstacles.
 
     Everything is placed uniformly on the field, wholly inside it, and redrawn until every pair
     of robot, goals and obstacles has a surface-to-surface gap of at least ``sim.clearance``.
-    The first ``n_dynamic`` obstacles move in a uniformly random direction at a speed drawn from
+    ``seed`` is an integer or a tuple of integers (numpy's seed sequence). The first
+    ``n_dynamic`` obstacles move in a uniformly random direction at a speed drawn from
     [obstacle_speed_min, obstacle_speed_max] and bounce off the walls.
     """
     if not 0 <= n_dynamic <= n_obstacles:
@@ -148,28 +159,30 @@ def random_scenario(n_obstacles: int, n_dynamic: int, seed: int, params: Params,
     L, W = params.field_length, params.field_width
     placed: list[tuple[float, float, float]] = []  # x, y, radius
 
-    def place(radius: float) -> tuple[float, float]:
+    def place(radius: float, what: str) -> tuple[float, float]:
         for _ in range(10_000):
             x = rng.uniform(radius, L - radius)
             y = rng.uniform(radius, W - radius)
             if all(math.hypot(x - px, y - py) - radius - pr >= sim.clearance for px, py, pr in placed):
                 placed.append((x, y, radius))
                 return x, y
-        raise ValueError(f"cannot place {n_obstacles} obstacles with clearance {sim.clearance} m on the field")
+        raise ValueError(f"cannot place the {what} with clearance {sim.clearance} m on the field "
+                         f"({n_obstacles} obstacles, {n_goals} goals)")
 
-    robot = place(params.robot_radius)
+    robot = place(params.robot_radius, "robot")
     goals = []
     for k in range(n_goals):
-        gx, gy = place(sim.ball_radius)
+        gx, gy = place(sim.ball_radius, f"goal {k + 1}")
         goals.append(Goal(gx, gy, kind="ball" if k == 0 else "point", name="ball" if k == 0 else f"point_{k}"))
     obstacles = []
     for i in range(n_obstacles):
-        x, y = place(params.obstacle_radius)
+        x, y = place(params.obstacle_radius, f"obstacle {i + 1}")
         vx = vy = 0.0
         if i < n_dynamic:
             speed = rng.uniform(sim.obstacle_speed_min, sim.obstacle_speed_max)
             heading = rng.uniform(0.0, 2 * math.pi)
             vx, vy = speed * math.cos(heading), speed * math.sin(heading)
         obstacles.append(Obstacle(x, y, params.obstacle_radius, vx, vy))
+    tag = "_".join(map(str, seed)) if isinstance(seed, tuple) else str(seed)
     return Scenario(L, W, robot, tuple(goals), tuple(obstacles),
-                    name=f"random_{n_obstacles}obs_{n_dynamic}dyn_seed{seed}", seed=seed)
+                    name=f"random_{n_obstacles}obs_{n_dynamic}dyn_seed{tag}", seed=seed)
