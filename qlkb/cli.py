@@ -127,6 +127,263 @@ def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], 
     click.echo(convergence_table(rows))
 
 
+SHIPPED_ESCAPE_KB = Path(__file__).resolve().parent.parent / "kbs" / "escape_500000.pl"
+CONTROLLERS = ("agent", "kb", "qtable", "greedy", "potential_field")
+
+
+def _sim_options(func: Any) -> Any:
+    """Decorate ``func`` with one ``--name`` option per SimParams field."""
+    from qlkb.params import SIM_DEFAULTS, SimParams
+
+    for f in reversed(fields(SimParams)):
+        default = getattr(SIM_DEFAULTS, f.name)
+        func = click.option(f"--{f.name.replace('_', '-')}", f.name, type=type(default), default=default,
+                            show_default=True, help=f.metadata["doc"])(func)
+    return func
+
+
+def _sim(values: dict[str, Any]) -> Any:
+    from qlkb.params import SIM_DEFAULTS, SimParams
+
+    names = {f.name for f in fields(SimParams)}
+    try:
+        return SIM_DEFAULTS.replace(**{k: v for k, v in values.items() if k in names})
+    except ValueError as err:
+        raise click.UsageError(str(err)) from None
+
+
+def _obstacle_counts(text: str) -> list[int]:
+    try:
+        if "-" in text:
+            lo, hi = (int(x) for x in text.split("-", 1))
+            counts = list(range(lo, hi + 1))
+        else:
+            counts = [int(x) for x in text.split(",")]
+    except ValueError:
+        raise click.BadParameter(f"{text!r}: give a range like 3-9 or a list like 3,5,9") from None
+    if not counts or min(counts) < 0:
+        raise click.BadParameter(f"{text!r}: obstacle counts must be >= 0")
+    return counts
+
+
+def _kb_params(kb_paths: list[str]) -> Params:
+    """The Params recorded in the KBs (they must agree on the world), or the defaults."""
+    from qlkb.instinctive.engine import engine
+
+    chosen = None
+    for path in kb_paths:
+        params = Params.from_meta(_load(path).meta)
+        world = (params.field_length, params.field_width, params.robot_radius, params.speed, params.dt)
+        if chosen is not None and world != (chosen.field_length, chosen.field_width, chosen.robot_radius,
+                                            chosen.speed, chosen.dt):
+            raise click.UsageError(f"{path} was trained for another world (field, robot or time step) than "
+                                   f"the other KBs")
+        chosen = chosen or params
+    del engine
+    return chosen or DEFAULTS
+
+
+@main.command()
+@click.option("--obstacles", type=click.IntRange(0, 200), default=8, show_default=True)
+@click.option("--dynamic", type=click.IntRange(0, 200), default=3, show_default=True, help="how many of them move")
+@click.option("--goals", type=click.IntRange(1, 100), default=1, show_default=True,
+              help="goals: the ball, then random points")
+@click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
+@click.option("--out", required=True, type=click.Path(dir_okay=False), help="scenario JSON file to write")
+@_sim_options
+def scenario(obstacles: int, dynamic: int, goals: int, seed: int, out: str, **values: Any) -> None:
+    """Write a seeded random scenario as a JSON file (docs/scenarios.md)."""
+    from qlkb.reactive.scenario_file import save_scenario
+    from qlkb.reactive.world import random_scenario
+
+    if dynamic > obstacles:
+        raise click.BadParameter("cannot exceed --obstacles", param_hint="--dynamic")
+    try:
+        made = random_scenario(obstacles, dynamic, seed, DEFAULTS, _sim(values), n_goals=goals)
+    except ValueError as err:
+        raise click.UsageError(str(err)) from None
+    click.echo(f"wrote {save_scenario(out, made)}")
+
+
+def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | None) -> Any:
+    from qlkb.experiments.evaluate import ControllerSpec, build_controller
+
+    if kind in ("agent", "kb") and not kb:
+        raise click.UsageError(f"--controller {kind} needs --kb")
+    if kind == "qtable":
+        qtable = qtable or (str(Path(kb).with_suffix(".qtable.json")) if kb else None)
+        if not qtable or not Path(qtable).is_file():
+            raise click.UsageError("--controller qtable needs --qtable FILE (or a KB with a .qtable.json beside it)")
+    try:
+        return build_controller(ControllerSpec(kind, kb or "", escape_kb or "", qtable or ""))
+    except Exception as err:  # KBError, EngineError, bad JSON: all name the file
+        raise click.ClickException(str(err)) from None
+
+
+@main.command()
+@click.option("--kb", type=click.Path(dir_okay=False), help="the goal's KB")
+@click.option("--escape-kb", default=str(SHIPPED_ESCAPE_KB), show_default="kbs/escape_500000.pl",
+              help="the cognitive level's escape KB ('none' for no escape)")
+@click.option("--controller", type=click.Choice(CONTROLLERS), default="agent", show_default=True,
+              help="agent: KB with the cognitive level; kb: the KB alone; or a baseline")
+@click.option("--qtable", type=click.Path(dir_okay=False), help="Q-table JSON for --controller qtable")
+@click.option("--scenario", "scenario_file", type=click.Path(dir_okay=False), help="scenario JSON file")
+@click.option("--obstacles", type=click.IntRange(0, 200), default=8, show_default=True)
+@click.option("--dynamic", type=click.IntRange(0, 200), default=3, show_default=True)
+@click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
+@click.option("--mission", type=click.Path(dir_okay=False), help="mission JSON file: the goals in order")
+@click.option("--plot", type=click.Path(dir_okay=False), help="write the field and path (Figure 4) here")
+@click.option("--timeline", type=click.Path(dir_okay=False), help="write x(t), y(t) (Figure 7) here")
+@click.option("--json", "as_json", is_flag=True, help="print the outcome as JSON")
+@_sim_options
+def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
+             obstacles: int, dynamic: int, seed: int, mission: str | None, plot: str | None,
+             timeline: str | None, as_json: bool, **values: Any) -> None:
+    """Run one episode and print its outcome, the rules fired and the cognitive switches."""
+    import json
+
+    from qlkb.reactive.scenario_file import ScenarioError, apply_mission, load_mission, load_scenario
+    from qlkb.reactive.simulator import run_episode
+    from qlkb.reactive.world import random_scenario
+
+    sim = _sim(values)
+    the_mission = None
+    if mission:
+        try:
+            the_mission = load_mission(mission)
+        except ScenarioError as err:
+            raise click.ClickException(str(err)) from None
+        if the_mission.escape_kb and escape_kb == str(SHIPPED_ESCAPE_KB):
+            escape_kb = the_mission.escape_kb
+    escape = None if escape_kb in ("", "none") else escape_kb
+    params = _kb_params([kb]) if kb else DEFAULTS
+    if scenario_file:
+        try:
+            world = load_scenario(scenario_file, params, sim)
+        except ScenarioError as err:
+            raise click.ClickException(str(err)) from None
+    else:
+        if dynamic > obstacles:
+            raise click.BadParameter("cannot exceed --obstacles", param_hint="--dynamic")
+        try:
+            world = random_scenario(obstacles, dynamic, seed, params, sim)
+        except ValueError as err:
+            raise click.UsageError(str(err)) from None
+    goal_kbs = {}
+    if the_mission:
+        try:
+            world = apply_mission(world, the_mission, sim)
+        except ScenarioError as err:
+            raise click.ClickException(str(err)) from None
+        goal_kbs = {i: g.kb for i, g in enumerate(the_mission.goals) if g.kb}
+    driver = _controller(controller, kb, escape, qtable)
+    if goal_kbs and controller == "agent":
+        driver.goal_kbs = {i: _load(path) for i, path in goal_kbs.items()}
+    episode = run_episode(world, driver, params, sim)
+    if plot or timeline:
+        from qlkb.experiments.figures import plot_field, plot_timeline
+
+        if plot:
+            plot_field(episode, world, params, plot)
+        if timeline:
+            plot_timeline(episode, params, timeline)
+    summary = episode.summary()
+    if as_json:
+        click.echo(json.dumps(summary, indent=2, sort_keys=True))
+    else:
+        from qlkb.experiments.report import episode_report
+
+        click.echo(episode_report(summary, n_goals=len(world.goals)))
+        for label, path in (("field", plot), ("timeline", timeline)):
+            if path:
+                click.echo(f"wrote {label} figure {path}")
+
+
+@main.command()
+@click.option("--kbs", "kb_options", multiple=True, help="KB files (a shell glob works: --kbs kbs/goto_ball_*.pl)")
+@click.argument("more_kbs", nargs=-1, type=click.Path(dir_okay=False))
+@click.option("--escape-kb", default=str(SHIPPED_ESCAPE_KB), show_default="kbs/escape_500000.pl",
+              help="the cognitive level's escape KB ('none' for no escape)")
+@click.option("--controllers", default="agent", show_default=True,
+              help="how each KB drives: agent (with the cognitive level), kb (alone), qtable (its Q-table)")
+@click.option("--baselines", default="greedy,potential_field", show_default=True,
+              help="baselines run on the same scenarios ('' for none)")
+@click.option("--scenarios", type=click.IntRange(min=1), default=500, show_default=True,
+              help="scenarios per obstacle count")
+@click.option("--obstacles", default="3-9", show_default=True, help="obstacle counts: a range 3-9 or a list")
+@click.option("--dynamic-fraction", type=click.FloatRange(0, 1), default=0.5, show_default=True,
+              help="fraction of the obstacles that move (rounded down)")
+@click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False), help="write the results as JSON here")
+@click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
+@_sim_options
+def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
+             baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
+             out: str | None, plot: str | None, **values: Any) -> None:
+    """The paper's evaluation: success rate against the number of obstacles, for every KB."""
+    import glob
+    import json
+
+    from qlkb.experiments.evaluate import ControllerSpec, evaluate as run_evaluation
+    from qlkb.experiments.report import results_table
+
+    sim = _sim(values)
+    kbs: list[str] = []
+    for item in (*kb_options, *more_kbs):
+        matches = sorted(glob.glob(item)) if any(c in item for c in "*?[") else [item]
+        if not matches:
+            raise click.BadParameter(f"no file matches {item!r}", param_hint="--kbs")
+        kbs.extend(matches)
+    kbs.sort(key=lambda p: (Path(p).stem.rstrip("0123456789"), int("0" + "".join(filter(str.isdigit, Path(p).stem)))))
+    kinds = [c for c in controllers.split(",") if c]
+    bad = [c for c in kinds if c not in ("agent", "kb", "qtable")]
+    if bad:
+        raise click.BadParameter(f"unknown controller {bad[0]!r}", param_hint="--controllers")
+    base_kinds = [b for b in baselines.split(",") if b]
+    bad = [b for b in base_kinds if b not in ("greedy", "potential_field")]
+    if bad:
+        raise click.BadParameter(f"unknown baseline {bad[0]!r}; baselines are greedy, potential_field",
+                                 param_hint="--baselines")
+    if kinds and not kbs:
+        raise click.UsageError("give the KBs to evaluate with --kbs (or --controllers '')")
+    escape = "" if escape_kb in ("", "none") else escape_kb
+    counts = _obstacle_counts(obstacles)
+    params = _kb_params(kbs)
+    specs = []
+    for path in kbs:
+        for kind in kinds:
+            qtable = str(Path(path).with_suffix(".qtable.json")) if kind == "qtable" else ""
+            if kind == "qtable" and not Path(qtable).is_file():
+                raise click.UsageError(f"--controllers qtable: no Q-table {qtable} beside {path}")
+            specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable))
+    specs += [ControllerSpec(b) for b in base_kinds]
+    for spec in specs:
+        if spec.kind in ("agent", "kb"):
+            _load(spec.kb)
+    if escape:
+        _load(escape)
+    total = len(specs) * len(counts) * scenarios
+    start = time.perf_counter()
+    with click.progressbar(length=total, label="evaluating", file=sys.stderr,
+                           hidden=not sys.stderr.isatty()) as bar:
+        rows = run_evaluation(specs, counts, scenarios, seed, params, sim, dynamic_fraction, progress=bar.update)
+    click.echo(results_table(rows))
+    click.echo(f"{total} episodes in {time.perf_counter() - start:.1f} s")
+    if out:
+        from qlkb.knowledge.kbfile import write_atomically
+
+        doc = {"format": 1, "seed": seed, "scenarios": scenarios, "obstacles": counts,
+               "dynamic_fraction": dynamic_fraction, "params": params.as_dict(),
+               "sim": {f.name: getattr(sim, f.name) for f in fields(sim)}, "rows": rows}
+        write_atomically(out, json.dumps(doc, indent=1, sort_keys=True) + "\n")
+        click.echo(f"wrote {out}")
+    if plot:
+        from qlkb.experiments.figures import plot_success
+
+        plot_success(rows, plot)
+        click.echo(f"wrote {plot}")
+
+
 def _load(kb: str) -> Any:
     from qlkb.instinctive.engine import KBError, engine
 
