@@ -280,13 +280,14 @@ meta_rule_doc(cleared,
 meta_rule_doc(oscillation,
               'no progress for oscillation_window ticks while flipping between safe and not-safe: detour').
 meta_rule_doc(detour_done,
-              'in a detour and closer to the goal than ever, or the detour is used up: go on').
+              'in a detour and closer to the goal than ever, or safe with the obstacle behind, or the detour is used up: go on').
 
 %   meta_rule(?Name, +Agent, +Percept, +Situation, +Mode, +Decision, -NewMode, -Effect)
 %
 %   The meta-rules, in priority order (the first that holds fires).
-%   Effect is advance (next goal), switch(From, To) (a change of KB or
-%   mode) or none.
+%   Effect is advance(KB) (next goal), switch(From, To) (a change of KB
+%   or mode) or detour_end(Side, KB) (back to the goal's KB after a
+%   detour, which starts the watch for oscillation afresh).
 
 meta_rule(goal_reached, Agent, _, _, Mode, decision(success, KB, _, _), NewMode, advance(KB)) :-
     Mode \== escape,
@@ -331,13 +332,27 @@ meta_rule(oscillation, Agent, Percept, Situation, go, decision(_, KB, _, _), det
     memberchk(obstacle(direction, OD), Situation),
     memberchk(target(direction, GD), Percept),
     detour_side(Agent, OD, GD, Side).
-meta_rule(detour_done, Agent, _, Situation, detour(Side, Left), decision(_, KB, _, _), go,
-          switch(detour(Side), KB)) :-
+meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_, KB, _, _), go,
+          detour_end(Side, KB)) :-
     (   memberchk(progress(true), Situation)
+    ->  true
+    ;   path_clear(Percept, Situation)
     ->  true
     ;   Left =< 0,
         assertz(counter(Agent, failed_side, Side))
     ).
+
+%   path_clear(+Percept, +Situation)
+%
+%   Safe, and the closest obstacle is at least 135 degrees away from the
+%   goal's direction: it no longer stands between the robot and its goal.
+
+path_clear(Percept, Situation) :-
+    memberchk(robot(zone, safe), Percept),
+    memberchk(target(direction, GD), Percept),
+    memberchk(obstacle(direction, OD), Situation),
+    compass_gap(GD, OD, Gap),
+    Gap >= 3.
 
 %   detour_side(+Agent, +ObstacleDirection, +GoalDirection, -Side)
 %
@@ -383,21 +398,21 @@ apply_effect(advance(KB), Agent, What, true) :-
     ;   format(atom(What), 'reached ~w with ~w; mission complete', [Name, KB]),
         assertz(agenda(Agent, [goal(Name, KB)]))  % keep the last goal for the record
     ).
-apply_effect(switch(From, To), Agent, What, false) :-
-    restart_progress_counters(Agent),
+apply_effect(switch(From, To), _Agent, What, false) :-
     format(atom(What), '~w -> ~w', [From, To]).
-
-restart_progress_counters(Agent) :-
-    retractall(counter(Agent, flat_ticks, _)),
-    retractall(counter(Agent, flips, _)),
-    assertz(counter(Agent, flat_ticks, 0)),
-    assertz(counter(Agent, flips, 0)).
+apply_effect(detour_end(Side, KB), Agent, What, false) :-
+    set_counter(Agent, flat_ticks, 0),
+    set_counter(Agent, flips, 0),
+    format(atom(What), '~w -> ~w', [detour(Side), KB]).
 
 %   update_counters(+Agent, +Percept, +Situation)
 %
 %   stop_ticks: consecutive ticks in the collision zone; flat_ticks:
 %   ticks since the robot last got closer to its goal; flips: changes
-%   between the safe and not-safe zones in that time.
+%   between the safe, not-safe and collision zones in that time.  Only
+%   progress and a new goal reset the last two: a switch of KB or mode
+%   does not, so that a loop through several meta-rules (go, stop,
+%   evade, escape, safe, go ...) is seen as the oscillation it is.
 
 update_counters(Agent, Percept, Situation) :-
     memberchk(robot(zone, Z), Percept),
@@ -411,7 +426,8 @@ update_counters(Agent, Percept, Situation) :-
     ;   bump(Agent, flat_ticks)
     ),
     (   last_zone(Agent, Z0), Z0 \== Z,
-        memberchk(Z0-Z, [safe-not_safe, not_safe-safe])
+        memberchk(Z0, [safe, not_safe, collision]),
+        memberchk(Z, [safe, not_safe, collision])
     ->  bump(Agent, flips)
     ;   true
     ),

@@ -416,7 +416,7 @@ def test_mission_fixture_resolves_kbs_from_its_own_folder(in_tmp):
         MissionGoal("point", "point_2", 5.5, 3.5, str(KB)),
         MissionGoal("ball", "ball again"),
     )
-    assert m.escape_kb == str(ROOT / "kbs" / "goto_ball_500000.pl")
+    assert m.escape_kb == str(ROOT / "kbs" / "escape_500000.pl")
     assert m.source == str(FIXTURES / "tour_mission.json")
 
 
