@@ -29,7 +29,7 @@ def kbs_commands():
     assert run.returncode == 0, run.stderr
     text = run.stdout.replace("\\\n", " ")
     commands = [shlex.split(line) for line in text.splitlines() if " train " in line]
-    assert len(commands) == 2, run.stdout
+    assert len(commands) == 3, run.stdout
     return commands
 
 
@@ -42,7 +42,7 @@ def test_shipped_kbs_are_what_make_kbs_makes(tmp_path):
         assert res.exit_code == 0, res.output
     shipped = sorted(p.name for p in (ROOT / "kbs").iterdir())
     assert sorted(p.name for p in tmp_path.iterdir()) == shipped
-    assert len(shipped) == 14  # six goto_ball KBs and one escape KB, each with its Q-table
+    assert len(shipped) == 16  # six goto_ball KBs, the escape KB and the paper's, each with its Q-table
     for name in shipped:
         assert (tmp_path / name).read_bytes() == (ROOT / "kbs" / name).read_bytes(), \
             f"kbs/{name} is not what `make kbs` makes"
