@@ -23,11 +23,16 @@ $(STAMP): pyproject.toml scripts/bootstrap.sh
 
 install: $(STAMP)
 
+# The demo: the shipped 500,000-episode KB drives the robot among 8 obstacles, 4 of them moving,
+# with the cognitive level (and its escape KB); the outcome is printed and drawn (Figures 4, 7).
+DEMO_SEED := 28
+
 demo: $(STAMP)
 	@mkdir -p $(OUT)
-	$(QLKB) train --episodes 20000 --seed 1 --out $(OUT)/demo_goto_ball.pl
-	$(QLKB) lint $(OUT)/demo_goto_ball.pl
-	$(QLKB) show --rules $(OUT)/demo_goto_ball.pl
+	$(QLKB) show kbs/goto_ball_500000.pl
+	@echo
+	$(QLKB) simulate --kb kbs/goto_ball_500000.pl --obstacles 8 --dynamic 4 --seed $(DEMO_SEED) \
+		--plot $(OUT)/demo_field.png --timeline $(OUT)/demo_timeline.png
 
 test: $(STAMP)
 	$(PY) -m pytest
