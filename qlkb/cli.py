@@ -324,7 +324,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     import glob
     import json
 
-    from qlkb.experiments.evaluate import ControllerSpec, evaluate as run_evaluation
+    from qlkb.experiments.evaluate import ControllerSpec
+    from qlkb.experiments.evaluate import evaluate as run_evaluation
     from qlkb.experiments.report import results_table
 
     sim = _sim(values)

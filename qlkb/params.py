@@ -55,7 +55,7 @@ class Params:
     seed: int = field(default=1, metadata={"doc": "random seed; same seed, same bytes"})
 
     @classmethod
-    def from_meta(cls, meta: dict[str, Any]) -> "Params":
+    def from_meta(cls, meta: dict[str, Any]) -> Params:
         """The parameters a KB records in its kb_meta/2 facts (missing ones take the defaults)."""
         values: dict[str, Any] = {}
         for f in fields(cls):
@@ -79,7 +79,7 @@ class Params:
         """The learning rate as a number; 0.0 stands for 1/visits."""
         return 0.0 if self.learning_rate == "1/n" else float(self.learning_rate)
 
-    def replace(self, **changes: Any) -> "Params":
+    def replace(self, **changes: Any) -> Params:
         return dataclasses.replace(self, **changes)
 
     def as_dict(self) -> dict[str, Any]:
@@ -186,7 +186,7 @@ class SimParams:
         if problems:
             raise ValueError("; ".join(problems))
 
-    def replace(self, **changes: Any) -> "SimParams":
+    def replace(self, **changes: Any) -> SimParams:
         return dataclasses.replace(self, **changes)
 
 

@@ -6,8 +6,17 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from qlkb.learning.abstraction import (
-    ACTION_VECTORS, ACTIONS, COLLISION, NOT_SAFE, SAFE, VICTORY, compass, region, state_index,
-    state_regions, zone,
+    ACTION_VECTORS,
+    ACTIONS,
+    COLLISION,
+    NOT_SAFE,
+    SAFE,
+    VICTORY,
+    compass,
+    region,
+    state_index,
+    state_regions,
+    zone,
 )
 from qlkb.params import DEFAULTS
 

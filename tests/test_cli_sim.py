@@ -62,6 +62,7 @@ def test_evaluate_writes_table_json_and_figure(tmp_path):
     assert mpimg.imread(tmp_path / "f6.png").shape[0] > 100
     again = run("evaluate", "--kbs", str(ROOT / "kbs" / "goto_ball_1*.pl"), "--scenarios", 4, "--obstacles", "3,5",
                 "--controllers", "agent,kb", "--out", tmp_path / "r2.json")
+    assert again.exit_code == 0, again.output
     assert (tmp_path / "r.json").read_bytes() == (tmp_path / "r2.json").read_bytes()
 
 

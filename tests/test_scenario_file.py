@@ -15,8 +15,15 @@ from hypothesis import strategies as st
 from qlkb.params import Params, SimParams
 from qlkb.reactive import scenario_file as sf
 from qlkb.reactive.scenario_file import (
-    Mission, MissionGoal, ScenarioError, apply_mission, load_mission, load_scenario,
-    save_scenario, scenario_ball, scenario_to_json,
+    Mission,
+    MissionGoal,
+    ScenarioError,
+    apply_mission,
+    load_mission,
+    load_scenario,
+    save_scenario,
+    scenario_ball,
+    scenario_to_json,
 )
 from qlkb.reactive.world import Goal, Obstacle, ObstacleField, Scenario, random_scenario
 

@@ -6,7 +6,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, state_index, region, zone
+from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, region, state_index, zone
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import escape_point, sense
 from qlkb.reactive.simulator import STOP, Command, run_episode

@@ -374,7 +374,7 @@ def plot_success(rows: Sequence[Mapping], path: str | os.PathLike, title: str | 
     fig = _new_figure(8.0, 4.8)
     ax = fig.add_subplot()
     lowest, i_kb, i_base = 1.0, 0, 0
-    for i, ((controller, kb), points) in enumerate(series.items()):
+    for i, ((_controller, kb), points) in enumerate(series.items()):
         x = np.array([p["obstacles"] for p in points], dtype=float)
         offset = (i / (len(keys) - 1) - 0.5) * spread if len(keys) > 1 else 0.0
         y = np.array([p["success"] for p in points], dtype=float)

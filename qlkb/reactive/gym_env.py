@@ -21,7 +21,14 @@ import numpy as np
 from gymnasium import spaces
 
 from qlkb.learning.abstraction import (
-    ACTIONS, COLLISION, N_ACTIONS, N_STATES, REGION_NAMES, SAFE, VICTORY, ZONE_NAMES,
+    ACTIONS,
+    COLLISION,
+    N_ACTIONS,
+    N_STATES,
+    REGION_NAMES,
+    SAFE,
+    VICTORY,
+    ZONE_NAMES,
 )
 from qlkb.learning.reward import reward
 from qlkb.params import Params, SimParams
@@ -188,7 +195,6 @@ class NavigationEnv(gymnasium.Env[int, int]):
 
     def _start(self, scenario: Scenario) -> None:
         """Put the world in the start configuration of ``scenario``."""
-        p = self.params
         self.scenario = scenario
         self._obstacles = ObstacleField(scenario)
         self._robot = np.array(scenario.robot, dtype=np.float64)

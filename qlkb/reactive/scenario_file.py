@@ -29,9 +29,10 @@ import numbers
 import operator
 import os
 import unicodedata
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -193,7 +194,7 @@ class _Object(dict):
     duplicates: tuple[str, ...] = ()
 
     @classmethod
-    def from_pairs(cls, pairs: list[tuple[str, Any]]) -> "_Object":
+    def from_pairs(cls, pairs: list[tuple[str, Any]]) -> _Object:
         obj = cls(pairs)
         if len(obj) != len(pairs):
             seen: set[str] = set()
