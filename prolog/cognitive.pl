@@ -148,16 +148,31 @@ mission_log(Agent, Events) :-
 %     - Advance: `true` if the current goal was reached this tick (the
 %       reactive level then pursues the next goal), else `false`;
 %     - KB, RuleId, CF: the instinctive decision behind Action (RuleId is
-%       the meta-rule's name for a detour move);
+%       `detour` for a detour move);
 %     - Mode: the mode after this tick;
 %     - Events: the event(MetaRule, What) switches made this tick.
 %
 %   When the last goal is reached, Advance is `true`, Action `stop` and
-%   the mode becomes `done`.
+%   the mode becomes `done`.  Raises existence_error(mission, Agent) for
+%   an agent with no mission, and a domain_error for a percept without
+%   robot(zone, Z) or a situation without tick(T), before changing
+%   anything.
 
 tick(Agent, Percept, Situation, Command) :-
     must_be(list, Percept),
     must_be(list, Situation),
+    (   mode(Agent, _)
+    ->  true
+    ;   existence_error(mission, Agent)
+    ),
+    (   memberchk(robot(zone, _), Percept)
+    ->  true
+    ;   domain_error(percept_with_zone, Percept)
+    ),
+    (   memberchk(tick(T0), Situation), integer(T0)
+    ->  true
+    ;   domain_error(situation_with_tick, Situation)
+    ),
     (   mode(Agent, done)
     ->  Command = command(stop, false, none, none, 0.0, done, [])
     ;   update_counters(Agent, Percept, Situation),
@@ -278,7 +293,7 @@ meta_rule_doc(wait_for_mover,
 meta_rule_doc(cleared,
               'waiting and the KB no longer says stop: go on').
 meta_rule_doc(oscillation,
-              'no progress for oscillation_window ticks while flipping between safe and not-safe: detour').
+              'no progress for oscillation_window ticks while changing zone (safe, not-safe, collision): detour').
 meta_rule_doc(detour_done,
               'in a detour and closer to the goal than ever, or safe with the obstacle behind, or the detour is used up: go on').
 
@@ -395,8 +410,7 @@ apply_effect(advance(KB), Agent, What, true) :-
     reset_counters(Agent),
     (   Rest = [goal(Next, NextKB)|_]
     ->  format(atom(What), 'reached ~w with ~w; next goal ~w with ~w', [Name, KB, Next, NextKB])
-    ;   format(atom(What), 'reached ~w with ~w; mission complete', [Name, KB]),
-        assertz(agenda(Agent, [goal(Name, KB)]))  % keep the last goal for the record
+    ;   format(atom(What), 'reached ~w with ~w; mission complete', [Name, KB])
     ).
 apply_effect(switch(From, To), _Agent, What, false) :-
     format(atom(What), '~w -> ~w', [From, To]).

@@ -6,6 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from click.testing import CliRunner
 
 from qlkb.cli import main
@@ -13,9 +14,9 @@ from qlkb.cli import main
 from .conftest import KBS, ROOT
 
 
-def test_plunit_suite_passes(swipl, tmp_path):
-    run = subprocess.run([swipl, "-g", "run_tests", "-t", "halt",
-                          str(ROOT / "prolog" / "tests" / "test_instinctive.plt")],
+@pytest.mark.parametrize("suite", ["test_instinctive.plt", "test_cognitive.plt"])
+def test_plunit_suite_passes(swipl, tmp_path, suite):
+    run = subprocess.run([swipl, "-g", "run_tests", "-t", "halt", str(ROOT / "prolog" / "tests" / suite)],
                          capture_output=True, text=True, timeout=300, cwd=tmp_path)
     output = run.stdout + run.stderr
     assert run.returncode == 0, output

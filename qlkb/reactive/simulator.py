@@ -24,9 +24,9 @@ import numpy as np
 from qlkb.learning.abstraction import ACTIONS, VICTORY
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, sense
-from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls, move_robot
+from qlkb.reactive.bodies import STOP, Body, OmniBody
+from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
 
-STOP = -1  # hold still (the "stop" and "success" conclusions, and waiting)
 
 
 @dataclass(frozen=True)
@@ -90,6 +90,7 @@ class Episode:
     contact_obstacle: int = -1
     controller: str = ""
     scenario: str = ""
+    body: str = "omni"
 
     def rule_counts(self) -> dict[str, int]:
         return dict(sorted(Counter(r for r in self.rules if r).items(),
@@ -98,7 +99,8 @@ class Episode:
     def summary(self) -> dict:
         """A JSON-ready summary (no trajectories)."""
         return {
-            "scenario": self.scenario, "controller": self.controller, "outcome": self.outcome,
+            "scenario": self.scenario, "controller": self.controller, "body": self.body,
+            "outcome": self.outcome,
             "ticks": self.ticks, "time": round(self.time, 3), "goals_reached": self.goals_reached,
             "rules_fired": self.rule_counts(),
             "switches": [{"tick": t, "meta_rule": m, "what": w} for t, m, w in self.events],
@@ -106,13 +108,16 @@ class Episode:
         }
 
 
-def run_episode(scenario: Scenario, controller: Controller, params: Params, sim: SimParams) -> Episode:
-    """Run ``controller`` in ``scenario`` until success, collision or timeout."""
+def run_episode(scenario: Scenario, controller: Controller, params: Params, sim: SimParams,
+                body: Body | None = None) -> Episode:
+    """Run ``controller`` in ``scenario`` with ``body`` (default: the omnidirectional robot)
+    until success, collision or timeout."""
+    body = body or OmniBody()
     controller.reset(scenario, params, sim)
     obstacles = ObstacleField(scenario)
     goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
     goal_vel = [np.array([g.vx, g.vy], dtype=np.float64) for g in scenario.goals]
-    robot = np.array(scenario.robot, dtype=np.float64)
+    robot = body.reset(scenario, params).copy()
     contact = params.robot_radius + obstacles.radius
     max_ticks = int(round(sim.max_time / params.dt))
     robot_track, goal_track, obstacle_track = [robot.copy()], [goals[0].copy()], [obstacles.pos.copy()]
@@ -142,8 +147,7 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
                 goal_track.append(goals[-1].copy())
                 obstacle_track.append(obstacles.pos.copy())
                 break
-        if cmd.action != STOP:
-            robot = move_robot(robot, cmd.action, params, scenario.field_length, scenario.field_width)
+        robot = body.execute(cmd.action, params.dt).copy()
         obstacles.step(params.dt)
         for g, v in zip(goals, goal_vel):
             if v.any():
@@ -166,7 +170,7 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
         zones=np.array(zones, dtype=np.int64), actions=np.array(actions, dtype=np.int64),
         goal_index=np.array(goal_index_track, dtype=np.int64), rules=rules, kbs=kbs, modes=modes,
         events=events, contact_obstacle=contact_with, controller=controller.name,
-        scenario=scenario.name,
+        scenario=scenario.name, body=body.name,
     )
 
 

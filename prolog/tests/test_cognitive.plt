@@ -1,0 +1,1117 @@
+/*  Tests for the cognitive level (prolog/cognitive.pl).
+
+    Run from any directory with
+
+        swipl -g run_tests -t halt prolog/tests/test_cognitive.plt
+
+    The tests use the real KBs of kbs/ (goto_ball_500000 for the goals,
+    escape_500000 for the escape), found relative to this file.  The
+    percepts and situations are made up here.  Every tick goes through
+    checked_tick/4, which also checks the invariants of tick/4: it is
+    det, the Command is well formed, a meta-rule fires at most once, and
+    the events of the tick are exactly what mission_log/2 gains.
+
+    Decisions of the KBs used below (state = target quadrant/obstacle
+    quadrant of a not_safe percept):
+
+        goto_ball_500000: not_safe r1/r3 -> east (rule_3, 0.7384)
+                          safe -> the target direction (rule_17, 0.5078)
+                          victory -> success (rule_18), collision -> stop (rule_19)
+        escape_500000:    not_safe r2/r3 -> north (rule_7, 0.7703)
+                          not_safe r1/r1 -> west (rule_1, 0.6544)
+                          safe -> success (rule_17), collision -> stop (rule_19)
+*/
+
+:- module(test_cognitive, []).
+
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(random)).
+:- use_module('../instinctive').
+:- use_module('../cognitive').
+
+:- dynamic test_dir/1.
+
+:- prolog_load_context(directory, Dir),
+   retractall(test_dir(_)),
+   assertz(test_dir(Dir)).
+
+
+                 /*******************************
+                 *           HELPERS            *
+                 *******************************/
+
+goal_kb(goto_ball_500000).
+escape_kb(escape_500000).
+
+kb_path(Name, Path) :-
+    test_dir(Dir),
+    atomic_list_concat([Dir, '/../../kbs/', Name, '.pl'], Path0),
+    absolute_file_name(Path0, Path).
+
+load_kbs :-
+    goal_kb(G), escape_kb(E),
+    kb_path(G, GP), load_kb(GP, G),
+    kb_path(E, EP), load_kb(EP, E).
+
+unload_kbs :-
+    forall(( member(KB, [goto_ball_500000, escape_500000]),
+             loaded_kb(KB, _)
+           ),
+           unload_kb(KB)).
+
+agents([t1, t2, a1, a2, nobody]).
+
+end_missions :-
+    agents(As),
+    maplist(end_mission, As).
+
+unit_setup :-
+    end_missions,
+    load_kbs.
+
+unit_cleanup :-
+    end_missions,
+    unload_kbs.
+
+%   Missions used by the tests.
+
+one_goal([goal(ball, goto_ball_500000)]).
+two_goals([goal(ball, goto_ball_500000), goal(post, goto_ball_500000)]).
+three_goals([goal(ball, goto_ball_500000), goal(post, goto_ball_500000),
+             goal(home, goto_ball_500000)]).
+
+start(Agent, Options) :-
+    one_goal(Goals),
+    start_mission(Agent, Goals, Options).
+
+start_escape(Agent, Options) :-
+    start(Agent, [escape_kb(escape_500000)|Options]).
+
+%   percept(+Spec, -Percept)
+
+percept(safe(D), [robot(zone, safe), target(direction, D)]).
+percept(not_safe(TQ, OQ, D),
+        [robot(zone, not_safe), target(quadrant, TQ), obstacle(quadrant, OQ),
+         target(direction, D)]).
+percept(collision(TQ, OQ, D),
+        [robot(zone, collision), target(quadrant, TQ), obstacle(quadrant, OQ),
+         target(direction, D)]).
+percept(victory, [robot(zone, victory), target(direction, east)]).
+
+%   situation(+T, +Overrides, -Situation)
+%
+%   The situation of tick T: the defaults below, where each term of
+%   Overrides replaces the default of the same name and arity, and
+%   no(Name/Arity) removes it.  The default escape percept is the
+%   not_safe state r2/r3 (escape KB: north, rule_7).
+
+default_situation([ danger_quadrants(0),
+                    closest(moving),
+                    approaching(false),
+                    progress(true),
+                    obstacle(direction, north),
+                    escape(EP)
+                  ]) :-
+    percept(not_safe(r2, r3, south), EP).
+
+situation(T, Overrides, [tick(T)|Situation]) :-
+    default_situation(Defaults),
+    foldl(override, Overrides, Defaults, Situation).
+
+override(no(Name/Arity), S0, S) :-
+    !,
+    exclude(has_key(Name/Arity), S0, S).
+override(New, S0, S) :-
+    functor(New, Name, Arity),
+    exclude(has_key(Name/Arity), S0, S1),
+    append(S1, [New], S).
+
+has_key(Name/Arity, Term) :-
+    functor(Term, Name, Arity).
+
+escape_percept(Spec, escape(P)) :-
+    percept(Spec, P).
+
+%   step(+Agent, +PerceptSpec, +T, +Overrides, -Command)
+
+step(Agent, Spec, T, Overrides, Command) :-
+    percept(Spec, P),
+    situation(T, Overrides, S),
+    checked_tick(Agent, P, S, Command).
+
+%   checked_tick(+Agent, +Percept, +Situation, -Command)
+%
+%   tick/4 with its invariants checked.
+
+checked_tick(Agent, Percept, Situation, Command) :-
+    mission_log(Agent, Log0),
+    call_cleanup(tick(Agent, Percept, Situation, Command0), Det = true),
+    assertion(Det == true),
+    assertion(well_formed_command(Command0)),
+    Command0 = command(_, _, _, _, _, _, Events),
+    findall(M, member(event(M, _), Events), Names),
+    assertion(is_set(Names)),               % a meta-rule fires at most once a tick
+    memberchk(tick(T), Situation),
+    findall(event(T, M, W), member(event(M, W), Events), Logged),
+    mission_log(Agent, Log),
+    assertion(append(Log0, Logged, Log)),
+    Command = Command0.
+
+well_formed_command(command(Action, Advance, KB, Rule, CF, Mode, Events)) :-
+    atom(Action),
+    memberchk(Action, [north, northeast, east, southeast, south, southwest,
+                       west, northwest, stop]),
+    memberchk(Advance, [true, false]),
+    atom(KB),
+    atom(Rule),
+    number(CF),
+    well_formed_mode(Mode),
+    is_list(Events),
+    forall(member(E, Events),
+           ( E = event(Name, What),
+             meta_rule_doc(Name, _),
+             atom(What)
+           )).
+
+well_formed_mode(go).
+well_formed_mode(wait).
+well_formed_mode(escape).
+well_formed_mode(done).
+well_formed_mode(detour(Side, Left)) :-
+    memberchk(Side, [left, right]),
+    integer(Left).
+
+%   Accessors of command(Action, Advance, KB, Rule, CF, Mode, Events).
+
+action(command(A, _, _, _, _, _, _), A).
+advance(command(_, A, _, _, _, _, _), A).
+kb(command(_, _, KB, _, _, _, _), KB).
+rule(command(_, _, _, R, _, _, _), R).
+cf(command(_, _, _, _, CF, _, _), CF).
+mode(command(_, _, _, _, _, M, _), M).
+events(command(_, _, _, _, _, _, E), E).
+event_names(C, Names) :-
+    events(C, Events),
+    findall(N, member(event(N, _), Events), Names).
+
+approx(X, Y) :-
+    abs(X - Y) < 1.0e-6.
+
+%   steps(+Agent, +From, +To, :Spec) runs the ticks From..To; for each T,
+%   call(Spec, T, PerceptSpec, Overrides) gives the tick's input.  The
+%   last Command is returned by steps/5.
+
+:- meta_predicate steps(+, +, +, 3, -).
+
+steps(Agent, From, To, Spec, Command) :-
+    numlist(From, To, Ts),
+    foldl(step_spec(Agent, Spec), Ts, none, Command).
+
+step_spec(Agent, Spec, T, _, Command) :-
+    call(Spec, T, PSpec, Overrides),
+    step(Agent, PSpec, T, Overrides, Command).
+
+%   Inputs for steps/5.
+
+ordinary(_, safe(east), []).
+moving_collision(_, collision(r1, r3, northeast), [closest(moving), approaching(false)]).
+
+%   oscillating(+GoalDirection, +T, -Spec, -Overrides): no progress, the
+%   zone flips between safe and not_safe every tick, the obstacle is to
+%   the north.
+
+oscillating(GD, T, Spec, [progress(false), obstacle(direction, north)]) :-
+    (   T mod 2 =:= 1
+    ->  Spec = safe(GD)
+    ;   Spec = not_safe(r1, r3, GD)
+    ).
+
+mission_goals(Agent, Goals) :-
+    mission_state(Agent, state(_, Goals)).
+
+mission_mode(Agent, Mode) :-
+    mission_state(Agent, state(Mode, _)).
+
+
+                 /*******************************
+                 *        START MISSION         *
+                 *******************************/
+
+:- begin_tests(cognitive_start, [setup(unit_setup), cleanup(unit_cleanup)]).
+
+test(empty_goals, error(domain_error(non_empty_mission, []))) :-
+    start_mission(t1, [], []).
+
+test(goals_not_a_list, error(type_error(list, goal(ball, goto_ball_500000)))) :-
+    start_mission(t1, goal(ball, goto_ball_500000), []).
+
+test(goals_partial_list, error(instantiation_error)) :-
+    start_mission(t1, [goal(ball, goto_ball_500000)|_], []).
+
+test(agent_not_an_atom, error(type_error(atom, 42))) :-
+    one_goal(Goals),
+    start_mission(42, Goals, []).
+
+test(bad_goal,
+     [ forall(member(Bad, [ball, goal(ball), goal(ball, kb, extra), goal(1, kb),
+                           goal(ball, "kb"), goal(ball, f(kb)), goal(_, kb),
+                           goal(ball, _)])),
+       error(domain_error(goal(name, kb), _))
+     ]) :-
+    start_mission(t1, [goal(ball, goto_ball_500000), Bad], []).
+
+test(bad_goal_culprit, error(domain_error(goal(name, kb), goal(1, kb)))) :-
+    start_mission(t1, [goal(ball, goto_ball_500000), goal(1, kb)], []).
+
+test(failed_start_keeps_mission, [cleanup(end_mission(t1))]) :-
+    two_goals(Goals),
+    start_mission(t1, Goals, []),
+    catch(start_mission(t1, [], []), error(domain_error(_, _), _), true),
+    catch(start_mission(t1, [bad], []), error(domain_error(_, _), _), true),
+    mission_state(t1, State),
+    assertion(State == state(go, Goals)).
+
+test(initial_state, [cleanup(end_mission(t1)), true(State-Log == state(go, Goals)-[])]) :-
+    three_goals(Goals),
+    start_mission(t1, Goals, []),
+    mission_state(t1, State),
+    mission_log(t1, Log).
+
+test(restart_forgets, [cleanup(end_mission(t1))]) :-
+    start_escape(t1, []),
+    step(t1, victory, 1, [], _),
+    assertion(mission_mode(t1, done)),
+    two_goals(Goals),
+    start_mission(t1, Goals, []),
+    mission_state(t1, State),
+    mission_log(t1, Log),
+    assertion(State == state(go, Goals)),
+    assertion(Log == []).
+
+test(end_mission_forgets) :-
+    start(t1, []),
+    step(t1, victory, 1, [], _),
+    end_mission(t1),
+    assertion(\+ mission_state(t1, _)),
+    assertion(mission_log(t1, [])).
+
+test(end_mission_unknown_agent) :-
+    end_mission(nobody).
+
+test(meta_rule_docs, true(Names == [goal_reached, escape_done, surrounded, evade,
+                                    give_up_waiting, wait_for_mover, cleared,
+                                    oscillation, detour_done])) :-
+    findall(N, meta_rule_doc(N, _), Names),
+    forall(meta_rule_doc(_, Text), assertion(atom(Text))).
+
+% Defaults of the options, seen through the behaviour they control.
+
+test(default_escape_kb_none, [cleanup(end_mission(t1))]) :-
+    start(t1, []),
+    step(t1, not_safe(r1, r3, northeast), 1, [danger_quadrants(4)], C),
+    assertion(mode(C, go)),
+    assertion(kb(C, goto_ball_500000)),
+    assertion(events(C, [])).
+
+test(default_surround_quadrants_3, [cleanup(end_mission(t1))]) :-
+    start_escape(t1, []),
+    step(t1, not_safe(r1, r3, northeast), 1, [danger_quadrants(2)], C1),
+    assertion(mode(C1, go)),
+    step(t1, not_safe(r1, r3, northeast), 2, [danger_quadrants(3)], C2),
+    assertion(mode(C2, escape)),
+    assertion(event_names(C2, [surrounded])).
+
+test(surround_quadrants_option, [cleanup(end_mission(t1))]) :-
+    start_escape(t1, [surround_quadrants(2)]),
+    step(t1, not_safe(r1, r3, northeast), 1, [danger_quadrants(1)], C1),
+    assertion(mode(C1, go)),
+    step(t1, not_safe(r1, r3, northeast), 2, [danger_quadrants(2)], C2),
+    assertion(mode(C2, escape)).
+
+test(default_stop_patience_15, [cleanup(end_mission(t1))]) :-
+    start_escape(t1, []),
+    steps(t1, 1, 14, moving_collision, C14),
+    assertion(mode(C14, wait)),
+    step(t1, collision(r1, r3, northeast), 15, [closest(moving), approaching(false)], C15),
+    assertion(event_names(C15, [give_up_waiting])),
+    assertion(mode(C15, escape)).
+
+test(default_oscillation_window_24, [cleanup(end_mission(t1))]) :-
+    start(t1, []),
+    steps(t1, 1, 23, oscillating(northeast), C23),
+    assertion(mode(C23, go)),
+    mission_log(t1, Log),
+    assertion(Log == []),
+    step(t1, safe(northeast), 24, [progress(false)], C24),
+    assertion(event_names(C24, [oscillation])),
+    assertion(mode(C24, detour(left, 39))).         % detour_ticks 40, one used
+
+test(default_detour_ticks_40, [cleanup(end_mission(t1))]) :-
+    start(t1, []),
+    steps(t1, 1, 24, oscillating(northeast), C24),
+    assertion(mode(C24, detour(left, 39))),
+    steps(t1, 25, 63, oscillating(northeast), C63),
+    assertion(mode(C63, detour(left, 0))),
+    assertion(events(C63, [])),
+    step(t1, not_safe(r1, r3, northeast), 64, [progress(false)], C64),
+    assertion(event_names(C64, [detour_done])),
+    assertion(mode(C64, go)).
+
+:- end_tests(cognitive_start).
+
+
+                 /*******************************
+                 *         GOAL REACHED         *
+                 *******************************/
+
+:- begin_tests(cognitive_goal_reached,
+               [ setup(unit_setup), cleanup(unit_cleanup) ]).
+
+test(ordinary_tick, [setup(start(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, safe(southwest), 1, [], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
+    assertion(Action-Advance-KB-Rule-Mode-Events ==
+              southwest-false-goto_ball_500000-rule_17-go-[]),
+    assertion(approx(CF, 0.5078)).
+
+test(not_safe_tick, [setup(start(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, not_safe(r1, r3, north), 1, [], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
+    assertion(Action-Advance-KB-Rule-Mode-Events ==
+              east-false-goto_ball_500000-rule_3-go-[]),
+    assertion(approx(CF, 0.7384)).
+
+test(advance, [setup(start_mission(t1, [goal(ball, goto_ball_500000),
+                                        goal(post, goto_ball_500000)], [])),
+               cleanup(end_mission(t1))]) :-
+    step(t1, safe(east), 1, [], _),
+    step(t1, victory, 2, [], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
+    assertion(Action == stop),
+    assertion(Advance == true),
+    assertion(KB-Rule == goto_ball_500000-rule_18),
+    assertion(approx(CF, 1.0)),
+    assertion(Mode == go),
+    assertion(Events = [event(goal_reached, _)]),
+    Events = [event(_, What)],
+    assertion(sub_atom(What, _, _, _, ball)),
+    assertion(sub_atom(What, _, _, _, post)),
+    mission_log(t1, Log),
+    assertion(Log == [event(2, goal_reached, What)]),
+    mission_state(t1, State),
+    assertion(State == state(go, [goal(post, goto_ball_500000)])).
+
+test(advance_uses_next_goal_kb, [cleanup(end_mission(t1))]) :-
+    % the second goal is pursued with its own KB
+    start_mission(t1, [goal(ball, goto_ball_500000), goal(out, escape_500000)], []),
+    step(t1, victory, 1, [], C1),
+    assertion(advance(C1, true)),
+    step(t1, not_safe(r1, r1, north), 2, [], C2),
+    assertion(kb(C2, escape_500000)),
+    assertion(action(C2, west)),
+    assertion(rule(C2, rule_1)).
+
+test(last_goal_done, [setup(start(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, victory, 1, [], C),
+    C = command(Action, Advance, _, _, _, Mode, Events),
+    assertion(Action-Advance-Mode == stop-true-done),
+    assertion(Events = [event(goal_reached, _)]),
+    Events = [event(_, What)],
+    assertion(sub_atom(What, _, _, _, 'mission complete')),
+    assertion(mission_mode(t1, done)).
+
+test(after_done, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, victory, 1, [], _),
+    mission_log(t1, Log1),
+    forall(member(T-Spec-Over,
+                  [ 2-safe(east)-[],
+                    3-victory-[],
+                    4-not_safe(r1, r3, east)-[danger_quadrants(4)],
+                    5-collision(r1, r3, east)-[closest(static)]
+                  ]),
+           ( step(t1, Spec, T, Over, C),
+             assertion(C == command(stop, false, none, none, 0.0, done, []))
+           )),
+    mission_log(t1, Log5),
+    assertion(Log5 == Log1),
+    assertion(mission_mode(t1, done)).
+
+test(mission_state_det_when_done,
+     [ setup(start(t1, [])), cleanup(end_mission(t1))
+     ]) :-
+    step(t1, victory, 1, [], _),
+    findall(S, mission_state(t1, S), States),
+    assertion(States = [state(done, _)]),
+    call_cleanup(mission_state(t1, _), Det = true),
+    assertion(Det == true).
+
+test(three_goals, [cleanup(end_mission(t1))]) :-
+    three_goals(Goals),
+    start_mission(t1, Goals, []),
+    step(t1, safe(east), 1, [], _),
+    step(t1, not_safe(r1, r3, east), 2, [progress(false)], _),
+    step(t1, victory, 3, [], C3),
+    assertion(advance(C3, true)), assertion(mode(C3, go)),
+    assertion(mission_goals(t1, [goal(post, _), goal(home, _)])),
+    step(t1, safe(north), 4, [], C4),
+    assertion(advance(C4, false)), assertion(action(C4, north)),
+    step(t1, victory, 5, [], C5),
+    assertion(advance(C5, true)), assertion(mode(C5, go)),
+    assertion(mission_goals(t1, [goal(home, _)])),
+    step(t1, safe(west), 6, [], _),
+    step(t1, safe(west), 7, [], _),
+    step(t1, victory, 8, [], C8),
+    assertion(advance(C8, true)), assertion(mode(C8, done)),
+    step(t1, victory, 9, [], C9),
+    assertion(C9 == command(stop, false, none, none, 0.0, done, [])),
+    mission_log(t1, Log),
+    assertion(Log = [ event(3, goal_reached, _),
+                      event(5, goal_reached, _),
+                      event(8, goal_reached, _)
+                    ]),
+    Log = [event(_, _, W1), event(_, _, W2), event(_, _, W3)],
+    assertion(sub_atom(W1, _, _, _, 'reached ball')),
+    assertion(sub_atom(W1, _, _, _, 'next goal post')),
+    assertion(sub_atom(W2, _, _, _, 'reached post')),
+    assertion(sub_atom(W2, _, _, _, 'next goal home')),
+    assertion(sub_atom(W3, _, _, _, 'reached home')),
+    assertion(sub_atom(W3, _, _, _, 'mission complete')).
+
+test(goal_reached_while_waiting, [setup(start(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, collision(r1, r3, east), 1, [closest(moving), approaching(false)], C1),
+    assertion(mode(C1, wait)),
+    step(t1, victory, 2, [], C2),
+    assertion(advance(C2, true)),
+    assertion(event_names(C2, [goal_reached])),
+    assertion(mode(C2, done)).
+
+:- end_tests(cognitive_goal_reached).
+
+
+                 /*******************************
+                 *      SURROUNDED / ESCAPE     *
+                 *******************************/
+
+:- begin_tests(cognitive_surrounded, [setup(unit_setup), cleanup(unit_cleanup)]).
+
+test(surrounded, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    % the goal KB would say east (rule_3); the escape KB answers the
+    % escape percept r2/r3 with north (rule_7)
+    step(t1, not_safe(r1, r3, northeast), 1, [danger_quadrants(3)], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
+    assertion(Action-Advance-KB-Rule-Mode == north-false-escape_500000-rule_7-escape),
+    assertion(approx(CF, 0.7703)),
+    assertion(Events == [event(surrounded, 'goto_ball_500000 -> escape_500000')]),
+    mission_log(t1, Log),
+    assertion(Log == [event(1, surrounded, 'goto_ball_500000 -> escape_500000')]).
+
+test(escape_follows_escape_percept, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, not_safe(r1, r3, northeast), 1, [danger_quadrants(3)], _),
+    escape_percept(not_safe(r1, r1, south), E2),
+    step(t1, not_safe(r1, r3, northeast), 2, [danger_quadrants(3), E2], C2),
+    assertion(C2 = command(west, false, escape_500000, rule_1, _, escape, [])),
+    escape_percept(not_safe(r2, r3, south), E3),
+    step(t1, safe(northeast), 3, [danger_quadrants(1), E3], C3),
+    assertion(C3 = command(north, false, escape_500000, rule_7, _, escape, [])).
+
+test(escape_done, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, not_safe(r1, r3, northeast), 1, [danger_quadrants(3)], _),
+    escape_percept(safe(south), Safe),
+    step(t1, safe(northwest), 2, [danger_quadrants(0), Safe], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
+    % back to the goal KB in the same tick: its safe rule, not the
+    % escape KB's success
+    assertion(Action-Advance-KB-Rule-Mode == northwest-false-goto_ball_500000-rule_17-go),
+    assertion(approx(CF, 0.5078)),
+    assertion(Events == [event(escape_done, 'escape_500000 -> goto_ball_500000')]),
+    mission_log(t1, Log),
+    assertion(Log = [event(1, surrounded, _), event(2, escape_done, _)]),
+    assertion(mission_mode(t1, go)).
+
+test(escape_done_then_goal_kb_not_safe, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, not_safe(r1, r3, northeast), 1, [danger_quadrants(3)], _),
+    escape_percept(safe(south), Safe),
+    step(t1, not_safe(r1, r3, northeast), 2, [danger_quadrants(1), Safe], C),
+    assertion(C = command(east, false, goto_ball_500000, rule_3, _, go,
+                          [event(escape_done, _)])).
+
+test(no_escape_kb, [setup(start(t1, [])), cleanup(end_mission(t1))]) :-
+    forall(member(N, [3, 4]),
+           ( step(t1, not_safe(r1, r3, northeast), N, [danger_quadrants(N)], C),
+             assertion(C = command(east, false, goto_ball_500000, rule_3, _, go, []))
+           )),
+    mission_log(t1, Log),
+    assertion(Log == []).
+
+test(escape_kb_none_option, [setup(start(t1, [escape_kb(none)])), cleanup(end_mission(t1))]) :-
+    step(t1, not_safe(r1, r3, northeast), 1, [danger_quadrants(4)], C),
+    assertion(mode(C, go)),
+    assertion(events(C, [])).
+
+test(once_per_tick, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    % escaping, the escape percept is safe but the situation still says
+    % surrounded: escape_done, then surrounded; escape_done may not fire
+    % a second time in this tick, so the robot stays in escape mode
+    step(t1, not_safe(r1, r3, northeast), 1, [danger_quadrants(3)], _),
+    escape_percept(safe(south), Safe),
+    step(t1, not_safe(r1, r3, northeast), 2, [danger_quadrants(3), Safe], C),
+    assertion(event_names(C, [escape_done, surrounded])),
+    assertion(mode(C, escape)),
+    assertion(kb(C, escape_500000)),
+    assertion(action(C, stop)),
+    mission_log(t1, Log),
+    assertion(Log = [event(1, surrounded, _), event(2, escape_done, _),
+                     event(2, surrounded, _)]).
+
+:- end_tests(cognitive_surrounded).
+
+
+                 /*******************************
+                 *            EVADE             *
+                 *******************************/
+
+:- begin_tests(cognitive_evade, [setup(unit_setup), cleanup(unit_cleanup)]).
+
+test(evade_static,
+     [ setup(start_escape(t1, [])), cleanup(end_mission(t1)),
+       forall(member(Approaching, [true, false]))
+     ]) :-
+    step(t1, collision(r1, r3, northeast), 1,
+         [closest(static), approaching(Approaching)], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
+    assertion(Action-Advance-KB-Rule-Mode == north-false-escape_500000-rule_7-escape),
+    assertion(approx(CF, 0.7703)),
+    assertion(Events == [event(evade, 'goto_ball_500000 -> escape_500000')]).
+
+test(evade_approaching, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, collision(r1, r3, northeast), 1, [closest(moving), approaching(true)], C),
+    assertion(C = command(north, false, escape_500000, rule_7, _, escape,
+                          [event(evade, _)])).
+
+test(evade_collision_escape_percept,
+     [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    % the escape percept is itself in the collision band: the escape
+    % KB's not_safe rule for that state answers, not its collision rule
+    escape_percept(collision(r2, r3, south), E1),
+    step(t1, collision(r1, r3, northeast), 1, [closest(static), E1], C1),
+    assertion(C1 = command(north, false, escape_500000, rule_7, _, escape, [_])),
+    escape_percept(collision(r1, r1, south), E2),
+    step(t1, collision(r1, r3, northeast), 2, [closest(static), E2], C2),
+    C2 = command(Action, _, KB, Rule, CF, Mode, Events),
+    assertion(Action-KB-Rule-Mode-Events == west-escape_500000-rule_1-escape-[]),
+    assertion(approx(CF, 0.6544)).
+
+test(evade_then_escape_done, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, collision(r1, r3, northeast), 1, [closest(static)], C1),
+    assertion(mode(C1, escape)),
+    escape_percept(safe(south), Safe),
+    step(t1, safe(east), 2, [Safe], C2),
+    assertion(C2 = command(east, false, goto_ball_500000, rule_17, _, go,
+                           [event(escape_done, _)])).
+
+test(no_escape_kb_waits, [setup(start(t1, [])), cleanup(end_mission(t1))]) :-
+    % without an escape KB, the obstacle that evade would escape is waited for
+    step(t1, collision(r1, r3, northeast), 1, [closest(static), approaching(true)], C),
+    assertion(C = command(stop, false, goto_ball_500000, rule_19, _, wait,
+                          [event(wait_for_mover, _)])).
+
+test(no_evade_out_of_collision, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, not_safe(r1, r3, northeast), 1, [closest(static), approaching(true)], C),
+    assertion(C = command(east, false, goto_ball_500000, rule_3, _, go, [])).
+
+:- end_tests(cognitive_evade).
+
+
+                 /*******************************
+                 *            WAITING           *
+                 *******************************/
+
+:- begin_tests(cognitive_wait, [setup(unit_setup), cleanup(unit_cleanup)]).
+
+test(wait_for_mover, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, collision(r1, r3, northeast), 1, [closest(moving), approaching(false)], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
+    assertion(Action-Advance-KB-Rule-Mode == stop-false-goto_ball_500000-rule_19-wait),
+    assertion(approx(CF, 1.0)),
+    assertion(Events == [event(wait_for_mover, 'goto_ball_500000 -> wait')]).
+
+test(keep_waiting, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    steps(t1, 1, 5, moving_collision, C),
+    assertion(C = command(stop, false, goto_ball_500000, rule_19, _, wait, [])),
+    mission_log(t1, Log),
+    assertion(Log = [event(1, wait_for_mover, _)]).
+
+test(cleared,
+     [ setup(start_escape(t1, [])), cleanup(end_mission(t1)),
+       forall(member(Spec-Action-Rule, [ safe(southeast)-southeast-rule_17,
+                                         not_safe(r1, r3, north)-east-rule_3 ]))
+     ]) :-
+    steps(t1, 1, 3, moving_collision, _),
+    step(t1, Spec, 4, [closest(moving), approaching(false)], C),
+    C = command(A, Advance, KB, R, _, Mode, Events),
+    assertion(A-Advance-KB-R-Mode == Action-false-goto_ball_500000-Rule-go),
+    assertion(Events == [event(cleared, 'wait -> goto_ball_500000')]).
+
+test(give_up_waiting, [setup(start_escape(t1, [stop_patience(3)])), cleanup(end_mission(t1))]) :-
+    steps(t1, 1, 2, moving_collision, C2),
+    assertion(mode(C2, wait)),
+    step(t1, collision(r1, r3, northeast), 3, [closest(moving), approaching(false)], C3),
+    C3 = command(Action, _, KB, Rule, _, Mode, Events),
+    % the escape KB answers the escape percept (r2/r3: north)
+    assertion(Action-KB-Rule-Mode == north-escape_500000-rule_7-escape),
+    assertion(Events == [event(give_up_waiting, 'goto_ball_500000 -> escape_500000')]),
+    mission_log(t1, Log),
+    assertion(Log = [event(1, wait_for_mover, _), event(3, give_up_waiting, _)]).
+
+test(patience_counts_consecutive_collision_ticks,
+     [setup(start_escape(t1, [stop_patience(3)])), cleanup(end_mission(t1))]) :-
+    steps(t1, 1, 2, moving_collision, _),
+    step(t1, safe(east), 3, [], C3),                % cleared: the count restarts
+    assertion(event_names(C3, [cleared])),
+    steps(t1, 4, 5, moving_collision, C5),
+    assertion(mode(C5, wait)),
+    step(t1, collision(r1, r3, northeast), 6, [closest(moving), approaching(false)], C6),
+    assertion(event_names(C6, [give_up_waiting])).
+
+test(no_escape_kb_waits_on, [setup(start(t1, [stop_patience(3)])), cleanup(end_mission(t1))]) :-
+    steps(t1, 1, 20, moving_collision, C),
+    assertion(C = command(stop, false, goto_ball_500000, rule_19, _, wait, [])),
+    mission_log(t1, Log),
+    assertion(Log = [event(1, wait_for_mover, _)]).
+
+test(waiting_mover_turns_towards_us, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    steps(t1, 1, 2, moving_collision, _),
+    step(t1, collision(r1, r3, northeast), 3, [closest(moving), approaching(true)], C),
+    assertion(C = command(north, false, escape_500000, rule_7, _, escape,
+                          [event(evade, _)])).
+
+:- end_tests(cognitive_wait).
+
+
+                 /*******************************
+                 *       OSCILLATION, DETOUR    *
+                 *******************************/
+
+:- begin_tests(cognitive_detour, [setup(unit_setup), cleanup(unit_cleanup)]).
+
+detour_options([oscillation_window(4), detour_ticks(3)]).
+
+start_detour(Agent) :-
+    detour_options(Options),
+    start(Agent, Options).
+
+%   oscillate(+Agent, +GD, -Command): ticks 1-4 oscillate, with the goal
+%   in direction GD and the obstacle to the north.
+
+oscillate(Agent, GD, C4) :-
+    steps(Agent, 1, 4, oscillating(GD), C4).
+
+test(oscillation_left, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % goal northeast, obstacle north: going east (obstacle on the left,
+    % clockwise 90 degrees) is closer to the goal than going west
+    steps(t1, 1, 3, oscillating(northeast), C3),
+    assertion(C3 = command(_, false, goto_ball_500000, rule_17, _, go, [])),
+    step(t1, not_safe(r1, r3, northeast), 4, [progress(false), obstacle(direction, north)], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
+    assertion(Action-Advance-KB-Rule-Mode == east-false-goto_ball_500000-detour-detour(left, 2)),
+    assertion(approx(CF, 0.7384)),                  % the goal KB's decision (rule_3)
+    assertion(Events == [event(oscillation, 'goto_ball_500000 -> detour(left)')]).
+
+test(oscillation_right, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % goal northwest, obstacle north: counter-clockwise, west
+    oscillate(t1, northwest, C),
+    assertion(C = command(west, false, goto_ball_500000, detour, _, detour(right, 2),
+                          [event(oscillation, 'goto_ball_500000 -> detour(right)')])).
+
+test(oscillation_sides,
+     [ setup(start_detour(t1)), cleanup(end_mission(t1)),
+       forall(member(OD-GD-Side-Action,
+                     [ east-south-left-south,        % tangents south (gap 0), north (gap 4)
+                       east-north-right-north,
+                       south-west-left-west,
+                       south-east-right-east,
+                       west-southwest-right-south,   % north is 3 away, south 1
+                       north-south-left-east         % east and west 2 away: a tie, left
+                     ]))
+     ]) :-
+    numlist(1, 4, Ts),
+    foldl([T, _, C]>>( (   T mod 2 =:= 1
+                       ->  Spec = safe(GD)
+                       ;   Spec = not_safe(r1, r3, GD)
+                       ),
+                       step(t1, Spec, T, [progress(false), obstacle(direction, OD)], C)
+                     ),
+          Ts, none, C4),
+    assertion(mode(C4, detour(Side, 2))),
+    assertion(action(C4, Action)).
+
+test(no_oscillation_without_flips, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % no progress, but the zone never changes
+    numlist(1, 8, Ts),
+    forall(member(T, Ts),
+           ( step(t1, not_safe(r1, r3, northeast), T, [progress(false)], C),
+             assertion(mode(C, go))
+           )).
+
+test(no_oscillation_one_flip, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    forall(member(T-Spec, [1-safe(northeast), 2-safe(northeast),
+                           3-not_safe(r1, r3, northeast), 4-not_safe(r1, r3, northeast),
+                           5-not_safe(r1, r3, northeast)]),
+           ( step(t1, Spec, T, [progress(false)], C),
+             assertion(mode(C, go))
+           )).
+
+test(no_oscillation_with_progress, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    forall(between(1, 8, T),
+           ( oscillating(northeast, T, Spec, _),
+             step(t1, Spec, T, [progress(true)], C),
+             assertion(mode(C, go))
+           )).
+
+test(progress_restarts_the_window, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    steps(t1, 1, 3, oscillating(northeast), _),
+    step(t1, not_safe(r1, r3, northeast), 4, [progress(true)], C4),
+    assertion(mode(C4, go)),
+    steps(t1, 5, 7, oscillating(northeast), C7),
+    assertion(mode(C7, go)),
+    step(t1, not_safe(r1, r3, northeast), 8, [progress(false)], C8),
+    assertion(event_names(C8, [oscillation])).
+
+test(flips_through_collision, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % the collision zone counts for the flips too
+    forall(member(T-Spec, [1-not_safe(r1, r3, northeast), 2-not_safe(r1, r3, northeast),
+                           3-collision(r1, r3, northeast)]),
+           step(t1, Spec, T, [progress(false), closest(moving), approaching(false)], _)),
+    step(t1, not_safe(r1, r3, northeast), 4, [progress(false)], C4),
+    % waiting was cleared (not collision any more), then the oscillation
+    assertion(event_names(C4, [cleared, oscillation])),
+    assertion(mode(C4, detour(left, 2))).
+
+test(detour_follows_obstacle, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    oscillate(t1, northeast, _),
+    % the obstacle is now to the west: keeping it on the left is north
+    step(t1, not_safe(r1, r3, northeast), 5, [progress(false), obstacle(direction, west)], C5),
+    assertion(C5 = command(north, false, goto_ball_500000, detour, _, detour(left, 1), [])),
+    step(t1, not_safe(r1, r3, northeast), 6,
+         [progress(false), obstacle(direction, northwest)], C6),
+    assertion(C6 = command(northeast, false, goto_ball_500000, detour, _, detour(left, 0), [])).
+
+test(detour_done_progress, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    oscillate(t1, northeast, _),
+    step(t1, not_safe(r1, r3, northeast), 5, [progress(true)], C),
+    C = command(Action, Advance, KB, Rule, _, Mode, Events),
+    assertion(Action-Advance-KB-Rule-Mode == east-false-goto_ball_500000-rule_3-go),
+    assertion(Events == [event(detour_done, 'detour(left) -> goto_ball_500000')]),
+    mission_log(t1, Log),
+    assertion(Log = [event(4, oscillation, _), event(5, detour_done, _)]).
+
+test(detour_done_clear_path,
+     [ setup(start_detour(t1)), cleanup(end_mission(t1)),
+       forall(member(OD, [southwest, south, west]))      % 180, 135, 135 degrees from northeast
+     ]) :-
+    oscillate(t1, northeast, _),
+    step(t1, safe(northeast), 5, [progress(false), obstacle(direction, OD)], C),
+    assertion(C = command(northeast, false, goto_ball_500000, rule_17, _, go,
+                          [event(detour_done, 'detour(left) -> goto_ball_500000')])).
+
+test(detour_path_not_clear,
+     [ setup(start_detour(t1)), cleanup(end_mission(t1)),
+       forall(member(Spec-OD-Action,
+                     [ safe(northeast)-east-south,                % 45 degrees
+                       safe(northeast)-southeast-southwest,       % 90 degrees
+                       not_safe(r1, r3, northeast)-southwest-northwest  % behind, but not safe
+                     ]))
+     ]) :-
+    oscillate(t1, northeast, _),
+    step(t1, Spec, 5, [progress(false), obstacle(direction, OD)], C),
+    assertion(C = command(Action, false, goto_ball_500000, detour, _, detour(left, 1), [])).
+
+test(detour_collision, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % a collision during a detour is left to the collision meta-rules
+    oscillate(t1, northeast, _),
+    step(t1, collision(r1, r3, northeast), 5,
+         [progress(false), closest(moving), approaching(false)], C),
+    assertion(C = command(stop, false, goto_ball_500000, rule_19, _, wait,
+                          [event(wait_for_mover, _)])).
+
+test(detour_used_up_other_side, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    oscillate(t1, northeast, C4),
+    assertion(mode(C4, detour(left, 2))),
+    steps(t1, 5, 6, oscillating(northeast), C6),
+    assertion(mode(C6, detour(left, 0))),
+    step(t1, safe(northeast), 7, [progress(false)], C7),
+    assertion(C7 = command(northeast, false, goto_ball_500000, rule_17, _, go,
+                           [event(detour_done, 'detour(left) -> goto_ball_500000')])),
+    % the watch for oscillation starts afresh
+    steps(t1, 8, 10, oscillating(northeast), C10),
+    assertion(mode(C10, go)),
+    step(t1, safe(northeast), 11, [progress(false)], C11),
+    % left failed for this goal: right now, although left is preferred
+    assertion(C11 = command(west, false, goto_ball_500000, detour, _, detour(right, 2),
+                            [event(oscillation, 'goto_ball_500000 -> detour(right)')])).
+
+test(failed_side_forgotten_for_next_goal, [cleanup(end_mission(t1))]) :-
+    detour_options(Options),
+    two_goals(Goals),
+    start_mission(t1, Goals, Options),
+    oscillate(t1, northeast, _),
+    steps(t1, 5, 7, oscillating(northeast), C7),
+    assertion(event_names(C7, [detour_done])),
+    step(t1, victory, 8, [], C8),
+    assertion(advance(C8, true)),
+    steps(t1, 9, 12, oscillating(northeast), C12),
+    assertion(mode(C12, detour(left, 2))).
+
+test(detour_counters_restart, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % after detour_done the window is counted afresh, even without progress
+    oscillate(t1, northeast, _),
+    step(t1, safe(northeast), 5, [progress(false), obstacle(direction, south)], C5),
+    assertion(event_names(C5, [detour_done])),
+    steps(t1, 6, 8, oscillating(northeast), C8),
+    assertion(mode(C8, go)),
+    step(t1, not_safe(r1, r3, northeast), 9, [progress(false)], C9),
+    assertion(event_names(C9, [oscillation])).
+
+:- end_tests(cognitive_detour).
+
+
+                 /*******************************
+                 *          INVARIANTS          *
+                 *******************************/
+
+:- begin_tests(cognitive_invariants, [setup(unit_setup), cleanup(unit_cleanup)]).
+
+test(events_logged, [setup(start_escape(t1, [stop_patience(2)])), cleanup(end_mission(t1))]) :-
+    % a run through every meta-rule; collect the events of the commands
+    Script = [ 1-safe(east)-[],
+               2-collision(r1, r3, east)-[closest(moving)],            % wait_for_mover
+               3-safe(east)-[],                                        % cleared
+               4-collision(r1, r3, east)-[closest(moving)],            % wait_for_mover
+               5-collision(r1, r3, east)-[closest(moving)],            % give_up_waiting
+               6-safe(east)-[Safe],                                    % escape_done
+               7-not_safe(r1, r3, east)-[danger_quadrants(3)],         % surrounded
+               8-safe(east)-[Safe],                                    % escape_done
+               9-collision(r1, r3, east)-[closest(static)],            % evade
+               10-safe(east)-[Safe],                                   % escape_done
+               11-victory-[]                                           % goal_reached
+             ],
+    escape_percept(safe(south), Safe),
+    foldl([T-Spec-Over, E0, E]>>( step(t1, Spec, T, Over, C),
+                                  events(C, Es),
+                                  findall(event(T, M, W), member(event(M, W), Es), New),
+                                  append(E0, New, E)
+                                ),
+          Script, [], Events),
+    mission_log(t1, Log),
+    assertion(Log == Events),
+    findall(T-M, member(event(T, M, _), Log), TMs),
+    assertion(TMs == [2-wait_for_mover, 3-cleared, 4-wait_for_mover, 5-give_up_waiting,
+                      6-escape_done, 7-surrounded, 8-escape_done, 9-evade,
+                      10-escape_done, 11-goal_reached]).
+
+test(tick_det, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    percept(safe(east), P),
+    situation(1, [], S),
+    call_cleanup(tick(t1, P, S, _), Det = true),
+    assertion(Det == true),
+    percept(victory, P2),
+    situation(2, [], S2),
+    call_cleanup(tick(t1, P2, S2, _), Det2 = true),
+    assertion(Det2 == true),
+    situation(3, [], S3),
+    call_cleanup(tick(t1, P2, S3, _), Det3 = true),          % done
+    assertion(Det3 == true).
+
+test(tick_steadfast, [setup(start(t1, [])), cleanup(end_mission(t1)), fail]) :-
+    % a wrong guess of the command fails, it does not drive the decision
+    percept(safe(east), P),
+    situation(1, [], S),
+    tick(t1, P, S, command(west, _, _, _, _, _, _)).
+
+test(tick_percept_not_a_list, [setup(start(t1, [])), cleanup(end_mission(t1)),
+                               error(type_error(list, foo))]) :-
+    situation(1, [], S),
+    tick(t1, foo, S, _).
+
+test(tick_situation_not_a_list, [setup(start(t1, [])), cleanup(end_mission(t1)),
+                                 error(type_error(list, foo))]) :-
+    percept(safe(east), P),
+    tick(t1, P, foo, _).
+
+test(minimal_situation, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    % only tick(T): no meta-rule that needs the rest can fire
+    forall(member(T-Spec, [1-safe(east), 2-not_safe(r1, r3, east), 3-safe(north)]),
+           ( percept(Spec, P),
+             checked_tick(t1, P, [tick(T)], C),
+             assertion(mode(C, go))
+           )),
+    percept(collision(r1, r3, east), PC),
+    checked_tick(t1, PC, [tick(4)], C4),
+    assertion(C4 = command(stop, false, goto_ball_500000, rule_19, _, wait, [_])).
+
+test(no_rule_for_percept, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    % no rule of the goal KB matches a not_safe percept without quadrants
+    checked_tick(t1, [robot(zone, not_safe), target(direction, east)], [tick(1)], C),
+    assertion(action(C, stop)),
+    assertion(rule(C, no_rule)),
+    assertion(kb(C, goto_ball_500000)).
+
+%   A long random run: ticks of every kind in random order; checked_tick
+%   checks the invariants of each tick.
+
+random_tick_input(T, P, S) :-
+    random_member(Spec, [ safe(D), safe(D), not_safe(TQ, OQ, D), not_safe(TQ, OQ, D),
+                          collision(TQ, OQ, D), victory
+                        ]),
+    compass(Cs),
+    random_member(D, Cs),
+    random_member(TQ, [r1, r2, r3, r4]),
+    random_member(OQ, [r1, r2, r3, r4]),
+    percept(Spec, P),
+    random_member(ESpec, [safe(D), not_safe(TQ, OQ, D), not_safe(OQ, TQ, D),
+                          collision(TQ, OQ, D)]),
+    percept(ESpec, EP),
+    random_between(0, 4, DQ),
+    random_member(Closest, [moving, static]),
+    random_member(Approaching, [true, false]),
+    random_member(Progress, [true, false, false, false]),
+    random_member(OD, Cs),
+    S0 = [ tick(T), danger_quadrants(DQ), closest(Closest), approaching(Approaching),
+           progress(Progress), obstacle(direction, OD), escape(EP)
+         ],
+    random_permutation(S0, S).
+
+compass([north, northeast, east, southeast, south, southwest, west, northwest]).
+
+random_run(Agent, Options, Ticks) :-
+    forall(between(1, Ticks, T),
+           ( (   mission_mode(Agent, done)
+             ->  three_goals(Goals),
+                 start_mission(Agent, Goals, Options)
+             ;   true
+             ),
+             random_tick_input(T, P, S),
+             checked_tick(Agent, P, S, C),
+             mission_state(Agent, state(Mode, _)),
+             assertion(mode(C, Mode))
+           )).
+
+test(random_run_escape, [cleanup(end_mission(t1))]) :-
+    set_random(seed(20240917)),
+    three_goals(Goals),
+    Options = [escape_kb(escape_500000), stop_patience(3), oscillation_window(5),
+               detour_ticks(4)],
+    start_mission(t1, Goals, Options),
+    random_run(t1, Options, 3000).
+
+test(random_run_no_escape, [cleanup(end_mission(t1))]) :-
+    set_random(seed(7)),
+    three_goals(Goals),
+    Options = [stop_patience(2), oscillation_window(3), detour_ticks(2)],
+    start_mission(t1, Goals, Options),
+    random_run(t1, Options, 3000).
+
+test(percept_without_zone_changes_nothing,
+     [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, collision(r1, r3, east), 1, [closest(moving)], _),
+    mission_state(t1, State0),
+    mission_log(t1, Log0),
+    situation(2, [closest(static)], S),
+    catch(ignore(tick(t1, [target(direction, east)], S, _)), _, true),
+    mission_state(t1, State),
+    mission_log(t1, Log),
+    assertion(State == State0),
+    assertion(Log == Log0).
+
+test(situation_without_tick_changes_nothing,
+     [ setup(start_escape(t1, [])), cleanup(end_mission(t1))
+     ]) :-
+    % a tick that cannot be completed must not change the mission
+    mission_state(t1, State0),
+    percept(collision(r1, r3, east), P),
+    catch(ignore(tick(t1, P, [closest(moving), approaching(false)], _)), _, true),
+    mission_state(t1, State),
+    mission_log(t1, Log),
+    assertion(State == State0),
+    assertion(Log == []).
+
+test(unknown_agent_no_state) :-
+    % a tick for an agent without a mission must not leave state behind
+    percept(safe(east), P),
+    situation(1, [], S),
+    catch(ignore(tick(nobody, P, S, _)), _, true),
+    assertion(\+ mission_state(nobody, _)),
+    assertion(mission_log(nobody, [])).
+
+:- end_tests(cognitive_invariants).
+
+
+                 /*******************************
+                 *          TWO AGENTS          *
+                 *******************************/
+
+:- begin_tests(cognitive_agents, [setup(unit_setup), cleanup(unit_cleanup)]).
+
+test(separate_missions, [cleanup((end_mission(a1), end_mission(a2)))]) :-
+    start_escape(a1, []),
+    two_goals(Goals2),
+    start_mission(a2, Goals2, []),
+    step(a1, not_safe(r1, r3, northeast), 1, [danger_quadrants(3)], C1),
+    assertion(mode(C1, escape)),
+    step(a2, not_safe(r1, r3, northeast), 1, [danger_quadrants(3)], C2),
+    % a2 has no escape KB: not surrounded
+    assertion(C2 = command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(a2, victory, 2, [], C3),
+    assertion(advance(C3, true)),
+    assertion(mission_state(a2, state(go, [goal(post, goto_ball_500000)]))),
+    assertion(mission_state(a1, state(escape, [goal(ball, goto_ball_500000)]))),
+    escape_percept(not_safe(r1, r1, south), E),
+    step(a1, not_safe(r1, r3, northeast), 2, [danger_quadrants(3), E], C4),
+    assertion(C4 = command(west, false, escape_500000, rule_1, _, escape, [])),
+    mission_log(a1, L1),
+    mission_log(a2, L2),
+    assertion(L1 = [event(1, surrounded, _)]),
+    assertion(L2 = [event(2, goal_reached, _)]),
+    end_mission(a1),
+    assertion(\+ mission_state(a1, _)),
+    assertion(mission_state(a2, state(go, _))),
+    assertion(mission_log(a2, L2)).
+
+test(separate_counters, [cleanup((end_mission(a1), end_mission(a2)))]) :-
+    start_escape(a1, [stop_patience(3)]),
+    start_escape(a2, [stop_patience(3)]),
+    Moving = [closest(moving), approaching(false)],
+    step(a1, collision(r1, r3, east), 1, Moving, _),
+    step(a1, collision(r1, r3, east), 2, Moving, _),
+    step(a2, safe(east), 1, [], _),
+    step(a2, collision(r1, r3, east), 2, Moving, _),
+    step(a1, collision(r1, r3, east), 3, Moving, A3),
+    step(a2, collision(r1, r3, east), 3, Moving, B3),
+    assertion(event_names(A3, [give_up_waiting])),
+    assertion(mode(A3, escape)),
+    assertion(mode(B3, wait)),
+    assertion(events(B3, [])),
+    step(a2, collision(r1, r3, east), 4, Moving, B4),
+    assertion(event_names(B4, [give_up_waiting])).
+
+test(separate_detours, [cleanup((end_mission(a1), end_mission(a2)))]) :-
+    start(a1, [oscillation_window(4), detour_ticks(3)]),
+    start(a2, [oscillation_window(4), detour_ticks(3)]),
+    forall(between(1, 4, T),
+           ( oscillating(northeast, T, SpecA, OverA),
+             step(a1, SpecA, T, OverA, _),
+             oscillating(northwest, T, SpecB, _),
+             step(a2, SpecB, T, [progress(true)], _)
+           )),
+    assertion(mission_mode(a1, detour(left, 2))),
+    assertion(mission_mode(a2, go)),
+    forall(between(5, 8, T),
+           ( oscillating(northwest, T, SpecB, OverB),
+             step(a2, SpecB, T, OverB, _)
+           )),
+    assertion(mission_mode(a2, detour(right, 2))),
+    assertion(mission_mode(a1, detour(left, 2))).
+
+:- end_tests(cognitive_agents).

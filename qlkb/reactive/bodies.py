@@ -1,0 +1,49 @@
+"""The bodies that execute the compass behaviours: the reactive level's actuators.
+
+A body turns a behaviour (one of the 8 compass moves, or STOP to hold still) into motion over one
+time step. The KB never changes with the body: the same 8 behaviours, the same rules. The paper
+ran its KB on an omnidirectional AxeBot and, unchanged, on a NAO humanoid with a ZMP walking
+controller.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+
+from qlkb.params import Params
+from qlkb.reactive.world import Scenario, move_robot
+
+STOP = -1  # hold still (also in qlkb.reactive.simulator)
+
+
+class Body(Protocol):
+    """A robot body: where it is, and how it executes a behaviour for one time step."""
+
+    name: str
+
+    def reset(self, scenario: Scenario, params: Params) -> np.ndarray:
+        """Place the body at the scenario's start; return its position (x, y)."""
+        ...
+
+    def execute(self, action: int, dt: float) -> np.ndarray:
+        """Execute ``action`` (a compass index or STOP) for ``dt`` seconds; return the new position."""
+        ...
+
+
+class OmniBody:
+    """The omnidirectional robot of the paper (AxeBot, F180): one compass move of speed · dt a tick."""
+
+    name = "omni"
+
+    def reset(self, scenario: Scenario, params: Params) -> np.ndarray:
+        self.params, self.scenario = params, scenario
+        self.position = np.array(scenario.robot, dtype=np.float64)
+        return self.position
+
+    def execute(self, action: int, dt: float) -> np.ndarray:
+        if action != STOP:
+            self.position = move_robot(self.position, action, self.params, self.scenario.field_length,
+                                       self.scenario.field_width)
+        return self.position
