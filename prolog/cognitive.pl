@@ -294,8 +294,10 @@ meta_rule_doc(cleared,
               'waiting and the KB no longer says stop: go on').
 meta_rule_doc(oscillation,
               'no progress for oscillation_window ticks while changing zone (safe, not-safe, collision): detour').
+meta_rule_doc(stuck,
+              'no progress for three oscillation windows, whatever the zones: detour').
 meta_rule_doc(detour_done,
-              'in a detour and closer to the goal than ever, or safe with the obstacle behind, or the detour is used up: go on').
+              'in a detour and the obstacle is no longer between the robot and its goal, or the detour is used up: go on').
 
 %   meta_rule(?Name, +Agent, +Percept, +Situation, +Mode, +Decision, -NewMode, -Effect)
 %
@@ -347,11 +349,17 @@ meta_rule(oscillation, Agent, Percept, Situation, go, decision(_, KB, _, _), det
     memberchk(obstacle(direction, OD), Situation),
     memberchk(target(direction, GD), Percept),
     detour_side(Agent, OD, GD, Side).
+meta_rule(stuck, Agent, Percept, Situation, go, decision(_, KB, _, _), detour(Side, Ticks),
+          switch(KB, detour(Side))) :-
+    setting(Agent, oscillation_window, W),
+    counter(Agent, flat_ticks, F), F >= 3 * W,
+    setting(Agent, detour_ticks, Ticks),
+    memberchk(obstacle(direction, OD), Situation),
+    memberchk(target(direction, GD), Percept),
+    detour_side(Agent, OD, GD, Side).
 meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_, KB, _, _), go,
           detour_end(Side, KB)) :-
-    (   memberchk(progress(true), Situation)
-    ->  true
-    ;   path_clear(Percept, Situation)
+    (   path_clear(Percept, Situation)
     ->  true
     ;   Left =< 0,
         assertz(counter(Agent, failed_side, Side))
@@ -359,15 +367,21 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
 
 %   path_clear(+Percept, +Situation)
 %
-%   Safe, and the closest obstacle is at least 135 degrees away from the
-%   goal's direction: it no longer stands between the robot and its goal.
+%   The closest obstacle no longer stands between the robot and its
+%   goal: it is at least 135 degrees away from the goal's direction, or
+%   at least 90 degrees away and the robot is in the safe zone.
 
 path_clear(Percept, Situation) :-
-    memberchk(robot(zone, safe), Percept),
+    memberchk(robot(zone, Z), Percept),
+    Z \== collision,
     memberchk(target(direction, GD), Percept),
     memberchk(obstacle(direction, OD), Situation),
     compass_gap(GD, OD, Gap),
-    Gap >= 3.
+    (   Gap >= 3
+    ->  true
+    ;   Z == safe,
+        Gap >= 2
+    ).
 
 %   detour_side(+Agent, +ObstacleDirection, +GoalDirection, -Side)
 %
