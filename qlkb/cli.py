@@ -235,10 +235,14 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--plot", type=click.Path(dir_okay=False), help="write the field and path (Figure 4) here")
 @click.option("--timeline", type=click.Path(dir_okay=False), help="write x(t), y(t) (Figure 7) here")
 @click.option("--json", "as_json", is_flag=True, help="print the outcome as JSON")
+@click.option("--remote", help="HOST:PORT of a `qlkb serve` that decides (the simulator is then its client)")
+@click.option("--watchdog-ticks", type=click.IntRange(0, 1000), default=2, show_default=True,
+              help="with --remote: ticks the last decision is kept without a new one; then the robot holds")
 @_sim_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
              obstacles: int, dynamic: int, seed: int, mission: str | None, plot: str | None,
-             timeline: str | None, as_json: bool, **values: Any) -> None:
+             timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int,
+             **values: Any) -> None:
     """Run one episode and print its outcome, the rules fired and the cognitive switches."""
     import json
 
@@ -276,9 +280,15 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         except ScenarioError as err:
             raise click.ClickException(str(err)) from None
         goal_kbs = {i: g.kb for i, g in enumerate(the_mission.goals) if g.kb}
-    driver = _controller(controller, kb, escape, qtable)
-    if goal_kbs and controller == "agent":
-        driver.goal_kbs = {i: _load(path) for i, path in goal_kbs.items()}
+    if remote:
+        from qlkb.remote.client import RemoteController
+
+        host, port = _address(remote)
+        driver = RemoteController(host, port, name=f"remote:{remote}", watchdog_ticks=watchdog_ticks)
+    else:
+        driver = _controller(controller, kb, escape, qtable)
+        if goal_kbs and controller == "agent":
+            driver.goal_kbs = {i: _load(path) for i, path in goal_kbs.items()}
     episode = run_episode(world, driver, params, sim)
     if plot or timeline:
         from qlkb.experiments.figures import plot_field, plot_timeline
@@ -288,6 +298,12 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         if timeline:
             plot_timeline(episode, params, timeline)
     summary = episode.summary()
+    if remote:
+        trips = sorted(driver.round_trips)
+        summary["remote"] = {"faults": len(driver.faults_at), "fault_ticks": driver.faults_at[:100],
+                             "ignored_replies": driver.ignored, "errors": driver.errors[:10],
+                             "rtt_p50_ms": round(1000 * trips[len(trips) // 2], 3) if trips else None}
+        driver.close()
     if as_json:
         click.echo(json.dumps(summary, indent=2, sort_keys=True))
     else:
@@ -383,6 +399,66 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
 
         plot_success(rows, plot)
         click.echo(f"wrote {plot}")
+
+
+def _mission_goals(kb: str, escape_kb: str | None, mission: str | None) -> Any:
+    """The server's mission: goal names and KBs, from --mission or the one goal of --kb."""
+    from qlkb.remote.server import MissionGoals
+    from qlkb.reactive.scenario_file import ScenarioError, load_mission
+
+    if mission:
+        try:
+            m = load_mission(mission)
+        except ScenarioError as err:
+            raise click.ClickException(str(err)) from None
+        names = tuple(g.name for g in m.goals)
+        kbs = tuple(_load(g.kb or kb) for g in m.goals)
+        escape_kb = m.escape_kb or escape_kb
+    else:
+        names, kbs = ("ball",), (_load(kb),)
+    return MissionGoals(names, kbs, _load(escape_kb) if escape_kb else None)
+
+
+def _address(text: str) -> tuple[str, int]:
+    host, _, port = text.rpartition(":")
+    host = host.strip("[]")
+    if not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise click.BadParameter(f"{text!r}: give HOST:PORT, e.g. 127.0.0.1:5800", param_hint="--remote")
+    return host, int(port)
+
+
+@main.command()
+@click.option("--kb", required=True, type=click.Path(dir_okay=False), help="the goal's KB")
+@click.option("--escape-kb", default=str(SHIPPED_ESCAPE_KB), show_default="kbs/escape_500000.pl",
+              help="the cognitive level's escape KB ('none' for no escape)")
+@click.option("--mission", type=click.Path(dir_okay=False), help="mission JSON file: goal names and KBs")
+@click.option("--host", default="127.0.0.1", show_default=True, help="address to listen on (loopback by default)")
+@click.option("--port", type=click.IntRange(0, 65535), default=5800, show_default=True, help="UDP port (0: any free one)")
+@_sim_options
+def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, **values: Any) -> None:
+    """Serve the instinctive and cognitive levels over UDP (docs/protocol.md)."""
+    from qlkb.remote.server import DecisionServer, serve as run_server
+
+    sim = _sim(values)
+    goals = _mission_goals(kb, None if escape_kb in ("", "none") else escape_kb, mission)
+    server = DecisionServer(goals, Params.from_meta(goals.kbs[0].meta), sim)
+
+    def ready(address: tuple[str, int]) -> None:
+        click.echo(f"serving {', '.join(k.name for k in goals.kbs)} on udp://{address[0]}:{address[1]}")
+        sys.stdout.flush()
+
+    import signal
+
+    stopping = []
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, lambda *_: stopping.append(True))
+    try:
+        run_server(server, host, port, ready=ready, should_stop=lambda: bool(stopping))
+    except OSError as err:
+        raise click.ClickException(f"cannot serve on {host}:{port}: {err.strerror or err}") from None
+    finally:
+        if server.stats:
+            click.echo("stats: " + ", ".join(f"{k} {v}" for k, v in sorted(server.stats.items())), err=True)
 
 
 def _load(kb: str) -> Any:

@@ -42,6 +42,8 @@ from qlkb.reactive.world import Scenario
 
 #: The heading (rad, 0 = east, counter-clockwise) of each compass move, indexed like ACTIONS.
 ACTION_HEADINGS = np.arctan2(ACTION_VECTORS[:, 1], ACTION_VECTORS[:, 0])
+#: Differences this small (rad, m/s) count as none: a ramp or a turn lands exactly on its target.
+_SNAP = 1e-12
 
 
 @dataclass(frozen=True)
@@ -75,14 +77,17 @@ def wrap_angle(a: float) -> float:
 def turn_towards(heading: float, target: float, max_turn: float) -> float:
     """The heading after turning from ``heading`` towards ``target`` the shortest way, by at most ``max_turn``."""
     error = wrap_angle(target - heading)
-    if abs(error) <= max_turn:
+    if abs(error) <= max_turn + _SNAP:
         return wrap_angle(target)  # exactly on target, not within a rounding error of it
     return wrap_angle(heading + math.copysign(max_turn, error))
 
 
 def ramp(speed: float, target: float, max_change: float) -> float:
     """``speed`` moved towards ``target`` by at most ``max_change``."""
-    return speed + max(-max_change, min(max_change, target - speed))
+    gap = target - speed
+    if abs(gap) <= max_change + _SNAP:
+        return target  # exactly there, not a rounding error short of it
+    return speed + math.copysign(max_change, gap)
 
 
 class HumanoidBody:

@@ -154,7 +154,7 @@ def serve(server: DecisionServer, host: str = DEFAULT_HOST, port: int = 0,
         while not should_stop():
             try:
                 data, addr = sock.recvfrom(MAX_DATAGRAM + 1)
-            except TimeoutError:
+            except (TimeoutError, InterruptedError):
                 continue
             except OSError:
                 server.stats["receive_errors"] += 1
