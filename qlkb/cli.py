@@ -236,13 +236,16 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--timeline", type=click.Path(dir_okay=False), help="write x(t), y(t) (Figure 7) here")
 @click.option("--json", "as_json", is_flag=True, help="print the outcome as JSON")
 @click.option("--remote", help="HOST:PORT of a `qlkb serve` that decides (the simulator is then its client)")
+@click.option("--backend", type=click.Choice(["builtin", "irsim"]), default="builtin", show_default=True,
+              help="the simulator: qlkb's own, or IR-SIM (then --world)")
+@click.option("--world", type=click.Path(dir_okay=False), help="with --backend irsim: the IR-SIM world YAML file")
 @click.option("--watchdog-ticks", type=click.IntRange(0, 1000), default=2, show_default=True,
               help="with --remote: ticks the last decision is kept without a new one; then the robot holds")
 @_sim_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
              obstacles: int, dynamic: int, seed: int, mission: str | None, plot: str | None,
-             timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int,
-             **values: Any) -> None:
+             timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, backend: str,
+             world: str | None, **values: Any) -> None:
     """Run one episode and print its outcome, the rules fired and the cognitive switches."""
     import json
 
@@ -251,6 +254,12 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
     from qlkb.reactive.world import random_scenario
 
     sim = _sim(values)
+    if backend == "irsim" and not world:
+        raise click.BadParameter("--backend irsim needs --world FILE.yaml", param_hint="--world")
+    if world and backend != "irsim":
+        raise click.BadParameter("--world goes with --backend irsim", param_hint="--world")
+    if backend == "irsim" and (scenario_file or mission):
+        raise click.BadParameter("--scenario and --mission do not apply to --backend irsim", param_hint="--backend")
     the_mission = None
     if mission:
         try:
@@ -261,7 +270,9 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
             escape_kb = the_mission.escape_kb
     escape = None if escape_kb in ("", "none") else escape_kb
     params = _kb_params([kb]) if kb else DEFAULTS
-    if scenario_file:
+    if backend == "irsim":
+        world_file, world = world, None
+    elif scenario_file:
         try:
             world = load_scenario(scenario_file, params, sim)
         except ScenarioError as err:
@@ -274,7 +285,7 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         except ValueError as err:
             raise click.UsageError(str(err)) from None
     goal_kbs = {}
-    if the_mission:
+    if the_mission and world is not None:
         try:
             world = apply_mission(world, the_mission, sim)
         except ScenarioError as err:
@@ -289,7 +300,16 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         driver = _controller(controller, kb, escape, qtable)
         if goal_kbs and controller == "agent":
             driver.goal_kbs = {i: _load(path) for i, path in goal_kbs.items()}
-    episode = run_episode(world, driver, params, sim)
+    if backend == "irsim":
+        from qlkb.reactive.irsim_backend import run_irsim_episode
+
+        try:
+            episode = run_irsim_episode(world_file, driver, params, sim)
+        except ValueError as err:
+            raise click.ClickException(str(err)) from None
+        world = episode.world_scenario
+    else:
+        episode = run_episode(world, driver, params, sim)
     if plot or timeline:
         from qlkb.experiments.figures import plot_field, plot_timeline
 

@@ -1,0 +1,152 @@
+"""The humanoid-like body: its kinematic limits hold at every tick, and the shipped KBs drive it unchanged."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from qlkb.cognitive.agent import KBAgent
+from qlkb.learning.abstraction import ACTION_VECTORS
+from qlkb.params import Params, SimParams
+from qlkb.reactive.bodies import STOP
+from qlkb.reactive.humanoid import HumanoidBody, HumanoidParams, wrap_angle
+from qlkb.reactive.simulator import run_episode
+from qlkb.reactive.world import Goal, Scenario, random_scenario
+
+from .conftest import ROOT
+
+P = Params()
+EPS = 1e-9
+#: The humanoid walks at 0.2 m/s, 2.5 times slower than the 0.5 m/s omnidirectional robot, and
+#: turns before it walks: a crossing takes about three times as long (up to ~40 s), so it gets
+#: 240 s instead of 90 s.
+SIM = SimParams().replace(max_time=240.0)
+
+humanoid_params = st.builds(
+    HumanoidParams,
+    max_speed=st.floats(0.05, 0.5),
+    max_accel=st.floats(0.05, 2.0),
+    max_turn_rate=st.floats(0.2, 5.0),
+    face_tolerance=st.floats(0.0, 1.0),
+)
+actions = st.lists(st.integers(STOP, 7), min_size=1, max_size=200)
+dts = st.floats(0.02, 0.2)
+
+
+def open_field(robot=(3.0, 2.0), goal=(5.0, 3.0), length=6.05, width=4.05) -> Scenario:
+    return Scenario(length, width, robot, (Goal(*goal),), (), name="open")
+
+
+def start(h: HumanoidParams, robot, goal, **field) -> HumanoidBody:
+    body = HumanoidBody(h)
+    body.reset(open_field(robot, goal, **field), P)
+    return body
+
+
+points = st.tuples(st.floats(P.robot_radius, 6.05 - P.robot_radius),
+                   st.floats(P.robot_radius, 4.05 - P.robot_radius))
+
+
+def test_reset_stands_still_facing_the_first_goal():
+    body = HumanoidBody()
+    position = body.reset(open_field((1.0, 1.0), (2.0, 2.0)), P)
+    assert tuple(position) == (1.0, 1.0)
+    assert body.speed == 0.0 and body.heading == pytest.approx(math.pi / 4)
+
+
+@given(humanoid_params, points, points, actions, dts)
+def test_every_tick_respects_the_walkers_limits(h, robot, goal, plan, dt):
+    body = start(h, robot, goal)
+    r = P.robot_radius
+    for action in plan:
+        before, heading, speed = body.position.copy(), body.heading, body.speed
+        after = body.execute(action, dt).copy()
+        turn = abs(wrap_angle(body.heading - heading))
+        step = math.dist(before, after)
+        assert -math.pi < body.heading <= math.pi
+        assert 0.0 <= body.speed <= h.max_speed + EPS
+        assert step <= h.max_speed * dt + EPS
+        assert turn <= h.max_turn_rate * dt + EPS
+        assert r - EPS <= after[0] <= 6.05 - r + EPS and r - EPS <= after[1] <= 4.05 - r + EPS
+        if body.clipped:
+            assert body.speed == 0.0  # walked into a wall: stands still against it
+        else:
+            assert abs(body.speed - speed) <= h.max_accel * dt + EPS
+            assert after == pytest.approx(before + body.speed * dt * np.array(
+                [math.cos(body.heading), math.sin(body.heading)]), abs=1e-12)
+        if action == STOP:
+            assert turn == 0.0 and body.speed <= speed
+        elif body.heading_error(action) > h.face_tolerance:
+            assert body.speed <= speed  # not facing the behaviour's direction: slows down, never speeds up
+
+
+@given(humanoid_params, st.integers(0, 7), st.floats(-math.pi, math.pi), dts)
+def test_from_rest_it_turns_in_place_until_it_faces_the_behaviour(h, action, heading, dt):
+    body = start(h, (50.0, 50.0), (50.0 + math.cos(heading), 50.0 + math.sin(heading)),
+                 length=100.0, width=100.0)
+    for _ in range(math.ceil(math.pi / (h.max_turn_rate * dt)) + 1):
+        position = tuple(body.execute(action, dt))
+        if body.heading_error(action) <= h.face_tolerance:
+            break  # facing it after this tick's turn: it may take its first step in the same tick
+        assert position == (50.0, 50.0)
+    assert body.heading_error(action) <= h.face_tolerance
+
+
+@given(humanoid_params, st.lists(st.integers(0, 7), max_size=60), dts)
+def test_a_stop_sequence_brings_it_to_rest_in_bounded_time(h, walk, dt):
+    body = start(h, (50.0, 50.0), (51.0, 50.0), length=100.0, width=100.0)
+    for action in walk:
+        body.execute(action, dt)
+    for _ in range(math.ceil(h.max_speed / (h.max_accel * dt))):
+        body.execute(STOP, dt)
+    assert body.speed == 0.0
+    here, heading = body.position.copy(), body.heading
+    for _ in range(5):
+        assert tuple(body.execute(STOP, dt)) == tuple(here) and body.heading == heading
+
+
+@given(humanoid_params, st.integers(0, 7), st.floats(-math.pi, math.pi), dts)
+def test_a_behaviour_held_long_enough_walks_that_way_at_top_speed(h, action, heading, dt):
+    body = start(h, (50.0, 50.0), (50.0 + math.cos(heading), 50.0 + math.sin(heading)),
+                 length=100.0, width=100.0)
+    turn_ticks = math.ceil(math.pi / (h.max_turn_rate * dt))
+    ramp_ticks = math.ceil(h.max_speed / (h.max_accel * dt))
+    for _ in range(turn_ticks + ramp_ticks + 1):
+        body.execute(action, dt)
+    before = body.position.copy()
+    after = body.execute(action, dt)
+    assert body.speed == pytest.approx(h.max_speed) and body.heading_error(action) == 0.0
+    assert after - before == pytest.approx(h.max_speed * dt * ACTION_VECTORS[action], abs=1e-12)
+
+
+def test_walking_into_a_wall_stops_it_against_the_wall():
+    body = start(HumanoidParams(), (3.0, 3.9), (3.0, 4.0))  # facing north, 0.06 m from the wall's margin
+    for _ in range(20):
+        body.execute(0, P.dt)
+    assert body.position[1] == 4.05 - P.robot_radius and body.clipped and body.speed == 0.0
+
+
+@pytest.fixture(scope="module")
+def kbs(engine):
+    return engine.load_kb(ROOT / "kbs" / "goto_ball_500000.pl"), engine.load_kb(ROOT / "kbs" / "escape_500000.pl")
+
+
+@pytest.mark.parametrize("n_obstacles, n_dynamic", [(3, 1), (5, 2)])
+def test_the_shipped_kbs_drive_the_humanoid_unchanged(kbs, n_obstacles, n_dynamic):
+    kb, escape = kbs
+    h = HumanoidParams()
+    outcomes = []
+    for seed in range(6):
+        scenario = random_scenario(n_obstacles, n_dynamic, seed, P, SIM)
+        ep = run_episode(scenario, KBAgent(kb, escape), P, SIM, body=HumanoidBody(h))
+        outcomes.append(ep.outcome)
+        assert ep.body == "humanoid"
+        steps = np.hypot(*np.diff(ep.robot, axis=0).T)
+        assert steps.max() <= h.max_speed * P.dt + EPS  # the walker moved, not the 0.5 m/s robot
+        if ep.outcome == "success":
+            ball = scenario.goals[0]
+            walked = math.dist(scenario.robot, (ball.x, ball.y)) - P.rad_vz
+            assert ep.time >= walked / h.max_speed - P.dt
+    assert outcomes.count("success") >= 4, outcomes
