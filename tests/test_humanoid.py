@@ -20,8 +20,7 @@ from .conftest import ROOT
 P = Params()
 EPS = 1e-9
 #: The humanoid walks at 0.2 m/s, 2.5 times slower than the 0.5 m/s omnidirectional robot, and
-#: turns before it walks: a crossing takes about three times as long (up to ~40 s), so it gets
-#: 240 s instead of 90 s.
+#: turns before it walks, so it gets 240 s instead of the default 90 s.
 SIM = SimParams().replace(max_time=240.0)
 
 humanoid_params = st.builds(

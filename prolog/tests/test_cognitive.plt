@@ -8,8 +8,18 @@
     escape_500000 for the escape), found relative to this file.  The
     percepts and situations are made up here.  Every tick goes through
     checked_tick/4, which also checks the invariants of tick/4: it is
-    det, the Command is well formed, a meta-rule fires at most once, and
-    the events of the tick are exactly what mission_log/2 gains.
+    det, the Command is well formed, a meta-rule fires at most once (and
+    at most three fire), the events of the tick are exactly what
+    mission_log/2 gains, the Command's mode is the mission's mode, a
+    mission is done exactly when no goal is left, Advance is true
+    exactly when goal_reached fired (last, with Action stop), and a
+    detour move is made only in a detour.
+
+    A percept `blind(Zone, D)` has no quadrants: no rule of the goal KB
+    matches it, so the instinctive level says stop (no_rule) without a
+    change of zone.  One test (detour_collision_not_clear) writes a
+    variant of goto_ball_500000 to a temporary file, whose collision
+    rule moves instead of saying stop.
 
     Decisions of the KBs used below (state = target quadrant/obstacle
     quadrant of a not_safe percept):
@@ -99,6 +109,7 @@ percept(collision(TQ, OQ, D),
         [robot(zone, collision), target(quadrant, TQ), obstacle(quadrant, OQ),
          target(direction, D)]).
 percept(victory, [robot(zone, victory), target(direction, east)]).
+percept(blind(Zone, D), [robot(zone, Zone), target(direction, D)]).   % no quadrants: no rule
 
 %   situation(+T, +Overrides, -Situation)
 %
@@ -150,13 +161,28 @@ checked_tick(Agent, Percept, Situation, Command) :-
     call_cleanup(tick(Agent, Percept, Situation, Command0), Det = true),
     assertion(Det == true),
     assertion(well_formed_command(Command0)),
-    Command0 = command(_, _, _, _, _, _, Events),
+    Command0 = command(Action, Advance, _, Rule, _, Mode, Events),
     findall(M, member(event(M, _), Events), Names),
     assertion(is_set(Names)),               % a meta-rule fires at most once a tick
+    length(Names, NEvents),
+    assertion(NEvents =< 3),                % at most three rounds of meta-rules
     memberchk(tick(T), Situation),
     findall(event(T, M, W), member(event(M, W), Events), Logged),
     mission_log(Agent, Log),
     assertion(append(Log0, Logged, Log)),
+    % the mode of the command is the mode of the mission; done has no goals left
+    mission_state(Agent, state(StateMode, Goals)),
+    assertion(StateMode == Mode),
+    assertion(( Mode == done -> Goals == [] ; Goals = [_|_] )),
+    % the goal was reached this tick iff goal_reached fired, last, and then
+    % the robot holds still
+    (   Advance == true
+    ->  assertion(last(Names, goal_reached)),
+        assertion(Action == stop)
+    ;   assertion(\+ memberchk(goal_reached, Names))
+    ),
+    % a detour move only in a detour
+    assertion(( Rule == detour -> Mode = detour(_, _) ; true )),
     Command = Command0.
 
 well_formed_command(command(Action, Advance, KB, Rule, CF, Mode, Events)) :-
@@ -212,6 +238,20 @@ steps(Agent, From, To, Spec, Command) :-
 step_spec(Agent, Spec, T, _, Command) :-
     call(Spec, T, PSpec, Overrides),
     step(Agent, PSpec, T, Overrides, Command).
+
+%   quiet(+Agent, +From, +To, :Spec, +Expected) runs the ticks From..To
+%   as steps/5 does, and checks that the command of each unifies with
+%   (a fresh copy of) Expected.
+
+:- meta_predicate quiet(+, +, +, 3, +).
+
+quiet(Agent, From, To, Spec, Expected) :-
+    forall(between(From, To, T),
+           ( call(Spec, T, PSpec, Overrides),
+             step(Agent, PSpec, T, Overrides, C),
+             copy_term(Expected, E),
+             assertion(C = E)
+           )).
 
 %   Inputs for steps/5.
 
@@ -302,7 +342,7 @@ test(end_mission_unknown_agent) :-
 
 test(meta_rule_docs, true(Names == [goal_reached, escape_done, surrounded, evade,
                                     give_up_waiting, wait_for_mover, cleared,
-                                    oscillation, detour_done])) :-
+                                    oscillation, stuck, detour_done])) :-
     findall(N, meta_rule_doc(N, _), Names),
     forall(meta_rule_doc(_, Text), assertion(atom(Text))).
 
@@ -347,6 +387,17 @@ test(default_oscillation_window_24, [cleanup(end_mission(t1))]) :-
     step(t1, safe(northeast), 24, [progress(false)], C24),
     assertion(event_names(C24, [oscillation])),
     assertion(mode(C24, detour(left, 39))).         % detour_ticks 40, one used
+
+test(default_stuck_72, [cleanup(end_mission(t1))]) :-
+    % stuck: three default oscillation windows
+    start(t1, []),
+    forall(between(1, 71, T),
+           ( step(t1, not_safe(r1, r3, northeast), T, [progress(false)], C),
+             assertion(C = command(east, false, goto_ball_500000, rule_3, _, go, []))
+           )),
+    step(t1, not_safe(r1, r3, northeast), 72, [progress(false)], C72),
+    assertion(C72 = command(east, false, goto_ball_500000, detour, _, detour(left, 39),
+                            [event(stuck, 'goto_ball_500000 -> detour(left)')])).
 
 test(default_detour_ticks_40, [cleanup(end_mission(t1))]) :-
     start(t1, []),
@@ -420,7 +471,8 @@ test(last_goal_done, [setup(start(t1, [])), cleanup(end_mission(t1))]) :-
     assertion(Events = [event(goal_reached, _)]),
     Events = [event(_, What)],
     assertion(sub_atom(What, _, _, _, 'mission complete')),
-    assertion(mission_mode(t1, done)).
+    mission_state(t1, State),
+    assertion(State == state(done, [])).
 
 test(after_done, [setup(start_escape(t1, [])), cleanup(end_mission(t1))]) :-
     step(t1, victory, 1, [], _),
@@ -443,7 +495,7 @@ test(mission_state_det_when_done,
      ]) :-
     step(t1, victory, 1, [], _),
     findall(S, mission_state(t1, S), States),
-    assertion(States = [state(done, _)]),
+    assertion(States == [state(done, [])]),
     call_cleanup(mission_state(t1, _), Det = true),
     assertion(Det == true).
 
@@ -464,6 +516,7 @@ test(three_goals, [cleanup(end_mission(t1))]) :-
     step(t1, safe(west), 7, [], _),
     step(t1, victory, 8, [], C8),
     assertion(advance(C8, true)), assertion(mode(C8, done)),
+    assertion(mission_goals(t1, [])),
     step(t1, victory, 9, [], C9),
     assertion(C9 == command(stop, false, none, none, 0.0, done, [])),
     mission_log(t1, Log),
@@ -696,17 +749,64 @@ test(waiting_mover_turns_towards_us, [setup(start_escape(t1, [])), cleanup(end_m
 
 :- begin_tests(cognitive_detour, [setup(unit_setup), cleanup(unit_cleanup)]).
 
+%   With these options the oscillation window W is 4 ticks, so `stuck`
+%   fires after 3 x 4 = 12 ticks without progress; a detour lasts at
+%   most 3 ticks.
+
 detour_options([oscillation_window(4), detour_ticks(3)]).
 
 start_detour(Agent) :-
     detour_options(Options),
     start(Agent, Options).
 
+start_detour_escape(Agent) :-
+    detour_options(Options),
+    start_escape(Agent, Options).
+
 %   oscillate(+Agent, +GD, -Command): ticks 1-4 oscillate, with the goal
 %   in direction GD and the obstacle to the north.
 
 oscillate(Agent, GD, C4) :-
     steps(Agent, 1, 4, oscillating(GD), C4).
+
+%   Inputs for steps/5 and quiet/5: no progress, the obstacle (default)
+%   to the north of a goal to the northeast, and the zone never changes.
+
+flat(_, not_safe(r1, r3, northeast), [progress(false)]).        % east, rule_3
+flat_safe(_, safe(northeast), [progress(false)]).               % northeast, rule_17
+flat_blind(_, blind(not_safe, northeast), [progress(false)]).   % stop, no_rule
+flat_escaping(_, not_safe(r1, r3, northeast), [progress(false)]).  % escape percept r2/r3
+
+%   A pushy goal KB: goto_ball_500000, except that in the collision zone
+%   it heads for the target instead of saying stop, so that no collision
+%   meta-rule takes over and detour_done sees the collision zone.
+
+pushy_kb(pushy_goto_ball).
+
+load_pushy_kb :-
+    pushy_kb(Name),
+    tmp_file_stream(File, Out, [extension(pl)]),
+    forall(kb_meta(goto_ball_500000, K, V), portray_clause(Out, kb_meta(K, V))),
+    forall(kb_rule(goto_ball_500000, Id, Conds0, Concl0, CF),
+           (   Conds0 = [robot(zone, collision)]
+           ->  portray_clause(Out, rule(Id, [robot(zone, collision), target(direction, X)],
+                                        robot(action, X), CF))
+           ;   portray_clause(Out, rule(Id, Conds0, Concl0, CF))
+           )),
+    close(Out),
+    load_kb(File, Name),
+    delete_file(File).
+
+start_pushy_detour(Agent) :-
+    load_pushy_kb,
+    pushy_kb(KB),
+    detour_options(Options),
+    start_mission(Agent, [goal(ball, KB)], Options).
+
+end_pushy_detour(Agent) :-
+    end_mission(Agent),
+    pushy_kb(KB),
+    unload_kb(KB).
 
 test(oscillation_left, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
     % goal northeast, obstacle north: going east (obstacle on the left,
@@ -733,9 +833,11 @@ test(oscillation_sides,
                        south-west-left-west,
                        south-east-right-east,
                        west-southwest-right-south,   % north is 3 away, south 1
-                       north-south-left-east         % east and west 2 away: a tie, left
+                       north-north-left-east         % east and west 2 away: a tie, left
                      ]))
      ]) :-
+    % tick 4 is not_safe and the obstacle is at most 90 degrees from the
+    % goal: the path is not clear, the detour goes on
     numlist(1, 4, Ts),
     foldl([T, _, C]>>( (   T mod 2 =:= 1
                        ->  Spec = safe(GD)
@@ -744,73 +846,291 @@ test(oscillation_sides,
                        step(t1, Spec, T, [progress(false), obstacle(direction, OD)], C)
                      ),
           Ts, none, C4),
-    assertion(mode(C4, detour(Side, 2))),
-    assertion(action(C4, Action)).
+    format(atom(What), 'goto_ball_500000 -> ~w', [detour(Side)]),
+    assertion(C4 = command(Action, false, goto_ball_500000, detour, _, detour(Side, 2),
+                           [event(oscillation, What)])).
+
+test(detour_clear_at_once, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % goal south, obstacle north (180 degrees): the oscillation starts a
+    % detour, and the path is clear already, so the detour ends in the
+    % same tick and the goal KB moves; the watch starts afresh
+    steps(t1, 1, 3, oscillating(south), _),
+    Expected = command(east, false, goto_ball_500000, rule_3, _, go,
+                       [ event(oscillation, 'goto_ball_500000 -> detour(left)'),
+                         event(detour_done, 'detour(left) -> goto_ball_500000')
+                       ]),
+    step(t1, not_safe(r1, r3, south), 4, [progress(false), obstacle(direction, north)], C4),
+    assertion(C4 = Expected),
+    steps(t1, 5, 7, oscillating(south), C7),
+    assertion(C7 = command(south, false, goto_ball_500000, rule_17, _, go, [])),
+    step(t1, not_safe(r1, r3, south), 8, [progress(false), obstacle(direction, north)], C8),
+    assertion(C8 = Expected),
+    mission_log(t1, Log),
+    assertion(Log = [event(4, oscillation, _), event(4, detour_done, _),
+                     event(8, oscillation, _), event(8, detour_done, _)]).
 
 test(no_oscillation_without_flips, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
-    % no progress, but the zone never changes
-    numlist(1, 8, Ts),
-    forall(member(T, Ts),
-           ( step(t1, not_safe(r1, r3, northeast), T, [progress(false)], C),
-             assertion(mode(C, go))
-           )).
+    % no progress, but the zone never changes (stuck comes at tick 12)
+    quiet(t1, 1, 11, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])).
 
 test(no_oscillation_one_flip, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
-    forall(member(T-Spec, [1-safe(northeast), 2-safe(northeast),
-                           3-not_safe(r1, r3, northeast), 4-not_safe(r1, r3, northeast),
-                           5-not_safe(r1, r3, northeast)]),
+    forall(member(T-Spec-Action-Rule,
+                  [ 1-safe(northeast)-northeast-rule_17,
+                    2-safe(northeast)-northeast-rule_17,
+                    3-not_safe(r1, r3, northeast)-east-rule_3,
+                    4-not_safe(r1, r3, northeast)-east-rule_3,
+                    5-not_safe(r1, r3, northeast)-east-rule_3
+                  ]),
            ( step(t1, Spec, T, [progress(false)], C),
-             assertion(mode(C, go))
+             assertion(C = command(Action, false, goto_ball_500000, Rule, _, go, []))
            )).
 
 test(no_oscillation_with_progress, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
-    forall(between(1, 8, T),
+    forall(between(1, 16, T),
            ( oscillating(northeast, T, Spec, _),
              step(t1, Spec, T, [progress(true)], C),
-             assertion(mode(C, go))
+             assertion(mode(C, go)),
+             assertion(events(C, []))
            )).
 
 test(progress_restarts_the_window, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
     steps(t1, 1, 3, oscillating(northeast), _),
     step(t1, not_safe(r1, r3, northeast), 4, [progress(true)], C4),
-    assertion(mode(C4, go)),
+    assertion(C4 = command(east, false, goto_ball_500000, rule_3, _, go, [])),
     steps(t1, 5, 7, oscillating(northeast), C7),
-    assertion(mode(C7, go)),
+    assertion(C7 = command(northeast, false, goto_ball_500000, rule_17, _, go, [])),
     step(t1, not_safe(r1, r3, northeast), 8, [progress(false)], C8),
     assertion(event_names(C8, [oscillation])).
 
 test(flips_through_collision, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
-    % the collision zone counts for the flips too
+    % the collision zone counts for the flips too: not_safe -> collision
+    % -> not_safe is two flips
     forall(member(T-Spec, [1-not_safe(r1, r3, northeast), 2-not_safe(r1, r3, northeast),
                            3-collision(r1, r3, northeast)]),
            step(t1, Spec, T, [progress(false), closest(moving), approaching(false)], _)),
     step(t1, not_safe(r1, r3, northeast), 4, [progress(false)], C4),
     % waiting was cleared (not collision any more), then the oscillation
-    assertion(event_names(C4, [cleared, oscillation])),
-    assertion(mode(C4, detour(left, 2))).
+    assertion(C4 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                           [ event(cleared, 'wait -> goto_ball_500000'),
+                             event(oscillation, 'goto_ball_500000 -> detour(left)')
+                           ])).
+
+test(flips_safe_collision_safe, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % safe -> collision -> safe is two flips, without the not_safe zone
+    step(t1, safe(northeast), 1, [progress(false)], C1),
+    assertion(C1 = command(northeast, false, goto_ball_500000, rule_17, _, go, [])),
+    step(t1, safe(northeast), 2, [progress(false)], _),
+    step(t1, collision(r1, r3, northeast), 3, [progress(false)], C3),
+    assertion(C3 = command(stop, false, goto_ball_500000, rule_19, _, wait,
+                           [event(wait_for_mover, 'goto_ball_500000 -> wait')])),
+    step(t1, safe(northeast), 4, [progress(false)], C4),
+    assertion(C4 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                           [ event(cleared, 'wait -> goto_ball_500000'),
+                             event(oscillation, 'goto_ball_500000 -> detour(left)')
+                           ])).
+
+test(one_flip_through_collision, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % collision -> not_safe is one flip: no oscillation, however long
+    % the robot makes no progress; stuck after 12 ticks
+    step(t1, collision(r1, r3, northeast), 1, [progress(false)], C1),
+    assertion(C1 = command(stop, false, goto_ball_500000, rule_19, _, wait,
+                           [event(wait_for_mover, _)])),
+    step(t1, collision(r1, r3, northeast), 2, [progress(false)], C2),
+    assertion(C2 = command(stop, false, goto_ball_500000, rule_19, _, wait, [])),
+    step(t1, not_safe(r1, r3, northeast), 3, [progress(false)], C3),
+    assertion(C3 = command(east, false, goto_ball_500000, rule_3, _, go,
+                           [event(cleared, 'wait -> goto_ball_500000')])),
+    quiet(t1, 4, 11, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(t1, not_safe(r1, r3, northeast), 12, [progress(false)], C12),
+    assertion(C12 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                            [event(stuck, 'goto_ball_500000 -> detour(left)')])).
+
+test(switch_keeps_flat_ticks, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % go -> wait_for_mover -> cleared, all in the not_safe zone: neither
+    % switch restarts the count of ticks without progress, so stuck
+    % fires at tick 12, three ticks after cleared
+    quiet(t1, 1, 5, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(t1, blind(not_safe, northeast), 6, [progress(false)], C6),
+    assertion(C6 = command(stop, false, goto_ball_500000, no_rule, _, wait,
+                           [event(wait_for_mover, 'goto_ball_500000 -> wait')])),
+    quiet(t1, 7, 8, flat_blind,
+          command(stop, false, goto_ball_500000, no_rule, _, wait, [])),
+    step(t1, not_safe(r1, r3, northeast), 9, [progress(false)], C9),
+    assertion(C9 = command(east, false, goto_ball_500000, rule_3, _, go,
+                           [event(cleared, 'wait -> goto_ball_500000')])),
+    quiet(t1, 10, 11, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(t1, not_safe(r1, r3, northeast), 12, [progress(false)], C12),
+    assertion(C12 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                            [event(stuck, 'goto_ball_500000 -> detour(left)')])),
+    mission_log(t1, Log),
+    assertion(Log = [event(6, wait_for_mover, _), event(9, cleared, _),
+                     event(12, stuck, _)]).
+
+test(escape_keeps_the_watch, [setup(start_detour_escape(t1)), cleanup(end_mission(t1))]) :-
+    % surrounded -> escape -> escape_done: the zone flips and the ticks
+    % without progress of the escape count; back in go, the oscillation
+    % fires at once (it comes before stuck, which holds too: 13 >= 12)
+    step(t1, not_safe(r1, r3, northeast), 1, [progress(false), danger_quadrants(3)], C1),
+    assertion(C1 = command(north, false, escape_500000, rule_7, _, escape,
+                           [event(surrounded, 'goto_ball_500000 -> escape_500000')])),
+    forall(between(2, 12, T),
+           ( oscillating(northeast, T, Spec, Over),
+             step(t1, Spec, T, Over, C),
+             assertion(C = command(north, false, escape_500000, rule_7, _, escape, []))
+           )),
+    escape_percept(safe(south), Safe),
+    step(t1, safe(northeast), 13, [progress(false), Safe], C13),
+    assertion(C13 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                            [ event(escape_done, 'escape_500000 -> goto_ball_500000'),
+                              event(oscillation, 'goto_ball_500000 -> detour(left)')
+                            ])).
+
+test(escape_keeps_flat_ticks, [setup(start_detour_escape(t1)), cleanup(end_mission(t1))]) :-
+    % as above, but the zone never changes: stuck
+    step(t1, not_safe(r1, r3, northeast), 1, [progress(false), danger_quadrants(3)], C1),
+    assertion(C1 = command(north, false, escape_500000, rule_7, _, escape, [event(surrounded, _)])),
+    quiet(t1, 2, 12, flat_escaping,
+          command(north, false, escape_500000, rule_7, _, escape, [])),
+    escape_percept(safe(south), Safe),
+    step(t1, not_safe(r1, r3, northeast), 13, [progress(false), Safe], C13),
+    assertion(C13 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                            [ event(escape_done, 'escape_500000 -> goto_ball_500000'),
+                              event(stuck, 'goto_ball_500000 -> detour(left)')
+                            ])).
+
+test(stuck, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % 3 x W ticks without progress and without flips: a detour, the side
+    % chosen as for the oscillation
+    quiet(t1, 1, 11, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    mission_log(t1, Log11),
+    assertion(Log11 == []),
+    step(t1, not_safe(r1, r3, northeast), 12, [progress(false)], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
+    assertion(Action-Advance-KB-Rule-Mode == east-false-goto_ball_500000-detour-detour(left, 2)),
+    assertion(approx(CF, 0.7384)),                  % the goal KB's decision (rule_3)
+    assertion(Events == [event(stuck, 'goto_ball_500000 -> detour(left)')]),
+    mission_log(t1, Log),
+    assertion(Log == [event(12, stuck, 'goto_ball_500000 -> detour(left)')]).
+
+test(stuck_in_the_safe_zone, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    quiet(t1, 1, 11, flat_safe,
+          command(northeast, false, goto_ball_500000, rule_17, _, go, [])),
+    step(t1, safe(northeast), 12, [progress(false)], C),
+    assertion(C = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                          [event(stuck, 'goto_ball_500000 -> detour(left)')])).
+
+test(stuck_one_flip, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % one flip is no oscillation, but stuck does not care about the zones
+    quiet(t1, 1, 5, flat_safe,
+          command(northeast, false, goto_ball_500000, rule_17, _, go, [])),
+    quiet(t1, 6, 11, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(t1, not_safe(r1, r3, northeast), 12, [progress(false)], C),
+    assertion(C = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                          [event(stuck, 'goto_ball_500000 -> detour(left)')])).
+
+test(stuck_sides,
+     [ setup(start_detour(t1)), cleanup(end_mission(t1)),
+       forall(member(OD-GD-Side-Action,
+                     [ north-northeast-left-east,
+                       north-northwest-right-west,
+                       west-southwest-right-south,
+                       east-south-left-south,
+                       north-north-left-east          % a tie: left
+                     ]))
+     ]) :-
+    forall(between(1, 11, T),
+           ( step(t1, not_safe(r1, r3, GD), T, [progress(false), obstacle(direction, OD)], C),
+             assertion(C = command(east, false, goto_ball_500000, rule_3, _, go, []))
+           )),
+    step(t1, not_safe(r1, r3, GD), 12, [progress(false), obstacle(direction, OD)], C12),
+    format(atom(What), 'goto_ball_500000 -> ~w', [detour(Side)]),
+    assertion(C12 = command(Action, false, goto_ball_500000, detour, _, detour(Side, 2),
+                            [event(stuck, What)])).
+
+test(progress_restarts_stuck, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    quiet(t1, 1, 8, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(t1, not_safe(r1, r3, northeast), 9, [progress(true)], C9),
+    assertion(C9 = command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    quiet(t1, 10, 20, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(t1, not_safe(r1, r3, northeast), 21, [progress(false)], C21),
+    assertion(C21 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                            [event(stuck, 'goto_ball_500000 -> detour(left)')])).
+
+test(detour_done_restarts_stuck, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % a detour that ends on a clear path restarts the count, and records
+    % no failed side
+    steps(t1, 1, 12, flat, C12),
+    assertion(event_names(C12, [stuck])),
+    step(t1, not_safe(r1, r3, northeast), 13, [progress(false), obstacle(direction, south)], C13),
+    assertion(C13 = command(east, false, goto_ball_500000, rule_3, _, go,
+                            [event(detour_done, 'detour(left) -> goto_ball_500000')])),
+    quiet(t1, 14, 24, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(t1, not_safe(r1, r3, northeast), 25, [progress(false)], C25),
+    assertion(C25 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                            [event(stuck, 'goto_ball_500000 -> detour(left)')])),
+    mission_log(t1, Log),
+    assertion(Log = [event(12, stuck, _), event(13, detour_done, _), event(25, stuck, _)]).
+
+test(stuck_used_up_other_side, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % a stuck detour used up: the count restarts, and the next stuck
+    % detour goes round the other side
+    steps(t1, 1, 12, flat, C12),
+    assertion(mode(C12, detour(left, 2))),
+    step(t1, not_safe(r1, r3, northeast), 13, [progress(false)], C13),
+    assertion(C13 = command(east, false, goto_ball_500000, detour, _, detour(left, 1), [])),
+    step(t1, not_safe(r1, r3, northeast), 14, [progress(false)], C14),
+    assertion(C14 = command(east, false, goto_ball_500000, detour, _, detour(left, 0), [])),
+    step(t1, not_safe(r1, r3, northeast), 15, [progress(false)], C15),
+    assertion(C15 = command(east, false, goto_ball_500000, rule_3, _, go,
+                            [event(detour_done, 'detour(left) -> goto_ball_500000')])),
+    quiet(t1, 16, 26, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(t1, not_safe(r1, r3, northeast), 27, [progress(false)], C27),
+    assertion(C27 = command(west, false, goto_ball_500000, detour, _, detour(right, 2),
+                            [event(stuck, 'goto_ball_500000 -> detour(right)')])).
+
+test(no_stuck_while_waiting, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % stuck holds in go only; waiting longer than 3 x W, the robot waits,
+    % and when the wait is cleared, stuck fires in the same tick
+    step(t1, blind(not_safe, northeast), 1, [progress(false)], C1),
+    assertion(C1 = command(stop, false, goto_ball_500000, no_rule, _, wait,
+                           [event(wait_for_mover, _)])),
+    quiet(t1, 2, 13, flat_blind, command(stop, false, goto_ball_500000, no_rule, _, wait, [])),
+    step(t1, not_safe(r1, r3, northeast), 14, [progress(false)], C14),
+    assertion(C14 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                            [ event(cleared, 'wait -> goto_ball_500000'),
+                              event(stuck, 'goto_ball_500000 -> detour(left)')
+                            ])).
 
 test(detour_follows_obstacle, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
     oscillate(t1, northeast, _),
-    % the obstacle is now to the west: keeping it on the left is north
-    step(t1, not_safe(r1, r3, northeast), 5, [progress(false), obstacle(direction, west)], C5),
-    assertion(C5 = command(north, false, goto_ball_500000, detour, _, detour(left, 1), [])),
+    % the obstacle is now to the east (45 degrees from the goal): keeping
+    % it on the left is south
+    step(t1, not_safe(r1, r3, northeast), 5, [progress(false), obstacle(direction, east)], C5),
+    assertion(C5 = command(south, false, goto_ball_500000, detour, _, detour(left, 1), [])),
+    % northwest (90 degrees, not safe): northeast
     step(t1, not_safe(r1, r3, northeast), 6,
          [progress(false), obstacle(direction, northwest)], C6),
     assertion(C6 = command(northeast, false, goto_ball_500000, detour, _, detour(left, 0), [])).
 
-test(detour_done_progress, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+test(detour_done_clear_not_safe,
+     [ setup(start_detour(t1)), cleanup(end_mission(t1)),
+       forall(member(OD, [south, southwest, west]))      % 135, 180, 135 degrees from northeast
+     ]) :-
+    % not safe: the obstacle must be at least 135 degrees from the goal
     oscillate(t1, northeast, _),
-    step(t1, not_safe(r1, r3, northeast), 5, [progress(true)], C),
-    C = command(Action, Advance, KB, Rule, _, Mode, Events),
+    step(t1, not_safe(r1, r3, northeast), 5, [progress(false), obstacle(direction, OD)], C),
+    C = command(Action, Advance, KB, Rule, CF, Mode, Events),
     assertion(Action-Advance-KB-Rule-Mode == east-false-goto_ball_500000-rule_3-go),
+    assertion(approx(CF, 0.7384)),
     assertion(Events == [event(detour_done, 'detour(left) -> goto_ball_500000')]),
     mission_log(t1, Log),
     assertion(Log = [event(4, oscillation, _), event(5, detour_done, _)]).
 
-test(detour_done_clear_path,
+test(detour_done_clear_safe,
      [ setup(start_detour(t1)), cleanup(end_mission(t1)),
-       forall(member(OD, [southwest, south, west]))      % 180, 135, 135 degrees from northeast
+       forall(member(OD, [southeast, south, southwest, west, northwest]))  % 90 to 180 degrees
      ]) :-
+    % safe: 90 degrees is enough
     oscillate(t1, northeast, _),
     step(t1, safe(northeast), 5, [progress(false), obstacle(direction, OD)], C),
     assertion(C = command(northeast, false, goto_ball_500000, rule_17, _, go,
@@ -819,14 +1139,36 @@ test(detour_done_clear_path,
 test(detour_path_not_clear,
      [ setup(start_detour(t1)), cleanup(end_mission(t1)),
        forall(member(Spec-OD-Action,
-                     [ safe(northeast)-east-south,                % 45 degrees
-                       safe(northeast)-southeast-southwest,       % 90 degrees
-                       not_safe(r1, r3, northeast)-southwest-northwest  % behind, but not safe
+                     [ safe(northeast)-northeast-southeast,             % 0 degrees
+                       safe(northeast)-east-south,                      % 45 degrees
+                       safe(northeast)-north-east,                      % 45 degrees
+                       not_safe(r1, r3, northeast)-northeast-southeast, % 0 degrees
+                       not_safe(r1, r3, northeast)-east-south,          % 45 degrees
+                       not_safe(r1, r3, northeast)-southeast-southwest, % 90 degrees, not safe
+                       not_safe(r1, r3, northeast)-northwest-northeast  % 90 degrees, not safe
                      ]))
      ]) :-
     oscillate(t1, northeast, _),
     step(t1, Spec, 5, [progress(false), obstacle(direction, OD)], C),
     assertion(C = command(Action, false, goto_ball_500000, detour, _, detour(left, 1), [])).
+
+test(progress_does_not_end_detour,
+     [ setup(start_detour(t1)), cleanup(end_mission(t1)),
+       forall(member(Spec-Action-Rule, [ safe(northeast)-northeast-rule_17,
+                                         not_safe(r1, r3, northeast)-east-rule_3 ]))
+     ]) :-
+    % closer to the goal than ever, but the obstacle (north) is still in
+    % the way: the detour goes on until it is used up
+    oscillate(t1, northeast, _),
+    step(t1, Spec, 5, [progress(true)], C5),
+    assertion(C5 = command(east, false, goto_ball_500000, detour, _, detour(left, 1), [])),
+    step(t1, Spec, 6, [progress(true)], C6),
+    assertion(C6 = command(east, false, goto_ball_500000, detour, _, detour(left, 0), [])),
+    step(t1, Spec, 7, [progress(true)], C7),
+    assertion(C7 = command(Action, false, goto_ball_500000, Rule, _, go,
+                           [event(detour_done, 'detour(left) -> goto_ball_500000')])),
+    mission_log(t1, Log),
+    assertion(Log = [event(4, oscillation, _), event(7, detour_done, _)]).
 
 test(detour_collision, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
     % a collision during a detour is left to the collision meta-rules
@@ -835,6 +1177,20 @@ test(detour_collision, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
          [progress(false), closest(moving), approaching(false)], C),
     assertion(C = command(stop, false, goto_ball_500000, rule_19, _, wait,
                           [event(wait_for_mover, _)])).
+
+test(detour_collision_not_clear,
+     [setup(start_pushy_detour(t1)), cleanup(end_pushy_detour(t1))]) :-
+    % in the collision zone the path is never clear, even with the
+    % obstacle behind the robot; the KB's own move is executed there
+    pushy_kb(KB),
+    oscillate(t1, northeast, C4),
+    assertion(C4 = command(east, false, KB, detour, _, detour(left, 2), [event(oscillation, _)])),
+    step(t1, collision(r1, r3, northeast), 5,
+         [progress(false), obstacle(direction, southwest)], C5),
+    assertion(C5 = command(northeast, false, KB, rule_19, _, detour(left, 2), [])),
+    step(t1, not_safe(r1, r3, northeast), 6,
+         [progress(false), obstacle(direction, southwest)], C6),
+    assertion(C6 = command(east, false, KB, rule_3, _, go, [event(detour_done, _)])).
 
 test(detour_used_up_other_side, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
     oscillate(t1, northeast, C4),
@@ -1044,6 +1400,90 @@ test(unknown_agent_no_state) :-
     catch(ignore(tick(nobody, P, S, _)), _, true),
     assertion(\+ mission_state(nobody, _)),
     assertion(mission_log(nobody, [])).
+
+% The errors of tick/4, raised before anything changes.
+
+test(tick_unknown_agent, error(existence_error(mission, nobody))) :-
+    percept(safe(east), P),
+    situation(1, [], S),
+    tick(nobody, P, S, _).
+
+test(tick_unknown_agent_checked_first, error(existence_error(mission, nobody))) :-
+    % no mission: that is said before what is wrong with the input
+    tick(nobody, [], [], _).
+
+test(tick_ended_mission, [setup(start(t1, [])), error(existence_error(mission, t1))]) :-
+    end_mission(t1),
+    percept(safe(east), P),
+    situation(1, [], S),
+    tick(t1, P, S, _).
+
+test(tick_percept_without_zone,
+     [ setup(start(t1, [])), cleanup(end_mission(t1)),
+       error(domain_error(percept_with_zone, [target(direction, east)]))
+     ]) :-
+    situation(1, [], S),
+    tick(t1, [target(direction, east)], S, _).
+
+test(tick_percept_without_zone_checked_first,
+     [ setup(start(t1, [])), cleanup(end_mission(t1)),
+       error(domain_error(percept_with_zone, [target(direction, east)]))
+     ]) :-
+    tick(t1, [target(direction, east)], [], _).
+
+test(tick_situation_without_tick,
+     [ setup(start(t1, [])), cleanup(end_mission(t1)),
+       forall(member(S, [ [], [progress(false)], [tick(foo)], [tick(1.0)], [tick(_)],
+                          [progress(false), tick(t)], [tick(a), tick(1)] ])),
+       error(domain_error(situation_with_tick, S))
+     ]) :-
+    percept(safe(east), P),
+    tick(t1, P, S, _).
+
+test(tick_input_checked_when_done,
+     [ setup(start(t1, [])), cleanup(end_mission(t1)),
+       error(domain_error(situation_with_tick, [progress(false)]))
+     ]) :-
+    step(t1, victory, 1, [], _),
+    percept(safe(east), P),
+    tick(t1, P, [progress(false)], _).
+
+%   bad_ticks(+Agent, +PerceptSpec): ticks that raise an error, with the
+%   percept of PerceptSpec where the error is in the situation.
+
+bad_ticks(Agent, Spec) :-
+    percept(Spec, P),
+    situation(0, [progress(false)], S0),
+    selectchk(tick(0), S0, NoTick),
+    forall(member(Pc-S, [ P-NoTick,
+                          P-[tick(foo)|NoTick],
+                          P-[tick(_)|NoTick],
+                          [target(direction, east)]-S0
+                        ]),
+           catch(tick(Agent, Pc, S, _), error(domain_error(_, _), _), true)).
+
+test(bad_ticks_change_no_stop_count,
+     [ setup(start_escape(t1, [stop_patience(4)])), cleanup(end_mission(t1)) ]) :-
+    Moving = [closest(moving), approaching(false)],
+    step(t1, collision(r1, r3, east), 1, Moving, _),
+    step(t1, collision(r1, r3, east), 2, Moving, _),
+    bad_ticks(t1, collision(r1, r3, east)),
+    step(t1, collision(r1, r3, east), 3, Moving, C3),
+    assertion(C3 = command(stop, false, goto_ball_500000, rule_19, _, wait, [])),
+    step(t1, collision(r1, r3, east), 4, Moving, C4),
+    assertion(event_names(C4, [give_up_waiting])).
+
+test(bad_ticks_change_no_oscillation_watch,
+     [ setup(start(t1, [oscillation_window(4), detour_ticks(3)])), cleanup(end_mission(t1)) ]) :-
+    step(t1, safe(northeast), 1, [progress(false)], _),
+    step(t1, not_safe(r1, r3, northeast), 2, [progress(false)], _),
+    bad_ticks(t1, safe(northeast)),
+    bad_ticks(t1, not_safe(r1, r3, northeast)),
+    step(t1, not_safe(r1, r3, northeast), 3, [progress(false)], C3),
+    assertion(C3 = command(east, false, goto_ball_500000, rule_3, _, go, [])),
+    step(t1, safe(northeast), 4, [progress(false)], C4),
+    assertion(C4 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                           [event(oscillation, _)])).
 
 :- end_tests(cognitive_invariants).
 
