@@ -236,6 +236,8 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--timeline", type=click.Path(dir_okay=False), help="write x(t), y(t) (Figure 7) here")
 @click.option("--json", "as_json", is_flag=True, help="print the outcome as JSON")
 @click.option("--remote", help="HOST:PORT of a `qlkb serve` that decides (the simulator is then its client)")
+@click.option("--body", type=click.Choice(["omni", "humanoid"]), default="omni", show_default=True,
+              help="the robot executing the behaviours: the omnidirectional F180 robot or the humanoid-like walker")
 @click.option("--backend", type=click.Choice(["builtin", "irsim"]), default="builtin", show_default=True,
               help="the simulator: qlkb's own, or IR-SIM (then --world)")
 @click.option("--world", type=click.Path(dir_okay=False), help="with --backend irsim: the IR-SIM world YAML file")
@@ -244,8 +246,8 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @_sim_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
              obstacles: int, dynamic: int, seed: int, mission: str | None, plot: str | None,
-             timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, backend: str,
-             world: str | None, **values: Any) -> None:
+             timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, body: str,
+             backend: str, world: str | None, **values: Any) -> None:
     """Run one episode and print its outcome, the rules fired and the cognitive switches."""
     import json
 
@@ -258,6 +260,8 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         raise click.BadParameter("--backend irsim needs --world FILE.yaml", param_hint="--world")
     if world and backend != "irsim":
         raise click.BadParameter("--world goes with --backend irsim", param_hint="--world")
+    if backend == "irsim" and body != "omni":
+        raise click.BadParameter("IR-SIM drives its own omnidirectional robot", param_hint="--body")
     if backend == "irsim" and (scenario_file or mission):
         raise click.BadParameter("--scenario and --mission do not apply to --backend irsim", param_hint="--backend")
     the_mission = None
@@ -309,7 +313,9 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
             raise click.ClickException(str(err)) from None
         world = episode.world_scenario
     else:
-        episode = run_episode(world, driver, params, sim)
+        from qlkb.experiments.evaluate import build_body
+
+        episode = run_episode(world, driver, params, sim, build_body(body))
     if plot or timeline:
         from qlkb.experiments.figures import plot_field, plot_timeline
 
@@ -350,18 +356,19 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
 @click.option("--dynamic-fraction", type=click.FloatRange(0, 1), default=0.5, show_default=True,
               help="fraction of the obstacles that move (rounded down)")
 @click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
+@click.option("--body", "bodies", default="omni", show_default=True,
+              help="bodies to compare on the same scenarios: omni, humanoid (comma-separated)")
 @click.option("--out", type=click.Path(dir_okay=False), help="write the results as JSON here")
 @click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
 @_sim_options
 def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
-             baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
+             baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int, bodies: str,
              out: str | None, plot: str | None, **values: Any) -> None:
     """The paper's evaluation: success rate against the number of obstacles, for every KB."""
     import glob
     import json
 
-    from qlkb.experiments.evaluate import ControllerSpec
-    from qlkb.experiments.evaluate import evaluate as run_evaluation
+    from qlkb.experiments.evaluate import BODIES, ControllerSpec, evaluate as run_evaluation
     from qlkb.experiments.report import results_table
 
     sim = _sim(values)
@@ -385,15 +392,21 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         raise click.UsageError("give the KBs to evaluate with --kbs (or --controllers '')")
     escape = "" if escape_kb in ("", "none") else escape_kb
     counts = _obstacle_counts(obstacles)
+    body_names = [b for b in bodies.split(",") if b]
+    bad = [b for b in body_names if b not in BODIES]
+    if bad or not body_names:
+        raise click.BadParameter(f"unknown body {bad[0] if bad else ''!r}; bodies are {', '.join(BODIES)}",
+                                 param_hint="--body")
     params = _kb_params(kbs)
     specs = []
-    for path in kbs:
-        for kind in kinds:
-            qtable = str(Path(path).with_suffix(".qtable.json")) if kind == "qtable" else ""
-            if kind == "qtable" and not Path(qtable).is_file():
-                raise click.UsageError(f"--controllers qtable: no Q-table {qtable} beside {path}")
-            specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable))
-    specs += [ControllerSpec(b) for b in base_kinds]
+    for body in body_names:
+        for path in kbs:
+            for kind in kinds:
+                qtable = str(Path(path).with_suffix(".qtable.json")) if kind == "qtable" else ""
+                if kind == "qtable" and not Path(qtable).is_file():
+                    raise click.UsageError(f"--controllers qtable: no Q-table {qtable} beside {path}")
+                specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body))
+        specs += [ControllerSpec(b, body=body) for b in base_kinds]
     for spec in specs:
         if spec.kind in ("agent", "kb"):
             _load(spec.kb)
@@ -423,8 +436,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
 
 def _mission_goals(kb: str, escape_kb: str | None, mission: str | None) -> Any:
     """The server's mission: goal names and KBs, from --mission or the one goal of --kb."""
-    from qlkb.remote.server import MissionGoals
     from qlkb.reactive.scenario_file import ScenarioError, load_mission
+    from qlkb.remote.server import MissionGoals
 
     if mission:
         try:

@@ -5,8 +5,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from qlkb.instinctive.engine import KBError, Percept
 from qlkb.knowledge.kbfile import write_kb

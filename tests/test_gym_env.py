@@ -9,8 +9,7 @@ import numpy as np
 import pytest
 from gymnasium.utils import seeding
 from gymnasium.utils.env_checker import check_env
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from qlkb.learning.abstraction import ZONE_NAMES, compass, region, state_index
 from qlkb.learning.reward import reward

@@ -2,8 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given
-from hypothesis import strategies as st
+from hypothesis import given, strategies as st
 
 from qlkb.learning import rng
 from qlkb.learning.qlearning import q_update, score_policy, train

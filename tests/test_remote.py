@@ -2,7 +2,6 @@
 input, lost/duplicated/reordered datagrams, the watchdog, and a server killed and restarted."""
 
 import json
-import os
 import random
 import re
 import socket
@@ -13,12 +12,11 @@ import time
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
+from hypothesis import HealthCheck, given, settings, strategies as st
 
 from qlkb.params import Params, SimParams
 from qlkb.reactive.simulator import run_episode
-from qlkb.reactive.world import Obstacle, Scenario, Goal, random_scenario
+from qlkb.reactive.world import Goal, Obstacle, Scenario, random_scenario
 from qlkb.remote.client import LinkFaults, RemoteController
 
 from .conftest import ROOT

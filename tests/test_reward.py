@@ -1,7 +1,6 @@
 """Eq. 3, case by case, and its totality."""
 
-from hypothesis import given
-from hypothesis import strategies as st
+from hypothesis import given, strategies as st
 
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
 from qlkb.learning.reward import R_MAX, R_MIN, reward

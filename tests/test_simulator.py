@@ -3,8 +3,7 @@
 import math
 
 import numpy as np
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, region, state_index, zone
 from qlkb.params import Params, SimParams

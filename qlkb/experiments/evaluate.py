@@ -32,10 +32,11 @@ class ControllerSpec:
     kb: str = ""
     escape_kb: str = ""
     qtable: str = ""
+    body: str = "omni"
 
     @property
     def label(self) -> str:
-        return self.kind
+        return self.kind if self.body == "omni" else f"{self.kind}@{self.body}"
 
     @property
     def kb_name(self) -> str:
@@ -74,6 +75,22 @@ def build_controller(spec: ControllerSpec) -> Controller:
     raise ValueError(f"unknown controller kind {spec.kind!r}")
 
 
+BODIES = ("omni", "humanoid")
+
+
+def build_body(name: str):
+    """A fresh body by name: ``omni`` (the F180 robot) or ``humanoid`` (qlkb.reactive.humanoid)."""
+    if name == "omni":
+        from qlkb.reactive.bodies import OmniBody
+
+        return OmniBody()
+    if name == "humanoid":
+        from qlkb.reactive.humanoid import HumanoidBody
+
+        return HumanoidBody()
+    raise ValueError(f"unknown body {name!r}; bodies are {', '.join(BODIES)}")
+
+
 def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
     """The 95 % Wilson score interval of a rate of k successes in n trials."""
     if n == 0:
@@ -101,7 +118,7 @@ def summarise(spec: ControllerSpec, n_obstacles: int, n_dynamic: int, outcomes: 
               times: Sequence[float]) -> dict:
     """One row of the results table: rates and their intervals for one controller and count."""
     n = len(outcomes)
-    row: dict = {"controller": spec.label, "kb": spec.kb_name, "obstacles": n_obstacles,
+    row: dict = {"controller": spec.label, "kb": spec.kb_name, "body": spec.body, "obstacles": n_obstacles,
                  "dynamic": n_dynamic, "scenarios": n}
     for outcome in OUTCOMES:
         k = sum(o == outcome for o in outcomes)
@@ -124,7 +141,7 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
             outcomes, times = [], []
             for i in range(n_scenarios):
                 episode = run_episode(evaluation_scenario(seed, n, i, dynamic_fraction, params, sim),
-                                      controller, params, sim)
+                                      controller, params, sim, build_body(spec.body))
                 outcomes.append(episode.outcome)
                 times.append(episode.time)
                 if progress is not None:

@@ -20,16 +20,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from qlkb.learning.abstraction import (
-    ACTIONS,
-    COLLISION,
-    N_ACTIONS,
-    N_STATES,
-    REGION_NAMES,
-    SAFE,
-    VICTORY,
-    ZONE_NAMES,
-)
+from qlkb.learning.abstraction import ACTIONS, COLLISION, N_ACTIONS, N_STATES, REGION_NAMES, SAFE, VICTORY, ZONE_NAMES
 from qlkb.learning.reward import reward
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, sense

@@ -12,14 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from qlkb.learning.abstraction import (
-    ACTIONS,
-    REGION_NAMES,
-    ZONE_NAMES,
-    compass,
-    region,
-    zone,
-)
+from qlkb.learning.abstraction import ACTIONS, REGION_NAMES, ZONE_NAMES, compass, region, zone
 from qlkb.params import Params
 
 

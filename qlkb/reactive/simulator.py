@@ -23,10 +23,9 @@ import numpy as np
 
 from qlkb.learning.abstraction import ACTIONS, VICTORY
 from qlkb.params import Params, SimParams
-from qlkb.reactive.sensing import Sensed, sense
 from qlkb.reactive.bodies import STOP, Body, OmniBody
+from qlkb.reactive.sensing import Sensed, sense
 from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
-
 
 
 @dataclass(frozen=True)

@@ -29,7 +29,14 @@ from qlkb.reactive.sensing import sense
 from qlkb.reactive.simulator import STOP, View
 from qlkb.reactive.world import Goal, Scenario
 from qlkb.remote.protocol import (
-    MAX_DATAGRAM, VERSION, PerceptRequest, ProtocolError, StatsRequest, encode, error_message, parse_request,
+    MAX_DATAGRAM,
+    VERSION,
+    PerceptRequest,
+    ProtocolError,
+    StatsRequest,
+    encode,
+    error_message,
+    parse_request,
 )
 
 DEFAULT_HOST = "127.0.0.1"
