@@ -70,8 +70,9 @@ situation is a list of:
 %     - surround_quadrants(N): surrounded when obstacles are in the
 %       not-safe zone in N or more quadrants (default 3);
 %     - stop_patience(T): give up waiting after T ticks of stop (15);
-%     - oscillation_window(W): W ticks without progress, with flips
-%       between the safe and not-safe zones, is an oscillation (24);
+%     - oscillation_window(W): W ticks without progress, with changes
+%       of zone (safe, not-safe, collision), is an oscillation; 3W ticks
+%       without progress, whatever the zones, is `stuck` (24);
 %     - detour_ticks(T): the longest detour (40).
 
 start_mission(Agent, Goals, Options) :-
@@ -82,14 +83,22 @@ start_mission(Agent, Goals, Options) :-
     ;   true
     ),
     forall(member(G, Goals), must_be_goal(G)),
-    end_mission(Agent),
-    assertz(agenda(Agent, Goals)),
-    assertz(mode(Agent, go)),
     option(escape_kb(Escape), Options, none),
     option(surround_quadrants(SQ), Options, 3),
     option(stop_patience(SP), Options, 15),
     option(oscillation_window(OW), Options, 24),
     option(detour_ticks(DT), Options, 40),
+    must_be(between(1, 4), SQ),
+    must_be(positive_integer, SP),
+    must_be(positive_integer, OW),
+    must_be(positive_integer, DT),
+    (   Escape == none
+    ->  true
+    ;   must_be(atom, Escape)
+    ),
+    end_mission(Agent),
+    assertz(agenda(Agent, Goals)),
+    assertz(mode(Agent, go)),
     forall(member(K-V, [escape_kb-Escape, surround_quadrants-SQ, stop_patience-SP,
                         oscillation_window-OW, detour_ticks-DT]),
            assertz(setting(Agent, K, V))),
