@@ -356,14 +356,19 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
 @click.option("--dynamic-fraction", type=click.FloatRange(0, 1), default=0.5, show_default=True,
               help="fraction of the obstacles that move (rounded down)")
 @click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
+@click.option("--decisions", type=click.Choice(["memo", "prolog"]), default="memo", show_default=True,
+              help="memo: ask the engine once per KB and percept, then run compiled (KB alone, Q-table, greedy); "
+                   "prolog: ask the engine at every tick of every scenario")
+@click.option("--workers", type=click.IntRange(1, 64), default=1, show_default=True,
+              help="processes (started with spawn, each with its own SWI-Prolog); results are the same")
 @click.option("--body", "bodies", default="omni", show_default=True,
               help="bodies to compare on the same scenarios: omni, humanoid (comma-separated)")
 @click.option("--out", type=click.Path(dir_okay=False), help="write the results as JSON here")
 @click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
 @_sim_options
 def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
-             baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int, bodies: str,
-             out: str | None, plot: str | None, **values: Any) -> None:
+             baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
+             decisions: str, workers: int, bodies: str, out: str | None, plot: str | None, **values: Any) -> None:
     """The paper's evaluation: success rate against the number of obstacles, for every KB."""
     import glob
     import json
@@ -414,9 +419,20 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         _load(escape)
     total = len(specs) * len(counts) * scenarios
     start = time.perf_counter()
-    with click.progressbar(length=total, label="evaluating", file=sys.stderr,
-                           hidden=not sys.stderr.isatty()) as bar:
-        rows = run_evaluation(specs, counts, scenarios, seed, params, sim, dynamic_fraction, progress=bar.update)
+    executor = None
+    if workers > 1:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        executor = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
+    try:
+        with click.progressbar(length=total, label="evaluating", file=sys.stderr,
+                               hidden=not sys.stderr.isatty()) as bar:
+            rows = run_evaluation(specs, counts, scenarios, seed, params, sim, dynamic_fraction,
+                                  progress=bar.update, decisions=decisions, executor=executor)
+    finally:
+        if executor is not None:
+            executor.shutdown()
     click.echo(results_table(rows))
     click.echo(f"{total} episodes in {time.perf_counter() - start:.1f} s")
     if out:

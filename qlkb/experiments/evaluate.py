@@ -10,8 +10,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from concurrent.futures import Executor
 from dataclasses import dataclass
+from functools import lru_cache
 
+import numpy as np
+
+from qlkb.learning.abstraction import COLLISION, NOT_SAFE, VICTORY
 from qlkb.params import Params, SimParams
 from qlkb.reactive.simulator import Controller, run_episode
 from qlkb.reactive.world import Scenario, random_scenario
@@ -130,21 +135,105 @@ def summarise(spec: ControllerSpec, n_obstacles: int, n_dynamic: int, outcomes: 
     return row
 
 
+#: Controllers whose decision is a function of the percept alone, so the fast path can memoise it.
+TABULAR_KINDS = ("kb", "qtable", "greedy")
+DECISION_MODES = ("memo", "prolog")
+
+
+@lru_cache(maxsize=16)
+def _table(spec: ControllerSpec) -> np.ndarray:
+    from qlkb.experiments.fast import SUCCESS, decision_table
+
+    if spec.kind == "kb":
+        from qlkb.instinctive.engine import engine
+
+        return decision_table(engine().load_kb(spec.kb).name)
+    table = np.empty((4, 4, 4, 8), dtype=np.int8)
+    table[:] = np.arange(8, dtype=np.int8)  # every zone: towards the goal ...
+    table[VICTORY] = SUCCESS
+    if spec.kind == "qtable":
+        from qlkb.experiments.baselines import load_q_table
+        from qlkb.learning.qlearning import greedy_action
+
+        q = load_q_table(spec.qtable)
+        for t in range(4):
+            for o in range(4):
+                table[NOT_SAFE, t, o, :] = greedy_action(q, 4 * t + o)
+        table[COLLISION] = 9  # STOP
+    return table  # greedy: straight on in every zone but victory
+
+
+@lru_cache(maxsize=8)
+def _controller(spec: ControllerSpec) -> Controller:
+    return build_controller(spec)
+
+
+@lru_cache(maxsize=8192)
+def _scenario(seed: int, n: int, i: int, dynamic_fraction: float, params: Params, sim: SimParams) -> Scenario:
+    return evaluation_scenario(seed, n, i, dynamic_fraction, params, sim)
+
+
+def run_chunk(spec: ControllerSpec, n_obstacles: int, start: int, stop: int, seed: int, dynamic_fraction: float,
+              params: Params, sim: SimParams, decisions: str = "memo") -> tuple[list[str], list[float]]:
+    """Outcomes and times of scenarios start..stop-1 of the set for ``n_obstacles`` (any process)."""
+    scenarios = [_scenario(seed, n_obstacles, i, dynamic_fraction, params, sim) for i in range(start, stop)]
+    if decisions == "memo" and spec.kind in TABULAR_KINDS and spec.body == "omni":
+        from qlkb.experiments.fast import OUTCOME_NAMES, scenario_arrays, simulate_batch
+
+        codes, ticks = simulate_batch(_table(spec), scenario_arrays(scenarios), params, sim,
+                                      params.field_length, params.field_width)
+        return [OUTCOME_NAMES[c] for c in codes], [int(t) * params.dt for t in ticks]
+    controller = _controller(spec)
+    outcomes, times = [], []
+    for scenario in scenarios:
+        episode = run_episode(scenario, controller, params, sim, build_body(spec.body))
+        outcomes.append(episode.outcome)
+        times.append(episode.time)
+    return outcomes, times
+
+
 def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_scenarios: int, seed: int,
              params: Params, sim: SimParams, dynamic_fraction: float = 0.5,
-             progress: Callable[[int], None] | None = None) -> list[dict]:
-    """Run every controller on the same ``n_scenarios`` scenarios per obstacle count."""
+             progress: Callable[[int], None] | None = None, decisions: str = "memo",
+             executor: Executor | None = None, chunk: int = 100) -> list[dict]:
+    """Run every controller on the same ``n_scenarios`` scenarios per obstacle count.
+
+    ``decisions='memo'`` runs the controllers whose decision depends on the percept alone (the
+    KB's instinctive level, the Q-table, greedy) through the fast path of
+    :mod:`qlkb.experiments.fast`; ``'prolog'`` asks the engine at every tick of every scenario.
+    With an ``executor`` (any :class:`concurrent.futures.Executor`: processes started with spawn,
+    a Dask client's executor, ...) the scenarios are run in chunks of ``chunk`` on it; the
+    results are the same as in one process.
+    """
+    if decisions not in DECISION_MODES:
+        raise ValueError(f"decisions must be one of {DECISION_MODES}, not {decisions!r}")
+    jobs = [(spec, n, start, min(start + chunk, n_scenarios))
+            for spec in specs for n in obstacle_counts for start in range(0, n_scenarios, chunk)]
+
+    def arguments(job):
+        spec, n, start, stop = job
+        return spec, n, start, stop, seed, dynamic_fraction, params, sim, decisions
+
+    if executor is None:
+        results = []
+        for job in jobs:
+            results.append(run_chunk(*arguments(job)))
+            if progress is not None:
+                progress(job[3] - job[2])
+    else:
+        futures = [executor.submit(run_chunk, *arguments(job)) for job in jobs]
+        for job, future in zip(jobs, futures):
+            future.result()
+            if progress is not None:
+                progress(job[3] - job[2])
+        results = [f.result() for f in futures]
     rows = []
     for spec in specs:
-        controller = build_controller(spec)
         for n in obstacle_counts:
             outcomes, times = [], []
-            for i in range(n_scenarios):
-                episode = run_episode(evaluation_scenario(seed, n, i, dynamic_fraction, params, sim),
-                                      controller, params, sim, build_body(spec.body))
-                outcomes.append(episode.outcome)
-                times.append(episode.time)
-                if progress is not None:
-                    progress(1)
+            for job, (o, t) in zip(jobs, results):
+                if job[0] == spec and job[1] == n:
+                    outcomes += o
+                    times += t
             rows.append(summarise(spec, n, dynamic_count(n, dynamic_fraction), outcomes, times))
     return rows

@@ -1,0 +1,154 @@
+"""The evaluation's fast path: memoised KB decisions and a compiled simulator.
+
+A KB does not change during a run and the instinctive level's decision is a function of the
+percept alone (zone × target quadrant × obstacle quadrant × target direction: 4 × 4 × 4 × 8 =
+512 percepts). :func:`decision_table` asks SWI-Prolog's ``decide/5`` once for every percept and
+keeps the answers; :func:`simulate_batch` then runs many scenarios in compiled code (numba),
+looking each tick's decision up in that table. Every decision is still the engine's: the table
+holds nothing but its answers.
+
+The compiled loop is the simulator of :mod:`qlkb.reactive.simulator` for the omnidirectional
+body and the instinctive level alone (``--controllers kb``), on scenarios whose obstacles are
+static or bounce off the walls (the random scenarios of the evaluation): the same operations in
+the same order, so it gives the same outcomes, tick for tick (``tests/test_fast.py`` checks it).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from numba import njit
+
+from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, ZONE_NAMES, compass, region, zone
+from qlkb.params import Params, SimParams
+from qlkb.reactive.world import Scenario
+
+SUCCESS = 8
+STOP = 9
+OUTCOME_NAMES = ("success", "collision", "timeout")
+
+
+def decision_table(kb: str) -> np.ndarray:
+    """The KB's action for every percept, asked of the engine: int8 array (zone, tq, oq, dir).
+
+    Entries are compass indices 0..7, SUCCESS or STOP.
+    """
+    from qlkb.instinctive.engine import Percept, engine
+
+    e = engine()
+    table = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
+    for z, zn in enumerate(ZONE_NAMES):
+        for t, tn in enumerate(REGION_NAMES):
+            for o, on in enumerate(REGION_NAMES):
+                for d, dn in enumerate(ACTIONS):
+                    decision = e.decide(kb, Percept(zn, tn, on, dn))
+                    if decision is None:
+                        continue
+                    if decision.action in ACTIONS:
+                        table[z, t, o, d] = ACTIONS.index(decision.action)
+                    elif decision.action == "success":
+                        table[z, t, o, d] = SUCCESS
+    return table
+
+
+def scenario_arrays(scenarios: Sequence[Scenario]) -> tuple[np.ndarray, ...]:
+    """Robots (n, 2), goals (n, 2), obstacle positions/velocities (n, m, 2), radii (n, m), counts (n,)."""
+    n = len(scenarios)
+    m = max((len(s.obstacles) for s in scenarios), default=0)
+    robots = np.zeros((n, 2))
+    goals = np.zeros((n, 2))
+    pos = np.zeros((n, max(m, 1), 2))
+    vel = np.zeros((n, max(m, 1), 2))
+    radius = np.zeros((n, max(m, 1)))
+    count = np.zeros(n, dtype=np.int64)
+    for i, s in enumerate(scenarios):
+        if len(s.goals) != 1 or s.goals[0].vx or s.goals[0].vy:
+            raise ValueError(f"{s.name}: the fast path runs scenarios with one static goal")
+        if any(o.waypoints for o in s.obstacles):
+            raise ValueError(f"{s.name}: the fast path runs static or bouncing obstacles only")
+        robots[i] = s.robot
+        goals[i] = (s.goals[0].x, s.goals[0].y)
+        count[i] = len(s.obstacles)
+        for j, o in enumerate(s.obstacles):
+            pos[i, j] = (o.x, o.y)
+            vel[i, j] = (o.vx, o.vy)
+            radius[i, j] = o.radius
+    return robots, goals, pos, vel, radius, count
+
+
+@njit(cache=True)
+def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r, obst_r, step, rad_vz,
+             rad_col, rad_nz, dt, max_ticks):
+    rx, ry = robot0[0], robot0[1]
+    gx, gy = goal[0], goal[1]
+    pos = pos0[:n].copy()
+    vel = vel0[:n].copy()
+    moving = np.empty(n, dtype=np.bool_)
+    for j in range(n):
+        moving[j] = vel[j, 0] != 0.0 or vel[j, 1] != 0.0
+    tick = 0
+    while tick < max_ticks:
+        # sense (qlkb.reactive.sensing.sense)
+        d_rg = math.hypot(gx - rx, gy - ry)
+        d_ro = math.inf
+        ox, oy = 1.0, 0.0
+        for j in range(n):
+            dx = pos[j, 0] - rx
+            dy = pos[j, 1] - ry
+            eff = math.hypot(dx, dy) - radius[j] + obst_r
+            if eff < d_ro:
+                d_ro, ox, oy = eff, dx, dy
+        z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
+        a = table[z, region(gx - rx, gy - ry) - 1, region(ox, oy) - 1, compass(gx - rx, gy - ry)]
+        if a == SUCCESS:
+            return 0, tick + 1
+        # execute (OmniBody / move_robot)
+        if a < 8:
+            rx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
+            ry = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
+        # obstacles (ObstacleField.step / bounce_walls)
+        for j in range(n):
+            if moving[j]:
+                pos[j, 0] += vel[j, 0] * dt
+                pos[j, 1] += vel[j, 1] * dt
+        for axis in range(2):
+            size = length if axis == 0 else width
+            for j in range(n):
+                if not moving[j]:
+                    continue
+                lo = radius[j]
+                hi = size - radius[j]
+                if pos[j, axis] < lo:
+                    pos[j, axis] = 2 * lo - pos[j, axis]
+                    vel[j, axis] = abs(vel[j, axis])
+                elif pos[j, axis] > hi:
+                    pos[j, axis] = 2 * hi - pos[j, axis]
+                    vel[j, axis] = -abs(vel[j, axis])
+        tick += 1
+        for j in range(n):
+            if math.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - (robot_r + radius[j]) < 0.0:
+                return 1, tick
+    return 2, tick
+
+
+@njit(cache=True)
+def _batch(table, robots, goals, pos, vel, radius, count, length, width, robot_r, obst_r, step, rad_vz,
+           rad_col, rad_nz, dt, max_ticks, outcomes, ticks):
+    for i in range(robots.shape[0]):
+        outcomes[i], ticks[i] = _episode(table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i],
+                                         length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, dt,
+                                         max_ticks)
+
+
+def simulate_batch(table: np.ndarray, arrays: tuple[np.ndarray, ...], params: Params, sim: SimParams,
+                   length: float, width: float) -> tuple[np.ndarray, np.ndarray]:
+    """Outcome codes (0 success, 1 collision, 2 timeout) and ticks of every scenario."""
+    robots, goals, pos, vel, radius, count = arrays
+    outcomes = np.zeros(len(robots), dtype=np.int64)
+    ticks = np.zeros(len(robots), dtype=np.int64)
+    _batch(table, robots, goals, pos, vel, radius, count, length, width, params.robot_radius,
+           params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz, params.dt,
+           int(round(sim.max_time / params.dt)), outcomes, ticks)
+    return outcomes, ticks
