@@ -13,7 +13,7 @@ KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
 
-.PHONY: all demo test kbs install clean
+.PHONY: all demo test kbs bench install clean
 
 all: test
 
@@ -45,6 +45,11 @@ kbs: $(STAMP)
 	$(QLKB) train --quiet --task goto_ball --episodes $(KB_EPISODES) --seed $(KB_SEED) \
 		--learning-rate 1 --exit-update end \
 		--out 'kbs/paper_goto_ball_{episodes}.pl' --qtable 'kbs/paper_goto_ball_{episodes}.qtable.json'
+
+# Speed: every figure against its target and against the pure-Python reference (docs/performance.md).
+bench: $(STAMP)
+	$(PY) bench/run.py
+	$(PY) bench/latency.py
 
 clean:
 	rm -rf $(OUT) .pytest_cache .hypothesis
