@@ -131,6 +131,23 @@ SHIPPED_ESCAPE_KB = Path(__file__).resolve().parent.parent / "kbs" / "escape_500
 CONTROLLERS = ("agent", "kb", "qtable", "greedy", "potential_field")
 
 
+class ScenarioSeed(click.ParamType):
+    """An integer seed, or a comma-separated tuple of them (numpy seed sequence)."""
+
+    name = "seed"
+
+    def convert(self, value: Any, param: Any, ctx: Any) -> Any:
+        if isinstance(value, (int, tuple)):
+            return value
+        try:
+            parts = tuple(int(x) for x in str(value).split(","))
+        except ValueError:
+            self.fail(f"{value!r} is not an integer or a list of integers like 1,7,42", param, ctx)
+        if any(not 0 <= x < 2**63 for x in parts):
+            self.fail("seeds are integers from 0 to 2**63 - 1", param, ctx)
+        return parts[0] if len(parts) == 1 else parts
+
+
 def _sim_options(func: Any) -> Any:
     """Decorate ``func`` with one ``--name`` option per SimParams field."""
     from qlkb.params import SIM_DEFAULTS, SimParams
@@ -188,10 +205,11 @@ def _kb_params(kb_paths: list[str]) -> Params:
 @click.option("--dynamic", type=click.IntRange(0, 200), default=3, show_default=True, help="how many of them move")
 @click.option("--goals", type=click.IntRange(1, 100), default=1, show_default=True,
               help="goals: the ball, then random points")
-@click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
+@click.option("--seed", type=ScenarioSeed(), default="1", show_default=True,
+              help="scenario seed: an integer, or integers a,b,c (the evaluation's scenario i of n obstacles is SEED,n,i)")
 @click.option("--out", required=True, type=click.Path(dir_okay=False), help="scenario JSON file to write")
 @_sim_options
-def scenario(obstacles: int, dynamic: int, goals: int, seed: int, out: str, **values: Any) -> None:
+def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str, **values: Any) -> None:
     """Write a seeded random scenario as a JSON file (docs/scenarios.md)."""
     from qlkb.reactive.scenario_file import save_scenario
     from qlkb.reactive.world import random_scenario
@@ -230,7 +248,8 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--scenario", "scenario_file", type=click.Path(dir_okay=False), help="scenario JSON file")
 @click.option("--obstacles", type=click.IntRange(0, 200), default=8, show_default=True)
 @click.option("--dynamic", type=click.IntRange(0, 200), default=3, show_default=True)
-@click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
+@click.option("--seed", type=ScenarioSeed(), default="1", show_default=True,
+              help="scenario seed: an integer, or integers a,b,c (the evaluation's scenario i of n obstacles is SEED,n,i)")
 @click.option("--mission", type=click.Path(dir_okay=False), help="mission JSON file: the goals in order")
 @click.option("--plot", type=click.Path(dir_okay=False), help="write the field and path (Figure 4) here")
 @click.option("--timeline", type=click.Path(dir_okay=False), help="write x(t), y(t) (Figure 7) here")
@@ -245,7 +264,7 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
               help="with --remote: ticks the last decision is kept without a new one; then the robot holds")
 @_sim_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
-             obstacles: int, dynamic: int, seed: int, mission: str | None, plot: str | None,
+             obstacles: int, dynamic: int, seed: Any, mission: str | None, plot: str | None,
              timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, body: str,
              backend: str, world: str | None, **values: Any) -> None:
     """Run one episode and print its outcome, the rules fired and the cognitive switches."""
