@@ -39,7 +39,7 @@ from qlkb.learning.abstraction import ACTION_VECTORS
 from qlkb.params import Params, SimParams
 from qlkb.reactive.bodies import STOP
 from qlkb.reactive.sensing import sense
-from qlkb.reactive.simulator import Controller, Episode, View
+from qlkb.reactive.simulator import Controller, Episode, Recorder, View
 from qlkb.reactive.world import Goal, Obstacle, Scenario
 
 BODY = "irsim"
@@ -274,37 +274,25 @@ def run_irsim_episode(world: str | Path, controller: Controller, params: Params,
         robot, obstacles = w.robot_position(), w.obstacles()
         contact = w.robot_radius + obstacles.radius
         max_ticks = int(round(max_time / params.dt))
-        robot_track, goal_track, obstacle_track = [robot.copy()], [goals[0].copy()], [obstacles.pos.copy()]
-        zones, actions, goal_index_track = [], [], []
-        rules, kbs, modes, events = [], [], [], []
+        record = Recorder(robot, goals[0], obstacles.pos)
         goal_index, tick = 0, 0
         outcome, contact_with, irsim_tick, circle_tick, min_gap = "timeout", -1, -1, -1, math.inf
         while tick < max_ticks:
             sensed = sense(robot, goals[goal_index], obstacles.pos, obstacles.radius, obstacles.vel,
                            obstacles.moving, params)
             cmd = controller.act(View(tick, sensed, robot, goals[goal_index], goal_index, obstacles))
-            zones.append(sensed.zone)
-            actions.append(cmd.action)
-            goal_index_track.append(goal_index)
-            rules.append(cmd.rule)
-            kbs.append(cmd.kb)
-            modes.append(cmd.mode)
-            events.extend((tick, m, what) for m, what in cmd.events)
+            record.decision(tick, sensed, cmd, goal_index)
             if cmd.advance:
                 goal_index += 1
                 if goal_index == len(goals):
                     outcome = "success"
                     tick += 1
-                    robot_track.append(robot.copy())
-                    goal_track.append(goals[-1].copy())
-                    obstacle_track.append(obstacles.pos.copy())
+                    record.positions(robot, goals[-1], obstacles.pos)
                     break
             w.step(cmd.action)
             robot, obstacles = w.robot_position(), w.obstacles()
             tick += 1
-            robot_track.append(robot.copy())
-            goal_track.append(goals[goal_index].copy())
-            obstacle_track.append(obstacles.pos.copy())
+            record.positions(robot, goals[goal_index], obstacles.pos)
             if len(contact):
                 gaps = np.hypot(*(obstacles.pos - robot).T) - contact
                 min_gap = min(min_gap, float(gaps.min()))
@@ -320,11 +308,7 @@ def run_irsim_episode(world: str | Path, controller: Controller, params: Params,
         w.close()
     return IrsimEpisode(
         outcome=outcome, ticks=tick, time=tick * params.dt, goals_reached=goal_index,
-        robot=np.array(robot_track), goal=np.array(goal_track),
-        obstacles=np.array(obstacle_track).reshape(len(obstacle_track), -1, 2),
-        zones=np.array(zones, dtype=np.int64), actions=np.array(actions, dtype=np.int64),
-        goal_index=np.array(goal_index_track, dtype=np.int64), rules=rules, kbs=kbs, modes=modes,
-        events=events, contact_obstacle=contact_with, controller=controller.name,
+        **record.fields(), contact_obstacle=contact_with, controller=controller.name,
         scenario=scenario.name, body=BODY, world=str(world), world_scenario=scenario,
         irsim_collision_tick=irsim_tick, circle_contact_tick=circle_tick, min_gap=min_gap,
         irsim_arrived=arrived, log=w.log_lines(),

@@ -107,6 +107,44 @@ class Episode:
         }
 
 
+class Recorder:
+    """The record of an episode as it runs: positions after every tick, the decision of every tick."""
+
+    def __init__(self, robot: np.ndarray, goal: np.ndarray, obstacles: np.ndarray):
+        self.robot, self.goal, self.obstacles = [robot.copy()], [goal.copy()], [obstacles.copy()]
+        self.zones: list[int] = []
+        self.actions: list[int] = []
+        self.goal_index: list[int] = []
+        self.rules: list[str] = []
+        self.kbs: list[str] = []
+        self.modes: list[str] = []
+        self.events: list[tuple[int, str, str]] = []
+
+    def decision(self, tick: int, sensed: Sensed, cmd: Command, goal_index: int) -> None:
+        self.zones.append(sensed.zone)
+        self.actions.append(cmd.action)
+        self.goal_index.append(goal_index)
+        self.rules.append(cmd.rule)
+        self.kbs.append(cmd.kb)
+        self.modes.append(cmd.mode)
+        self.events.extend((tick, m, w) for m, w in cmd.events)
+
+    def positions(self, robot: np.ndarray, goal: np.ndarray, obstacles: np.ndarray) -> None:
+        self.robot.append(robot.copy())
+        self.goal.append(goal.copy())
+        self.obstacles.append(obstacles.copy())
+
+    def fields(self) -> dict:
+        """The recorded arrays, as keyword arguments of :class:`Episode`."""
+        return dict(
+            robot=np.array(self.robot), goal=np.array(self.goal),
+            obstacles=np.array(self.obstacles).reshape(len(self.obstacles), -1, 2),
+            zones=np.array(self.zones, dtype=np.int64), actions=np.array(self.actions, dtype=np.int64),
+            goal_index=np.array(self.goal_index, dtype=np.int64), rules=self.rules, kbs=self.kbs,
+            modes=self.modes, events=self.events,
+        )
+
+
 def run_episode(scenario: Scenario, controller: Controller, params: Params, sim: SimParams,
                 body: Body | None = None) -> Episode:
     """Run ``controller`` in ``scenario`` with ``body`` (default: the omnidirectional robot)
@@ -119,9 +157,7 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
     robot = body.reset(scenario, params).copy()
     contact = params.robot_radius + obstacles.radius
     max_ticks = int(round(sim.max_time / params.dt))
-    robot_track, goal_track, obstacle_track = [robot.copy()], [goals[0].copy()], [obstacles.pos.copy()]
-    zones, actions, goal_index_track = [], [], []
-    rules, kbs, modes, events = [], [], [], []
+    record = Recorder(robot, goals[0], obstacles.pos)
     goal_index = 0
     outcome, contact_with = "timeout", -1
     ball_radius = np.array([sim.ball_radius])
@@ -130,21 +166,13 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
         sensed = sense(robot, goals[goal_index], obstacles.pos, obstacles.radius, obstacles.vel,
                        obstacles.moving, params)
         cmd = controller.act(View(tick, sensed, robot, goals[goal_index], goal_index, obstacles))
-        zones.append(sensed.zone)
-        actions.append(cmd.action)
-        goal_index_track.append(goal_index)
-        rules.append(cmd.rule)
-        kbs.append(cmd.kb)
-        modes.append(cmd.mode)
-        events.extend((tick, m, w) for m, w in cmd.events)
+        record.decision(tick, sensed, cmd, goal_index)
         if cmd.advance:
             goal_index += 1
             if goal_index == len(goals):
                 outcome = "success"
                 tick += 1
-                robot_track.append(robot.copy())
-                goal_track.append(goals[-1].copy())
-                obstacle_track.append(obstacles.pos.copy())
+                record.positions(robot, goals[-1], obstacles.pos)
                 break
         robot = body.execute(cmd.action, params.dt).copy()
         obstacles.step(params.dt)
@@ -154,9 +182,7 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
                 bounce_walls(g[None, :], v[None, :], ball_radius, scenario.field_length,
                              scenario.field_width)
         tick += 1
-        robot_track.append(robot.copy())
-        goal_track.append(goals[goal_index].copy())
-        obstacle_track.append(obstacles.pos.copy())
+        record.positions(robot, goals[goal_index], obstacles.pos)
         if len(contact):
             gaps = np.hypot(*(obstacles.pos - robot).T) - contact
             if (gaps < 0).any():
@@ -164,12 +190,8 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
                 break
     return Episode(
         outcome=outcome, ticks=tick, time=tick * params.dt, goals_reached=goal_index,
-        robot=np.array(robot_track), goal=np.array(goal_track),
-        obstacles=np.array(obstacle_track).reshape(len(obstacle_track), -1, 2),
-        zones=np.array(zones, dtype=np.int64), actions=np.array(actions, dtype=np.int64),
-        goal_index=np.array(goal_index_track, dtype=np.int64), rules=rules, kbs=kbs, modes=modes,
-        events=events, contact_obstacle=contact_with, controller=controller.name,
-        scenario=scenario.name, body=body.name,
+        contact_obstacle=contact_with, controller=controller.name, scenario=scenario.name, body=body.name,
+        **record.fields(),
     )
 
 
