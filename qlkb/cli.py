@@ -148,25 +148,55 @@ class ScenarioSeed(click.ParamType):
         return parts[0] if len(parts) == 1 else parts
 
 
-def _sim_options(func: Any) -> Any:
-    """Decorate ``func`` with one ``--name`` option per SimParams field."""
-    from qlkb.params import SIM_DEFAULTS, SimParams
+def _dataclass_options(cls: Any, prefix: str = "") -> Any:
+    """A decorator adding one ``--[prefix-]name`` option per field of the frozen dataclass ``cls``."""
+    defaults = cls()
 
-    for f in reversed(fields(SimParams)):
-        default = getattr(SIM_DEFAULTS, f.name)
-        func = click.option(f"--{f.name.replace('_', '-')}", f.name, type=type(default), default=default,
-                            show_default=True, help=f.metadata["doc"])(func)
-    return func
+    def decorate(func: Any) -> Any:
+        for f in reversed(fields(cls)):
+            default = getattr(defaults, f.name)
+            func = click.option(f"--{prefix}{f.name.replace('_', '-')}", f"{prefix.replace('-', '_')}{f.name}",
+                                type=type(default), default=default, show_default=True,
+                                help=f.metadata["doc"])(func)
+        return func
+
+    return decorate
+
+
+def _from_options(cls: Any, values: dict[str, Any], prefix: str = "") -> Any:
+    """The ``cls`` instance the options of :func:`_dataclass_options` chose."""
+    key = prefix.replace("-", "_")
+    chosen = {f.name: values[key + f.name] for f in fields(cls) if key + f.name in values}
+    try:
+        return cls(**chosen)
+    except ValueError as err:
+        raise click.UsageError(str(err)) from None
+
+
+def _sim_options(func: Any) -> Any:
+    """One ``--name`` option per SimParams field."""
+    from qlkb.params import SimParams
+
+    return _dataclass_options(SimParams)(func)
+
+
+def _humanoid_options(func: Any) -> Any:
+    """One ``--humanoid-name`` option per HumanoidParams field."""
+    from qlkb.reactive.humanoid import HumanoidParams
+
+    return _dataclass_options(HumanoidParams, "humanoid-")(func)
 
 
 def _sim(values: dict[str, Any]) -> Any:
-    from qlkb.params import SIM_DEFAULTS, SimParams
+    from qlkb.params import SimParams
 
-    names = {f.name for f in fields(SimParams)}
-    try:
-        return SIM_DEFAULTS.replace(**{k: v for k, v in values.items() if k in names})
-    except ValueError as err:
-        raise click.UsageError(str(err)) from None
+    return _from_options(SimParams, values)
+
+
+def _humanoid(values: dict[str, Any]) -> Any:
+    from qlkb.reactive.humanoid import HumanoidParams
+
+    return _from_options(HumanoidParams, values, "humanoid-")
 
 
 def _obstacle_counts(text: str) -> list[int]:
@@ -263,6 +293,7 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--watchdog-ticks", type=click.IntRange(0, 1000), default=2, show_default=True,
               help="with --remote: ticks the last decision is kept without a new one; then the robot holds")
 @_sim_options
+@_humanoid_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
              obstacles: int, dynamic: int, seed: Any, mission: str | None, plot: str | None,
              timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, body: str,
@@ -334,7 +365,7 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
     else:
         from qlkb.experiments.evaluate import build_body
 
-        episode = run_episode(world, driver, params, sim, build_body(body))
+        episode = run_episode(world, driver, params, sim, build_body(body, _humanoid(values)))
     if plot or timeline:
         from qlkb.experiments.figures import plot_field, plot_timeline
 
@@ -385,6 +416,7 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
 @click.option("--out", type=click.Path(dir_okay=False), help="write the results as JSON here")
 @click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
 @_sim_options
+@_humanoid_options
 def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
              baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
              decisions: str, workers: int, bodies: str, out: str | None, plot: str | None, **values: Any) -> None:
@@ -422,6 +454,7 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         raise click.BadParameter(f"unknown body {bad[0] if bad else ''!r}; bodies are {', '.join(BODIES)}",
                                  param_hint="--body")
     params = _kb_params(kbs)
+    humanoid = _humanoid(values) if "humanoid" in body_names else None
     specs = []
     for body in body_names:
         for path in kbs:
@@ -429,8 +462,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
                 qtable = str(Path(path).with_suffix(".qtable.json")) if kind == "qtable" else ""
                 if kind == "qtable" and not Path(qtable).is_file():
                     raise click.UsageError(f"--controllers qtable: no Q-table {qtable} beside {path}")
-                specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body))
-        specs += [ControllerSpec(b, body=body) for b in base_kinds]
+                specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body, humanoid))
+        specs += [ControllerSpec(b, body=body, humanoid=humanoid) for b in base_kinds]
     for spec in specs:
         if spec.kind in ("agent", "kb"):
             _load(spec.kb)

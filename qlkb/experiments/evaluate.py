@@ -18,6 +18,7 @@ import numpy as np
 
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, VICTORY
 from qlkb.params import Params, SimParams
+from qlkb.reactive.humanoid import HumanoidParams
 from qlkb.reactive.simulator import Controller, run_episode
 from qlkb.reactive.world import Scenario, random_scenario
 
@@ -38,6 +39,7 @@ class ControllerSpec:
     escape_kb: str = ""
     qtable: str = ""
     body: str = "omni"
+    humanoid: HumanoidParams | None = None  # the walker's limits when body is "humanoid"
 
     @property
     def label(self) -> str:
@@ -83,7 +85,7 @@ def build_controller(spec: ControllerSpec) -> Controller:
 BODIES = ("omni", "humanoid")
 
 
-def build_body(name: str):
+def build_body(name: str, humanoid: HumanoidParams | None = None):
     """A fresh body by name: ``omni`` (the F180 robot) or ``humanoid`` (qlkb.reactive.humanoid)."""
     if name == "omni":
         from qlkb.reactive.bodies import OmniBody
@@ -92,7 +94,7 @@ def build_body(name: str):
     if name == "humanoid":
         from qlkb.reactive.humanoid import HumanoidBody
 
-        return HumanoidBody()
+        return HumanoidBody(humanoid)
     raise ValueError(f"unknown body {name!r}; bodies are {', '.join(BODIES)}")
 
 
@@ -186,7 +188,7 @@ def run_chunk(spec: ControllerSpec, n_obstacles: int, start: int, stop: int, see
     controller = _controller(spec)
     outcomes, times = [], []
     for scenario in scenarios:
-        episode = run_episode(scenario, controller, params, sim, build_body(spec.body))
+        episode = run_episode(scenario, controller, params, sim, build_body(spec.body, spec.humanoid))
         outcomes.append(episode.outcome)
         times.append(episode.time)
     return outcomes, times
