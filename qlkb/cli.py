@@ -57,7 +57,22 @@ def _int_list(text: str | None, what: str = "episode counts", minimum: int = 1) 
     return values
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+class _Group(click.Group):
+    """Turns the errors a user can cause (files, KBs, SWI-Prolog) into messages, not tracebacks."""
+
+    def invoke(self, ctx: click.Context) -> Any:
+        from qlkb.instinctive.engine import EngineError, KBError
+
+        try:
+            return super().invoke(ctx)
+        except OSError as err:
+            where = f"{err.filename}: " if err.filename else ""
+            raise click.ClickException(f"{where}{err.strerror or err}") from None
+        except (EngineError, KBError) as err:
+            raise click.ClickException(str(err)) from None
+
+
+@click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="qlkb")
 def main() -> None:
     """Q-learning that writes a robot's navigation policy as a Prolog knowledge base."""

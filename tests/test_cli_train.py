@@ -65,3 +65,8 @@ def test_convergence_compares_learners():
     assert res.exit_code == 0, res.output
     lines = [l for l in res.output.splitlines() if l.startswith("| 1")]
     assert len(lines) == 8  # 2 rates x 2 seeds x 2 checkpoints
+
+
+def test_an_unwritable_output_is_a_message_not_a_traceback():
+    res = CliRunner().invoke(main, ["train", "--episodes", "50", "--out", "/proc/qlkb/kb.pl"])
+    assert res.exit_code == 1 and "Error: /proc/qlkb" in res.output and "Traceback" not in res.output
