@@ -7,6 +7,7 @@ from hypothesis import settings
 
 ROOT = Path(__file__).resolve().parent.parent
 KBS = sorted((ROOT / "kbs").glob("goto_ball_*.pl"))
+ALL_KBS = sorted((ROOT / "kbs").glob("*.pl"))
 
 settings.register_profile("qlkb", deadline=None, print_blob=True)
 settings.load_profile("qlkb")

@@ -13,7 +13,7 @@ from qlkb.learning.abstraction import ACTIONS, N_STATES, REGION_NAMES, state_reg
 from qlkb.learning.qlearning import train
 from qlkb.params import Params
 
-from .conftest import KBS
+from .conftest import ALL_KBS, KBS
 
 
 def not_safe(s, direction="east"):
@@ -71,3 +71,14 @@ def test_a_refused_kb_leaves_the_loaded_one_intact(engine, tmp_path):
     assert f"{bad}:" in str(err.value) and "certainty factor" in str(err.value)
     assert engine.decide("keep_me", not_safe(5)) == before
     assert len(good.rules) == 19
+
+
+@pytest.mark.parametrize("path", ALL_KBS, ids=lambda p: p.name)
+def test_every_shipped_kb_passes_lint_and_covers_every_state(engine, path):
+    assert engine.check_kb(path) == []
+    kb = engine.load_kb(path)
+    assert sorted(r.state for r in kb.rules if r.state) == list(range(1, 17))
+    zones = sorted(r.zone for r in kb.rules if r.state is None)
+    assert zones == ["collision", "safe", "victory"]
+    safe_action = engine.decide(kb.name, Percept("safe", "r1", "r1", "west")).action
+    assert safe_action == ("success" if kb.meta["task"] == "escape" else "west")
