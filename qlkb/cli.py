@@ -230,18 +230,16 @@ def _obstacle_counts(text: str) -> list[int]:
 
 def _kb_params(kb_paths: list[str]) -> Params:
     """The Params recorded in the KBs (they must agree on the world), or the defaults."""
-    from qlkb.instinctive.engine import engine
+    def world(p: Params) -> tuple:
+        return p.field_length, p.field_width, p.robot_radius, p.speed, p.dt
 
     chosen = None
     for path in kb_paths:
         params = Params.from_meta(_load(path).meta)
-        world = (params.field_length, params.field_width, params.robot_radius, params.speed, params.dt)
-        if chosen is not None and world != (chosen.field_length, chosen.field_width, chosen.robot_radius,
-                                            chosen.speed, chosen.dt):
+        if chosen is not None and world(params) != world(chosen):
             raise click.UsageError(f"{path} was trained for another world (field, robot or time step) than "
                                    f"the other KBs")
         chosen = chosen or params
-    del engine
     return chosen or DEFAULTS
 
 

@@ -7,8 +7,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from qlkb.experiments.evaluate import ControllerSpec, evaluate
 from qlkb.learning.qlearning import train

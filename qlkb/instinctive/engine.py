@@ -118,7 +118,6 @@ class Engine:
                 indicator = (":", module, ("/", name, int(arity)))
                 if self._call("user", "current_predicate", [indicator], 0) is None:
                     raise EngineError(f"{path} did not load: {module}:{spec} is not defined")
-        self._loaded: dict[str, KnowledgeBase] = {}
 
     def _call(self, module: str, name: str, inputs: list[Any], n_outputs: int) -> list[Any] | None:
         """module:name(inputs..., outputs...) once, under the lock; outputs, or None if it fails."""
@@ -150,14 +149,11 @@ class Engine:
         if out[0] != "ok":
             raise KBError(self._problems(out[0][1], path))
         meta, rules = self._call("instinctive", "kb_summary", [name], 2)
-        kb = KnowledgeBase(name=name, path=path, meta={k: v for _, k, v in meta},
-                           rules=[_rule(row) for row in rules])
-        self._loaded[name] = kb
-        return kb
+        return KnowledgeBase(name=name, path=path, meta={k: v for _, k, v in meta},
+                             rules=[_rule(row) for row in rules])
 
     def unload_kb(self, name: str) -> None:
         self._call("instinctive", "unload_kb", [name], 0)
-        self._loaded.pop(name, None)
 
     # -- decisions ------------------------------------------------------------------------
     def decide(self, kb: str, percept: Percept) -> Decision | None:

@@ -21,9 +21,9 @@ from typing import Protocol
 
 import numpy as np
 
-from qlkb.learning.abstraction import ACTIONS, VICTORY
+from qlkb.learning.abstraction import VICTORY
 from qlkb.params import Params, SimParams
-from qlkb.reactive.bodies import STOP, Body, OmniBody
+from qlkb.reactive.bodies import STOP, Body, OmniBody  # noqa: F401 (STOP is part of this module's API)
 from qlkb.reactive.sensing import Sensed, sense
 from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
 
@@ -193,10 +193,6 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
         contact_obstacle=contact_with, controller=controller.name, scenario=scenario.name, body=body.name,
         **record.fields(),
     )
-
-
-def action_name(action: int) -> str:
-    return "stop" if action == STOP else ACTIONS[action]
 
 
 def reached(sensed: Sensed) -> bool:
