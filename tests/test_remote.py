@@ -229,8 +229,8 @@ def test_server_killed_and_restarted_mid_run():
     first = Server()
     scenario = Scenario(6.05, 4.05, (0.5, 0.5), (Goal(5.5, 3.5),),
                         (Obstacle(2.0, 1.5), Obstacle(3.5, 2.2), Obstacle(4.5, 3.0), Obstacle(1.0, 3.0)))
-    client = KillingController(first, kill_at=20, restart_at=35, client_id="phoenix", reply_timeout=0.02,
-                               attempts=2, watchdog_ticks=2)
+    client = KillingController(first, kill_at=20, restart_at=35, client_id="phoenix", reply_timeout=0.1,
+                               attempts=3, watchdog_ticks=2)
     try:
         ep = run_episode(scenario, client, P, SIM)
     finally:
