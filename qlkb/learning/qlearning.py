@@ -4,7 +4,9 @@ Episodes
     Each episode places the robot, the goal and one static obstacle uniformly at random on the
     field (robot and obstacle wholly inside it), rejecting placements that start in the victory or
     collision zone or whose goal lies within rad_col + rad_vz of the obstacle (where no move could
-    reach the goal without entering the collision zone).
+    reach the goal without entering the collision zone). For the ``escape`` task the robot
+    starts in the obstacle's not-safe zone and the episode also ends in the safe zone
+    (:func:`qlkb.learning.reward.escape_reward` gives its reward).
 Moves
     In the safe zone the robot takes the compass move closest to the goal's direction (rule 17)
     and nothing is learned. In the not-safe zone it explores ε-greedily: with probability ε a
