@@ -13,7 +13,7 @@ KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
 
-.PHONY: all demo test kbs bench install clean
+.PHONY: all demo test lint kbs bench install clean
 
 all: test
 
@@ -36,6 +36,9 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest
+
+lint: $(STAMP)
+	$(PY) -m ruff check qlkb tests bench
 
 kbs: $(STAMP)
 	$(QLKB) train --quiet --task goto_ball --episodes $(KB_EPISODES) --checkpoints $(KB_CHECKPOINTS) \
