@@ -13,7 +13,7 @@ import itertools
 import math
 
 from qlkb.instinctive.engine import KnowledgeBase, engine
-from qlkb.learning.abstraction import ACTIONS
+from qlkb.learning.abstraction import ACTIONS, SAFE
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, escape_point, sense
 from qlkb.reactive.simulator import STOP, Command, View
@@ -45,6 +45,7 @@ class KBAgent:
         self.engine.start_mission(self.agent_id, goals, options)
         self.best = math.inf
         self.goal_index = 0
+        self.mode = "go"
 
     @staticmethod
     def _facts(s: Sensed) -> list:
@@ -65,12 +66,15 @@ class KBAgent:
             ("progress", "true" if progress else "false"),
             ("obstacle", "direction", ACTIONS[sensed.obstacle_direction]),
         ]
-        if self.escape_kb is not None and len(obs.pos):
+        # The escape percept is only needed where a meta-rule can hand over to the escape KB
+        # (the not-safe or collision zone) or while it is in charge; elsewhere it is not computed.
+        if self.escape_kb is not None and len(obs.pos) and (sensed.zone != SAFE or self.mode == "escape"):
             point = escape_point(robot, obs.pos, obs.radius, obs.vel, self.params, self.scenario.field_length,
                                  self.scenario.field_width)
             escape = sense(robot, point, obs.pos, obs.radius, obs.vel, obs.moving, self.params)
             situation.append(("escape", self._facts(escape)))
         action, advance, kb, rule, cf, mode, events = self.engine.cognitive_tick(
             self.agent_id, self._facts(sensed), situation)
+        self.mode = mode
         return Command(action=STOP if action == "stop" else ACTIONS.index(action), advance=advance,
                        rule=rule, cf=cf, kb=kb, mode=mode, events=tuple(events))
