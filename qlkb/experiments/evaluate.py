@@ -216,19 +216,12 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
         spec, n, start, stop = job
         return spec, n, start, stop, seed, dynamic_fraction, params, sim, decisions
 
-    if executor is None:
-        results = []
-        for job in jobs:
-            results.append(run_chunk(*arguments(job)))
-            if progress is not None:
-                progress(job[3] - job[2])
-    else:
-        futures = [executor.submit(run_chunk, *arguments(job)) for job in jobs]
-        for job, future in zip(jobs, futures):
-            future.result()
-            if progress is not None:
-                progress(job[3] - job[2])
-        results = [f.result() for f in futures]
+    futures = None if executor is None else [executor.submit(run_chunk, *arguments(job)) for job in jobs]
+    results = []
+    for k, job in enumerate(jobs):
+        results.append(run_chunk(*arguments(job)) if futures is None else futures[k].result())
+        if progress is not None:
+            progress(job[3] - job[2])
     rows = []
     for spec in specs:
         for n in obstacle_counts:
