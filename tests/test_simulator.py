@@ -109,6 +109,10 @@ def test_escape_point_is_inside_the_field_and_away_from_the_obstacle(rx, ry, ang
     r = P.robot_radius
     assert r <= point[0] <= 6.05 - r and r <= point[1] <= 4.05 - r
     assert math.isclose(math.hypot(*(point - robot)), 1.0) or np.allclose(point, [6.05 / 2, 4.05 / 2])
-    # the point is farther from the obstacle than the robot, unless turned along a wall
-    away = np.dot(point - robot, robot - obs[0])
-    assert away > -1e-9 or min(rx, ry, 6.05 - rx, 4.05 - ry) < 1.0
+    # straight away from the obstacle when that point is inside the field; turned only otherwise
+    away = (robot - obs[0]) / d
+    straight = robot + away
+    if r <= straight[0] <= 6.05 - r and r <= straight[1] <= 4.05 - r:
+        assert np.allclose(point, straight, atol=1e-9)
+    else:
+        assert not np.allclose(point, straight)
