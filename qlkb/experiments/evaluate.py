@@ -13,6 +13,7 @@ from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
@@ -47,8 +48,6 @@ class ControllerSpec:
 
     @property
     def kb_name(self) -> str:
-        from pathlib import Path
-
         source = self.kb or self.qtable
         return Path(source).name.split(".")[0] if source else ""
 
