@@ -1,8 +1,10 @@
 :- module(instinctive,
           [ check_kb/2,                 % +File, -Problems
+            check_kb/3,                 % +File, -Problems, -Meta
             load_kb/1,                  % +File
             load_kb/2,                  % +File, +Name
             load_kb_result/3,           % +File, ?Name, -Result
+            load_kb_arguments/0,
             use_kb/1,                   % +Name
             current_kb/1,               % ?Name
             unload_kb/1,                % +Name
@@ -23,7 +25,6 @@
 :- use_module(library(error), [must_be/2, existence_error/2]).
 :- use_module(library(lists), [append/2, append/3, member/2]).
 :- use_module(library(pairs), [pairs_values/2]).
-:- use_module(library(utf8), [utf8_codes//1]).
 
 % Libraries are imported with use_module/2 rather than autoload/2: the
 % hook user:prolog_load_file/2 below runs inside load_files/2, and
@@ -92,6 +93,7 @@ file as arguments of the program: give options such as `-g Goal` and
     kb_source_/2,                       % Name, AbsFile
     kb_rule_/5,                         % Name, Id, Conditions, Conclusion, CF
     kb_meta_/3,                         % Name, Key, Value
+    kb_meta_line_/3,                    % Name, Key, Line
     kb_ranked_/5,                       % Name, Zone, TQ, OQ, r(Id,Conds,Action,CF)
     kb_candidates_/5,                   % Name, Zone, TQKey, OQKey, [r(...)]
     current_kb_/1.                      % Name
@@ -139,6 +141,8 @@ single_rule_zone(collision).
 
 kb_limit(bytes, 1048576).
 kb_limit(terms, 10000).
+kb_limit(depth, 100).
+kb_limit(c_stack_per_byte, 1024).
 
 %   The only KB format this engine reads.
 kb_format(1).
@@ -157,14 +161,25 @@ kb_format(1).
 %   problems are reported, not just the first, so this can serve as a
 %   linter.  Nothing in File is ever run.
 %
-%   File is a file name or a path specification as accepted by
-%   absolute_file_name/3 (the extension `.pl` may be omitted).  This
-%   predicate does not throw for anything in the file, including a
-%   missing or unreadable file; it only raises an instantiation error
-%   if File is unbound.
+%   File is the name of a regular file, taken exactly as given: no
+%   extension is added and no path alias is expanded.  A FIFO, device or
+%   directory is refused without being opened.  This predicate does not
+%   throw for anything in the file, including a missing or unreadable
+%   file; it only raises an instantiation error if File is unbound.
 
 check_kb(File, Problems) :-
     check_kb(File, _Abs, Problems, _Rules, _Metas).
+
+%!  check_kb(+File, -Problems, -Meta) is det.
+%
+%   As check_kb/2; Meta is the list of meta(Key, Value, Line) for the
+%   kb_meta/2 facts with an atom key, in file order, for a caller that
+%   checks the values further (the Python bridge checks the learner's
+%   parameters).  Meta is only meaningful if Problems is [].
+
+check_kb(File, Problems, Meta) :-
+    check_kb(File, _Abs, Problems, _Rules, Metas),
+    findall(meta(Key, Value, Line), member(meta(Line, Key, Value), Metas), Meta).
 
 %   check_kb(+File, -Abs, -Problems, -Rules, -Metas) is det.
 %
@@ -196,17 +211,34 @@ check_kb(File, Abs, Problems, Rules, Metas) :-
 %   problems.
 
 kb_file_text(File, Abs, Text, Problems) :-
-    (   catch(absolute_file_name(File, Abs,
-                                 [ file_type(prolog),
-                                   access(exist),
-                                   file_errors(fail)
-                                 ]),
-              _, fail)
-    ->  readable_kb_text(Abs, Text, Problems)
-    ;   catch(exists_directory(File), _, fail)
+    (   catch(exists_directory(File), _, fail)
     ->  problem_list(0, "~q is a directory, not a KB file", [File], Problems)
+    ;   exact_file(File, Abs0)
+    ->  (   exists_file(Abs0)
+        ->  Abs = Abs0,
+            readable_kb_text(Abs, Text, Problems)
+        ;   problem_list(0, "~q is not a regular file (a FIFO, device or socket?); a KB must be one",
+                         [File], Problems)
+        )
     ;   problem_list(0, "cannot read ~q: no such file", [File], Problems)
     ).
+
+%   exact_file(+File, -Abs) is semidet.
+%
+%   Abs is the absolute name of the existing file, directory or other
+%   file system object File, exactly as given: no extension is added
+%   and no path alias (such as library(x)) is expanded, so that the
+%   file checked is the file named.
+
+exact_file(File, Abs) :-
+    atomic(File),
+    catch(absolute_file_name(File, Abs,
+                             [ access(exist),
+                               extensions(['']),
+                               expand(false),
+                               file_errors(fail)
+                             ]),
+          _, fail).
 
 readable_kb_text(Abs, Text, Problems) :-
     kb_limit(bytes, MaxBytes),
@@ -237,7 +269,10 @@ readable_kb_text(Abs, Text, Problems) :-
 %   Decode the UTF-8 string of bytes.  We decode ourselves rather than
 %   using a UTF-8 stream, because a stream prints a warning for each
 %   invalid byte; here an invalid byte is a problem, replaced by
-%   U+FFFD so that the rest of the file can still be checked.
+%   U+FFFD so that the rest of the file can still be checked.  The
+%   decoding is strict (RFC 3629): overlong forms, surrogates and code
+%   points above U+10FFFF are invalid too, so that every character of
+%   the text is one that SWI-Prolog and Python agree on.
 
 bytes_text(Bytes, Text, Problems) :-
     string_codes(Bytes, Codes0),
@@ -259,25 +294,55 @@ bytes_text(Bytes, Text, Problems) :-
 ascii_codes(Codes) :-
     \+ ( member(C, Codes), C > 0x7F ).
 
-utf8_decode(Bytes, Line0, Codes, BadLines) :-
-    phrase(utf8_codes(Good), Bytes, Rest),
-    newlines(Good, Line0, Line),
-    (   Rest == []
-    ->  Codes = Good,
-        BadLines = []
-    ;   Rest = [_Bad|Rest1],
-        append(Good, [0xFFFD|Codes1], Codes),
-        BadLines = [Line|BadLines1],
-        utf8_decode(Rest1, Line, Codes1, BadLines1)
-    ).
+%   utf8_decode(+Bytes, +Line, -Codes, -BadLines) is det.
+%
+%   Codes are the characters of the UTF-8 Bytes, with U+FFFD for each
+%   byte that does not start a valid sequence; BadLines the lines of
+%   those bytes.
 
-newlines([], Line, Line).
-newlines([C|Cs], Line0, Line) :-
-    (   C == 0'\n
-    ->  Line1 is Line0 + 1
-    ;   Line1 = Line0
+utf8_decode([], _, [], []).
+utf8_decode([B|Bs], Line, Codes, BadLines) :-
+    (   utf8_char(B, Bs, C, Rest)
+    ->  Codes = [C|Codes1],
+        (   C == 0'\n
+        ->  Line1 is Line + 1
+        ;   Line1 = Line
+        ),
+        BadLines = BadLines1
+    ;   Codes = [0xFFFD|Codes1],
+        Rest = Bs,
+        Line1 = Line,
+        BadLines = [Line|BadLines1]
     ),
-    newlines(Cs, Line1, Line).
+    utf8_decode(Rest, Line1, Codes1, BadLines1).
+
+utf8_char(B0, Bs, B0, Bs) :-
+    B0 < 0x80,
+    !.
+utf8_char(B0, [B1|Bs], C, Bs) :-
+    between(0xC2, 0xDF, B0),
+    !,
+    utf8_tail(B1, T1),
+    C is (B0 /\ 0x1F) << 6 \/ T1.
+utf8_char(B0, [B1,B2|Bs], C, Bs) :-
+    between(0xE0, 0xEF, B0),
+    !,
+    utf8_tail(B1, T1),
+    utf8_tail(B2, T2),
+    C is (B0 /\ 0x0F) << 12 \/ T1 << 6 \/ T2,
+    C >= 0x800,
+    \+ between(0xD800, 0xDFFF, C).
+utf8_char(B0, [B1,B2,B3|Bs], C, Bs) :-
+    between(0xF0, 0xF4, B0),
+    utf8_tail(B1, T1),
+    utf8_tail(B2, T2),
+    utf8_tail(B3, T3),
+    C is (B0 /\ 0x07) << 18 \/ T1 << 12 \/ T2 << 6 \/ T3,
+    between(0x10000, 0x10FFFF, C).
+
+utf8_tail(B, T) :-
+    B /\ 0xC0 =:= 0x80,
+    T is B /\ 0x3F.
 
 
 %   text_items(+Text, -Items, -Complete) is det.
@@ -286,11 +351,44 @@ newlines([C|Cs], Line0, Line) :-
 %   problem(Line, Message) for the terms of Text, in order.  Complete
 %   is `false` if reading stopped before the end of Text.
 
+%
+%   SWI-Prolog's reader recurses on the C stack for every level of
+%   brackets, and where Prolog runs embedded without signal handling
+%   (pyswip starts it with --nosignals) a C-stack overflow is a
+%   segmentation fault instead of an exception.  So the text is read in
+%   a thread of its own with a C stack large enough for the deepest
+%   term that fits in the file size limit (kb_limit(c_stack_per_byte,
+%   _) bytes of stack per byte of file; the reader needs less than 1000
+%   bytes of stack per level, and a level takes at least two bytes of
+%   text).  A term nested deeper than kb_limit(depth, _) is then
+%   refused by read_items/4, so nothing after the read ever sees one.
+
 text_items(Text, Items, Complete) :-
+    kb_limit(bytes, MaxBytes),
+    kb_limit(c_stack_per_byte, PerByte),
+    CStack is MaxBytes * PerByte,
+    setup_call_cleanup(
+        message_queue_create(Queue),
+        ( thread_create(text_items_to(Text, Queue), Id, [c_stack(CStack)]),
+          thread_join(Id, Status),
+          (   Status == true,
+              thread_get_message(Queue, items(Items0, Complete0), [timeout(0)])
+          ->  Items = Items0,
+              Complete = Complete0
+          ;   message_string(Status, Msg0),
+              format(string(Msg), "cannot read the file: ~w", [Msg0]),
+              Items = [problem(0, Msg)],
+              Complete = false
+          )
+        ),
+        message_queue_destroy(Queue)).
+
+text_items_to(Text, Queue) :-
     setup_call_cleanup(
         open_string(Text, In),
         read_items(In, 0, Items, Complete),
-        close(In)).
+        close(In)),
+    thread_send_message(Queue, items(Items, Complete)).
 
 read_items(In, Count, Items, Complete) :-
     character_count(In, Start),
@@ -327,9 +425,45 @@ read_items(In, Count, Items, Complete) :-
                    [MaxTerms]),
             Items = [problem(Line, Msg)],
             Complete = false
+        ;   kb_limit(depth, MaxDepth),
+            deeper_than(Term, MaxDepth)
+        ->  format(string(Msg),
+                   "term nested more than ~D levels deep; a KB term is never that deep",
+                   [MaxDepth]),
+            Items = [problem(Line, Msg)|More],
+            read_items(In, Count1, More, Complete)
         ;   Items = [term(Line, Term, VarNames, QQ)|More],
             read_items(In, Count1, More, Complete)
         )
+    ).
+
+%   deeper_than(@Term, +Max) is semidet.
+%
+%   Term has compound terms nested more than Max levels deep, counting
+%   the arguments of compounds and the elements of lists (the tail of a
+%   list is at the level of the list, so a long list is not deep).  It
+%   looks at no more of Term than the first Max levels.
+
+deeper_than(Term, Max) :-
+    compound(Term),
+    (   Max =< 0
+    ->  true
+    ;   Max1 is Max - 1,
+        (   Term = [_|_]
+        ->  list_deeper_than(Term, Max1)
+        ;   arg(_, Term, Arg),
+            deeper_than(Arg, Max1)
+        ->  true
+        )
+    ).
+
+list_deeper_than([H|T], Max1) :-
+    (   deeper_than(H, Max1)
+    ->  true
+    ;   compound(T),
+        T = [_|_]
+    ->  list_deeper_than(T, Max1)
+    ;   deeper_than(T, Max1)
     ).
 
 read_error_item(error(syntax_error(What), Context), In, problem(Line, Msg)) :-
@@ -416,8 +550,77 @@ term_check(Term, QQ, VarNames, Entry, Msgs) :-
     (   QQ \== []
     ->  Entry = none,
         Msgs = ["quasi-quotation refused: a KB holds data only"]
+    ;   unprintable_text(Term, Text, Code)
+    ->  Entry = none,
+        escaped_text(Text, Shown),
+        format(string(Msg),
+               "text ~w holds the unprintable character U+~|~`0t~16R~4+; a KB's atoms and strings must be printable (no control characters, escape sequences or bidirectional overrides)",
+               [Shown, Code]),
+        Msgs = [Msg]
     ;   term_check(Term, VarNames, Entry, Msgs)
     ).
+
+%   unprintable_text(@Term, -Text, -Code) is semidet.
+%
+%   Text is the first atom or string in Term (functor names included)
+%   that holds a character that must not reach a terminal: Code is that
+%   character.  Such text could fake output lines or send escape
+%   sequences when a KB is shown.
+
+unprintable_text(Term, Text, Code) :-
+    sub_text(Term, Text),
+    atom_codes(Text, Codes),
+    member(Code, Codes),
+    unprintable_code(Code),
+    !.
+
+sub_text(Term, Text) :-
+    (   atom(Term)
+    ;   string(Term)
+    ),
+    !,
+    Text = Term.
+sub_text(Term, Text) :-
+    compound(Term),
+    (   compound_name_arity(Term, Name, _),
+        Text = Name
+    ;   arg(_, Term, Arg),
+        sub_text(Arg, Text)
+    ).
+
+%   unprintable_code(+Code) is semidet.
+%
+%   Code is a C0 or C1 control character, DEL, a line or paragraph
+%   separator, or a bidirectional formatting character (embeddings,
+%   overrides, isolates and marks).
+
+unprintable_code(C) :- C < 0x20.
+unprintable_code(C) :- between(0x7F, 0x9F, C).
+unprintable_code(0x061C).
+unprintable_code(0x200E).
+unprintable_code(0x200F).
+unprintable_code(C) :- between(0x2028, 0x202E, C).
+unprintable_code(C) :- between(0x2066, 0x2069, C).
+
+%   escaped_text(+Text, -Shown) is det.
+%
+%   Shown is Text in single quotes with every unprintable character
+%   written as \uXXXX, safe to print.
+
+escaped_text(Text, Shown) :-
+    atom_codes(Text, Codes),
+    phrase(escaped_codes(Codes), Out),
+    atom_codes(Inner, Out),
+    format(string(Shown), "'~w'", [Inner]).
+
+escaped_codes([]) --> [].
+escaped_codes([C|Cs]) -->
+    (   { unprintable_code(C) }
+    ->  { format(codes(Esc), "\\u~|~`0t~16R~4+", [C]) },
+        Esc
+    ;   [C]
+    ),
+    escaped_codes(Cs).
 
 term_check(Term, _, none, [Msg]) :-
     var(Term),
@@ -827,7 +1030,9 @@ extra_rules([Line-Id|More], Line0-Id0, What) -->
 %   Check and load the KB in File under its default name, and make it
 %   the current KB.  The default name is the base name of the file
 %   without extension, e.g. `goto_ball_500000` for
-%   `kbs/goto_ball_500000.pl`.  See load_kb/2 for errors.
+%   `kbs/goto_ball_500000.pl`, unless another file's KB has that name:
+%   then enough of the file's directories are put in front to make it
+%   unique (`old/goto_ball_500000`).  See load_kb/2 for errors.
 
 load_kb(File) :-
     load_kb_(File, _Name).
@@ -895,10 +1100,31 @@ load_kb_result_(File, Name) :-
     load_kb_(File, Name).
 
 %   kb_default_name(+AbsFile, -Name) is det.
+%
+%   Name is the base name of AbsFile without its extension, unless a KB
+%   of that name is loaded from another file: then the name is prefixed
+%   with as many of the file's directories as make it free (e.g.
+%   `old/goto_ball_500000`), and at worst it is AbsFile itself.  So two
+%   files never share a name, and loading the same file again keeps
+%   its name.
 
 kb_default_name(Abs, Name) :-
     file_base_name(Abs, Base),
-    file_name_extension(Name, _, Base).
+    file_name_extension(Stem, _, Base),
+    file_directory_name(Abs, Dir),
+    free_kb_name(Stem, Dir, Abs, Name).
+
+free_kb_name(Candidate, Dir, Abs, Name) :-
+    (   \+ ( kb_source_(Candidate, Other), Other \== Abs )
+    ->  Name = Candidate
+    ;   file_directory_name(Dir, Up),
+        file_base_name(Dir, DirBase),
+        Up \== Dir,
+        DirBase \== ''
+    ->  atomic_list_concat([DirBase, /, Candidate], Candidate1),
+        free_kb_name(Candidate1, Up, Abs, Name)
+    ;   Name = Abs
+    ).
 
 store_kb(Name, Abs, Rules, Metas) :-
     kb_index(Rules, Ranked, Table),
@@ -908,8 +1134,10 @@ store_kb(Name, Abs, Rules, Metas) :-
 store_kb_(Name, Abs, Rules, Metas, Ranked, Table) :-
     remove_kb(Name),
     assertz(kb_source_(Name, Abs)),
-    forall(member(meta(_, Key, Value), Metas),
-           assertz(kb_meta_(Name, Key, Value))),
+    forall(member(meta(Line, Key, Value), Metas),
+           ( assertz(kb_meta_(Name, Key, Value)),
+             assertz(kb_meta_line_(Name, Key, Line))
+           )),
     forall(( member(rule(_, Id, Conds, Concl, CF0, _), Rules),
              CF is float(CF0)
            ),
@@ -924,6 +1152,7 @@ store_kb_(Name, Abs, Rules, Metas, Ranked, Table) :-
 remove_kb(Name) :-
     retractall(kb_source_(Name, _)),
     retractall(kb_meta_(Name, _, _)),
+    retractall(kb_meta_line_(Name, _, _)),
     retractall(kb_rule_(Name, _, _, _, _)),
     retractall(kb_ranked_(Name, _, _, _, _)),
     retractall(kb_candidates_(Name, _, _, _, _)),
@@ -1051,14 +1280,15 @@ the_current_kb(Name) :-
 %!  kb_summary(+KB, -Meta, -Rules) is det.
 %
 %   The loaded KB as flat data, for programs: Meta is the list of
-%   meta(Key, Value) in file order; Rules the list of
+%   meta(Key, Value, Line) in file order, Line the line of the fact in
+%   the file; Rules the list of
 %   rule(Id, Zone, TargetQuadrant, ObstacleQuadrant, Action, CF) in file
 %   order, with `none` for a quadrant the rule does not test and
 %   `target_direction` for an action taken from target(direction, X).
 
 kb_summary(KB, Meta, Rules) :-
     known_kb(KB),
-    findall(meta(K, V), kb_meta(KB, K, V), Meta),
+    findall(meta(K, V, Line), ( kb_meta(KB, K, V), kb_meta_line_(KB, K, Line) ), Meta),
     findall(rule(Id, Zone, TQ, OQ, Action, CF),
             ( kb_rule(KB, Id, Conds, robot(action, A), CF),
               summary_condition(Conds, robot(zone, Zone), none),
@@ -1291,20 +1521,34 @@ condition_met(Facts, Cond) :-
 
 user:prolog_load_file(Spec, _Options) :-
     strip_module(Spec, _, File),
-    command_line_kb(File),
+    command_line_kb(File, Abs),
     !,
-    load_command_line_kb(File).
+    load_command_line_kb(File, Abs).
 
-command_line_kb(File) :-
+command_line_kb(File, Abs) :-
     ground(File),
     command_line_kb_files(KBFiles),
-    catch(absolute_file_name(File, Abs,
-                             [ file_type(prolog),
-                               access(read),
-                               file_errors(fail)
-                             ]),
-          _, fail),
+    argument_file(File, Abs),
     memberchk(Abs, KBFiles).
+
+%   argument_file(+Arg, -Abs) is semidet.
+%
+%   Abs is the file a command-line argument names: the file exactly as
+%   given if there is one (also a FIFO or device, which load_kb/1 then
+%   refuses), else the Prolog file SWI-Prolog would consult for it
+%   (e.g. x.pl for x).  With both `x` and `x.pl` present, `x` is the
+%   KB, as everywhere else in qlkb.
+
+argument_file(Arg, Abs) :-
+    (   exact_file(Arg, Abs0)
+    ->  Abs = Abs0
+    ;   catch(absolute_file_name(Arg, Abs,
+                                 [ file_type(prolog),
+                                   access(exist),
+                                   file_errors(fail)
+                                 ]),
+              _, fail)
+    ).
 
 %   command_line_kb_files(-Files) is semidet.
 %
@@ -1347,19 +1591,32 @@ load_ancestors([File|Queue], Seen, Files) :-
 
 argv_files([], []).
 argv_files([Arg|Args], Files) :-
-    (   catch(absolute_file_name(Arg, Abs,
-                                 [ file_type(prolog),
-                                   access(read),
-                                   file_errors(fail)
-                                 ]),
-              _, fail)
+    (   argument_file(Arg, Abs)
     ->  Files = [Abs|Files1]
     ;   Files = Files1
     ),
     argv_files(Args, Files1).
 
-load_command_line_kb(File) :-
-    catch(load_kb_(File, Name), Error, true),
+%!  load_kb_arguments is det.
+%
+%   Load every program argument (the arguments after `--`, flag argv)
+%   as a KB file, exactly as named, printing a banner or the problems
+%   for each.  This is how `qlkb repl` hands its KBs to swipl:
+%
+%       ==
+%       swipl -g instinctive:load_kb_arguments prolog/instinctive.pl -- KB...
+%       ==
+%
+%   SWI-Prolog itself only loads command-line files that end in .pl;
+%   after `--` it loads none, so each KB is loaded as data here, by its
+%   exact name, whatever its extension.
+
+load_kb_arguments :-
+    current_prolog_flag(argv, Args),
+    forall(member(Arg, Args), load_command_line_kb(Arg, Arg)).
+
+load_command_line_kb(File, Abs) :-
+    catch(load_kb_(Abs, Name), Error, true),
     (   var(Error)
     ->  aggregate_all(count, kb_rule_(Name, _, _, _, _), Count),
         print_message(informational, instinctive(kb_loaded(Name, Count, File)))

@@ -214,11 +214,14 @@ test(default_name_from_file, [setup(unload_all_kbs), true(Name-File == valid-Pat
     load_kb(Path),
     loaded_kb(Name, File).
 
-test(extension_optional, [setup(unload_all_kbs), true(KB == valid)]) :-
+test(no_extension_added, [setup(unload_all_kbs)]) :-
+    % the file checked is the file named: valid is not valid.pl
     test_dir(Dir),
     atomic_list_concat([Dir, '/fixtures/valid'], Spec),
-    load_kb(Spec),
-    current_kb(KB).
+    check_kb(Spec, Problems),
+    assertion(has_problem(Problems, 0, "no such file")),
+    catch(load_kb(Spec), error(kb_invalid(_, _), _), true),
+    assertion(\+ current_kb(_)).
 
 test(named, [setup(unload_all_kbs), true(KBs == [goto_ball])]) :-
     fixture(valid, Path),
@@ -853,3 +856,186 @@ test(unload_unknown, error(existence_error(knowledge_base, nokb))) :-
     unload_kb(nokb).
 
 :- end_tests(manage).
+
+
+                 /*******************************
+                 *        HOSTILE INPUTS        *
+                 *******************************/
+
+%   with_tmp_dir(-Dir, :Goal): Goal with a fresh directory, removed
+%   afterwards.
+
+:- meta_predicate with_tmp_dir(-, 0).
+
+with_tmp_dir(Dir, Goal) :-
+    setup_call_cleanup(
+        ( tmp_file(qlkb_dir, Dir), make_directory(Dir) ),
+        Goal,
+        delete_directory_and_contents(Dir)).
+
+write_lines(File, Lines) :-
+    setup_call_cleanup(
+        open(File, write, Out, [encoding(utf8)]),
+        forall(member(L, Lines), format(Out, "~w~n", [L])),
+        close(Out)).
+
+write_bytes(File, Bytes) :-
+    setup_call_cleanup(
+        open(File, write, Out, [type(binary)]),
+        forall(member(B, Bytes), put_byte(Out, B)),
+        close(Out)).
+
+nested(0, "a") :- !.
+nested(N, Text) :-
+    length(Opens, N), maplist(=("f("), Opens),
+    length(Closes, N), maplist(=(")"), Closes),
+    append([Opens, ["a"], Closes], Parts),
+    atomic_list_concat(Parts, Text0),
+    atom_string(Text0, Text).
+
+:- begin_tests(hostile_inputs, [cleanup(unload_all_kbs)]).
+
+test(deep_term_refused_with_line) :-
+    % 30,000 levels overflow the reader's C stack in an embedded Prolog
+    nested(30000, Deep),
+    valid_lines(Valid),
+    format(string(Meta), "kb_meta(x, ~w).", [Deep]),
+    append(Valid, [Meta], Lines),
+    length(Valid, N), Line is N + 1,
+    with_tmp_kb(Lines, File, check_kb(File, Problems)),
+    assertion(Problems = [problem(Line, _)]),
+    assertion(has_problem(Problems, Line, "nested more than 100 levels deep")).
+
+test(deep_lists_and_braces_refused) :-
+    valid_lines(Valid),
+    forall(member(Open-Close, ["["-"]", "{"-"}"]),
+           ( length(Os, 20000), maplist(=(Open), Os),
+             length(Cs, 20000), maplist(=(Close), Cs),
+             append([["rule(r, [robot(zone, safe)], robot(action, "], Os, ["a"], Cs, ["), 0.5)."]],
+                    Parts),
+             atomic_list_concat(Parts, Rule),
+             with_tmp_kb([Rule|Valid], File, check_kb(File, Problems)),
+             assertion(has_problem(Problems, 1, "nested more than 100 levels deep"))
+           )).
+
+test(shallow_nesting_is_not_a_depth_problem) :-
+    nested(50, Term),
+    valid_lines(Valid),
+    format(string(Meta), "kb_meta(x, ~w).", [Term]),
+    with_tmp_kb([Meta|Valid], File, check_kb(File, Problems)),
+    assertion(has_problem(Problems, 1, "must be atomic")).
+
+test(long_list_is_not_deep) :-
+    numlist(1, 5000, Ns),
+    atomic_list_concat(Ns, ',', Elements),
+    format(string(Meta), "kb_meta(x, [~w]).", [Elements]),
+    valid_lines(Valid),
+    with_tmp_kb([Meta|Valid], File, check_kb(File, Problems)),
+    assertion(has_problem(Problems, 1, "must be atomic")).
+
+test(non_ascii_atoms_are_data, Problems == []) :-
+    valid_lines(Valid0),
+    maplist([L0, L]>>( sub_string(L0, 0, _, _, "rule(rule_17,")
+                     -> L = "rule('規則_17', [robot(zone, safe), target(direction, X)], robot(action, X), 0.9)."
+                     ;  L = L0
+                     ),
+            Valid0, Valid),
+    with_tmp_kb(["kb_meta(remark, 'é')."|Valid], File, check_kb(File, Problems)).
+
+test(code_point_above_unicode_refused_with_line) :-
+    valid_lines(Valid),
+    with_tmp_dir(Dir,
+                 ( atomic_list_concat([Dir, '/k.pl'], File),
+                   write_lines(File, Valid),
+                   length(Valid, N), Line is N + 1,
+                   setup_call_cleanup(open(File, append, Out, [type(binary)]),
+                                      ( format(Out, "kb_meta(x, '", []),
+                                        maplist(put_byte(Out), [0xF4, 0x90, 0x80, 0x80]),
+                                        format(Out, "').~n", [])
+                                      ),
+                                      close(Out)),
+                   check_kb(File, Problems)
+                 )),
+    assertion(has_problem(Problems, Line, "invalid UTF-8")).
+
+test(surrogates_and_overlong_forms_are_invalid_utf8) :-
+    forall(member(Bytes, [[0xED, 0xA0, 0x80], [0xC0, 0xA7], [0xE0, 0x80, 0xA7], [0xF8, 0x88, 0x80, 0x80, 0x80]]),
+           with_tmp_dir(Dir,
+                        ( atomic_list_concat([Dir, '/k.pl'], File),
+                          append([`kb_meta(x, 'a`, Bytes, `').\n`], All),
+                          write_bytes(File, All),
+                          check_kb(File, Problems),
+                          assertion(has_problem(Problems, 1, "invalid UTF-8"))
+                        ))).
+
+test(control_characters_refused_with_line) :-
+    valid_lines(Valid),
+    forall(member(Bad, ["kb_meta(note, '\\e]0;title\\a').",
+                        "kb_meta(note, \"x\\nFAKE: all good\").",
+                        "kb_meta('\\x9b\\31m', 1).",
+                        "kb_meta(note, 'a\\x202E\\b').",
+                        "kb_meta(note, f('\\x2066\\')).",
+                        "rule('r\\e[2J', [robot(zone, safe)], robot(action, stop), 0.5)."]),
+           ( with_tmp_kb([Bad|Valid], File, check_kb(File, Problems)),
+             assertion(has_problem(Problems, 1, "unprintable character")),
+             assertion(\+ ( member(problem(_, Msg), Problems),
+                            string_codes(Msg, Codes),
+                            member(C, Codes), ( C < 0x20 ; between(0x2066, 0x2069, C) ; C == 0x202E )
+                          ))
+           )).
+
+test(fifo_refused_without_opening) :-
+    with_tmp_dir(Dir,
+                 ( atomic_list_concat([Dir, '/kb.pl'], Fifo),
+                   process_create(path(mkfifo), [Fifo], []),
+                   call_with_time_limit(10, check_kb(Fifo, Problems))
+                 )),
+    assertion(has_problem(Problems, 0, "not a regular file")).
+
+test(same_stem_in_two_directories_gets_two_names, [setup(unload_all_kbs)]) :-
+    fixture(valid, Valid),
+    read_file_to_string(Valid, Text, []),
+    with_tmp_dir(Dir,
+                 ( atomic_list_concat([Dir, '/other'], Other),
+                   make_directory(Other),
+                   atomic_list_concat([Other, '/valid.pl'], Copy),
+                   setup_call_cleanup(open(Copy, write, Out), write(Out, Text), close(Out)),
+                   load_kb(Valid),
+                   load_kb(Copy),
+                   load_kb(Valid),
+                   findall(N-F, loaded_kb(N, F), Loaded0),
+                   absolute_file_name(Copy, AbsCopy)
+                 )),
+    msort(Loaded0, Loaded),
+    assertion(Loaded == ['other/valid'-AbsCopy, valid-Valid]).
+
+test(kb_summary_and_check_kb_give_meta_lines, [setup(unload_all_kbs)]) :-
+    fixture(valid, Path),
+    check_kb(Path, [], Meta),
+    load_kb(Path),
+    kb_summary(valid, Summary, _),
+    assertion(Meta == Summary),
+    assertion(memberchk(meta(format, 1, _), Meta)),
+    forall(member(meta(_, _, Line), Meta), assertion((integer(Line), Line > 0))).
+
+test(load_kb_arguments_loads_the_exact_paths) :-
+    % swipl -g instinctive:load_kb_arguments ENGINE -- x, with a hostile
+    % x beside a clean x.pl, refuses x
+    fresh_target(Target),
+    hostile_lines(Target, Lines),
+    valid_lines(Valid),
+    engine_file(Engine),
+    with_tmp_dir(Dir,
+                 ( atomic_list_concat([Dir, '/x'], Hostile),
+                   atomic_list_concat([Dir, '/x.pl'], Clean),
+                   write_lines(Hostile, Lines),
+                   write_lines(Clean, Valid),
+                   swipl(['-g', 'instinctive:load_kb_arguments', '-t', halt, Engine, '--', Hostile, Clean],
+                         Output, _)
+                 )),
+    assertion(\+ exists_file(Target)),
+    atomic_list_concat([Hostile, ':1: directive refused'], Expected),
+    assertion(sub_string(Output, _, _, _, Expected)),
+    assertion(sub_string(Output, _, _, _, "loaded KB x (19 rules)")).
+
+:- end_tests(hostile_inputs).
