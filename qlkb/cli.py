@@ -447,6 +447,7 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         if not matches:
             raise click.BadParameter(f"no file matches {item!r}", param_hint="--kbs")
         kbs.extend(matches)
+    kbs = _distinct_kbs(kbs)
     kbs.sort(key=lambda p: (Path(p).stem.rstrip("0123456789"), int("0" + "".join(filter(str.isdigit, Path(p).stem)))))
     kinds = [c for c in controllers.split(",") if c]
     bad = [c for c in kinds if c not in ("agent", "kb", "qtable")]
@@ -575,6 +576,27 @@ def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, **
             click.echo("stats: " + ", ".join(f"{k} {v}" for k, v in sorted(server.stats.items())), err=True)
 
 
+def _distinct_kbs(paths: list[str]) -> list[str]:
+    """The KB files once each (a file named twice is one KB), refusing two files whose rows
+    would carry the same KB name (evaluate's rows and tables name a KB by its file name)."""
+    from qlkb.experiments.evaluate import ControllerSpec
+
+    seen: dict[str, str] = {}
+    named: dict[str, str] = {}
+    out = []
+    for path in paths:
+        real = os.path.realpath(path)
+        if real in seen:
+            continue
+        name = ControllerSpec("kb", path).kb_name
+        if name in named:
+            raise click.UsageError(f"two different KB files are both named {name!r}: {named[name]} and {path};"
+                                   " rename one, so that the results can tell them apart")
+        seen[real] = named[name] = path
+        out.append(path)
+    return out
+
+
 def _load(kb: str) -> Any:
     from qlkb.instinctive.engine import KBError, engine
 
@@ -627,7 +649,9 @@ def repl(kb: tuple[str, ...]) -> None:
     swipl = shutil.which("swipl")
     if swipl is None:
         raise click.ClickException("swipl is not on PATH: install SWI-Prolog (Debian: swi-prolog-nox)")
-    os.execv(swipl, [swipl, str(ENGINE_FILE), *kb])
+    # The KBs go after "--", as program arguments that swipl never consults: load_kb_arguments/0
+    # loads each as data, by the exact path checked above (swipl would add .pl to a bare name).
+    os.execv(swipl, [swipl, "-g", "instinctive:load_kb_arguments", str(ENGINE_FILE), "--", *kb])
 
 
 if __name__ == "__main__":  # pragma: no cover

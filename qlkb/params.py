@@ -86,6 +86,12 @@ class Params:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
+#: Bounds of :func:`validate` beyond positivity (SI units; docs/kb-format.md lists them).
+MAX_FIELD = 100.0   # m, field length and width
+MAX_SPEED = 10.0    # m/s
+MIN_DT, MAX_DT = 0.001, 1.0  # s
+
+
 def validate(p: Params) -> list[str]:
     """Return the reasons ``p`` is not a usable parameter set (empty when it is)."""
     out: list[str] = []
@@ -98,6 +104,14 @@ def validate(p: Params) -> list[str]:
     for name in ("field_length", "field_width", "robot_radius", "obstacle_radius", "speed", "dt", "rad_vz"):
         if getattr(p, name) <= 0:
             out.append(f"{name} must be > 0, not {getattr(p, name)}")
+    # Upper (and the time step's lower) bounds keep the world one a robot can be simulated in,
+    # in a bounded number of ticks: a field the size of a sports hall at most, a time step of
+    # 1 ms to 1 s, a robot no faster than 10 m/s. The defaults are well inside them.
+    for name, most in (("field_length", MAX_FIELD), ("field_width", MAX_FIELD), ("speed", MAX_SPEED)):
+        if getattr(p, name) > most:
+            out.append(f"{name} must be at most {most:g}, not {getattr(p, name)}")
+    if p.dt > 0 and not MIN_DT <= p.dt <= MAX_DT:
+        out.append(f"dt must be in [{MIN_DT:g}, {MAX_DT:g}] s, not {p.dt}")
     contact = p.robot_radius + p.obstacle_radius
     if not contact < p.rad_col < p.rad_nz:
         out.append(

@@ -18,18 +18,21 @@ answers back, through pyswip. What pyswip asks of its users, and how it is met h
 from __future__ import annotations
 
 import os
+import re
+import stat
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
 from qlkb.knowledge.rules import Rule
+from qlkb.params import DEFAULTS, Params, validate
 
 PROLOG_DIR = Path(__file__).resolve().parents[2] / "prolog"
 ENGINE_FILE = PROLOG_DIR / "instinctive.pl"
 COGNITIVE_FILE = PROLOG_DIR / "cognitive.pl"
 _REQUIRED = {
-    ENGINE_FILE: ("instinctive", ("decide/5", "load_kb_result/3", "check_kb/2", "kb_summary/3", "unload_kb/1")),
+    ENGINE_FILE: ("instinctive", ("decide/5", "load_kb_result/3", "check_kb/3", "kb_summary/3", "unload_kb/1")),
     COGNITIVE_FILE: ("cognitive", ("start_mission/3", "tick/4", "mission_log/2", "end_mission/1")),
 }
 
@@ -135,21 +138,45 @@ class Engine:
         return [Problem(file, int(line), str(message)) for _, line, message in raw]
 
     def check_kb(self, path: str | os.PathLike[str]) -> list[Problem]:
-        """Everything wrong with a KB file (empty when it is a valid KB). Runs nothing in it."""
-        (raw,) = self._call("instinctive", "check_kb", [os.fspath(path)], 1)
-        return self._problems(raw, os.fspath(path))
+        """Everything wrong with a KB file (empty when it is a valid KB). Runs nothing in it.
+
+        That is what ``check_kb/3`` finds in the file and, for a KB it accepts, what
+        :func:`qlkb.params.validate` finds in the parameters its kb_meta facts record.
+        """
+        path = os.fspath(path)
+        problem = file_problem(path)
+        if problem:
+            return [problem]
+        raw, meta = self._call("instinctive", "check_kb", [path], 2)
+        return self._problems(raw, path) or meta_problems(path, [(k, v, line) for _, k, v, line in meta])
 
     def load_kb(self, path: str | os.PathLike[str], name: str | None = None) -> KnowledgeBase:
-        """Load a KB file as data under ``name`` (default: the file's stem); raise KBError."""
+        """Load a KB file as data; raise KBError with everything :meth:`check_kb` finds.
+
+        Its name in the engine is ``name`` if given, else the file's stem, with as many of its
+        folders in front (``old/goto_ball_500000``) as keep it from being the name of another
+        file's KB: two files are never one KB, and the same file loaded again keeps its name.
+        """
         path = os.fspath(path)
-        name = name or Path(path).stem
-        out = self._call("instinctive", "load_kb_result", [path, name], 1)
-        if out is None:
+        problem = file_problem(path)
+        if problem:
+            raise KBError([problem])
+        if name is None:
+            out = self._call("instinctive", "load_kb_result", [path], 2)
+            name, result = out if out is not None else (None, None)
+        else:
+            out = self._call("instinctive", "load_kb_result", [path, name], 1)
+            result = out[0] if out is not None else None
+        if result is None:
             raise EngineError(f"load_kb_result/3 failed on {path}")
-        if out[0] != "ok":
-            raise KBError(self._problems(out[0][1], path))
+        if result != "ok":
+            raise KBError(self._problems(result[1], path))
         meta, rules = self._call("instinctive", "kb_summary", [name], 2)
-        return KnowledgeBase(name=name, path=path, meta={k: v for _, k, v in meta},
+        problems = meta_problems(path, [(k, v, line) for _, k, v, line in meta])
+        if problems:
+            self.unload_kb(name)
+            raise KBError(problems)
+        return KnowledgeBase(name=name, path=path, meta={k: v for _, k, v, _ in meta},
                              rules=[_rule(row) for row in rules])
 
     def unload_kb(self, name: str) -> None:
@@ -187,6 +214,71 @@ class Engine:
 
     def end_mission(self, agent: str) -> None:
         self._call("cognitive", "end_mission", [agent], 0)
+
+
+def file_problem(path: str) -> Problem | None:
+    """Why ``path`` cannot be a KB file without opening it (a FIFO would block), or None.
+
+    Prolog checks again when it reads (prolog/instinctive.pl); this check gives the same
+    refusal before SWI-Prolog is even started.
+    """
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        return Problem(path, 0, f"cannot read {path!r}: no such file")
+    except (OSError, ValueError) as err:
+        return Problem(path, 0, f"cannot read {path!r}: {getattr(err, 'strerror', None) or err}")
+    if stat.S_ISDIR(mode):
+        return Problem(path, 0, f"{path!r} is a directory, not a KB file")
+    if not stat.S_ISREG(mode):
+        return Problem(path, 0, f"{path!r} is not a regular file (a FIFO, device or socket?); a KB must be one")
+    return None
+
+
+def meta_problems(file: str, meta: list[tuple[str, Any, int]]) -> list[Problem]:
+    """What is wrong with the learner's parameters a KB records, by the rules of :class:`Params`.
+
+    ``meta`` holds (key, value, line) for each kb_meta fact; those whose key is a field of
+    Params must have that field's type (a number for a float, an integer for an integer, an
+    atom or number for a text), and together, with the defaults for the missing ones, they
+    must pass :func:`qlkb.params.validate`, the one set of rules every Params is made by.
+    Each problem is put on the line of the first kb_meta fact its message names (0 if none).
+    """
+    names = {f.name: f for f in fields(Params)}
+    lines = {key: line for key, _, line in meta if key in names}
+    values: dict[str, Any] = {}
+    out: list[Problem] = []
+    for key, value, line in meta:
+        if key not in names:
+            continue
+        kind = type(getattr(DEFAULTS, key))
+        if kind is float and isinstance(value, (int, float)):
+            try:
+                values[key] = float(value)
+            except OverflowError:
+                out.append(Problem(file, line, f"kb_meta {key} is too large a number: {value}"))
+        elif kind is int and isinstance(value, int):
+            values[key] = value
+        elif kind is str and isinstance(value, (str, int, float)):
+            values[key] = str(value)
+        else:
+            wanted = {float: "a number", int: "an integer", str: "an atom"}[kind]
+            out.append(Problem(file, line, f"kb_meta {key} must be {wanted}, got {value!r}"))
+    if out:
+        return out
+    for message in validate(_unchecked_params(values)):
+        named = [(m.start(), lines[k]) for k in lines if (m := re.search(rf"\b{k}\b", message))]
+        out.append(Problem(file, min(named)[1] if named else 0, f"kb_meta parameters: {message}"))
+    return out
+
+
+def _unchecked_params(values: dict[str, Any]) -> Params:
+    """A Params with ``values`` (defaults elsewhere) that is not validated on creation, to be
+    given to :func:`qlkb.params.validate`, which reports every problem instead of raising."""
+    p = object.__new__(Params)
+    for f in fields(Params):
+        object.__setattr__(p, f.name, values.get(f.name, getattr(DEFAULTS, f.name)))
+    return p
 
 
 def _rule(row: tuple) -> Rule:

@@ -40,8 +40,8 @@ PL_open_foreign_frame = _fn("PL_open_foreign_frame", c_size_t)
 PL_discard_foreign_frame = _fn("PL_discard_foreign_frame", None, c_size_t)
 PL_new_term_refs = _fn("PL_new_term_refs", _term, c_int)
 PL_new_term_ref = _fn("PL_new_term_ref", _term)
-PL_new_atom = _fn("PL_new_atom", _atom, c_char_p)
-PL_atom_chars = _fn("PL_atom_chars", c_char_p, _atom)
+PL_new_atom_mbchars = _fn("PL_new_atom_mbchars", _atom, c_int, c_size_t, c_char_p)
+PL_atom_mbchars = _fn("PL_atom_mbchars", c_int, _atom, POINTER(c_size_t), POINTER(c_char_p), ctypes.c_uint)
 PL_new_functor = _fn("PL_new_functor_sz", _functor, _atom, c_size_t)
 PL_put_atom = _fn("PL_put_atom", c_int, _term, _atom)
 PL_put_int64 = _fn("PL_put_int64", c_int, _term, c_int64)
@@ -58,7 +58,7 @@ PL_term_type = _fn("PL_term_type", c_int, _term)
 PL_get_atom = _fn("PL_get_atom", c_int, _term, POINTER(_atom))
 PL_get_int64 = _fn("PL_get_int64", c_int, _term, POINTER(c_int64))
 PL_get_float = _fn("PL_get_float", c_int, _term, POINTER(c_double))
-PL_get_chars = _fn("PL_get_chars", c_int, _term, POINTER(c_char_p), ctypes.c_uint)
+PL_get_nchars = _fn("PL_get_nchars", c_int, _term, POINTER(c_size_t), POINTER(c_char_p), ctypes.c_uint)
 PL_get_name_arity = _fn("PL_get_name_arity_sz", c_int, _term, POINTER(_atom), POINTER(c_size_t))
 PL_get_arg = _fn("PL_get_arg_sz", c_int, c_size_t, _term, _term)
 PL_get_list = _fn("PL_get_list", c_int, _term, _term, _term)
@@ -66,6 +66,7 @@ PL_get_list = _fn("PL_get_list", c_int, _term, _term, _term)
 _FLAGS = _core.PL_Q_NODEBUG | _core.PL_Q_CATCH_EXCEPTION
 _CVT = 0x1 | 0x2 | 0x4 | 0x8 | 0x20 | 0x40 | 0x80  # atom, string, list, integer, float, variable, write
 _REP_UTF8 = _core.REP_UTF8
+_CVT_ATOM_INTEGER = 0x1 | 0x8
 
 
 class _Var:
@@ -93,9 +94,11 @@ class FastProlog:
 
     # -- Python → Prolog -----------------------------------------------------------------
     def atom(self, name: str) -> int:
+        """The atom ``name``, any Unicode text (passed as UTF-8 with its length, so NUL is fine)."""
         a = self._atoms.get(name)
         if a is None:
-            a = self._atoms[name] = PL_new_atom(name.encode("utf-8"))
+            data = name.encode("utf-8", "surrogateescape")
+            a = self._atoms[name] = PL_new_atom_mbchars(_REP_UTF8, len(data), data)
             self._names[a] = name
         return a
 
@@ -133,9 +136,14 @@ class FastProlog:
 
     # -- Prolog → Python -----------------------------------------------------------------
     def _name(self, a: int) -> str:
+        """The text of atom ``a`` (asked as UTF-8: PL_atom_chars gives Latin-1 or nothing)."""
         name = self._names.get(a)
         if name is None:
-            name = PL_atom_chars(a).decode("utf-8")
+            size = c_size_t()
+            s = c_char_p()
+            if not PL_atom_mbchars(a, byref(size), byref(s), _REP_UTF8):
+                return "<atom>"
+            name = ctypes.string_at(s, size.value).decode("utf-8", "replace")
             self._names[a] = name
         return name
 
@@ -148,8 +156,9 @@ class FastProlog:
             return self._name(a.value)
         if kind == _core.PL_INTEGER:
             i = c_int64()
-            PL_get_int64(t, byref(i))
-            return i.value
+            if PL_get_int64(t, byref(i)):
+                return i.value
+            return int(self._text(t, _CVT_ATOM_INTEGER))  # beyond int64: through its digits
         if kind == _core.PL_FLOAT:
             d = c_double()
             PL_get_float(t, byref(d))
@@ -180,10 +189,11 @@ class FastProlog:
             return (self._name(name.value), *args)
         return self._text(t)
 
-    def _text(self, t: int) -> str:
+    def _text(self, t: int, cvt: int = _CVT) -> str:
+        size = c_size_t()
         s = c_char_p()
-        if PL_get_chars(t, byref(s), _CVT | _REP_UTF8):
-            return s.value.decode("utf-8")
+        if PL_get_nchars(t, byref(size), byref(s), cvt | _REP_UTF8):
+            return ctypes.string_at(s, size.value).decode("utf-8", "replace")
         return "<term>"
 
     # -- calls ---------------------------------------------------------------------------

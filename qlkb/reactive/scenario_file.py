@@ -28,6 +28,7 @@ import math
 import numbers
 import operator
 import os
+import stat
 import unicodedata
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -49,6 +50,8 @@ MAX_OBSTACLES = 200
 MAX_WAYPOINTS = 1000         # in the whole file
 MAX_GOALS = 100
 MAX_NAME = 100               # characters of a name
+#: Bidirectional embeddings, overrides, isolates and marks: they would reorder what a name shows.
+_BIDI_CONTROLS = frozenset("\u061c\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
 MAX_SEED_WORDS = 32          # integers in an array seed
 MAX_REPORTED = 20            # problems listed in one ScenarioError message
 TOLERANCE = 1e-9             # m: "inside the field" and "no overlap" hold to within a nanometre
@@ -211,7 +214,11 @@ def _read_json(path: str | os.PathLike[str]) -> tuple[str, Any]:
     """The file as given (for messages) and its JSON value; ScenarioError if it cannot be had."""
     display = os.fspath(path)
     try:
-        with open(path, "rb") as fh:
+        # O_NONBLOCK: opening a FIFO must not wait for a writer; then only a regular file is read
+        with open(os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0)), "rb") as fh:
+            if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
+                raise ScenarioError(display, [("", "not a regular file (a FIFO, device or directory?); "
+                                                   "a scenario or mission file must be one")])
             data = fh.read(MAX_FILE_BYTES + 1)
     except OSError as err:
         raise ScenarioError(display, [("", f"cannot read the file ({err.strerror or err})")]) from None
@@ -244,15 +251,20 @@ def _show(value: Any) -> str:
     if isinstance(value, float) and not math.isfinite(value):
         return "NaN" if math.isnan(value) else ("Infinity" if value > 0 else "-Infinity")
     try:
-        text = json.dumps(value, ensure_ascii=False)
+        text = _no_bidi(json.dumps(value, ensure_ascii=False))
     except (TypeError, ValueError):
         text = repr(value)
     return text if len(text) <= 40 else text[:37] + "..."
 
 
+def _no_bidi(text: str) -> str:
+    """``text`` with its bidirectional controls written as \\uXXXX, so a message shows them."""
+    return "".join(f"\\u{ord(ch):04x}" if ch in _BIDI_CONTROLS else ch for ch in text)
+
+
 def _show_short(value: list) -> str:
     try:
-        text = json.dumps(value, ensure_ascii=False)
+        text = _no_bidi(json.dumps(value, ensure_ascii=False))
     except (TypeError, ValueError):
         return ""
     return text if len(text) <= 40 else ""
@@ -261,7 +273,7 @@ def _show_short(value: list) -> str:
 def _join(loc: str, key: str | int) -> str:
     if isinstance(key, int):
         return f"{loc}[{key}]"
-    part = key if key.isidentifier() else json.dumps(key, ensure_ascii=False)
+    part = key if key.isidentifier() else _no_bidi(json.dumps(key, ensure_ascii=False))
     if not key.isidentifier():
         return f"{loc}[{part}]" if loc else f"[{part}]"
     return f"{loc}.{part}" if loc else part
@@ -365,8 +377,8 @@ class _Checker:
         if len(raw) > MAX_NAME:
             self.add(where, f"must be at most {MAX_NAME} characters, got {len(raw)}")
             return None
-        if any(unicodedata.category(ch) == "Cc" for ch in raw):
-            self.add(where, f"must not contain control characters, got {_show(raw)}")
+        if any(unicodedata.category(ch) == "Cc" or ch in _BIDI_CONTROLS for ch in raw):
+            self.add(where, f"must not contain control characters or bidirectional overrides, got {json.dumps(raw)}")
             return None
         return raw
 
