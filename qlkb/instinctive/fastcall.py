@@ -6,7 +6,8 @@ references that are never freed, which is slow and grows memory over millions of
 module talks to the same library directly (ctypes), with the few functions a call needs:
 
 * Python values become Prolog terms: ``str`` → atom, ``int`` → integer, ``float`` → float,
-  ``list`` → list, ``tuple`` ``(name, arg, ...)`` → compound ``name(arg, ...)``;
+  ``list`` → list, ``tuple`` ``(name, arg, ...)`` → compound ``name(arg, ...)``, :data:`VAR`
+  → a fresh variable (each occurrence its own);
 * results come back the same way (atoms as ``str``, unbound variables as :data:`VAR`, strings
   as ``str`` too);
 * every call runs in a foreign frame that is discarded afterwards, so term references do not
@@ -47,6 +48,7 @@ PL_put_atom = _fn("PL_put_atom", c_int, _term, _atom)
 PL_put_int64 = _fn("PL_put_int64", c_int, _term, c_int64)
 PL_put_float = _fn("PL_put_float", c_int, _term, c_double)
 PL_put_nil = _fn("PL_put_nil", c_int, _term)
+PL_put_variable = _fn("PL_put_variable", c_int, _term)
 PL_cons_list = _fn("PL_cons_list", c_int, _term, _term, _term)
 PL_cons_functor_v = _fn("PL_cons_functor_v", c_int, _term, _functor, _term)
 PL_predicate = _fn("PL_predicate", c_void_p, c_char_p, c_int, c_char_p)
@@ -111,7 +113,9 @@ class FastProlog:
 
     def put(self, t: int, value: Any) -> None:
         """Make term reference ``t`` the Prolog term for ``value``."""
-        if isinstance(value, str):
+        if value is VAR:
+            PL_put_variable(t)
+        elif isinstance(value, str):
             PL_put_atom(t, self.atom(value))
         elif isinstance(value, bool):
             PL_put_atom(t, self.atom("true" if value else "false"))
