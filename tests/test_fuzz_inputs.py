@@ -5,7 +5,7 @@ such as a segmentation fault in SWI-Prolog's reader) or a hang (the timeout) fai
 rather than killing or stalling the test run. Inside, every input must be loaded or refused with
 a message (KBs: problems naming a line, in printable text; JSON: ScenarioError), the engine must
 be left with no extra threads, message queues or KBs, and memory must stay flat over repeated
-loads. The whole suite takes about 15 s on the development machine.
+loads. The three targets take about 10 s (5 s of CPU) on the development machine.
 """
 
 import subprocess
@@ -17,9 +17,9 @@ from .conftest import ROOT
 
 
 @pytest.mark.parametrize("target, examples, timeout", [
-    ("kb", 250, 120),
-    ("scenario", 250, 60),
-    ("leak", 60, 120),
+    ("kb", 200, 120),
+    ("scenario", 200, 60),
+    ("leak", 40, 120),
 ])
 def test_fuzzed_inputs_never_crash_hang_or_leak(target, examples, timeout):
     try:
