@@ -271,3 +271,12 @@ def test_bidi_overrides_in_scenario_names_are_refused_and_escaped_in_the_message
     message = str(err.value)
     assert "bidirectional overrides" in message
     assert not any(c in message for c in "\u202e\u2066\u2069\u200f"), repr(message)
+
+
+def test_a_refused_reload_leaves_the_loaded_kb_as_it_was(engine, tmp_path):
+    path = kb_with(tmp_path, "reload.pl")
+    kb = engine.load_kb(path)
+    path.write_text(meta_replaced("speed", "-1"))
+    with pytest.raises(KBError, match="speed must be > 0"):
+        engine.load_kb(path)
+    assert engine.decide(kb.name, Percept("safe", "r1", "r1", "east")).action == "east"

@@ -158,9 +158,9 @@ class Engine:
         file's KB: two files are never one KB, and the same file loaded again keeps its name.
         """
         path = os.fspath(path)
-        problem = file_problem(path)
-        if problem:
-            raise KBError([problem])
+        problems = self.check_kb(path)  # first, so that a refused file changes nothing loaded
+        if problems:
+            raise KBError(problems)
         if name is None:
             out = self._call("instinctive", "load_kb_result", [path], 2)
             name, result = out if out is not None else (None, None)
@@ -173,7 +173,7 @@ class Engine:
             raise KBError(self._problems(result[1], path))
         meta, rules = self._call("instinctive", "kb_summary", [name], 2)
         problems = meta_problems(path, [(k, v, line) for _, k, v, line in meta])
-        if problems:
+        if problems:  # only if the file changed since check_kb read it
             self.unload_kb(name)
             raise KBError(problems)
         return KnowledgeBase(name=name, path=path, meta={k: v for _, k, v, _ in meta},
@@ -219,8 +219,8 @@ class Engine:
 def file_problem(path: str) -> Problem | None:
     """Why ``path`` cannot be a KB file without opening it (a FIFO would block), or None.
 
-    Prolog checks again when it reads (prolog/instinctive.pl); this check gives the same
-    refusal before SWI-Prolog is even started.
+    Prolog checks again when it reads (prolog/kb_reader.pl); this check gives the same
+    refusal before the file is handed to SWI-Prolog.
     """
     try:
         mode = os.stat(path).st_mode
