@@ -228,6 +228,15 @@ def _obstacle_counts(text: str) -> list[int]:
     return counts
 
 
+def _warn_task(kb: str, goal_kinds: list[str]) -> None:
+    """One line on stderr when the task recorded in ``kb`` is not meant for these goals."""
+    from qlkb.experiments.evaluate import task_mismatch
+
+    warning = task_mismatch(kb, _load(kb).meta, goal_kinds)
+    if warning:
+        click.echo(warning, err=True)
+
+
 def _kb_params(kb_paths: list[str]) -> Params:
     """The Params recorded in the KBs (they must agree on the world), or the defaults."""
     def world(p: Params) -> tuple:
@@ -358,6 +367,8 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         except ScenarioError as err:
             raise click.ClickException(str(err)) from None
         goal_kbs = {i: g.kb for i, g in enumerate(the_mission.goals) if g.kb}
+    if kb and controller in ("agent", "kb", "qtable") and world is not None:
+        _warn_task(kb, [g.kind for g in world.goals])
     if remote:
         from qlkb.remote.client import RemoteController
 
@@ -480,6 +491,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     for spec in specs:
         if spec.kind in ("agent", "kb"):
             _load(spec.kb)
+    for path in kbs:
+        _warn_task(path, ["ball"])  # every random scenario's goal is the ball
     if escape:
         _load(escape)
     total = len(specs) * len(counts) * scenarios

@@ -94,7 +94,7 @@ def test_field_changes_with_the_episode(eventful, collision, tmp_path):
 
 def test_field_draws_a_collision_and_events(eventful, collision, tmp_path):
     episode, scenario = eventful
-    assert {name for _, name, _ in episode.events} == {"escape", "wait_for_clear"}
+    assert {name for _, name, _ in episode.events} == {"escape", "wait_for_clear", "goal_reached"}
     assert len(set(episode.goal_index)) == 2 and scenario.n_dynamic == 3
     assert collision[0].contact_obstacle >= 0
     for name, (episode, scenario) in (("events", eventful), ("collision", collision)):

@@ -48,7 +48,8 @@ def test_kb_agent_reaches_the_goal_among_static_and_moving_obstacles(episode):
     assert ep.events[-1][1] == "goal_reached"
     travelled = np.ptp(ep.obstacles, axis=0).max(axis=1)
     assert (travelled[:6] == 0).all() and (travelled[6:] > 0.5).all()  # IR-SIM's dash and rvo moved them
-    assert {"rule_17", "rule_18"} <= set(ep.rule_counts())  # safe-zone and victory rules, and
+    # the safe-zone rule; never the victory rule: the world ends the goal before the KB is asked there
+    assert "rule_17" in ep.rule_counts() and "rule_18" not in ep.rule_counts()
     assert any(r in ep.rule_counts() for r in (f"rule_{s}" for s in range(1, 17)))  # not-safe rules
     assert json.loads(json.dumps(ep.summary()))["irsim"]["collision_tick"] == -1
 

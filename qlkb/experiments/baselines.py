@@ -9,8 +9,8 @@
   zone, success in the victory zone, stop in the collision zone. It must take exactly the
   decisions of the KB written from that Q-table (tests/test_baselines.py checks it).
 
-Like the KB's controllers they advance to the next goal in the victory zone and move one compass
-step a tick.
+Like the KB's controllers they move one compass step a tick; the simulator decides when a goal is
+reached (the robot within ``rad_vz`` of it) and moves them on to the next one.
 """
 
 from __future__ import annotations
@@ -37,8 +37,6 @@ class GreedyController:
         pass
 
     def act(self, view: View) -> Command:
-        if view.sensed.zone == VICTORY:
-            return Command(STOP, advance=True)
         return Command(view.sensed.direction)
 
 
@@ -60,8 +58,6 @@ class PotentialFieldController:
         self.robot_radius = params.robot_radius
 
     def act(self, view: View) -> Command:
-        if view.sensed.zone == VICTORY:
-            return Command(STOP, advance=True)
         to_goal = view.goal - view.robot
         force = to_goal / max(float(np.hypot(*to_goal)), 1e-9)
         obs = view.obstacles

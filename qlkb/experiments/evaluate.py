@@ -20,10 +20,26 @@ import numpy as np
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, VICTORY
 from qlkb.params import Params, SimParams
 from qlkb.reactive.humanoid import HumanoidParams
-from qlkb.reactive.simulator import Controller, run_episode
+from qlkb.reactive.simulator import OUTCOMES, Controller, run_episode
 from qlkb.reactive.world import Scenario, random_scenario
 
-OUTCOMES = ("success", "collision", "timeout")
+#: The kinds of goal (:attr:`qlkb.reactive.world.Goal.kind`) a KB's recorded task is meant for.
+#: The escape KB flees to an escape point the cognitive level computes, never to a scenario's goal.
+TASK_GOALS = {"goto_ball": ("ball", "point"), "escape": ()}
+
+
+def task_mismatch(kb_label: str, meta: dict, goal_kinds: Sequence[str]) -> str | None:
+    """A one-line warning when the task recorded in a KB (``kb_meta(task, T)``) is not meant for
+    goals of the given kinds, else None (also for a KB that records no task)."""
+    task = meta.get("task")
+    if task is None:
+        return None
+    meant = TASK_GOALS.get(str(task))
+    wrong = sorted({k for k in goal_kinds if meant is None or k not in meant})
+    if not wrong:
+        return None
+    return (f"warning: {kb_label} was learned for the task {task!r}, but is given "
+            f"{' and '.join(wrong)} goals")
 
 
 @dataclass(frozen=True)

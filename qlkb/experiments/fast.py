@@ -11,6 +11,9 @@ The compiled loop is the simulator of :mod:`qlkb.reactive.simulator` for the omn
 body and the instinctive level alone (``--controllers kb``), on scenarios whose obstacles are
 static or bounce off the walls (the random scenarios of the evaluation): the same operations in
 the same order, so it gives the same outcomes, tick for tick (``tests/test_fast.py`` checks it).
+As there, the world decides: the goal is reached when the robot's centre is within ``rad_vz`` of
+it; a KB's ``success`` where the world sees no goal reached holds the robot still (the
+simulator logs it as a false claim).
 """
 
 from __future__ import annotations
@@ -89,6 +92,8 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
     for j in range(n):
         moving[j] = vel[j, 0] != 0.0 or vel[j, 1] != 0.0
     tick = 0
+    if math.hypot(gx - rx, gy - ry) <= rad_vz:
+        return 0, tick
     while tick < max_ticks:
         # sense (qlkb.reactive.sensing.sense)
         d_rg = math.hypot(gx - rx, gy - ry)
@@ -102,9 +107,7 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
                 d_ro, ox, oy = eff, dx, dy
         z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
         a = table[z, region(gx - rx, gy - ry) - 1, region(ox, oy) - 1, compass(gx - rx, gy - ry)]
-        if a == SUCCESS:
-            return 0, tick + 1
-        # execute (OmniBody / move_robot)
+        # execute (OmniBody / move_robot); SUCCESS and STOP hold still
         if a < 8:
             rx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
             ry = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
@@ -130,6 +133,9 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
         for j in range(n):
             if math.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - (robot_r + radius[j]) < 0.0:
                 return 1, tick
+        # the world decides (qlkb.reactive.simulator.goal_reached)
+        if math.hypot(gx - rx, gy - ry) <= rad_vz:
+            return 0, tick
     return 2, tick
 
 

@@ -34,7 +34,9 @@ def results_table(rows: Sequence[dict]) -> str:
     by_key = {(_series(r), r["obstacles"]): r for r in rows}
     width = max(len(s) for s in series)
     head = f"{'controller:kb':<{width}}  " + "  ".join(f"{str(n) + ' obstacles':>21}" for n in counts)
-    out = ["success % [95% interval] / collision % / timeout %", head, "-" * len(head)]
+    honest = any(r.get("unreachable", 0) or r.get("gave_up", 0) for r in rows)
+    legend = "success % [95% interval] / collision % / timeout %"
+    out = [legend + (" / unreachable % / gave up %" if honest else ""), head, "-" * len(head)]
     for name in series:
         cells = []
         for n in counts:
@@ -46,7 +48,9 @@ def results_table(rows: Sequence[dict]) -> str:
         cells = []
         for n in counts:
             r = by_key.get((name, n))
-            cells.append(f"{'':>21}" if r is None else
-                         f"c {100 * r['collision']:4.1f}  t {100 * r['timeout']:4.1f}".rjust(21))
+            text = "" if r is None else f"c {100 * r['collision']:4.1f}  t {100 * r['timeout']:4.1f}"
+            if r is not None and honest:
+                text += f"  u {100 * r.get('unreachable', 0):4.1f}  g {100 * r.get('gave_up', 0):4.1f}"
+            cells.append(text.rjust(21))
         out.append(f"{'':<{width}}  " + "  ".join(cells))
     return "\n".join(out)

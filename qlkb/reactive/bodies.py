@@ -13,7 +13,7 @@ from typing import Protocol
 import numpy as np
 
 from qlkb.params import Params
-from qlkb.reactive.world import Scenario, move_robot
+from qlkb.reactive.world import Scenario, move_robot, move_robot_velocity
 
 STOP = -1  # hold still (also in qlkb.reactive.simulator)
 
@@ -33,7 +33,11 @@ class Body(Protocol):
 
 
 class OmniBody:
-    """The omnidirectional robot of the paper (AxeBot, F180): one compass move of speed · dt a tick."""
+    """The omnidirectional robot of the paper (AxeBot, F180): one compass move of speed · dt a tick.
+
+    It can also execute a continuous velocity (:meth:`execute_velocity`), for baselines with
+    continuous headings such as ORCA; bodies without that method refuse such commands.
+    """
 
     name = "omni"
 
@@ -46,4 +50,10 @@ class OmniBody:
         if action != STOP:
             self.position = move_robot(self.position, action, self.params, self.scenario.field_length,
                                        self.scenario.field_width)
+        return self.position
+
+    def execute_velocity(self, velocity: tuple[float, float], dt: float) -> np.ndarray:
+        """Move at ``velocity`` (m/s, clipped to ``params.speed``) for one time step of ``params.dt``."""
+        self.position = move_robot_velocity(self.position, velocity, self.params, self.scenario.field_length,
+                                            self.scenario.field_width)
         return self.position

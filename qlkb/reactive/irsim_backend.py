@@ -29,7 +29,7 @@ import contextlib
 import io
 import math
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -39,7 +39,7 @@ from qlkb.learning.abstraction import ACTION_VECTORS
 from qlkb.params import Params, SimParams
 from qlkb.reactive.bodies import STOP
 from qlkb.reactive.sensing import sense
-from qlkb.reactive.simulator import Controller, Episode, Recorder, View
+from qlkb.reactive.simulator import Controller, Episode, Recorder, View, abandon_reason, advance_reached, claim_events
 from qlkb.reactive.world import Goal, Obstacle, Scenario
 
 BODY = "irsim"
@@ -255,7 +255,7 @@ def world_scenario(world: str | Path, params: Params, goal: tuple[float, float] 
 def run_irsim_episode(world: str | Path, controller: Controller, params: Params, sim: SimParams,
                       goal: tuple[float, float] | None = None, max_time: float | None = None) -> IrsimEpisode:
     """Run ``controller`` on the omnidirectional robot of the IR-SIM world file ``world``, headless,
-    until success (the controller advances past the last goal), collision (IR-SIM's check) or
+    until success (the robot within ``rad_vz`` of its last goal, the world's test), collision (IR-SIM's check) or
     timeout (``max_time``, default ``sim.max_time``).
 
     The goals are the robot's goals in the world file, or ``goal`` (field coordinates) instead.
@@ -275,24 +275,30 @@ def run_irsim_episode(world: str | Path, controller: Controller, params: Params,
         contact = w.robot_radius + obstacles.radius
         max_ticks = int(round(max_time / params.dt))
         record = Recorder(robot, goals[0], obstacles.pos)
-        goal_index, tick = 0, 0
+        goal_index, tick, reason = 0, 0, ""
         outcome, contact_with, irsim_tick, circle_tick, min_gap = "timeout", -1, -1, -1, math.inf
-        while tick < max_ticks:
+        goal_index = advance_reached(scenario, goals, 0, robot, params, tick, record.events)
+        while goal_index < len(goals) and tick < max_ticks:
             sensed = sense(robot, goals[goal_index], obstacles.pos, obstacles.radius, obstacles.vel,
                            obstacles.moving, params)
             cmd = controller.act(View(tick, sensed, robot, goals[goal_index], goal_index, obstacles))
+            claims = claim_events(cmd, sensed.d_rg, controller.name)
+            if claims:
+                cmd = replace(cmd, events=cmd.events + claims)
             record.decision(tick, sensed, cmd, goal_index)
-            if cmd.advance:
-                goal_index += 1
-                if goal_index == len(goals):
-                    outcome = "success"
-                    tick += 1
-                    record.positions(robot, goals[-1], obstacles.pos)
-                    break
+            if cmd.outcome:
+                outcome, reason = cmd.outcome, abandon_reason(cmd)
+                tick += 1
+                record.positions(robot, goals[goal_index], obstacles.pos)
+                break
+            if cmd.velocity is not None:
+                raise ValueError(f"the IR-SIM body runs compass moves only, not the continuous velocity of "
+                                 f"controller {controller.name}")
             w.step(cmd.action)
             robot, obstacles = w.robot_position(), w.obstacles()
             tick += 1
-            record.positions(robot, goals[goal_index], obstacles.pos)
+            goal_index = advance_reached(scenario, goals, goal_index, robot, params, tick, record.events)
+            record.positions(robot, goals[min(goal_index, len(goals) - 1)], obstacles.pos)
             if len(contact):
                 gaps = np.hypot(*(obstacles.pos - robot).T) - contact
                 min_gap = min(min_gap, float(gaps.min()))
@@ -303,6 +309,8 @@ def run_irsim_episode(world: str | Path, controller: Controller, params: Params,
                 outcome, irsim_tick = "collision", tick
                 contact_with = hit[0] if hit else (int(np.argmin(gaps)) if len(contact) else -1)
                 break
+        if outcome == "timeout" and goal_index == len(goals):
+            outcome = "success"
         arrived = bool(w.robot.arrive)
     finally:
         w.close()
@@ -311,5 +319,5 @@ def run_irsim_episode(world: str | Path, controller: Controller, params: Params,
         **record.fields(), contact_obstacle=contact_with, controller=controller.name,
         scenario=scenario.name, body=BODY, world=str(world), world_scenario=scenario,
         irsim_collision_tick=irsim_tick, circle_contact_tick=circle_tick, min_gap=min_gap,
-        irsim_arrived=arrived, log=w.log_lines(),
+        irsim_arrived=arrived, log=w.log_lines(), reason=reason,
     )

@@ -7,16 +7,24 @@ Each tick of ``params.dt`` seconds:
    behaviour from the KB and the cognitive level's meta-rules may change the goal or the KB;
 3. the reactive level executes: the robot takes one compass move of ``speed · dt`` (clipped at
    the walls) or holds still; obstacles and the ball move;
-4. physical contact of the robot's and an obstacle's circles ends the episode as a collision.
+4. physical contact of the robot's and an obstacle's circles ends the episode as a collision;
+5. the world decides whether the goal is reached: the robot's centre within ``params.rad_vz`` of
+   the goal's (the victory zone's test, :func:`goal_reached`). The simulator then moves on to the
+   next goal, which the controller sees in :attr:`View.goal_index`, and logs a ``goal_reached``
+   event at the tick count when it happened.
 
-The episode is a success when the controller has reached every goal, a timeout after
-``sim.max_time`` seconds.
+The episode is a success when the robot has reached every goal, a timeout after ``sim.max_time``
+seconds. A controller's claim of success (``Command.advance``, a KB's ``success`` conclusion)
+never ends a goal or the episode: it is logged as a ``false_claim`` event. A controller can end
+the episode honestly with ``Command.outcome`` (``unreachable`` or ``gave_up``), giving its reason
+as an event of that tick.
 """
 
 from __future__ import annotations
 
+import math
 from collections import Counter
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Protocol
 
 import numpy as np
@@ -32,9 +40,14 @@ from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
 class Command:
     """A controller's answer for one tick.
 
-    action: a compass index or STOP; advance: the current goal is reached, pursue the next one;
-    rule/cf/kb: which rule of which KB chose the action (empty for baselines); events: what the
-    cognitive level did this tick, as (meta_rule, description) pairs.
+    action: a compass index or STOP; advance: the controller claims the current goal is reached
+    (only logged: the world decides, see :func:`goal_reached`); rule/cf/kb: which rule of which
+    KB chose the action (empty for baselines); events: what the cognitive level did this tick,
+    as (meta_rule, description) pairs; outcome: ``""`` to carry on, or ``"unreachable"`` /
+    ``"gave_up"`` to abandon the episode, with the reason as the text of an event of this tick;
+    velocity: a continuous velocity (vx, vy) in m/s for controllers with continuous headings,
+    which the omnidirectional body executes (clipped to ``params.speed`` and at the walls),
+    ``action`` then being the nearest compass move, for the record.
     """
 
     action: int
@@ -44,6 +57,14 @@ class Command:
     kb: str = ""
     mode: str = ""
     events: tuple[tuple[str, str], ...] = ()
+    outcome: str = ""
+    velocity: tuple[float, float] | None = None
+
+
+#: How a controller may end an episode itself (Command.outcome).
+ABANDON_OUTCOMES = ("unreachable", "gave_up")
+#: Every outcome of an episode: the world's three and the controller's honest two.
+OUTCOMES = ("success", "collision", "timeout", *ABANDON_OUTCOMES)
 
 
 @dataclass(frozen=True)
@@ -72,7 +93,7 @@ class Controller(Protocol):
 class Episode:
     """One run: its outcome and everything needed to draw and explain it."""
 
-    outcome: str                      # success, collision or timeout
+    outcome: str                      # one of OUTCOMES
     ticks: int
     time: float
     goals_reached: int
@@ -90,6 +111,12 @@ class Episode:
     controller: str = ""
     scenario: str = ""
     body: str = "omni"
+    reason: str = ""                  # why the controller gave up or found the goal unreachable
+
+    @property
+    def false_claims(self) -> int:
+        """How many times the controller claimed success where the world saw no goal reached."""
+        return sum(m == "false_claim" for _, m, _ in self.events)
 
     def rule_counts(self) -> dict[str, int]:
         return dict(sorted(Counter(r for r in self.rules if r).items(),
@@ -102,8 +129,9 @@ class Episode:
             "outcome": self.outcome,
             "ticks": self.ticks, "time": round(self.time, 3), "goals_reached": self.goals_reached,
             "rules_fired": self.rule_counts(),
+            "kbs_used": dict(sorted(Counter(k for k in self.kbs if k).items())),
             "switches": [{"tick": t, "meta_rule": m, "what": w} for t, m, w in self.events],
-            "contact_obstacle": self.contact_obstacle,
+            "contact_obstacle": self.contact_obstacle, "reason": self.reason,
         }
 
 
@@ -145,10 +173,51 @@ class Recorder:
         )
 
 
+def goal_reached(robot: np.ndarray, goal: np.ndarray, params: Params) -> bool:
+    """The world's test of a goal: the robot's centre within ``params.rad_vz`` of the goal's
+    (the victory zone of eq. 2)."""
+    return math.hypot(float(goal[0] - robot[0]), float(goal[1] - robot[1])) <= params.rad_vz
+
+
+def advance_reached(scenario: Scenario, goals: list[np.ndarray], index: int, robot: np.ndarray, params: Params,
+                    tick: int, events: list[tuple[int, str, str]]) -> int:
+    """The index of the first goal from ``index`` on that the robot has not reached (the world's
+    test), logging a ``goal_reached`` event at ``tick`` for each one it has."""
+    while index < len(goals) and goal_reached(robot, goals[index], params):
+        d = math.hypot(float(goals[index][0] - robot[0]), float(goals[index][1] - robot[1]))
+        name = scenario.goals[index].name or f"goal_{index}"
+        events.append((tick, "goal_reached", f"{name} reached (world: d_rg={d:.3f} m)"))
+        index += 1
+    return index
+
+
+def claim_events(cmd: Command, d_rg: float, controller: str) -> tuple[tuple[str, str], ...]:
+    """The ``false_claim`` event for a command that claims success, else nothing.
+
+    The world moves on to the next goal as soon as the robot is within ``rad_vz`` of it, before
+    the controller is asked again, so any claim a controller makes is one the world did not see.
+    """
+    if not cmd.advance:
+        return ()
+    who = "/".join(x for x in (cmd.kb or controller, cmd.rule) if x)
+    return (("false_claim", f"{who} claimed success at d_rg={d_rg:.3f} m"),)
+
+
+def abandon_reason(cmd: Command) -> str:
+    """The reason a command gives for its ``outcome``; ValueError for a bad outcome or none."""
+    if cmd.outcome not in ABANDON_OUTCOMES:
+        raise ValueError(f"a controller can end an episode as {' or '.join(ABANDON_OUTCOMES)}, "
+                         f"not {cmd.outcome!r}")
+    if not cmd.events:
+        raise ValueError(f"a controller that ends an episode as {cmd.outcome} must give the reason "
+                         "as an event of that tick")
+    return cmd.events[-1][1]
+
+
 def run_episode(scenario: Scenario, controller: Controller, params: Params, sim: SimParams,
                 body: Body | None = None) -> Episode:
     """Run ``controller`` in ``scenario`` with ``body`` (default: the omnidirectional robot)
-    until success, collision or timeout."""
+    until success, collision, timeout, or the controller's honest ``unreachable``/``gave_up``."""
     body = body or OmniBody()
     controller.reset(scenario, params, sim)
     obstacles = ObstacleField(scenario)
@@ -158,23 +227,34 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
     contact = params.robot_radius + obstacles.radius
     max_ticks = int(round(sim.max_time / params.dt))
     record = Recorder(robot, goals[0], obstacles.pos)
-    goal_index = 0
-    outcome, contact_with = "timeout", -1
+    outcome, contact_with, reason = "timeout", -1, ""
     ball_radius = np.array([sim.ball_radius])
     tick = 0
-    while tick < max_ticks:
+
+    goal_index = advance_reached(scenario, goals, 0, robot, params, tick, record.events)
+    if goal_index == len(goals):
+        outcome = "success"
+    while outcome == "timeout" and tick < max_ticks:
         sensed = sense(robot, goals[goal_index], obstacles.pos, obstacles.radius, obstacles.vel,
                        obstacles.moving, params)
         cmd = controller.act(View(tick, sensed, robot, goals[goal_index], goal_index, obstacles))
+        claims = claim_events(cmd, sensed.d_rg, controller.name)
+        if claims:
+            cmd = replace(cmd, events=cmd.events + claims)
         record.decision(tick, sensed, cmd, goal_index)
-        if cmd.advance:
-            goal_index += 1
-            if goal_index == len(goals):
-                outcome = "success"
-                tick += 1
-                record.positions(robot, goals[-1], obstacles.pos)
-                break
-        robot = body.execute(cmd.action, params.dt).copy()
+        if cmd.outcome:
+            outcome, reason = cmd.outcome, abandon_reason(cmd)
+            tick += 1
+            record.positions(robot, goals[goal_index], obstacles.pos)
+            break
+        if cmd.velocity is None:
+            robot = body.execute(cmd.action, params.dt).copy()
+        else:
+            execute_velocity = getattr(body, "execute_velocity", None)
+            if execute_velocity is None:
+                raise ValueError(f"the {body.name} body executes compass moves only, not the continuous "
+                                 f"velocity of controller {controller.name}")
+            robot = execute_velocity(cmd.velocity, params.dt).copy()
         obstacles.step(params.dt)
         for g, v in zip(goals, goal_vel):
             if v.any():
@@ -182,16 +262,20 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
                 bounce_walls(g[None, :], v[None, :], ball_radius, scenario.field_length,
                              scenario.field_width)
         tick += 1
-        record.positions(robot, goals[goal_index], obstacles.pos)
         if len(contact):
             gaps = np.hypot(*(obstacles.pos - robot).T) - contact
             if (gaps < 0).any():
                 outcome, contact_with = "collision", int(np.argmin(gaps))
+                record.positions(robot, goals[goal_index], obstacles.pos)
                 break
+        goal_index = advance_reached(scenario, goals, goal_index, robot, params, tick, record.events)
+        record.positions(robot, goals[min(goal_index, len(goals) - 1)], obstacles.pos)
+        if goal_index == len(goals):
+            outcome = "success"
     return Episode(
         outcome=outcome, ticks=tick, time=tick * params.dt, goals_reached=goal_index,
         contact_obstacle=contact_with, controller=controller.name, scenario=scenario.name, body=body.name,
-        **record.fields(),
+        reason=reason, **record.fields(),
     )
 
 

@@ -143,6 +143,20 @@ def move_robot(robot: np.ndarray, action: int, params: Params, length: float, wi
     return np.minimum(np.maximum(moved, (r, r)), (length - r, width - r))
 
 
+def move_robot_velocity(robot: np.ndarray, velocity: tuple[float, float], params: Params, length: float,
+                        width: float) -> np.ndarray:
+    """The robot's position after moving at ``velocity`` (m/s) for ``params.dt``: the velocity is
+    clipped to ``params.speed``, the position at the walls."""
+    v = np.asarray(velocity, dtype=np.float64)
+    if v.shape != (2,) or not np.isfinite(v).all():
+        raise ValueError(f"a velocity is two finite numbers (vx, vy), not {velocity!r}")
+    norm = float(np.hypot(*v))
+    if norm > params.speed:
+        v = v * (params.speed / norm)
+    r = params.robot_radius
+    return np.minimum(np.maximum(robot + params.dt * v, (r, r)), (length - r, width - r))
+
+
 def random_scenario(n_obstacles: int, n_dynamic: int, seed: int | tuple[int, ...], params: Params,
                     sim: SimParams, n_goals: int = 1) -> Scenario:
     """A seeded random scenario: robot, ``n_goals`` goals (the first the ball) and obstacles.
