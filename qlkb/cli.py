@@ -202,6 +202,19 @@ def _humanoid_options(func: Any) -> Any:
     return _dataclass_options(HumanoidParams, "humanoid-")(func)
 
 
+def _suite_options(func: Any) -> Any:
+    """One ``--suite-name`` option per SuiteParams field."""
+    from qlkb.params import SuiteParams
+
+    return _dataclass_options(SuiteParams, "suite-")(func)
+
+
+def _suite(values: dict[str, Any]) -> Any:
+    from qlkb.params import SuiteParams
+
+    return _from_options(SuiteParams, values, "suite-")
+
+
 def _sim(values: dict[str, Any]) -> Any:
     from qlkb.params import SimParams
 
@@ -259,13 +272,23 @@ def _kb_params(kb_paths: list[str]) -> Params:
               help="goals: the ball, then random points")
 @click.option("--seed", type=ScenarioSeed(), default="1", show_default=True,
               help="scenario seed: an integer, or integers a,b,c (the evaluation's scenario i of n obstacles is SEED,n,i)")
-@click.option("--out", required=True, type=click.Path(dir_okay=False), help="scenario JSON file to write")
+@click.option("--out", type=click.Path(dir_okay=False), help="scenario JSON file to write")
+@click.option("--family", help="a hard family (docs/scenarios.md#hard-families), or 'all' with --out-dir")
+@click.option("--out-dir", type=click.Path(file_okay=False),
+              help="with --family: write instances 0..suite-seeds-1 of the family (or all) here as FAMILY_SEED.json")
 @_sim_options
-def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str, **values: Any) -> None:
-    """Write a seeded random scenario as a JSON file (docs/scenarios.md)."""
+@_suite_options
+def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str | None, family: str | None,
+             out_dir: str | None, **values: Any) -> None:
+    """Write a seeded random scenario, or instances of a hard family, as JSON files (docs/scenarios.md)."""
     from qlkb.reactive.scenario_file import save_scenario
     from qlkb.reactive.world import random_scenario
 
+    if (out is None) == (out_dir is None):
+        raise click.UsageError("give --out FILE (one scenario) or --out-dir DIR (with --family)")
+    if family is not None or out_dir is not None:
+        _family_scenarios(family, seed, out, out_dir, _sim(values), _suite(values))
+        return
     if dynamic > obstacles:
         raise click.BadParameter("cannot exceed --obstacles", param_hint="--dynamic")
     try:
@@ -273,6 +296,32 @@ def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str, **va
     except ValueError as err:
         raise click.UsageError(str(err)) from None
     click.echo(f"wrote {save_scenario(out, made)}")
+
+
+def _family_scenarios(family: str | None, seed: Any, out: str | None, out_dir: str | None, sim: Any,
+                      suite: Any) -> None:
+    """``scenario --family``: one instance to --out, or every seed of one or all families to --out-dir."""
+    from qlkb.reactive.families import FAMILIES, family_scenario
+    from qlkb.reactive.scenario_file import save_scenario
+
+    if family is None:
+        raise click.UsageError("--out-dir goes with --family NAME (or --family all)")
+    names = list(FAMILIES) if family == "all" and out_dir else [family]
+    if any(n not in FAMILIES for n in names):
+        raise click.BadParameter(f"unknown family {family!r}; families are {', '.join(FAMILIES)}"
+                                 + (" (or 'all' with --out-dir)" if not out_dir else ""), param_hint="--family")
+    if out:
+        if not isinstance(seed, int):
+            raise click.BadParameter("a family instance's seed is one integer", param_hint="--seed")
+        click.echo(f"wrote {save_scenario(out, family_scenario(family, seed, DEFAULTS, sim, suite))}")
+        return
+    folder = Path(out_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    for name in names:
+        for k in range(suite.seeds):
+            save_scenario(folder / f"{name}_{k:03d}.json", family_scenario(name, k, DEFAULTS, sim, suite))
+    click.echo(f"wrote {len(names) * suite.seeds} scenarios ({', '.join(names)}; seeds 0-{suite.seeds - 1}) "
+               f"to {folder}")
 
 
 def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | None) -> Any:

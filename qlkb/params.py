@@ -191,3 +191,28 @@ class SimParams:
 
 
 SIM_DEFAULTS = SimParams()
+
+
+@dataclass(frozen=True)
+class SuiteParams:
+    """The benchmark suites of hard scenario families (qlkb.reactive.families, docs/scenarios.md).
+
+    An instance of a solvable family is kept only if a plan of compass moves on a lattice keeps
+    the robot's centre ``margin`` beyond every obstacle's collision band at every tick and
+    reaches the goal within ``horizon`` seconds.
+    """
+
+    margin: float = field(default=0.05, metadata={"doc": "safety margin (m) beyond the collision band a solvable instance keeps"})
+    horizon: float = field(default=60.0, metadata={"doc": "time (s) within which the plan must reach the goal"})
+    seeds: int = field(default=50, metadata={"doc": "instances per family in the shipped suite"})
+
+    def __post_init__(self) -> None:
+        if not self.margin >= 0:
+            raise ValueError("margin must be >= 0")
+        if not self.horizon > 0:
+            raise ValueError("horizon must be > 0")
+        if self.seeds < 1:
+            raise ValueError("seeds must be >= 1")
+
+
+SUITE_DEFAULTS = SuiteParams()

@@ -54,7 +54,9 @@ MAX_REPORTED = 20            # problems listed in one ScenarioError message
 TOLERANCE = 1e-9             # m: "inside the field" and "no overlap" hold to within a nanometre
 GOAL_KINDS = ("ball", "point")
 
-_SCENARIO_KEYS = ("version", "name", "seed", "field", "robot", "ball", "goals", "obstacles")
+_SCENARIO_KEYS = ("version", "name", "seed", "suite", "field", "robot", "ball", "goals", "obstacles")
+#: What an instance of a benchmark family is meant to be (the file's ``suite.expect``).
+SUITE_EXPECT = ("reach", "unreachable")
 _OBSTACLE_KEYS = ("x", "y", "radius", "vx", "vy", "waypoints", "speed")
 
 
@@ -491,6 +493,16 @@ def _parse_scenario(doc: Any, display: str, default_name: str, params: Params, s
     c.object(doc, "", ("version", "robot", "ball"), _SCENARIO_KEYS[1:])
     name = c.name(doc, "name", "", default_name or "scenario")
     seed = _seed(c, doc.get("seed"))
+    suite = None
+    if "suite" in doc:
+        s = c.object(doc["suite"], "suite", ("family", "expect"), ("check",))
+        if s is not None:
+            family, check = c.name(s, "family", "suite", ""), c.name(s, "check", "suite", "")
+            expect = s.get("expect")
+            if expect not in SUITE_EXPECT:
+                c.add("suite.expect", f"must be one of {_choices(SUITE_EXPECT)}, got {_show(expect)}")
+            elif family is not None and check is not None:
+                suite = {"family": family, "expect": expect, "check": check}
 
     length, width = params.field_length, params.field_width
     if "field" in doc:
@@ -603,8 +615,11 @@ def _parse_scenario(doc: Any, display: str, default_name: str, params: Params, s
         else Goal(spec[2], spec[3], 0.0, 0.0, kind="point", name=spec[1])
         for _, spec in goal_specs
     )
+    extra: dict[str, Any] = {"ball": ball}
+    if suite is not None:
+        extra["suite"] = suite
     return Scenario(length, width, robot, goals, tuple(o for _, o in obstacles), name=name,
-                    seed=seed, extra={"ball": ball})
+                    seed=seed, extra=extra)
 
 
 def _parse_mission(doc: Any, display: str, base: Path) -> Mission:
@@ -660,6 +675,11 @@ def _scenario_text(s: Scenario, display: str, params: Params, sim: SimParams) ->
     if s.seed is not None:
         seed = s.seed
         doc["seed"] = [_int(v) for v in seed] if isinstance(seed, (tuple, list)) else _int(seed)
+    if s.extra.get("suite"):
+        suite = s.extra["suite"]
+        doc["suite"] = {"family": suite["family"], "expect": suite["expect"]}
+        if suite.get("check"):
+            doc["suite"]["check"] = suite["check"]
     doc["field"] = {"length": _num(s.field_length), "width": _num(s.field_width)}
     doc["robot"] = {"x": _num(s.robot[0]), "y": _num(s.robot[1])}
     if ball is None:
