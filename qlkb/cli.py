@@ -143,7 +143,7 @@ def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], 
 
 
 SHIPPED_ESCAPE_KB = Path(__file__).resolve().parent.parent / "kbs" / "escape_500000.pl"
-CONTROLLERS = ("agent", "kb", "qtable", "greedy", "potential_field")
+CONTROLLERS = ("agent", "kb", "qtable", "greedy", "potential_field", "orca", "orca_compass")
 
 
 class ScenarioSeed(click.ParamType):
@@ -486,14 +486,21 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
               help="processes (started with spawn, each with its own SWI-Prolog); results are the same")
 @click.option("--body", "bodies", default="omni", show_default=True,
               help="bodies to compare on the same scenarios: omni, humanoid (comma-separated)")
+@click.option("--scenario-files", help="run these scenario files instead of random ones: a folder (its *.json, "
+              "recursively) or a glob; grouped by family (the files' suite.family, else their folder)")
 @click.option("--out", type=click.Path(dir_okay=False), help="write the results as JSON here")
+@click.option("--records", type=click.Path(dir_okay=False),
+              help="per-scenario records as JSON lines here, and as CSV beside it (.csv); default with --out: "
+                   "OUT without .json + .records.jsonl")
 @click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
 @_sim_options
 @_humanoid_options
 def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
              baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
-             decisions: str, workers: int, bodies: str, out: str | None, plot: str | None, **values: Any) -> None:
-    """The paper's evaluation: success rate against the number of obstacles, for every KB."""
+             decisions: str, workers: int, bodies: str, scenario_files: str | None, out: str | None,
+             records: str | None, plot: str | None, **values: Any) -> None:
+    """The paper's evaluation: success rate against the number of obstacles, for every KB (or on a
+    set of scenario files, by family)."""
     import glob
     import json
 
@@ -512,13 +519,23 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     bad = [c for c in kinds if c not in ("agent", "kb", "qtable")]
     if bad:
         raise click.BadParameter(f"unknown controller {bad[0]!r}", param_hint="--controllers")
+    from qlkb.experiments.evaluate import BASELINES
+
     base_kinds = [b for b in baselines.split(",") if b]
-    bad = [b for b in base_kinds if b not in ("greedy", "potential_field")]
+    bad = [b for b in base_kinds if b not in BASELINES]
     if bad:
-        raise click.BadParameter(f"unknown baseline {bad[0]!r}; baselines are greedy, potential_field",
+        raise click.BadParameter(f"unknown baseline {bad[0]!r}; baselines are {', '.join(BASELINES)}",
                                  param_hint="--baselines")
     if kinds and not kbs:
         raise click.UsageError("give the KBs to evaluate with --kbs (or --controllers '')")
+    if "orca" in base_kinds or "orca_compass" in base_kinds:
+        import importlib.util
+
+        if importlib.util.find_spec("pyrvo") is None:
+            raise click.ClickException("the ORCA baselines need the pyrvo package: pip install 'qlkb[orca]'")
+        if "orca" in base_kinds and any(b != "omni" for b in bodies.split(",") if b):
+            raise click.BadParameter("the orca baseline drives continuous velocities, which only the omni body "
+                                     "executes (use orca_compass)", param_hint="--baselines")
     escape = "" if escape_kb in ("", "none") else escape_kb
     counts = _obstacle_counts(obstacles)
     body_names = [b for b in bodies.split(",") if b]
@@ -540,11 +557,35 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     for spec in specs:
         if spec.kind in ("agent", "kb"):
             _load(spec.kb)
+    file_groups = None
+    if scenario_files:
+        from qlkb.experiments.evaluate import file_sets
+        from qlkb.reactive.scenario_file import ScenarioError
+
+        paths = _scenario_paths(scenario_files)
+        try:
+            file_groups = file_sets(paths, params, sim)
+        except ScenarioError as err:
+            raise click.ClickException(str(err)) from None
+    goal_kinds = ["ball"]  # every random scenario's goal is the ball
+    if file_groups is not None:
+        from qlkb.reactive.scenario_file import load_scenario
+
+        goal_kinds = sorted({g.kind for group in file_groups for p in group.paths
+                             for g in load_scenario(p, params, sim).goals})
     for path in kbs:
-        _warn_task(path, ["ball"])  # every random scenario's goal is the ball
+        _warn_task(path, goal_kinds)
     if escape:
         _load(escape)
-    total = len(specs) * len(counts) * scenarios
+    per_spec = sum(len(g.paths) for g in file_groups) if file_groups is not None else len(counts) * scenarios
+    total = len(specs) * per_spec
+    if out and not records:
+        records = str(Path(out).with_suffix("")) + ".records.jsonl"
+    writer = None
+    if records:
+        from qlkb.experiments.report import RecordWriter
+
+        writer = RecordWriter(records)
     start = time.perf_counter()
     executor = None
     if workers > 1:
@@ -556,25 +597,54 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         with click.progressbar(length=total, label="evaluating", file=sys.stderr,
                                hidden=not sys.stderr.isatty()) as bar:
             rows = run_evaluation(specs, counts, scenarios, seed, params, sim, dynamic_fraction,
-                                  progress=bar.update, decisions=decisions, executor=executor)
+                                  progress=bar.update, decisions=decisions, executor=executor,
+                                  scenario_files=file_groups, on_records=writer.write if writer else None)
+        if writer is not None:
+            writer.close()
     finally:
         if executor is not None:
             executor.shutdown()
-    click.echo(results_table(rows))
+        if writer is not None:
+            writer.abort()
+    if file_groups is None:
+        click.echo(results_table(rows))
+    else:
+        from qlkb.experiments.report import family_table
+
+        click.echo(family_table(rows))
     click.echo(f"{total} episodes in {time.perf_counter() - start:.1f} s")
+    if writer is not None:
+        click.echo(f"wrote {writer.path} and {writer.csv_path}")
     if out:
         from qlkb.knowledge.kbfile import write_atomically
 
         doc = {"format": 1, "seed": seed, "scenarios": scenarios, "obstacles": counts,
                "dynamic_fraction": dynamic_fraction, "params": params.as_dict(),
                "sim": {f.name: getattr(sim, f.name) for f in fields(sim)}, "rows": rows}
+        if file_groups is not None:
+            doc.update(scenarios=per_spec, obstacles=None, scenario_files=scenario_files,
+                       families=[g.family for g in file_groups])
+        if writer is not None:
+            doc["records"] = [str(writer.path), str(writer.csv_path)]
         write_atomically(out, json.dumps(doc, indent=1, sort_keys=True) + "\n")
         click.echo(f"wrote {out}")
     if plot:
-        from qlkb.experiments.figures import plot_success
+        from qlkb.experiments.figures import plot_families, plot_success
 
-        plot_success(rows, plot)
+        (plot_success if file_groups is None else plot_families)(rows, plot)
         click.echo(f"wrote {plot}")
+
+
+def _scenario_paths(spec: str) -> list[str]:
+    """The scenario files of ``--scenario-files``: a folder's *.json (recursively) or a glob's matches."""
+    import glob
+
+    folder = Path(spec)
+    paths = sorted(str(p) for p in folder.rglob("*.json")) if folder.is_dir() else sorted(glob.glob(spec, recursive=True))
+    paths = [p for p in paths if Path(p).is_file()]
+    if not paths:
+        raise click.BadParameter(f"no scenario file matches {spec!r}", param_hint="--scenario-files")
+    return paths
 
 
 def _mission_goals(kb: str, escape_kb: str | None, mission: str | None) -> Any:

@@ -49,7 +49,7 @@ if [ ! -x .venv/bin/python ]; then
 fi
 
 .venv/bin/python -m pip install --quiet --disable-pip-version-check --upgrade "pip>=23" 2>&1 | grep -v '^WARNING: Location' >&2 || true
-.venv/bin/python -m pip install --quiet --disable-pip-version-check -e '.[test,irsim,dask]' 2>&1 | grep -v '^WARNING: Location' >&2 || true
+.venv/bin/python -m pip install --quiet --disable-pip-version-check -e '.[test,irsim,dask,orca]' 2>&1 | grep -v '^WARNING: Location' >&2 || true
 .venv/bin/python -c 'import qlkb, numba, pyswip, click, hypothesis' || {
   echo "bootstrap: installing qlkb into .venv failed (see the messages above)" >&2
   exit 1

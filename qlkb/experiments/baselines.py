@@ -103,3 +103,94 @@ class QTableController:
             return Command(STOP, advance=True, rule="rule_18")
         assert s.zone == COLLISION
         return Command(STOP, rule="rule_19")
+
+
+class OrcaController:
+    """Optimal reciprocal collision avoidance (van den Berg et al., 2011) through ``pyrvo`` (RVO2).
+
+    Each tick the robot is an RVO2 agent whose preferred velocity points at the goal at
+    ``params.speed`` (slower within a step of it); static obstacles are polygons (regular
+    ``sides``-gons around their circles), moving ones agents with their current velocity. RVO2
+    picks the robot's new velocity. ORCA assumes the others share the avoidance; the obstacles here
+    do not (they do not see the robot), a known weakness of ORCA among non-reactive movers that
+    ``radius_margin`` (added to the robot's radius) partly covers. The preferred velocity is
+    turned by ``perturb`` radians, a fixed small bias that breaks the perfect symmetry of an
+    obstacle dead ahead, in which ORCA stops for ever (RVO2's own examples perturb it randomly).
+
+    ``compass=False`` (``orca``): the omnidirectional body executes the velocity itself
+    (Command.velocity). ``compass=True`` (``orca_compass``): the velocity is snapped to the
+    nearest of the 8 compass moves at full speed (or STOP when it is under ``stop_fraction`` of
+    the speed), like every other controller here.
+    """
+
+    def __init__(self, compass: bool = False, neighbor_dist: float = 2.0, max_neighbors: int = 16,
+                 time_horizon: float = 2.0, time_horizon_obst: float = 1.0, radius_margin: float = 0.05,
+                 sides: int = 16, stop_fraction: float = 0.1, perturb: float = 0.05):
+        try:
+            import pyrvo
+        except ImportError:
+            raise RuntimeError("the ORCA baselines need the pyrvo package: pip install 'qlkb[orca]' "
+                               "(or 'pyrvo>=0.4.3,<0.5')") from None
+        self._pyrvo = pyrvo
+        self.compass = compass
+        self.name = "orca_compass" if compass else "orca"
+        self.neighbor_dist, self.max_neighbors = neighbor_dist, max_neighbors
+        self.time_horizon, self.time_horizon_obst = time_horizon, time_horizon_obst
+        self.radius_margin, self.sides, self.stop_fraction = radius_margin, sides, stop_fraction
+        self.perturb = perturb
+
+    def reset(self, scenario: Scenario, params: Params, sim: SimParams) -> None:
+        self.params = params
+        self.velocity = (0.0, 0.0)
+        self.static = [o for o in scenario.obstacles if not o.moving]
+        self._sim = None
+
+    def _simulator(self, movers: int):
+        """An RVO2 simulator with the static obstacles as polygons, the robot as agent 0 and
+        ``movers`` more agents (built once, for as many movers as the scenario has)."""
+        p = self.params
+        rvo = self._pyrvo.RVOSimulator()
+        rvo.set_time_step(p.dt)
+        rvo.set_agent_defaults(self.neighbor_dist, self.max_neighbors, self.time_horizon, self.time_horizon_obst,
+                               p.robot_radius + self.radius_margin, p.speed, (0.0, 0.0))
+        scale = 1.0 / math.cos(math.pi / self.sides)  # the polygon's sides touch the circle
+        for o in self.static:
+            rvo.add_obstacle([(o.x + o.radius * scale * math.cos(2 * math.pi * k / self.sides),
+                               o.y + o.radius * scale * math.sin(2 * math.pi * k / self.sides))
+                              for k in range(self.sides)])
+        rvo.process_obstacles()
+        rvo.add_agent((0.0, 0.0))
+        for _ in range(movers):
+            rvo.add_agent((0.0, 0.0))
+        return rvo
+
+    def act(self, view: View) -> Command:
+        p = self.params
+        obs = view.obstacles
+        movers = np.nonzero(obs.moving)[0]
+        if self._sim is None:
+            self._sim = self._simulator(len(movers))
+        rvo = self._sim
+        to_goal = view.goal - view.robot
+        dist = float(np.hypot(*to_goal))
+        want = min(p.speed, dist / p.dt) / max(dist, 1e-9)
+        c, s = math.cos(self.perturb), math.sin(self.perturb)
+        pref = (float(want * (c * to_goal[0] - s * to_goal[1])), float(want * (s * to_goal[0] + c * to_goal[1])))
+        rvo.set_agent_position(0, (float(view.robot[0]), float(view.robot[1])))
+        rvo.set_agent_velocity(0, self.velocity)
+        rvo.set_agent_pref_velocity(0, pref)
+        for k, i in enumerate(movers, start=1):
+            v = (float(obs.vel[i, 0]), float(obs.vel[i, 1]))
+            rvo.set_agent_position(k, (float(obs.pos[i, 0]), float(obs.pos[i, 1])))
+            rvo.set_agent_radius(k, float(obs.radius[i]))
+            rvo.set_agent_velocity(k, v)
+            rvo.set_agent_pref_velocity(k, v)
+        rvo.do_step()
+        new = rvo.get_agent_velocity(0)
+        vx, vy = float(new.x), float(new.y)
+        self.velocity = (float(vx), float(vy))
+        fast = math.hypot(vx, vy) >= self.stop_fraction * p.speed
+        action = compass(float(vx), float(vy)) if fast else STOP
+        if self.compass:
+            return Command(action)
+        return Command(action, velocity=self.velocity)

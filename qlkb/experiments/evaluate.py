@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, VICTORY
-from qlkb.params import Params, SimParams
+from qlkb.params import DEFAULTS, SIM_DEFAULTS, Params, SimParams
 from qlkb.reactive.humanoid import HumanoidParams
 from qlkb.reactive.simulator import OUTCOMES, Controller, run_episode
 from qlkb.reactive.world import Scenario, random_scenario
@@ -47,8 +47,9 @@ class ControllerSpec:
     """How to build a controller (in this process or another one).
 
     kind: ``agent`` (KB with the cognitive level and, if given, the escape KB), ``kb`` (the KB's
-    instinctive level alone), ``qtable`` (a Q-table JSON file, in Python), ``greedy`` or
-    ``potential_field``.
+    instinctive level alone), ``qtable`` (a Q-table JSON file, in Python), or one of the
+    :data:`BASELINES`: ``greedy``, ``potential_field``, ``orca`` (continuous velocities) or
+    ``orca_compass`` (ORCA snapped to the 8 compass moves).
     """
 
     kind: str
@@ -78,6 +79,10 @@ def build_controller(spec: ControllerSpec) -> Controller:
         from qlkb.experiments.baselines import PotentialFieldController
 
         return PotentialFieldController()
+    if spec.kind in ("orca", "orca_compass"):
+        from qlkb.experiments.baselines import OrcaController
+
+        return OrcaController(compass=spec.kind == "orca_compass")
     if spec.kind == "qtable":
         from qlkb.experiments.baselines import QTableController, load_q_table
 
@@ -96,6 +101,9 @@ def build_controller(spec: ControllerSpec) -> Controller:
         return KBAgent(kb, escape)
     raise ValueError(f"unknown controller kind {spec.kind!r}")
 
+
+#: The baselines ``evaluate --baselines`` knows (the ORCA ones need the ``orca`` extra, pyrvo).
+BASELINES = ("greedy", "potential_field", "orca", "orca_compass")
 
 BODIES = ("omni", "humanoid")
 
@@ -136,20 +144,112 @@ def evaluation_scenario(seed: int, n_obstacles: int, index: int, dynamic_fractio
                            (seed, n_obstacles, index), params, sim)
 
 
-def summarise(spec: ControllerSpec, n_obstacles: int, n_dynamic: int, outcomes: Sequence[str],
-              times: Sequence[float]) -> dict:
-    """One row of the results table: rates and their intervals for one controller and count."""
-    n = len(outcomes)
+#: The fields of a per-scenario record, in the order of the CSV's columns.
+RECORD_FIELDS = ("scenario", "family", "expect", "file", "seed", "obstacles", "dynamic", "controller", "kb",
+                 "body", "outcome", "ticks", "time", "time_to_goal", "path_length", "straight_line",
+                 "path_ratio", "min_clearance", "switches", "last_switch_time", "false_claims", "reason",
+                 "replay")
+
+
+def summarise(spec: ControllerSpec, n_obstacles: int | None, n_dynamic: int | None,
+              records: Sequence[dict], **key: object) -> dict:
+    """One row of the results table: rates and their intervals for one controller and one set of
+    scenarios (an obstacle count, or a family of scenario files given as ``key``), with the mean
+    time and path ratio (path length over the straight line) of the successes and how many of
+    them travelled more than twice the straight line."""
+    n = len(records)
     row: dict = {"controller": spec.label, "kb": spec.kb_name, "body": spec.body, "obstacles": n_obstacles,
-                 "dynamic": n_dynamic, "scenarios": n}
+                 "dynamic": n_dynamic, **key, "scenarios": n}
     for outcome in OUTCOMES:
-        k = sum(o == outcome for o in outcomes)
+        k = sum(r["outcome"] == outcome for r in records)
         lo, hi = wilson_interval(k, n)
         row[outcome] = k / n if n else 0.0
         row[f"{outcome}_lo"], row[f"{outcome}_hi"] = lo, hi
-    successes = [t for o, t in zip(outcomes, times) if o == "success"]
-    row["mean_time"] = sum(successes) / len(successes) if successes else None
+    successes = [r for r in records if r["outcome"] == "success"]
+    row["mean_time"] = sum(r["time"] for r in successes) / len(successes) if successes else None
+    ratios = [r["path_ratio"] for r in successes if r["path_ratio"] is not None]
+    row["mean_path_ratio"] = round(sum(ratios) / len(ratios), 6) if ratios else None
+    row["over_2x"] = sum(x > 2.0 for x in ratios)
     return row
+
+
+def _metrics(robot: np.ndarray, obstacles: np.ndarray, radii: np.ndarray, robot_radius: float
+             ) -> tuple[float, float]:
+    """Path length (m) of the positions ``robot`` (ticks + 1, 2) and the smallest surface gap (m)
+    to the obstacles at ``obstacles`` (ticks + 1, n, 2), computed as the compiled path does."""
+    steps = np.diff(robot, axis=0)
+    path = 0.0
+    for step in np.hypot(steps[:, 0], steps[:, 1]).tolist():
+        path += step
+    if radii.size == 0:
+        return path, math.inf
+    rel = obstacles - robot[:, None, :]
+    return path, float((np.hypot(rel[..., 0], rel[..., 1]) - (robot_radius + radii)).min())
+
+
+def record(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, path: float, gap: float,
+           params: Params, source: dict, events: Sequence[tuple[int, str, str]] = (), reason: str = "") -> dict:
+    """The per-scenario record of one episode (:data:`RECORD_FIELDS`)."""
+    goal = scenario.goals[0]
+    straight = math.hypot(goal.x - scenario.robot[0], goal.y - scenario.robot[1])
+    switches = [t for t, m, _ in events if m not in ("goal_reached", "false_claim")]
+    suite = scenario.extra.get("suite") or {}
+    out = {"scenario": scenario.name, "family": suite.get("family", source.get("family", "")),
+           "expect": suite.get("expect", "reach"), "file": source.get("file", ""), "seed": source.get("seed"),
+           "obstacles": len(scenario.obstacles), "dynamic": scenario.n_dynamic, "controller": spec.label,
+           "kb": spec.kb_name, "body": spec.body, "outcome": outcome, "ticks": ticks,
+           "time": round(ticks * params.dt, 6),
+           "time_to_goal": round(ticks * params.dt, 6) if outcome == "success" else None,
+           "path_length": round(path, 6), "straight_line": round(straight, 6),
+           "path_ratio": round(path / straight, 6) if straight > 0 else None,
+           "min_clearance": round(gap, 6) if math.isfinite(gap) else None,
+           "switches": len(switches),
+           "last_switch_time": round(switches[-1] * params.dt, 6) if switches else None,
+           "false_claims": sum(m == "false_claim" for _, m, _ in events), "reason": reason}
+    out["replay"] = replay_command(spec, source)
+    return out
+
+
+def replay_command(spec: ControllerSpec, source: dict) -> str:
+    """The ``qlkb simulate`` command that runs this episode again (``source`` says where the
+    scenario came from: ``file``, or ``seed``/``obstacles``/``dynamic`` and ``sim_options``)."""
+    def shown(path: str) -> str:
+        """A path as given, or relative to the current folder if it lies inside it."""
+        try:
+            return str(Path(path).resolve().relative_to(Path.cwd())) if Path(path).is_absolute() else path
+        except ValueError:
+            return path
+
+    parts = ["qlkb simulate"]
+    if spec.kind in ("agent", "kb"):
+        parts += ["--kb", shown(spec.kb), "--controller", spec.kind]
+        if spec.kind == "agent":
+            parts += ["--escape-kb", shown(spec.escape_kb) if spec.escape_kb else "none"]
+    elif spec.kind == "qtable":
+        parts += ["--controller", "qtable", "--qtable", shown(spec.qtable)]
+    else:
+        parts += ["--controller", spec.kind]
+    if spec.body != "omni":
+        parts += ["--body", spec.body]
+    if source.get("file"):
+        parts += ["--scenario", shown(source["file"])]
+    else:
+        parts += ["--seed", ",".join(map(str, source["seed"])), "--obstacles", str(source["obstacles"]),
+                  "--dynamic", str(source["dynamic"])]
+    parts += list(source.get("sim_options", ()))
+    return " ".join(parts)
+
+
+def sim_options(sim: SimParams) -> tuple[str, ...]:
+    """The command-line options that set every field of ``sim`` that is not its default."""
+    from dataclasses import fields
+
+    default = SimParams()
+    out: list[str] = []
+    for f in fields(sim):
+        if getattr(sim, f.name) != getattr(default, f.name):
+            out += [f"--{f.name.replace('_', '-')}", repr(getattr(sim, f.name))]
+    return tuple(out)
 
 
 #: Controllers whose decision is a function of the percept alone, so the fast path can memoise it.
@@ -190,60 +290,139 @@ def _scenario(seed: int, n: int, i: int, dynamic_fraction: float, params: Params
     return evaluation_scenario(seed, n, i, dynamic_fraction, params, sim)
 
 
-def run_chunk(spec: ControllerSpec, n_obstacles: int, start: int, stop: int, seed: int, dynamic_fraction: float,
-              params: Params, sim: SimParams, decisions: str = "memo") -> tuple[list[str], list[float]]:
-    """Outcomes and times of scenarios start..stop-1 of the set for ``n_obstacles`` (any process)."""
-    scenarios = [_scenario(seed, n_obstacles, i, dynamic_fraction, params, sim) for i in range(start, stop)]
-    if decisions == "memo" and spec.kind in TABULAR_KINDS and spec.body == "omni":
+@dataclass(frozen=True)
+class Grid:
+    """The evaluation's random scenarios for one obstacle count (scenario i is seeded seed, n, i)."""
+
+    n_obstacles: int
+    seed: int
+    dynamic_fraction: float
+
+    def scenarios(self, start: int, stop: int, params: Params, sim: SimParams) -> list[tuple[Scenario, dict]]:
+        n, d = self.n_obstacles, dynamic_count(self.n_obstacles, self.dynamic_fraction)
+        return [(_scenario(self.seed, n, i, self.dynamic_fraction, params, sim),
+                 {"seed": [self.seed, n, i], "obstacles": n, "dynamic": d, "sim_options": sim_options(sim)})
+                for i in range(start, stop)]
+
+
+@dataclass(frozen=True)
+class Files:
+    """Scenario files of one family (the files' ``suite.family``, or their folder's name) and what
+    they are meant to be (``suite.expect``: reach or unreachable; ``mixed`` if they differ)."""
+
+    family: str
+    expect: str
+    paths: tuple[str, ...]
+
+    def scenarios(self, start: int, stop: int, params: Params, sim: SimParams) -> list[tuple[Scenario, dict]]:
+        from qlkb.reactive.scenario_file import load_scenario
+
+        return [(load_scenario(path, params, sim), {"file": path, "family": self.family,
+                                                    "sim_options": sim_options(sim)})
+                for path in self.paths[start:stop]]
+
+
+def file_sets(paths: Sequence[str], params: Params = DEFAULTS, sim: SimParams = SIM_DEFAULTS) -> list[Files]:
+    """The scenario files grouped by family (the hard families in their order, then others by
+    name), files sorted.
+
+    Raises :class:`qlkb.reactive.scenario_file.ScenarioError` for a file that is not valid.
+    """
+    from qlkb.reactive.scenario_file import load_scenario
+
+    groups: dict[str, list[str]] = {}
+    expects: dict[str, set[str]] = {}
+    for path in sorted(paths):
+        suite = load_scenario(path, params, sim).extra.get("suite") or {}
+        family = suite.get("family", Path(path).parent.name)
+        groups.setdefault(family, []).append(path)
+        expects.setdefault(family, set()).add(suite.get("expect", "reach"))
+    from qlkb.reactive.families import FAMILIES
+
+    known = list(FAMILIES)
+    names = sorted(groups, key=lambda f: (known.index(f) if f in known else len(known), f))
+    return [Files(name, expects[name].pop() if len(expects[name]) == 1 else "mixed", tuple(groups[name]))
+            for name in names]
+
+
+def run_chunk(spec: ControllerSpec, group: Grid | Files, start: int, stop: int, params: Params, sim: SimParams,
+              decisions: str = "memo") -> list[dict]:
+    """The per-scenario records of scenarios start..stop-1 of ``group`` (in any process)."""
+    scenarios = group.scenarios(start, stop, params, sim)
+    if decisions == "memo" and spec.kind in TABULAR_KINDS and spec.body == "omni" and _fast_ok(scenarios):
         from qlkb.experiments.fast import OUTCOME_NAMES, scenario_arrays, simulate_batch
 
-        codes, ticks = simulate_batch(_table(spec), scenario_arrays(scenarios), params, sim,
-                                      params.field_length, params.field_width)
-        return [OUTCOME_NAMES[c] for c in codes], [int(t) * params.dt for t in ticks]
+        codes, ticks, paths, gaps = simulate_batch(_table(spec), scenario_arrays([s for s, _ in scenarios]),
+                                                   params, sim, params.field_length, params.field_width)
+        return [record(s, spec, OUTCOME_NAMES[c], int(t), float(p), float(g), params, source)
+                for (s, source), c, t, p, g in zip(scenarios, codes, ticks, paths, gaps)]
     controller = _controller(spec)
-    outcomes, times = [], []
-    for scenario in scenarios:
+    out = []
+    for scenario, source in scenarios:
         episode = run_episode(scenario, controller, params, sim, build_body(spec.body, spec.humanoid))
-        outcomes.append(episode.outcome)
-        times.append(episode.time)
-    return outcomes, times
+        radii = np.array([o.radius for o in scenario.obstacles])
+        path, gap = _metrics(episode.robot, episode.obstacles, radii, params.robot_radius)
+        out.append(record(scenario, spec, episode.outcome, episode.ticks, path, gap, params, source,
+                          episode.events, episode.reason))
+    return out
+
+
+def _fast_ok(scenarios: Sequence[tuple[Scenario, dict]]) -> bool:
+    """The compiled path runs one static goal among static or bouncing obstacles on the default field."""
+    return all(len(s.goals) == 1 and not (s.goals[0].vx or s.goals[0].vy) and not any(o.waypoints for o in s.obstacles)
+               and (s.field_length, s.field_width) == (DEFAULTS.field_length, DEFAULTS.field_width)
+               for s, _ in scenarios)
 
 
 def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_scenarios: int, seed: int,
              params: Params, sim: SimParams, dynamic_fraction: float = 0.5,
              progress: Callable[[int], None] | None = None, decisions: str = "memo",
-             executor: Executor | None = None, chunk: int = 100) -> list[dict]:
-    """Run every controller on the same ``n_scenarios`` scenarios per obstacle count.
+             executor: Executor | None = None, chunk: int = 100,
+             scenario_files: Sequence[Files] | None = None,
+             on_records: Callable[[list[dict]], None] | None = None) -> list[dict]:
+    """Run every controller on the same scenarios: ``n_scenarios`` random ones per obstacle
+    count, or the ``scenario_files`` (grouped by family, see :func:`file_sets`) instead.
 
     ``decisions='memo'`` runs the controllers whose decision depends on the percept alone (the
     KB's instinctive level, the Q-table, greedy) through the fast path of
     :mod:`qlkb.experiments.fast`; ``'prolog'`` asks the engine at every tick of every scenario.
     With an ``executor`` (any :class:`concurrent.futures.Executor`: processes started with spawn,
     a Dask client's executor, ...) the scenarios are run in chunks of ``chunk`` on it; the
-    results are the same as in one process.
+    results are the same as in one process. ``on_records`` is given each chunk's per-scenario
+    records (:func:`record`) as soon as the chunk is done, in a fixed order, so that they can be
+    written out rather than kept; the rows keep only what their summaries need.
     """
     if decisions not in DECISION_MODES:
         raise ValueError(f"decisions must be one of {DECISION_MODES}, not {decisions!r}")
-    jobs = [(spec, n, start, min(start + chunk, n_scenarios))
-            for spec in specs for n in obstacle_counts for start in range(0, n_scenarios, chunk)]
+    if scenario_files is None:
+        groups: list[Grid | Files] = [Grid(n, seed, dynamic_fraction) for n in obstacle_counts]
+        sizes = [n_scenarios] * len(groups)
+    else:
+        groups = list(scenario_files)
+        sizes = [len(g.paths) for g in groups]
+    jobs = [(spec, g, start, min(start + chunk, size))
+            for spec in specs for g, size in zip(groups, sizes) for start in range(0, size, chunk)]
 
     def arguments(job):
-        spec, n, start, stop = job
-        return spec, n, start, stop, seed, dynamic_fraction, params, sim, decisions
+        spec, group, start, stop = job
+        return spec, group, start, stop, params, sim, decisions
 
     futures = None if executor is None else [executor.submit(run_chunk, *arguments(job)) for job in jobs]
-    results = []
+    kept: dict[tuple, list[dict]] = {}
+    keep = ("outcome", "time", "path_ratio")
     for k, job in enumerate(jobs):
-        results.append(run_chunk(*arguments(job)) if futures is None else futures[k].result())
+        records = run_chunk(*arguments(job)) if futures is None else futures[k].result()
+        if on_records is not None:
+            on_records(records)
+        kept.setdefault((job[0], job[1]), []).extend({f: r[f] for f in keep} for r in records)
         if progress is not None:
             progress(job[3] - job[2])
     rows = []
     for spec in specs:
-        for n in obstacle_counts:
-            outcomes, times = [], []
-            for job, (o, t) in zip(jobs, results):
-                if job[0] == spec and job[1] == n:
-                    outcomes += o
-                    times += t
-            rows.append(summarise(spec, n, dynamic_count(n, dynamic_fraction), outcomes, times))
+        for g in groups:
+            records = kept.get((spec, g), [])
+            if isinstance(g, Grid):
+                rows.append(summarise(spec, g.n_obstacles, dynamic_count(g.n_obstacles, dynamic_fraction), records))
+            else:
+                rows.append(summarise(spec, None, None, records, family=g.family, expect=g.expect))
     return rows

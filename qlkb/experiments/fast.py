@@ -82,8 +82,19 @@ def scenario_arrays(scenarios: Sequence[Scenario]) -> tuple[np.ndarray, ...]:
 
 
 @njit(cache=True)
+def _gap(pos, radius, n, rx, ry, robot_r, gap):
+    """The smallest surface gap between the robot and an obstacle, or ``gap`` if that is smaller."""
+    for j in range(n):
+        g = math.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - (robot_r + radius[j])
+        if g < gap:
+            gap = g
+    return gap
+
+
+@njit(cache=True)
 def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r, obst_r, step, rad_vz,
              rad_col, rad_nz, dt, max_ticks):
+    """(outcome code, ticks, path length, smallest surface gap to an obstacle) of one episode."""
     rx, ry = robot0[0], robot0[1]
     gx, gy = goal[0], goal[1]
     pos = pos0[:n].copy()
@@ -92,8 +103,10 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
     for j in range(n):
         moving[j] = vel[j, 0] != 0.0 or vel[j, 1] != 0.0
     tick = 0
+    path = 0.0
+    gap = _gap(pos, radius, n, rx, ry, robot_r, math.inf)
     if math.hypot(gx - rx, gy - ry) <= rad_vz:
-        return 0, tick
+        return 0, tick, path, gap
     while tick < max_ticks:
         # sense (qlkb.reactive.sensing.sense)
         d_rg = math.hypot(gx - rx, gy - ry)
@@ -109,8 +122,10 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
         a = table[z, region(gx - rx, gy - ry) - 1, region(ox, oy) - 1, compass(gx - rx, gy - ry)]
         # execute (OmniBody / move_robot); SUCCESS and STOP hold still
         if a < 8:
-            rx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
-            ry = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
+            nx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
+            ny = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
+            path += math.hypot(nx - rx, ny - ry)
+            rx, ry = nx, ny
         # obstacles (ObstacleField.step / bounce_walls)
         for j in range(n):
             if moving[j]:
@@ -130,31 +145,34 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
                     pos[j, axis] = 2 * hi - pos[j, axis]
                     vel[j, axis] = -abs(vel[j, axis])
         tick += 1
-        for j in range(n):
-            if math.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - (robot_r + radius[j]) < 0.0:
-                return 1, tick
+        gap = _gap(pos, radius, n, rx, ry, robot_r, gap)
+        if gap < 0.0:
+            return 1, tick, path, gap
         # the world decides (qlkb.reactive.simulator.goal_reached)
         if math.hypot(gx - rx, gy - ry) <= rad_vz:
-            return 0, tick
-    return 2, tick
+            return 0, tick, path, gap
+    return 2, tick, path, gap
 
 
 @njit(cache=True)
 def _batch(table, robots, goals, pos, vel, radius, count, length, width, robot_r, obst_r, step, rad_vz,
-           rad_col, rad_nz, dt, max_ticks, outcomes, ticks):
+           rad_col, rad_nz, dt, max_ticks, outcomes, ticks, paths, gaps):
     for i in range(robots.shape[0]):
-        outcomes[i], ticks[i] = _episode(table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i],
-                                         length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, dt,
-                                         max_ticks)
+        outcomes[i], ticks[i], paths[i], gaps[i] = _episode(
+            table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i], length, width, robot_r, obst_r,
+            step, rad_vz, rad_col, rad_nz, dt, max_ticks)
 
 
 def simulate_batch(table: np.ndarray, arrays: tuple[np.ndarray, ...], params: Params, sim: SimParams,
-                   length: float, width: float) -> tuple[np.ndarray, np.ndarray]:
-    """Outcome codes (0 success, 1 collision, 2 timeout) and ticks of every scenario."""
+                   length: float, width: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Outcome codes (0 success, 1 collision, 2 timeout), ticks, path lengths (m) and smallest
+    surface gaps to an obstacle (m; inf without obstacles) of every scenario."""
     robots, goals, pos, vel, radius, count = arrays
     outcomes = np.zeros(len(robots), dtype=np.int64)
     ticks = np.zeros(len(robots), dtype=np.int64)
+    paths = np.zeros(len(robots))
+    gaps = np.zeros(len(robots))
     _batch(table, robots, goals, pos, vel, radius, count, length, width, params.robot_radius,
            params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz, params.dt,
-           int(round(sim.max_time / params.dt)), outcomes, ticks)
-    return outcomes, ticks
+           int(round(sim.max_time / params.dt)), outcomes, ticks, paths, gaps)
+    return outcomes, ticks, paths, gaps

@@ -417,3 +417,51 @@ def _success_title(rows: Sequence[Mapping]) -> str:
     elif any("success_lo" in row for row in rows):
         title += " (95 % intervals)"
     return title
+
+
+def plot_families(rows: Sequence[Mapping], path: str | os.PathLike, title: str | None = None) -> Path:
+    """Outcomes per family of scenario files (``evaluate --scenario-files``) as stacked bars.
+
+    ``rows``: one dict per (controller, kb, family) with ``family``, ``expect`` and the outcome
+    rates ``success``, ``unreachable``, ``gave_up``, ``collision``, ``timeout``. One group of bars
+    per family, one bar per series: success (solid), an honest unreachable or gave-up report
+    (hatched), collision (black) and timeout (light grey) stacked to 100 %. Families meant to be
+    unreachable are marked with "(unreachable)". Written as a PNG at ``path``; returns the path.
+    """
+    if not rows:
+        raise ValueError("plot_families needs at least one row")
+    families = list(dict.fromkeys(r["family"] for r in rows))
+    series = list(dict.fromkeys((r["controller"], r["kb"]) for r in rows))
+    labels = _series_labels(series)
+    by_key = {(r["family"], (r["controller"], r["kb"])): r for r in rows}
+    palette = [colormaps["tab10"](i) for i in (0, 1, 2, 4, 6, 8, 9)] + [colormaps["Set2"](i) for i in range(8)]
+    colours = [palette[j % len(palette)] for j in range(len(series))]
+    fig = _new_figure(11.0, 4.8)
+    ax = fig.add_subplot()
+    width = 0.8 / len(series)
+    for j, key in enumerate(series):
+        x = np.arange(len(families)) + (j - (len(series) - 1) / 2) * width
+        parts = {name: np.array([by_key.get((f, key), {}).get(name, 0.0) for f in families]) * 100
+                 for name in ("success", "unreachable", "gave_up", "collision", "timeout")}
+        bottom = np.zeros(len(families))
+        for name, style in (("success", dict(color=colours[j])),
+                            ("honest", dict(color=colours[j], alpha=0.45, hatch="///")),
+                            ("collision", dict(color="0.1")), ("timeout", dict(color="0.85"))):
+            height = parts["unreachable"] + parts["gave_up"] if name == "honest" else parts[name]
+            ax.bar(x, height, width * 0.92, bottom=bottom, label=labels[j] if name == "success" else None,
+                   edgecolor="white", linewidth=0.3, **style)
+            bottom += height
+    ax.set_xticks(np.arange(len(families)))
+    expect = {r["family"]: r.get("expect", "reach") for r in rows}
+    ax.set_xticklabels([f + ("\n(unreachable)" if expect[f] == "unreachable" else "") for f in families],
+                       fontsize=8, rotation=30, ha="right")
+    ax.set_ylim(0, 101)
+    ax.yaxis.set_major_formatter(PercentFormatter(100))
+    ax.set_ylabel("episodes")
+    ax.grid(axis="y", alpha=0.3, lw=0.5)
+    counts = {r.get("scenarios") for r in rows}
+    ax.set_title(title if title is not None else
+                 "Outcomes per family: success (solid), unreachable/gave up (hatched), collision (black), timeout (grey)"
+                 + (f"; {counts.pop()} scenarios each" if len(counts) == 1 else ""), fontsize=9)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False, borderaxespad=0.0)
+    return _save(fig, path)

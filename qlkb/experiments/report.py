@@ -1,8 +1,13 @@
-"""Text views of simulation results: one episode's report and the evaluation table."""
+"""Text views of simulation results: one episode's report, the evaluation tables, and the
+per-scenario records streamed to JSON lines and CSV."""
 
 from __future__ import annotations
 
+import csv
+import json
+import os
 from collections.abc import Sequence
+from pathlib import Path
 
 
 def episode_report(summary: dict, n_goals: int) -> str:
@@ -54,3 +59,72 @@ def results_table(rows: Sequence[dict]) -> str:
             cells.append(text.rjust(21))
         out.append(f"{'':<{width}}  " + "  ".join(cells))
     return "\n".join(out)
+
+
+def family_table(rows: Sequence[dict]) -> str:
+    """Per-family rows (``evaluate --scenario-files``): one line per family and controller."""
+    series_width = max([len(_series(r)) for r in rows] + [13])
+    family_width = max([len(r["family"]) for r in rows] + [6])
+    head = (f"{'family':<{family_width}}  {'expect':<11}  {'controller:kb':<{series_width}}  {'n':>4}  "
+            f"{'success % [95% interval]':>24}  {'coll %':>6}  {'tout %':>6}  {'unre %':>6}  {'gave %':>6}  "
+            f"{'time s':>6}  {'path':>5}  {'>2x':>4}")
+    out = [head, "-" * len(head)]
+    order = {f: i for i, f in enumerate(dict.fromkeys(r["family"] for r in rows))}
+    for r in sorted(rows, key=lambda r: order[r["family"]]):  # stable: series in their order
+        ratio = "" if r["mean_path_ratio"] is None else f"{r['mean_path_ratio']:.2f}"
+        mean_time = "" if r["mean_time"] is None else f"{r['mean_time']:.1f}"
+        rate = f"{100 * r['success']:5.1f} [{100 * r['success_lo']:5.1f}-{100 * r['success_hi']:5.1f}]"
+        out.append(f"{r['family']:<{family_width}}  {r['expect']:<11}  {_series(r):<{series_width}}  "
+                   f"{r['scenarios']:>4}  {rate:>24}  {100 * r['collision']:6.1f}  {100 * r['timeout']:6.1f}  "
+                   f"{100 * r['unreachable']:6.1f}  {100 * r['gave_up']:6.1f}  {mean_time:>6}  {ratio:>5}  "
+                   f"{r['over_2x']:>4}")
+    return "\n".join(out)
+
+
+class RecordWriter:
+    """Per-scenario records written as they come: JSON lines at ``path`` and CSV beside it.
+
+    Both are written under ``.partial`` names and renamed when :meth:`close` is called, so a
+    finished file is always whole; after an interrupted run (:meth:`abort`) the ``.partial``
+    files keep the records of the episodes that finished.
+    """
+
+    def __init__(self, path: str | os.PathLike[str]):
+        from qlkb.experiments.evaluate import RECORD_FIELDS
+
+        self.path = Path(path)
+        stem = self.path.name[:-len(".jsonl")] if self.path.name.endswith(".jsonl") else self.path.stem
+        self.csv_path = self.path.with_name(stem + ".csv")
+        self.fields = RECORD_FIELDS
+        self.count = 0
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._jsonl = open(str(self.path) + ".partial", "w", encoding="utf-8", newline="\n")
+        self._csv_file = open(str(self.csv_path) + ".partial", "w", encoding="utf-8", newline="")
+        self._csv = csv.writer(self._csv_file, lineterminator="\n")
+        self._csv.writerow(self.fields)
+        self.closed = False
+
+    def write(self, records: Sequence[dict]) -> None:
+        """Append ``records`` to both files and flush them."""
+        for r in records:
+            self._jsonl.write(json.dumps({f: r[f] for f in self.fields}, sort_keys=False) + "\n")
+            self._csv.writerow(["" if r[f] is None else ",".join(map(str, r[f])) if isinstance(r[f], list)
+                                else r[f] for f in self.fields])
+        self.count += len(records)
+        self._jsonl.flush()
+        self._csv_file.flush()
+
+    def close(self) -> None:
+        """Finish both files: close them and give them their names."""
+        self._jsonl.close()
+        self._csv_file.close()
+        os.replace(str(self.path) + ".partial", self.path)
+        os.replace(str(self.csv_path) + ".partial", self.csv_path)
+        self.closed = True
+
+    def abort(self) -> None:
+        """After an error: close the files and leave them under their ``.partial`` names."""
+        if not self.closed:
+            self._jsonl.close()
+            self._csv_file.close()
+            self.closed = True
