@@ -13,7 +13,7 @@ KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
 
-.PHONY: all demo test lint kbs bench install clean
+.PHONY: all demo test lint kbs bench install clean suites suite-files
 
 all: test
 
@@ -53,6 +53,26 @@ kbs: $(STAMP)
 bench: $(STAMP)
 	$(PY) bench/run.py
 	$(PY) bench/latency.py
+
+# The benchmark suites (docs/results.md, "Hard worlds"): the shipped hard suite regenerated (byte
+# for byte), then the agent, the KB alone and the baselines on it, on the dense grid and on the
+# paper's grid; the section between the suites markers of docs/results.md is rewritten from the
+# results. The paper grid's per-scenario records (21,000) go to $(OUT)/, the others beside their JSON.
+SUITE_EVAL := nice -n 10 $(QLKB) evaluate --kbs kbs/goto_ball_500000.pl --controllers agent,kb \
+	--baselines potential_field,orca,orca_compass,greedy
+
+suite-files: $(STAMP)
+	$(QLKB) scenario --family all --out-dir suites/hard
+
+suites: suite-files
+	@mkdir -p $(OUT)
+	$(SUITE_EVAL) --scenario-files suites/hard --out docs/results/suite_hard.json --plot docs/results/suite_hard.png
+	$(SUITE_EVAL) --scenarios 100 --obstacles 12,16,20 --obstacle-speed-max 0.45 --clearance 0.2 --seed 5 \
+		--out docs/results/dense_grid.json --plot docs/results/dense_grid.png
+	$(SUITE_EVAL) --scenarios 500 --obstacles 3-9 --out docs/results/paper_grid.json \
+		--records $(OUT)/paper_grid.records.jsonl
+	$(PY) -m qlkb.experiments.suites docs/results.md docs/results/suite_hard.json docs/results/dense_grid.json \
+		docs/results/paper_grid.json $(OUT)/paper_grid.records.jsonl
 
 clean:
 	rm -rf $(OUT) .pytest_cache .hypothesis

@@ -624,6 +624,10 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         if file_groups is not None:
             doc.update(scenarios=per_spec, obstacles=None, scenario_files=scenario_files,
                        families=[g.family for g in file_groups])
+        if Path(sys.argv[0]).name in ("qlkb", "cli.py"):  # run from a shell: how to make this file again
+            import shlex
+
+            doc["command"] = shlex.join(["qlkb", *sys.argv[1:]])
         if writer is not None:
             doc["records"] = [str(writer.path), str(writer.csv_path)]
         write_atomically(out, json.dumps(doc, indent=1, sort_keys=True) + "\n")

@@ -16,6 +16,8 @@ def episode_report(summary: dict, n_goals: int) -> str:
              f"controller {summary['controller']}",
              f"outcome    {summary['outcome']} after {summary['ticks']} steps ({summary['time']:.1f} s), "
              f"{summary['goals_reached']} of {n_goals} goals reached"]
+    if summary.get("reason"):
+        lines.append(f"reason     {summary['reason']}")
     fired = summary["rules_fired"]
     if fired:
         lines.append("rules fired: " + ", ".join(f"{rule} x{count}" for rule, count in fired.items()))
