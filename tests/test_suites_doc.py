@@ -45,8 +45,8 @@ def test_targets_say_met_only_when_the_numbers_meet_them():
 def test_tables_show_every_family_and_count():
     text = family_markdown(suite_rows())
     assert "| wall | reach | **100.0** | **50.0** (t 50) |" in text
-    dense = density_markdown([row("agent", "k", 0.9, obstacles=12, collision=0.1, timeout=0.0)])
-    assert "| 12 (moving 0) | **90.0** (c 10) [0.0-100.0]; path 1.10, >2x: 0 |" in dense
+    dense = density_markdown([row("agent", "k", 0.898, obstacles=12, collision=0.1, timeout=0.002)])
+    assert "| 12 (moving 0) | **89.8** (c 10 t 0.2) [0.0-100.0]; path 1.10, >2x: 0 |" in dense
 
 
 def test_the_block_between_the_markers_is_replaced_and_nothing_else():

@@ -9,6 +9,7 @@ Rates come with 95 % Wilson score intervals.
 from __future__ import annotations
 
 import math
+import shlex
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass
@@ -220,7 +221,7 @@ def replay_command(spec: ControllerSpec, source: dict) -> str:
         except ValueError:
             return path
 
-    parts = ["qlkb simulate"]
+    parts = ["qlkb", "simulate"]
     if spec.kind in ("agent", "kb"):
         parts += ["--kb", shown(spec.kb), "--controller", spec.kind]
         if spec.kind == "agent":
@@ -237,7 +238,7 @@ def replay_command(spec: ControllerSpec, source: dict) -> str:
         parts += ["--seed", ",".join(map(str, source["seed"])), "--obstacles", str(source["obstacles"]),
                   "--dynamic", str(source["dynamic"])]
     parts += list(source.get("sim_options", ()))
-    return " ".join(parts)
+    return shlex.join(parts)
 
 
 def sim_options(sim: SimParams) -> tuple[str, ...]:

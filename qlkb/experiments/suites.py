@@ -30,8 +30,13 @@ def _series(row: dict) -> str:
 def _cell(row: dict | None) -> str:
     if row is None:
         return ""
-    extra = " ".join(f"{tag} {100 * row[name]:.0f}" for name, tag in TAGS if row.get(name))
+    extra = " ".join(f"{tag} {_num(100 * row[name])}" for name, tag in TAGS if row.get(name))
     return f"**{100 * row['success']:.1f}**" + (f" ({extra})" if extra else "")
+
+
+def _num(x: float) -> str:
+    """A percentage with one decimal, without a trailing .0 (0.2, 4, 12.5)."""
+    return f"{x:.1f}".rstrip("0").rstrip(".")
 
 
 def _pct(x: float) -> str:
