@@ -628,8 +628,6 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
             import shlex
 
             doc["command"] = shlex.join(["qlkb", *sys.argv[1:]])
-        if writer is not None:
-            doc["records"] = [str(writer.path), str(writer.csv_path)]
         write_atomically(out, json.dumps(doc, indent=1, sort_keys=True) + "\n")
         click.echo(f"wrote {out}")
     if plot:

@@ -48,7 +48,7 @@ def test_scenario_files_by_family_with_records_that_replay(tmp_path, monkeypatch
     assert len(rows) == 3 * 10 and {r["scenarios"] for r in rows} == {2}
     lines = (tmp_path / "suite.records.jsonl").read_text().splitlines()
     records = [json.loads(line) for line in lines]
-    assert len(records) == 3 * 20 and doc["records"][0].endswith("suite.records.jsonl")
+    assert len(records) == 3 * 20
     with open(tmp_path / "suite.records.csv", newline="") as f:
         table = list(csv.DictReader(f))
     assert [r["scenario"] for r in table] == [r["scenario"] for r in records]

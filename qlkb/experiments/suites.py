@@ -190,8 +190,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     doc_path, suite_path, dense_path, paper_path, paper_records = args
 
     def load(path: str) -> tuple[dict, list[dict]]:
+        """A results file and the records beside it (``evaluate --out X.json`` writes X.records.jsonl)."""
         doc = json.loads(Path(path).read_text(encoding="utf-8"))
-        return doc, read_records(doc["records"][0])
+        return doc, read_records(str(Path(path).with_suffix("")) + ".records.jsonl")
 
     suite, suite_records = load(suite_path)
     dense, dense_records = load(dense_path)
