@@ -155,3 +155,13 @@ def test_orca_refuses_a_body_without_velocities(tmp_path):
     res = run("evaluate", "--baselines", "orca", "--controllers", "", "--body", "humanoid", "--scenarios", 1,
               "--obstacles", 3)
     assert res.exit_code == 2 and "only the omni body" in res.output
+
+
+def test_a_replay_command_carries_the_options_that_differ_from_their_defaults():
+    from qlkb.experiments.evaluate import replay_command, sim_options
+    from qlkb.reactive.humanoid import HumanoidParams
+
+    spec = ControllerSpec("kb", "kbs/k.pl", body="humanoid", humanoid=HumanoidParams(max_speed=0.25))
+    command = replay_command(spec, {"file": "my dir/s.json", "sim_options": sim_options(SIM.replace(max_time=9.0))})
+    assert shlex.split(command) == ["qlkb", "simulate", "--kb", "kbs/k.pl", "--controller", "kb", "--body", "humanoid",
+                                    "--humanoid-max-speed", "0.25", "--scenario", "my dir/s.json", "--max-time", "9.0"]

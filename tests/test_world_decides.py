@@ -126,3 +126,13 @@ def test_simulate_with_the_escape_kb_warns_and_does_not_reach_the_ball(controlle
     assert "learned for the task 'escape', but is given ball goals" in res.stderr
     out = json.loads(res.stdout)
     assert out["outcome"] != "success" and out["goals_reached"] == 0 and out["ticks"] > 1
+
+
+def test_evaluate_warns_when_a_kb_was_learned_for_another_task():
+    res = run("evaluate", "--kbs", ROOT / "kbs" / "escape_500000.pl", "--controllers", "kb", "--baselines", "",
+              "--scenarios", 1, "--obstacles", 3, "--max-time", 2)
+    assert res.exit_code == 0, res.output
+    assert res.stderr.count("escape_500000.pl was learned for the task 'escape', but is given ball goals") == 1
+    fine = run("evaluate", "--kbs", KB, "--controllers", "kb", "--baselines", "", "--scenarios", 1,
+               "--obstacles", 3, "--max-time", 2)
+    assert fine.exit_code == 0 and "learned for the task" not in fine.stderr

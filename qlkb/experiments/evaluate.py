@@ -232,6 +232,8 @@ def replay_command(spec: ControllerSpec, source: dict) -> str:
         parts += ["--controller", spec.kind]
     if spec.body != "omni":
         parts += ["--body", spec.body]
+        if spec.humanoid is not None:
+            parts += _changed_options(spec.humanoid, HumanoidParams(), "humanoid-")
     if source.get("file"):
         parts += ["--scenario", shown(source["file"])]
     else:
@@ -241,16 +243,21 @@ def replay_command(spec: ControllerSpec, source: dict) -> str:
     return shlex.join(parts)
 
 
-def sim_options(sim: SimParams) -> tuple[str, ...]:
-    """The command-line options that set every field of ``sim`` that is not its default."""
+def _changed_options(values: object, default: object, prefix: str = "") -> list[str]:
+    """The command-line options (``--prefix-name value``) of the dataclass fields of ``values``
+    that differ from ``default``."""
     from dataclasses import fields
 
-    default = SimParams()
     out: list[str] = []
-    for f in fields(sim):
-        if getattr(sim, f.name) != getattr(default, f.name):
-            out += [f"--{f.name.replace('_', '-')}", repr(getattr(sim, f.name))]
-    return tuple(out)
+    for f in fields(values):  # type: ignore[arg-type]
+        if getattr(values, f.name) != getattr(default, f.name):
+            out += [f"--{prefix}{f.name.replace('_', '-')}", repr(getattr(values, f.name))]
+    return out
+
+
+def sim_options(sim: SimParams) -> tuple[str, ...]:
+    """The command-line options that set every field of ``sim`` that is not its default."""
+    return tuple(_changed_options(sim, SimParams()))
 
 
 #: Controllers whose decision is a function of the percept alone, so the fast path can memoise it.
