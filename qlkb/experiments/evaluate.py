@@ -214,33 +214,42 @@ def record(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, p
 def replay_command(spec: ControllerSpec, source: dict) -> str:
     """The ``qlkb simulate`` command that runs this episode again (``source`` says where the
     scenario came from: ``file``, or ``seed``/``obstacles``/``dynamic`` and ``sim_options``)."""
-    def shown(path: str) -> str:
-        """A path as given, or relative to the current folder if it lies inside it."""
-        try:
-            return str(Path(path).resolve().relative_to(Path.cwd())) if Path(path).is_absolute() else path
-        except ValueError:
-            return path
+    parts = list(_replay_driver(spec))
+    if source.get("file"):
+        parts += ["--scenario", _shown(source["file"])]
+    else:
+        parts += ["--seed", ",".join(map(str, source["seed"])), "--obstacles", str(source["obstacles"]),
+                  "--dynamic", str(source["dynamic"])]
+    parts += list(source.get("sim_options", ()))
+    return shlex.join(parts)
 
+
+@lru_cache(maxsize=256)
+def _shown(path: str) -> str:
+    """A path as given, or relative to the current folder if it is absolute and lies inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd())) if Path(path).is_absolute() else path
+    except ValueError:
+        return path
+
+
+@lru_cache(maxsize=64)
+def _replay_driver(spec: ControllerSpec) -> tuple[str, ...]:
+    """``qlkb simulate`` and the options that choose the controller and body of ``spec``."""
     parts = ["qlkb", "simulate"]
     if spec.kind in ("agent", "kb"):
-        parts += ["--kb", shown(spec.kb), "--controller", spec.kind]
+        parts += ["--kb", _shown(spec.kb), "--controller", spec.kind]
         if spec.kind == "agent":
-            parts += ["--escape-kb", shown(spec.escape_kb) if spec.escape_kb else "none"]
+            parts += ["--escape-kb", _shown(spec.escape_kb) if spec.escape_kb else "none"]
     elif spec.kind == "qtable":
-        parts += ["--controller", "qtable", "--qtable", shown(spec.qtable)]
+        parts += ["--controller", "qtable", "--qtable", _shown(spec.qtable)]
     else:
         parts += ["--controller", spec.kind]
     if spec.body != "omni":
         parts += ["--body", spec.body]
         if spec.humanoid is not None:
             parts += _changed_options(spec.humanoid, HumanoidParams(), "humanoid-")
-    if source.get("file"):
-        parts += ["--scenario", shown(source["file"])]
-    else:
-        parts += ["--seed", ",".join(map(str, source["seed"])), "--obstacles", str(source["obstacles"]),
-                  "--dynamic", str(source["dynamic"])]
-    parts += list(source.get("sim_options", ()))
-    return shlex.join(parts)
+    return tuple(parts)
 
 
 def _changed_options(values: object, default: object, prefix: str = "") -> list[str]:
@@ -308,8 +317,9 @@ class Grid:
 
     def scenarios(self, start: int, stop: int, params: Params, sim: SimParams) -> list[tuple[Scenario, dict]]:
         n, d = self.n_obstacles, dynamic_count(self.n_obstacles, self.dynamic_fraction)
+        options = sim_options(sim)
         return [(_scenario(self.seed, n, i, self.dynamic_fraction, params, sim),
-                 {"seed": [self.seed, n, i], "obstacles": n, "dynamic": d, "sim_options": sim_options(sim)})
+                 {"seed": [self.seed, n, i], "obstacles": n, "dynamic": d, "sim_options": options})
                 for i in range(start, stop)]
 
 
@@ -325,8 +335,8 @@ class Files:
     def scenarios(self, start: int, stop: int, params: Params, sim: SimParams) -> list[tuple[Scenario, dict]]:
         from qlkb.reactive.scenario_file import load_scenario
 
-        return [(load_scenario(path, params, sim), {"file": path, "family": self.family,
-                                                    "sim_options": sim_options(sim)})
+        options = sim_options(sim)
+        return [(load_scenario(path, params, sim), {"file": path, "family": self.family, "sim_options": options})
                 for path in self.paths[start:stop]]
 
 
@@ -353,16 +363,27 @@ def file_sets(paths: Sequence[str], params: Params = DEFAULTS, sim: SimParams = 
             for name in names]
 
 
+def _brief(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, path: float, gap: float,
+           params: Params, source: dict, events: Sequence[tuple[int, str, str]] = (), reason: str = "") -> dict:
+    """The part of a record that the rows summarise (:func:`summarise`), made as :func:`record` makes it."""
+    goal = scenario.goals[0]
+    straight = math.hypot(goal.x - scenario.robot[0], goal.y - scenario.robot[1])
+    return {"outcome": outcome, "time": round(ticks * params.dt, 6),
+            "path_ratio": round(path / straight, 6) if straight > 0 else None}
+
+
 def run_chunk(spec: ControllerSpec, group: Grid | Files, start: int, stop: int, params: Params, sim: SimParams,
-              decisions: str = "memo") -> list[dict]:
-    """The per-scenario records of scenarios start..stop-1 of ``group`` (in any process)."""
+              decisions: str = "memo", full: bool = True) -> list[dict]:
+    """The per-scenario records of scenarios start..stop-1 of ``group`` (in any process); with
+    ``full=False`` only the outcome, time and path ratio of each (what the rows need)."""
+    make = record if full else _brief
     scenarios = group.scenarios(start, stop, params, sim)
     if decisions == "memo" and spec.kind in TABULAR_KINDS and spec.body == "omni" and _fast_ok(scenarios):
         from qlkb.experiments.fast import OUTCOME_NAMES, scenario_arrays, simulate_batch
 
         codes, ticks, paths, gaps = simulate_batch(_table(spec), scenario_arrays([s for s, _ in scenarios]),
                                                    params, sim, params.field_length, params.field_width)
-        return [record(s, spec, OUTCOME_NAMES[c], int(t), float(p), float(g), params, source)
+        return [make(s, spec, OUTCOME_NAMES[c], int(t), float(p), float(g), params, source)
                 for (s, source), c, t, p, g in zip(scenarios, codes, ticks, paths, gaps)]
     controller = _controller(spec)
     out = []
@@ -370,8 +391,8 @@ def run_chunk(spec: ControllerSpec, group: Grid | Files, start: int, stop: int, 
         episode = run_episode(scenario, controller, params, sim, build_body(spec.body, spec.humanoid))
         radii = np.array([o.radius for o in scenario.obstacles])
         path, gap = _metrics(episode.robot, episode.obstacles, radii, params.robot_radius)
-        out.append(record(scenario, spec, episode.outcome, episode.ticks, path, gap, params, source,
-                          episode.events, episode.reason))
+        out.append(make(scenario, spec, episode.outcome, episode.ticks, path, gap, params, source,
+                        episode.events, episode.reason))
     return out
 
 
@@ -413,7 +434,7 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
 
     def arguments(job):
         spec, group, start, stop = job
-        return spec, group, start, stop, params, sim, decisions
+        return spec, group, start, stop, params, sim, decisions, on_records is not None
 
     futures = None if executor is None else [executor.submit(run_chunk, *arguments(job)) for job in jobs]
     kept: dict[tuple, list[dict]] = {}
