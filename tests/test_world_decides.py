@@ -111,11 +111,14 @@ def test_a_body_without_velocities_refuses_a_velocity_command():
 @pytest.mark.parametrize("decisions", ["memo", "prolog"])
 def test_a_kb_that_claims_success_scores_nothing_in_evaluate(tmp_path, everywhere, decisions):
     out = tmp_path / "r.json"
-    res = run("evaluate", "--kbs", liar_kb(tmp_path, everywhere), "--controllers", "kb", "--baselines", "",
+    res = run("evaluate", "--kbs", liar_kb(tmp_path, everywhere), "--controllers", "kb,agent", "--baselines", "",
               "--scenarios", 3, "--obstacles", 3, "--decisions", decisions, "--max-time", 5, "--out", out)
     assert res.exit_code == 0, res.output
     rows = json.loads(out.read_text())["rows"]
-    assert rows and all(r["success"] == 0.0 for r in rows)
+    assert len(rows) == 2 and all(r["success"] == 0.0 for r in rows)
+    records = [json.loads(line) for line in (tmp_path / "r.records.jsonl").read_text().splitlines()]
+    assert all(r["outcome"] != "success" for r in records)
+    assert all(r["false_claims"] > 0 for r in records)
 
 
 @pytest.mark.parametrize("controller", ["agent", "kb"])

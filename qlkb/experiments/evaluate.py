@@ -189,8 +189,10 @@ def _metrics(robot: np.ndarray, obstacles: np.ndarray, radii: np.ndarray, robot_
 
 
 def record(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, path: float, gap: float,
-           params: Params, source: dict, events: Sequence[tuple[int, str, str]] = (), reason: str = "") -> dict:
-    """The per-scenario record of one episode (:data:`RECORD_FIELDS`)."""
+           params: Params, source: dict, events: Sequence[tuple[int, str, str]] = (), reason: str = "",
+           claims: int | None = None) -> dict:
+    """The per-scenario record of one episode (:data:`RECORD_FIELDS`); ``claims``: the false
+    claims of success, if not counted from ``events`` (the compiled path logs no events)."""
     goal = scenario.goals[0]
     straight = math.hypot(goal.x - scenario.robot[0], goal.y - scenario.robot[1])
     switches = [t for t, m, _ in events if m not in ("goal_reached", "false_claim")]
@@ -206,7 +208,8 @@ def record(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, p
            "min_clearance": round(gap, 6) if math.isfinite(gap) else None,
            "switches": len(switches),
            "last_switch_time": round(switches[-1] * params.dt, 6) if switches else None,
-           "false_claims": sum(m == "false_claim" for _, m, _ in events), "reason": reason}
+           "false_claims": sum(m == "false_claim" for _, m, _ in events) if claims is None else claims,
+           "reason": reason}
     out["replay"] = replay_command(spec, source)
     return out
 
@@ -364,7 +367,8 @@ def file_sets(paths: Sequence[str], params: Params = DEFAULTS, sim: SimParams = 
 
 
 def _brief(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, path: float, gap: float,
-           params: Params, source: dict, events: Sequence[tuple[int, str, str]] = (), reason: str = "") -> dict:
+           params: Params, source: dict, events: Sequence[tuple[int, str, str]] = (), reason: str = "",
+           claims: int | None = None) -> dict:
     """The part of a record that the rows summarise (:func:`summarise`), made as :func:`record` makes it."""
     goal = scenario.goals[0]
     straight = math.hypot(goal.x - scenario.robot[0], goal.y - scenario.robot[1])
@@ -381,10 +385,10 @@ def run_chunk(spec: ControllerSpec, group: Grid | Files, start: int, stop: int, 
     if decisions == "memo" and spec.kind in TABULAR_KINDS and spec.body == "omni" and _fast_ok(scenarios):
         from qlkb.experiments.fast import OUTCOME_NAMES, scenario_arrays, simulate_batch
 
-        codes, ticks, paths, gaps = simulate_batch(_table(spec), scenario_arrays([s for s, _ in scenarios]),
-                                                   params, sim, params.field_length, params.field_width)
-        return [make(s, spec, OUTCOME_NAMES[c], int(t), float(p), float(g), params, source)
-                for (s, source), c, t, p, g in zip(scenarios, codes, ticks, paths, gaps)]
+        codes, ticks, paths, gaps, claims = simulate_batch(_table(spec), scenario_arrays([s for s, _ in scenarios]),
+                                                           params, sim, params.field_length, params.field_width)
+        return [make(s, spec, OUTCOME_NAMES[c], int(t), float(p), float(g), params, source,
+                     claims=int(k)) for (s, source), c, t, p, g, k in zip(scenarios, codes, ticks, paths, gaps, claims)]
     controller = _controller(spec)
     out = []
     for scenario, source in scenarios:

@@ -94,7 +94,8 @@ def _gap(pos, radius, n, rx, ry, robot_r, gap):
 @njit(cache=True)
 def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r, obst_r, step, rad_vz,
              rad_col, rad_nz, dt, max_ticks):
-    """(outcome code, ticks, path length, smallest surface gap to an obstacle) of one episode."""
+    """(outcome code, ticks, path length, smallest surface gap to an obstacle, false claims of
+    success) of one episode."""
     rx, ry = robot0[0], robot0[1]
     gx, gy = goal[0], goal[1]
     pos = pos0[:n].copy()
@@ -104,9 +105,10 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
         moving[j] = vel[j, 0] != 0.0 or vel[j, 1] != 0.0
     tick = 0
     path = 0.0
+    claims = 0
     gap = _gap(pos, radius, n, rx, ry, robot_r, math.inf)
     if math.hypot(gx - rx, gy - ry) <= rad_vz:
-        return 0, tick, path, gap
+        return 0, tick, path, gap, claims
     while tick < max_ticks:
         # sense (qlkb.reactive.sensing.sense)
         d_rg = math.hypot(gx - rx, gy - ry)
@@ -120,7 +122,9 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
                 d_ro, ox, oy = eff, dx, dy
         z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
         a = table[z, region(gx - rx, gy - ry) - 1, region(ox, oy) - 1, compass(gx - rx, gy - ry)]
-        # execute (OmniBody / move_robot); SUCCESS and STOP hold still
+        # execute (OmniBody / move_robot); SUCCESS (a false claim: the world decides) and STOP hold still
+        if a == SUCCESS:
+            claims += 1
         if a < 8:
             nx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
             ny = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
@@ -147,32 +151,34 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
         tick += 1
         gap = _gap(pos, radius, n, rx, ry, robot_r, gap)
         if gap < 0.0:
-            return 1, tick, path, gap
+            return 1, tick, path, gap, claims
         # the world decides (qlkb.reactive.simulator.goal_reached)
         if math.hypot(gx - rx, gy - ry) <= rad_vz:
-            return 0, tick, path, gap
-    return 2, tick, path, gap
+            return 0, tick, path, gap, claims
+    return 2, tick, path, gap, claims
 
 
 @njit(cache=True)
 def _batch(table, robots, goals, pos, vel, radius, count, length, width, robot_r, obst_r, step, rad_vz,
-           rad_col, rad_nz, dt, max_ticks, outcomes, ticks, paths, gaps):
+           rad_col, rad_nz, dt, max_ticks, outcomes, ticks, paths, gaps, claims):
     for i in range(robots.shape[0]):
-        outcomes[i], ticks[i], paths[i], gaps[i] = _episode(
+        outcomes[i], ticks[i], paths[i], gaps[i], claims[i] = _episode(
             table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i], length, width, robot_r, obst_r,
             step, rad_vz, rad_col, rad_nz, dt, max_ticks)
 
 
 def simulate_batch(table: np.ndarray, arrays: tuple[np.ndarray, ...], params: Params, sim: SimParams,
-                   length: float, width: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Outcome codes (0 success, 1 collision, 2 timeout), ticks, path lengths (m) and smallest
-    surface gaps to an obstacle (m; inf without obstacles) of every scenario."""
+                   length: float, width: float) -> tuple[np.ndarray, ...]:
+    """Outcome codes (0 success, 1 collision, 2 timeout), ticks, path lengths (m), smallest
+    surface gaps to an obstacle (m; inf without obstacles) and false claims of success (ticks on
+    which the KB concluded ``success`` where the world saw no goal reached) of every scenario."""
     robots, goals, pos, vel, radius, count = arrays
     outcomes = np.zeros(len(robots), dtype=np.int64)
     ticks = np.zeros(len(robots), dtype=np.int64)
     paths = np.zeros(len(robots))
     gaps = np.zeros(len(robots))
+    claims = np.zeros(len(robots), dtype=np.int64)
     _batch(table, robots, goals, pos, vel, radius, count, length, width, params.robot_radius,
            params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz, params.dt,
-           int(round(sim.max_time / params.dt)), outcomes, ticks, paths, gaps)
-    return outcomes, ticks, paths, gaps
+           int(round(sim.max_time / params.dt)), outcomes, ticks, paths, gaps, claims)
+    return outcomes, ticks, paths, gaps, claims
