@@ -310,16 +310,23 @@ def _family_scenarios(family: str | None, seed: Any, out: str | None, out_dir: s
     if any(n not in FAMILIES for n in names):
         raise click.BadParameter(f"unknown family {family!r}; families are {', '.join(FAMILIES)}"
                                  + (" (or 'all' with --out-dir)" if not out_dir else ""), param_hint="--family")
+    def made(name: str, k: int) -> Any:
+        try:
+            return family_scenario(name, k, DEFAULTS, sim, suite)
+        except ValueError as err:  # no instance with these margins
+            raise click.UsageError(f"{err} (with --suite-margin {suite.margin:g}, --suite-horizon "
+                                   f"{suite.horizon:g})") from None
+
     if out:
         if not isinstance(seed, int):
             raise click.BadParameter("a family instance's seed is one integer", param_hint="--seed")
-        click.echo(f"wrote {save_scenario(out, family_scenario(family, seed, DEFAULTS, sim, suite))}")
+        click.echo(f"wrote {save_scenario(out, made(family, seed))}")
         return
     folder = Path(out_dir)
     folder.mkdir(parents=True, exist_ok=True)
     for name in names:
         for k in range(suite.seeds):
-            save_scenario(folder / f"{name}_{k:03d}.json", family_scenario(name, k, DEFAULTS, sim, suite))
+            save_scenario(folder / f"{name}_{k:03d}.json", made(name, k))
     click.echo(f"wrote {len(names) * suite.seeds} scenarios ({', '.join(names)}; seeds 0-{suite.seeds - 1}) "
                f"to {folder}")
 

@@ -102,6 +102,9 @@ def test_bad_family_requests_get_clear_errors(tmp_path):
     assert res.exit_code == 2 and "--out-dir goes with --family" in res.output
     res = run("scenario", "--family", "wall", "--seed", "1,2", "--out", tmp_path / "x.json")
     assert res.exit_code == 2 and "one integer" in res.output
+    res = run("scenario", "--family", "corridor", "--suite-horizon", 0.5, "--out", tmp_path / "x.json")
+    assert res.exit_code == 2 and "no instance of family 'corridor' for seed 1 in 500 draws" in res.output
+    assert not (tmp_path / "x.json").exists()
 
 
 def test_a_bad_suite_block_is_refused_with_its_location(tmp_path):

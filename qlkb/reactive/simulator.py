@@ -208,10 +208,11 @@ def abandon_reason(cmd: Command) -> str:
     if cmd.outcome not in ABANDON_OUTCOMES:
         raise ValueError(f"a controller can end an episode as {' or '.join(ABANDON_OUTCOMES)}, "
                          f"not {cmd.outcome!r}")
-    if not cmd.events:
+    reasons = [what for name, what in cmd.events if name != "false_claim"]
+    if not reasons:
         raise ValueError(f"a controller that ends an episode as {cmd.outcome} must give the reason "
                          "as an event of that tick")
-    return cmd.events[-1][1]
+    return reasons[-1]
 
 
 def run_episode(scenario: Scenario, controller: Controller, params: Params, sim: SimParams,
