@@ -172,14 +172,10 @@ def _edge_goal(rng: np.random.Generator, p: Params, sim: SimParams) -> Layout:
     L, W = p.field_length, p.field_width
     e = rng.uniform(0.03, 0.12)                  # the ball's centre from the wall(s)
     side = int(rng.integers(8))                  # 0-3: an edge (S, E, N, W); 4-7: a corner
-    if side < 4:
-        along = rng.uniform(1.0, (L if side % 2 == 0 else W) - 1.0)
-        local = [(along, e)]
-    else:
-        local = [(e, e)]
-    # in the frame of the south edge (or the south-west corner): flanking obstacles along the wall
+    # in the frame of the south edge (or the south-west corner): the ball, obstacles flanking it
+    gx = rng.uniform(1.0, (L if side % 2 == 0 else W) - 1.0) if side < 4 else e
+    gy = e
     r = rng.uniform(0.09, 0.13)
-    gx, gy = local[0]
     off = rng.uniform(0.5, 0.75)
     wall_gap = rng.uniform(0.1, 0.3)
     if side < 4:
