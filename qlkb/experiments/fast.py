@@ -11,6 +11,9 @@ The compiled loop is the simulator of :mod:`qlkb.reactive.simulator` for the omn
 body and the instinctive level alone (``--controllers kb``), on scenarios whose obstacles are
 static or bounce off the walls (the random scenarios of the evaluation): the same operations in
 the same order, so it gives the same outcomes, tick for tick (``tests/test_fast.py`` checks it).
+As there, the world decides: the goal is reached when the robot's centre is within ``rad_vz`` of
+it; a KB's ``success`` where the world sees no goal reached holds the robot still (the
+simulator logs it as a false claim).
 """
 
 from __future__ import annotations
@@ -79,8 +82,20 @@ def scenario_arrays(scenarios: Sequence[Scenario]) -> tuple[np.ndarray, ...]:
 
 
 @njit(cache=True)
+def _gap(pos, radius, n, rx, ry, robot_r, gap):
+    """The smallest surface gap between the robot and an obstacle, or ``gap`` if that is smaller."""
+    for j in range(n):
+        g = math.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - (robot_r + radius[j])
+        if g < gap:
+            gap = g
+    return gap
+
+
+@njit(cache=True)
 def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r, obst_r, step, rad_vz,
              rad_col, rad_nz, dt, max_ticks):
+    """(outcome code, ticks, path length, smallest surface gap to an obstacle, false claims of
+    success) of one episode."""
     rx, ry = robot0[0], robot0[1]
     gx, gy = goal[0], goal[1]
     pos = pos0[:n].copy()
@@ -89,6 +104,11 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
     for j in range(n):
         moving[j] = vel[j, 0] != 0.0 or vel[j, 1] != 0.0
     tick = 0
+    path = 0.0
+    claims = 0
+    gap = _gap(pos, radius, n, rx, ry, robot_r, math.inf)
+    if math.hypot(gx - rx, gy - ry) <= rad_vz:
+        return 0, tick, path, gap, claims
     while tick < max_ticks:
         # sense (qlkb.reactive.sensing.sense)
         d_rg = math.hypot(gx - rx, gy - ry)
@@ -102,12 +122,14 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
                 d_ro, ox, oy = eff, dx, dy
         z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
         a = table[z, region(gx - rx, gy - ry) - 1, region(ox, oy) - 1, compass(gx - rx, gy - ry)]
+        # execute (OmniBody / move_robot); SUCCESS (a false claim: the world decides) and STOP hold still
         if a == SUCCESS:
-            return 0, tick + 1
-        # execute (OmniBody / move_robot)
+            claims += 1
         if a < 8:
-            rx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
-            ry = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
+            nx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
+            ny = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
+            path += math.hypot(nx - rx, ny - ry)
+            rx, ry = nx, ny
         # obstacles (ObstacleField.step / bounce_walls)
         for j in range(n):
             if moving[j]:
@@ -127,28 +149,36 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
                     pos[j, axis] = 2 * hi - pos[j, axis]
                     vel[j, axis] = -abs(vel[j, axis])
         tick += 1
-        for j in range(n):
-            if math.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - (robot_r + radius[j]) < 0.0:
-                return 1, tick
-    return 2, tick
+        gap = _gap(pos, radius, n, rx, ry, robot_r, gap)
+        if gap < 0.0:
+            return 1, tick, path, gap, claims
+        # the world decides (qlkb.reactive.simulator.goal_reached)
+        if math.hypot(gx - rx, gy - ry) <= rad_vz:
+            return 0, tick, path, gap, claims
+    return 2, tick, path, gap, claims
 
 
 @njit(cache=True)
 def _batch(table, robots, goals, pos, vel, radius, count, length, width, robot_r, obst_r, step, rad_vz,
-           rad_col, rad_nz, dt, max_ticks, outcomes, ticks):
+           rad_col, rad_nz, dt, max_ticks, outcomes, ticks, paths, gaps, claims):
     for i in range(robots.shape[0]):
-        outcomes[i], ticks[i] = _episode(table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i],
-                                         length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, dt,
-                                         max_ticks)
+        outcomes[i], ticks[i], paths[i], gaps[i], claims[i] = _episode(
+            table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i], length, width, robot_r, obst_r,
+            step, rad_vz, rad_col, rad_nz, dt, max_ticks)
 
 
 def simulate_batch(table: np.ndarray, arrays: tuple[np.ndarray, ...], params: Params, sim: SimParams,
-                   length: float, width: float) -> tuple[np.ndarray, np.ndarray]:
-    """Outcome codes (0 success, 1 collision, 2 timeout) and ticks of every scenario."""
+                   length: float, width: float) -> tuple[np.ndarray, ...]:
+    """Outcome codes (0 success, 1 collision, 2 timeout), ticks, path lengths (m), smallest
+    surface gaps to an obstacle (m; inf without obstacles) and false claims of success (ticks on
+    which the KB concluded ``success`` where the world saw no goal reached) of every scenario."""
     robots, goals, pos, vel, radius, count = arrays
     outcomes = np.zeros(len(robots), dtype=np.int64)
     ticks = np.zeros(len(robots), dtype=np.int64)
+    paths = np.zeros(len(robots))
+    gaps = np.zeros(len(robots))
+    claims = np.zeros(len(robots), dtype=np.int64)
     _batch(table, robots, goals, pos, vel, radius, count, length, width, params.robot_radius,
            params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz, params.dt,
-           int(round(sim.max_time / params.dt)), outcomes, ticks)
-    return outcomes, ticks
+           int(round(sim.max_time / params.dt)), outcomes, ticks, paths, gaps, claims)
+    return outcomes, ticks, paths, gaps, claims
