@@ -19,8 +19,8 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-from numba import njit
 
+from qlkb._jit import njit
 from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, ZONE_NAMES, compass, region, zone
 from qlkb.params import Params, SimParams
 from qlkb.reactive.world import Scenario

@@ -19,7 +19,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from qlkb._jit import njit
 
 # -- zones (eq. 2); the order is the precedence of eq. 2's cases --------------------------------
 SAFE = 0

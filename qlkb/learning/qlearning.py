@@ -40,8 +40,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
+from qlkb._jit import njit
 from qlkb.learning import rng as _rng
 from qlkb.learning.abstraction import (
     ACTION_VECTORS,

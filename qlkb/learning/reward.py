@@ -8,8 +8,7 @@ escape KB: "for a different goal g_j a new learning process generates KB_j".
 
 from __future__ import annotations
 
-from numba import njit
-
+from qlkb._jit import njit
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
 
 #: The largest and smallest reward of eq. 3, used to normalise rewards into certainty factors.

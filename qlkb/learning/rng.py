@@ -10,7 +10,8 @@ four int64 words, advanced in place.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from qlkb._jit import njit
 
 _M32 = 0xFFFFFFFF
 
