@@ -9,9 +9,13 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from qlkb.experiments.evaluate import ControllerSpec, evaluate
+from qlkb.experiments.evaluate import ControllerSpec, build_controller, evaluate
+from qlkb.experiments.fast import OUTCOME_NAMES, decision_table, scenario_arrays, simulate_batch
 from qlkb.learning.qlearning import train
 from qlkb.params import Params, SimParams
+from qlkb.reactive.scenario_file import load_scenario, save_scenario
+from qlkb.reactive.simulator import run_episode
+from qlkb.reactive.world import Goal, Obstacle, Scenario
 
 from .conftest import ROOT
 
@@ -52,3 +56,70 @@ def test_a_dask_local_cluster_gives_the_same_table():
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
         assert evaluate(SPECS, [5], 16, 7, P, SIM, executor=client.get_executor(), chunk=5) == alone
+
+
+RADII = (0.05, 0.09, 0.2, 0.4, 0.7, 1.0)
+
+
+def _free(x, y, r, placed, gap):
+    return all(np.hypot(x - px, y - py) - r - pr >= gap for px, py, pr in placed)
+
+
+def _mixed_scenario(i: int) -> Scenario:
+    """Scenario i of a set with mixed radii (0.05 to 2 m), static, bouncing and patrolling obstacles."""
+    rng = np.random.default_rng([13, i])
+    L, W = P.field_length, P.field_width
+    robot = (float(rng.uniform(0.3, 1.5)), float(rng.uniform(0.3, W - 0.3)))
+    goal = (float(rng.uniform(L - 1.5, L - 0.3)), float(rng.uniform(0.3, W - 0.3)))
+    obstacles = []
+    if i == 0:  # a 2 m obstacle (the largest a scenario file allows) fills the east; the goal is west
+        goal = (1.6, 0.4)
+        obstacles.append(Obstacle(L - 2.0, 2.0, 2.0))
+    placed = [(*robot, P.robot_radius + 0.3), (*goal, P.rad_vz + 0.1)] + [(o.x, o.y, o.radius) for o in obstacles]
+    while len(obstacles) < 5:
+        r = float(rng.choice(RADII))
+        x, y = float(rng.uniform(r, L - r)), float(rng.uniform(r, W - r))
+        if not _free(x, y, r, placed, 0.05):
+            continue
+        kind = len(obstacles) % 3
+        if kind == 1:  # bounces off the walls
+            vx, vy = rng.uniform(-0.4, 0.4, 2)
+            obstacles.append(Obstacle(x, y, r, float(vx), float(vy)))
+        elif kind == 2:  # patrols a closed path of two or three waypoints
+            wps = tuple((float(rng.uniform(r, L - r)), float(rng.uniform(r, W - r))) for _ in range(2 + i % 2))
+            obstacles.append(Obstacle(x, y, r, waypoints=wps, speed=float(rng.uniform(0.1, 0.5))))
+        else:
+            obstacles.append(Obstacle(x, y, r))
+        placed.append((x, y, r))
+    return Scenario(L, W, robot, (Goal(*goal),), tuple(obstacles), name=f"mixed_{i}")
+
+
+@pytest.fixture(scope="module")
+def mixed_files(tmp_path_factory):
+    """Scenario files (written and read back) with mixed radii, moving obstacles and waypoints."""
+    folder = tmp_path_factory.mktemp("mixed")
+    return [load_scenario(save_scenario(folder / f"mixed_{i}.json", _mixed_scenario(i), P, SIM), P, SIM)
+            for i in range(16)]
+
+
+def test_the_mixed_scenario_files_have_what_they_are_for(mixed_files):
+    radii = {o.radius for s in mixed_files for o in s.obstacles}
+    assert 2.0 in radii and len(radii & set(RADII)) >= 5
+    assert all(any(o.waypoints for o in s.obstacles) and any(o.vx or o.vy for o in s.obstacles) for s in mixed_files)
+
+
+@pytest.mark.parametrize("kb", [KB, str(ROOT / "kbs" / "paper_goto_ball_500000.pl")])
+def test_the_compiled_path_gives_each_scenario_files_outcome_and_ticks_of_asking_prolog_every_tick(kb, mixed_files):
+    """Per scenario, not aggregates: the fast path against the simulator with decide/5 every tick."""
+    spec = ControllerSpec("kb", kb)
+    controller = build_controller(spec)
+    per_tick = []
+    for s in mixed_files:
+        episode = run_episode(s, controller, P, SIM)
+        per_tick.append((s.name, episode.outcome, episode.ticks))
+    table = decision_table(controller.kb.name)
+    codes, ticks = simulate_batch(table, scenario_arrays(mixed_files), P, SIM, P.field_length, P.field_width)
+    fast = [(s.name, OUTCOME_NAMES[c], int(t)) for s, c, t in zip(mixed_files, codes, ticks)]
+    assert fast == per_tick
+    outcomes = {o for _, o, _ in per_tick}
+    assert {"success", "collision"} <= outcomes, per_tick  # the set exercises both ends

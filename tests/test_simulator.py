@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given, settings, strategies as st
 
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, region, state_index, zone
@@ -69,6 +70,62 @@ def test_walls_are_walls_and_contact_is_a_collision():
     assert ep.outcome == "collision" and ep.contact_obstacle == 0
     gap = math.hypot(*(ep.robot[-1] - ep.obstacles[-1, 0])) - 2 * P.robot_radius
     assert gap < 0 and COLLISION in ep.zones and NOT_SAFE in ep.zones and ep.zones[0] == SAFE
+
+
+@pytest.mark.parametrize("radius", [0.05, 0.09, 0.4, 1.0, 2.0])
+def test_contact_is_with_each_obstacles_own_radius(radius):
+    """Straight east at 0.05 m a tick towards a surface 1.013 m away: contact at tick 21 (1.05 m)."""
+    ox = 0.5 + P.robot_radius + radius + 1.013
+    s = Scenario(6.05, 4.05, (0.5, 2.025), (Goal(0.2, 0.2),), (Obstacle(ox, 2.025, radius),))
+    ep = run_episode(s, Scripted(2), P, SIM)
+    assert (ep.outcome, ep.ticks, ep.contact_obstacle) == ("collision", 21, 0)
+    assert math.isclose(ep.robot[-1, 0], 0.5 + 21 * P.step_length)
+
+
+def test_the_issues_0_4_m_obstacle_is_touched_at_tick_21_not_27():
+    s = Scenario(6.05, 4.05, (1.0, 2.0), (Goal(0.2, 0.2),), (Obstacle(2.5, 2.0, 0.4),))
+    assert run_episode(s, Scripted(2), P, SIM).ticks == 21
+    small = Scenario(6.05, 4.05, (1.0, 2.0), (Goal(0.2, 0.2),), (Obstacle(2.5, 2.0, 0.09),))
+    assert run_episode(small, Scripted(2), P, SIM).ticks == 27
+
+
+def test_contact_against_the_second_closest_obstacle_names_that_obstacle():
+    """A small obstacle is nearer by centre, the large one is touched; a far one is listed last."""
+    near = Obstacle(1.05, 2.6, 0.05)                  # 0.6 m from the robot's path, never touched
+    large = Obstacle(0.5 + P.robot_radius + 1.0 + 0.513, 2.0, 1.0)  # its surface 0.513 m ahead
+    far = Obstacle(5.5, 0.5)
+    s = Scenario(6.05, 4.05, (0.5, 2.0), (Goal(0.2, 0.2),), (near, large, far))
+    ep = run_episode(s, Scripted(2), P, SIM)
+    assert (ep.outcome, ep.ticks, ep.contact_obstacle) == ("collision", 11, 1)
+    centre = np.hypot(*(ep.obstacles[-1] - ep.robot[-1]).T)
+    assert centre[0] < centre[1] < centre[2]  # touched the second closest by centre distance
+
+
+@settings(max_examples=60)
+@given(st.floats(0.2, 5.8), st.floats(0.2, 3.8),
+       st.lists(st.tuples(st.floats(0.1, 5.9), st.floats(0.1, 3.9), st.sampled_from([0.03, 0.09, 0.3, 0.8, 2.0])),
+                min_size=2, max_size=6))
+def test_sensing_reports_the_obstacle_with_the_nearest_surface(rx, ry, obstacles):
+    """With several radii the closest obstacle is the nearest surface, not the nearest centre."""
+    pos = np.array([o[:2] for o in obstacles])
+    radius = np.array([o[2] for o in obstacles])
+    s = sense(np.array([rx, ry]), np.array([3.0, 2.0]), pos, radius, np.zeros_like(pos),
+              np.zeros(len(pos), bool), P)
+    surface = np.hypot(*(pos - [rx, ry]).T) - radius
+    k = int(np.argmin(surface))
+    assert s.closest == k and s.d_ro == surface[k] + P.obstacle_radius
+    assert s.obstacle_region == region(pos[k, 0] - rx, pos[k, 1] - ry)
+    assert s.danger_quadrants == len({region(*(pos[i] - [rx, ry])) for i in range(len(pos))
+                                      if surface[i] + P.obstacle_radius <= P.rad_nz})
+
+
+def test_sensing_picks_a_large_obstacle_behind_a_small_one():
+    robot = np.array([1.0, 2.0])
+    pos = np.array([[1.0, 2.5], [2.5, 2.0], [5.0, 3.5]])   # centres 0.5, 1.5 and 4.3 m away
+    radius = np.array([0.05, 1.3, 0.09])                    # surfaces 0.45, 0.2 and 4.2 m away
+    s = sense(robot, np.array([5.0, 1.0]), pos, radius, np.zeros_like(pos), np.zeros(3, bool), P)
+    assert s.closest == 1 and math.isclose(s.d_ro, 0.2 + P.obstacle_radius)
+    assert s.zone == NOT_SAFE and s.obstacle_direction == 2  # east
 
 
 def test_obstacles_bounce_and_follow_waypoints():

@@ -8,9 +8,11 @@ looking each tick's decision up in that table. Every decision is still the engin
 holds nothing but its answers.
 
 The compiled loop is the simulator of :mod:`qlkb.reactive.simulator` for the omnidirectional
-body and the instinctive level alone (``--controllers kb``), on scenarios whose obstacles are
-static or bounce off the walls (the random scenarios of the evaluation): the same operations in
-the same order, so it gives the same outcomes, tick for tick (``tests/test_fast.py`` checks it).
+body and the instinctive level alone (``--controllers kb``), on scenarios with one static goal
+whose obstacles, of any radii, are static, bounce off the walls or follow closed paths of
+waypoints (the random scenarios of the evaluation, and scenario files): the same operations in
+the same order, so it gives the same outcomes, tick for tick (``tests/test_fast.py`` checks it,
+scenario by scenario).
 """
 
 from __future__ import annotations
@@ -54,20 +56,27 @@ def decision_table(kb: str) -> np.ndarray:
 
 
 def scenario_arrays(scenarios: Sequence[Scenario]) -> tuple[np.ndarray, ...]:
-    """Robots (n, 2), goals (n, 2), obstacle positions/velocities (n, m, 2), radii (n, m), counts (n,)."""
+    """The scenarios as arrays for :func:`simulate_batch`.
+
+    Robots (n, 2), goals (n, 2), obstacle positions/velocities (n, m, 2), radii (n, m), counts
+    (n,), and the obstacles' closed paths: waypoints (n, m, k, 2), path lengths (n, m) (0: no
+    path, the obstacle is static or bounces) and speeds along them (n, m).
+    """
     n = len(scenarios)
     m = max((len(s.obstacles) for s in scenarios), default=0)
+    k = max((len(o.waypoints) for s in scenarios for o in s.obstacles), default=0)
     robots = np.zeros((n, 2))
     goals = np.zeros((n, 2))
     pos = np.zeros((n, max(m, 1), 2))
     vel = np.zeros((n, max(m, 1), 2))
     radius = np.zeros((n, max(m, 1)))
     count = np.zeros(n, dtype=np.int64)
+    paths = np.zeros((n, max(m, 1), max(k, 1), 2))
+    path_len = np.zeros((n, max(m, 1)), dtype=np.int64)
+    speed = np.zeros((n, max(m, 1)))
     for i, s in enumerate(scenarios):
         if len(s.goals) != 1 or s.goals[0].vx or s.goals[0].vy:
             raise ValueError(f"{s.name}: the fast path runs scenarios with one static goal")
-        if any(o.waypoints for o in s.obstacles):
-            raise ValueError(f"{s.name}: the fast path runs static or bouncing obstacles only")
         robots[i] = s.robot
         goals[i] = (s.goals[0].x, s.goals[0].y)
         count[i] = len(s.obstacles)
@@ -75,19 +84,28 @@ def scenario_arrays(scenarios: Sequence[Scenario]) -> tuple[np.ndarray, ...]:
             pos[i, j] = (o.x, o.y)
             vel[i, j] = (o.vx, o.vy)
             radius[i, j] = o.radius
-    return robots, goals, pos, vel, radius, count
+            if o.waypoints and o.speed > 0:  # as ObstacleField: a path only with a speed
+                path_len[i, j] = len(o.waypoints)
+                paths[i, j, :len(o.waypoints)] = o.waypoints
+                speed[i, j] = o.speed
+    return robots, goals, pos, vel, radius, count, paths, path_len, speed
 
 
 @njit(cache=True)
-def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r, obst_r, step, rad_vz,
-             rad_col, rad_nz, dt, max_ticks):
+def _episode(table, robot0, goal, pos0, vel0, radius, n, paths, path_len, speed, length, width, robot_r, obst_r,
+             step, rad_vz, rad_col, rad_nz, dt, max_ticks):
     rx, ry = robot0[0], robot0[1]
     gx, gy = goal[0], goal[1]
     pos = pos0[:n].copy()
     vel = vel0[:n].copy()
-    moving = np.empty(n, dtype=np.bool_)
+    bouncing = np.empty(n, dtype=np.bool_)
+    parked = np.empty(n, dtype=np.bool_)  # a path that is one point, repeated
+    next_wp = np.zeros(n, dtype=np.int64)
     for j in range(n):
-        moving[j] = vel[j, 0] != 0.0 or vel[j, 1] != 0.0
+        bouncing[j] = path_len[j] == 0 and (vel[j, 0] != 0.0 or vel[j, 1] != 0.0)
+        parked[j] = True
+        for w in range(path_len[j]):
+            parked[j] = parked[j] and paths[j, w, 0] == paths[j, 0, 0] and paths[j, w, 1] == paths[j, 0, 1]
     tick = 0
     while tick < max_ticks:
         # sense (qlkb.reactive.sensing.sense)
@@ -108,15 +126,38 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
         if a < 8:
             rx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
             ry = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
-        # obstacles (ObstacleField.step / bounce_walls)
+        # obstacles (ObstacleField.step / bounce_walls): along their paths, then the bouncing ones
         for j in range(n):
-            if moving[j]:
+            m = path_len[j]
+            if m == 0:
+                continue
+            if parked[j] and pos[j, 0] == paths[j, 0, 0] and pos[j, 1] == paths[j, 0, 1]:
+                continue
+            remaining = speed[j] * dt
+            while remaining > 1e-12:
+                w = next_wp[j]
+                dx = paths[j, w, 0] - pos[j, 0]
+                dy = paths[j, w, 1] - pos[j, 1]
+                dist = math.hypot(dx, dy)
+                if dist <= remaining:
+                    pos[j, 0] = paths[j, w, 0]
+                    pos[j, 1] = paths[j, w, 1]
+                    remaining -= dist
+                    next_wp[j] = (w + 1) % m
+                    if (m == 1 and dist == 0) or (parked[j] and dist == 0):
+                        break
+                else:
+                    pos[j, 0] += dx / dist * remaining
+                    pos[j, 1] += dy / dist * remaining
+                    remaining = 0.0
+        for j in range(n):
+            if bouncing[j]:
                 pos[j, 0] += vel[j, 0] * dt
                 pos[j, 1] += vel[j, 1] * dt
         for axis in range(2):
             size = length if axis == 0 else width
             for j in range(n):
-                if not moving[j]:
+                if not bouncing[j]:
                     continue
                 lo = radius[j]
                 hi = size - radius[j]
@@ -134,21 +175,21 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r,
 
 
 @njit(cache=True)
-def _batch(table, robots, goals, pos, vel, radius, count, length, width, robot_r, obst_r, step, rad_vz,
-           rad_col, rad_nz, dt, max_ticks, outcomes, ticks):
+def _batch(table, robots, goals, pos, vel, radius, count, paths, path_len, speed, length, width, robot_r, obst_r,
+           step, rad_vz, rad_col, rad_nz, dt, max_ticks, outcomes, ticks):
     for i in range(robots.shape[0]):
-        outcomes[i], ticks[i] = _episode(table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i],
-                                         length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, dt,
-                                         max_ticks)
+        outcomes[i], ticks[i] = _episode(table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i], paths[i],
+                                         path_len[i], speed[i], length, width, robot_r, obst_r, step, rad_vz,
+                                         rad_col, rad_nz, dt, max_ticks)
 
 
 def simulate_batch(table: np.ndarray, arrays: tuple[np.ndarray, ...], params: Params, sim: SimParams,
                    length: float, width: float) -> tuple[np.ndarray, np.ndarray]:
     """Outcome codes (0 success, 1 collision, 2 timeout) and ticks of every scenario."""
-    robots, goals, pos, vel, radius, count = arrays
+    robots, goals, pos, vel, radius, count, paths, path_len, speed = arrays
     outcomes = np.zeros(len(robots), dtype=np.int64)
     ticks = np.zeros(len(robots), dtype=np.int64)
-    _batch(table, robots, goals, pos, vel, radius, count, length, width, params.robot_radius,
+    _batch(table, robots, goals, pos, vel, radius, count, paths, path_len, speed, length, width, params.robot_radius,
            params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz, params.dt,
            int(round(sim.max_time / params.dt)), outcomes, ticks)
     return outcomes, ticks
