@@ -17,7 +17,7 @@ KB_SEED        := 1
 
 all: test
 
-$(STAMP): pyproject.toml scripts/bootstrap.sh
+$(STAMP): pyproject.toml scripts/bootstrap.sh scripts/check_extras.py
 	@scripts/bootstrap.sh
 	@touch $@
 

@@ -1,3 +1,4 @@
+import importlib.util
 import os
 import shutil
 from pathlib import Path
@@ -11,6 +12,23 @@ ALL_KBS = sorted((ROOT / "kbs").glob("*.pl"))
 
 settings.register_profile("qlkb", deadline=None, print_blob=True)
 settings.load_profile("qlkb")
+
+
+def _check_extras():
+    """scripts/check_extras.py, the list of what scripts/bootstrap.sh installs."""
+    spec = importlib.util.spec_from_file_location("check_extras", ROOT / "scripts" / "check_extras.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def pytest_configure(config):
+    """Stop the run, loudly, if an extra the bootstrap installs is missing: no test is ever skipped
+    for want of one (the tests import them unconditionally)."""
+    problems = _check_extras().missing(load=False)
+    if problems:
+        raise pytest.UsageError("the test suite needs everything scripts/bootstrap.sh installs:\n  "
+                                + "\n  ".join(problems) + "\nrun `make install` (scripts/bootstrap.sh)")
 
 
 @pytest.fixture(scope="session")

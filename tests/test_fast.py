@@ -51,7 +51,7 @@ def test_one_and_two_spawned_workers_give_identical_tables():
 
 
 def test_a_dask_local_cluster_gives_the_same_table():
-    distributed = pytest.importorskip("dask.distributed")
+    import dask.distributed as distributed
     alone = evaluate(SPECS, [5], 16, 7, P, SIM, chunk=5)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:

@@ -5,8 +5,7 @@ import os
 
 import pytest
 
-os.environ.setdefault("MPLBACKEND", "Agg")
-pytest.importorskip("irsim")
+os.environ.setdefault("MPLBACKEND", "Agg")  # ir-sim is not optional here: tests/conftest.py stops the run without it
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
