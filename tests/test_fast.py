@@ -37,6 +37,32 @@ def test_compiled_learner_equals_the_plain_python_reference(seed, episodes, gamm
     assert np.array_equal(train_reference(params, episodes), fast.q)
 
 
+@settings(max_examples=16, deadline=None)
+@given(seed=st.integers(0, 2**63 - 1), episodes=st.integers(20, 600), task=st.sampled_from(["goto_ball", "escape"]),
+       learning_rate=st.sampled_from(["1", "0.3", "1/n"]), exit_update=st.sampled_from(["carry", "end"]),
+       epsilon=st.sampled_from([1.0, 0.5, 0.1]))
+def test_every_learner_variant_equals_the_plain_python_reference(seed, episodes, task, learning_rate, exit_update,
+                                                                 epsilon):
+    params = P.replace(episodes=episodes, seed=seed, task=task, learning_rate=learning_rate,
+                       exit_update=exit_update, epsilon=epsilon)
+    (fast,) = train(params)
+    assert np.array_equal(train_reference(params, episodes), fast.q)
+    assert fast.visits.sum() > 0
+
+
+@pytest.mark.parametrize("variant", [
+    dict(learning_rate="1", exit_update="end"),                   # the paper's learner (the shipped paper KB)
+    dict(learning_rate="0.3", epsilon=0.2),
+    dict(task="escape", learning_rate="1/n", epsilon=0.5),
+])
+def test_named_learner_variants_equal_the_reference(variant):
+    params = P.replace(episodes=2000, seed=11, **variant)
+    (fast,) = train(params)
+    ref = train_reference(params, 2000)
+    assert np.array_equal(ref, fast.q)
+    assert np.count_nonzero(ref) > 40  # most of the table was learned
+
+
 def test_memoised_decisions_give_the_rows_of_asking_prolog_every_tick():
     memo = evaluate(SPECS, [3, 6, 9], 12, 2, P, SIM)
     assert memo == evaluate(SPECS, [3, 6, 9], 12, 2, P, SIM, decisions="prolog")
