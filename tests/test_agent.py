@@ -81,15 +81,21 @@ def test_raw_q_table_takes_the_kb_decision_at_every_tick(engine, kb_name):
     assert ticks > 1000
 
 
-def test_evaluation_is_reproducible_and_its_rates_add_up():
+def test_evaluation_is_reproducible_and_pinned():
+    """Seeded, so deterministic: the outcome counts and mean times of every row are pinned (the
+    agent times out once with 3 obstacles; greedy collides 4 times in 12 with 8)."""
     specs = [ControllerSpec("agent", str(KB), str(ESCAPE)), ControllerSpec("greedy")]
     a = evaluate(specs, [3, 8], 12, 3, P, SIM)
-    b = evaluate(specs, [3, 8], 12, 3, P, SIM)
-    assert a == b and len(a) == 4
+    assert a == evaluate(specs, [3, 8], 12, 3, P, SIM)
+    got = [(r["controller"], r["obstacles"], r["dynamic"], r["scenarios"],
+            *(round(r[o] * 12) for o in ("success", "collision", "timeout")), round(r["mean_time"], 6)) for r in a]
+    assert got == [("agent", 3, 1, 12, 11, 0, 1, 5.909091), ("agent", 8, 4, 12, 12, 0, 0, 6.891667),
+                   ("greedy", 3, 1, 12, 12, 0, 0, 5.616667), ("greedy", 8, 4, 12, 8, 4, 0, 5.7375)]
     for row in a:
-        assert math.isclose(row["success"] + row["collision"] + row["timeout"], 1.0)
-        assert row["success_lo"] <= row["success"] <= row["success_hi"]
-        assert row["dynamic"] == row["obstacles"] // 2 and row["scenarios"] == 12
+        for outcome in ("success", "collision", "timeout"):
+            k = round(row[outcome] * 12)
+            assert row[outcome] == k / 12
+            assert (row[f"{outcome}_lo"], row[f"{outcome}_hi"]) == wilson_interval(k, 12)
 
 
 def test_wilson_interval():

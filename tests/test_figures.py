@@ -4,11 +4,25 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from matplotlib.collections import LineCollection
+from matplotlib.colors import to_rgb, to_rgba
+from matplotlib.figure import Figure
 from matplotlib.image import imread
+from matplotlib.patches import Circle
 
-from qlkb.experiments.figures import _group_series, plot_field, plot_success, plot_timeline
+from qlkb.experiments.figures import (
+    GOAL_COLOUR,
+    ZONE_COLOURS,
+    _group_series,
+    _kb_colours,
+    draw_field,
+    plot_field,
+    plot_success,
+    plot_timeline,
+)
+from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
 from qlkb.params import Params, SimParams
-from qlkb.reactive.simulator import STOP, Command, Episode, View, reached, run_episode
+from qlkb.reactive.simulator import STOP, Command, Episode, View, run_episode
 from qlkb.reactive.world import random_scenario
 
 PARAMS = Params()
@@ -34,7 +48,7 @@ class Straight:
         events = ()
         if self.every and tick and tick % self.every == 0:
             events = ((("escape", "wait_for_clear")[tick // self.every % 2], f"tick {tick}"),)
-        if reached(sensed):
+        if sensed.zone == VICTORY:
             return Command(STOP, advance=True, events=events)
         if self.ram and sensed.closest >= 0:
             return Command(sensed.obstacle_direction, events=events)
@@ -63,6 +77,18 @@ def _png_shape(path) -> tuple[int, int]:
     image = imread(path)
     assert image.ndim == 3 and image.shape[2] in (3, 4)
     return image.shape[:2]
+
+
+def _pixels(path, colour, tol=0.02) -> int:
+    """How many pixels of the PNG at ``path`` have ``colour`` (RGB within ``tol``)."""
+    image = imread(path)[:, :, :3]
+    return int((np.abs(image - np.array(to_rgb(colour))) <= tol).all(axis=2).sum())
+
+
+def _not_background(path) -> float:
+    """The fraction of the PNG's pixels that are not white."""
+    image = imread(path)[:, :, :3]
+    return float((image < 0.98).any(axis=2).mean())
 
 
 def _rows(kbs=("goto_ball_500000", "goto_ball_5000", "goto_ball_50000"), baselines=("greedy",)):
@@ -157,5 +183,52 @@ def test_success_rejects_duplicates_and_nothing(tmp_path):
     rows = _rows(("goto_ball_5000",), ())
     with pytest.raises(ValueError, match="two rows"):
         plot_success(rows + rows[:1], tmp_path / "dup.png")
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="at least one row"):
         plot_success([], tmp_path / "none.png")
+
+
+def test_field_draws_the_path_by_zone_the_obstacles_and_the_contact(collision):
+    episode, scenario = collision
+    ax = Figure().add_subplot()
+    handles = draw_field(ax, episode, scenario, PARAMS)
+    (path,) = [c for c in ax.collections if isinstance(c, LineCollection)]
+    segments = np.array(path.get_segments())
+    assert np.allclose(segments[:, 0], episode.robot[:-1]) and np.allclose(segments[:, 1], episode.robot[1:])
+    assert np.allclose(path.get_colors(), [to_rgba(ZONE_COLOURS[int(z)]) for z in episode.zones])
+    assert {SAFE, NOT_SAFE, COLLISION} <= set(episode.zones.tolist())
+    bodies = [p for p in ax.patches if isinstance(p, Circle) and p.get_zorder() == 3]
+    assert np.allclose([b.center for b in bodies], episode.obstacles[0])
+    assert [b.radius for b in bodies] == [o.radius for o in scenario.obstacles]
+    (contact,) = [line for line in ax.lines if line.get_marker() == "X"]
+    k = episode.contact_obstacle
+    robot, obstacle = episode.robot[-1], episode.obstacles[-1, k]
+    r, R = PARAMS.robot_radius, scenario.obstacles[k].radius
+    assert np.allclose(np.ravel(contact.get_data()), robot + (obstacle - robot) * r / (r + R))
+    (start,) = [line for line in ax.lines if line.get_marker() == "s"]
+    assert np.allclose(np.ravel(start.get_data()), episode.robot[0])
+    assert "contact" in [h.get_label() for h in handles]
+
+
+def test_field_png_shows_the_path_colours_of_the_zones_it_crossed(collision, tmp_path):
+    episode, scenario = collision
+    png = plot_field(episode, scenario, PARAMS, tmp_path / "field.png")
+    assert _not_background(png) > 0.2
+    assert _pixels(png, ZONE_COLOURS[SAFE]) > 100      # the path, mostly in the safe zone
+    assert _pixels(png, ZONE_COLOURS[COLLISION]) > 20  # the last segments and the contact
+    assert _pixels(png, "gold") > 10                   # the goal
+
+
+def test_timeline_png_shows_the_robot_and_goal_curves(eventful, tmp_path):
+    episode, _ = eventful
+    png = plot_timeline(episode, PARAMS, tmp_path / "timeline.png")
+    assert _not_background(png) > 0.05
+    assert _pixels(png, GOAL_COLOUR) > 100 and _pixels(png, "0.1") > 100
+
+
+def test_success_png_draws_each_kb_series_in_its_colour(tmp_path):
+    kbs = ("goto_ball_5000", "goto_ball_50000", "goto_ball_500000")
+    png = plot_success(_rows(kbs, ("greedy",)), tmp_path / "success.png")
+    for colour in _kb_colours(len(kbs)):
+        assert _pixels(png, colour, tol=0.03) > 50
+    lower = [dict(r, success=r["success"] - 0.2) if r["kb"] == "goto_ball_5000" else r for r in _rows(kbs, ("greedy",))]
+    assert plot_success(lower, tmp_path / "lower.png").read_bytes() != png.read_bytes()

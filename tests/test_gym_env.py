@@ -130,7 +130,7 @@ def test_random_episodes_end_within_the_time_limit(world, autopilot, max_time):
         assert all(i["tick"] <= limit for *_, i in steps)
         for o, *_ in steps:
             assert isinstance(o, int) and 0 <= o < 16
-        with pytest.raises(RuntimeError):
+        with pytest.raises(RuntimeError, match=r"the episode has ended; call reset\(\)"):
             env.step(0)
         outcomes.add(info["outcome"])
     if not autopilot:
@@ -207,17 +207,17 @@ def test_a_given_scenario_the_autopilot_finishes_is_refused():
 
 
 def test_bad_arguments():
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"need 0 <= n_dynamic \(2\) <= n_obstacles \(1\)"):
         NavigationEnv(n_obstacles=1, n_dynamic=2)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="needs at least one obstacle"):
         NavigationEnv(n_obstacles=0)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="render_mode must be None or one of"):
         NavigationEnv(render_mode="human")
     env = NavigationEnv()
-    with pytest.raises(RuntimeError):
+    with pytest.raises(RuntimeError, match=r"call reset\(\) before step\(\)"):
         env.step(0)
     env.reset(seed=0)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="action must be an int in 0..7, not 8"):
         env.step(8)
 
 

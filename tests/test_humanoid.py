@@ -131,6 +131,15 @@ def kbs(engine):
     return engine.load_kb(ROOT / "kbs" / "goto_ball_500000.pl"), engine.load_kb(ROOT / "kbs" / "escape_500000.pl")
 
 
+#: The outcome and ticks of the agent walking as the humanoid in random scenarios 0..5 (deterministic).
+HUMANOID_EPISODES = {
+    (3, 1): [("success", 341), ("success", 111), ("success", 368), ("success", 283), ("collision", 185),
+             ("success", 144)],
+    (5, 2): [("success", 341), ("success", 111), ("success", 216), ("success", 283), ("success", 118),
+             ("success", 144)],
+}
+
+
 @pytest.mark.parametrize("n_obstacles, n_dynamic", [(3, 1), (5, 2)])
 def test_the_shipped_kbs_drive_the_humanoid_unchanged(kbs, n_obstacles, n_dynamic):
     kb, escape = kbs
@@ -139,7 +148,7 @@ def test_the_shipped_kbs_drive_the_humanoid_unchanged(kbs, n_obstacles, n_dynami
     for seed in range(6):
         scenario = random_scenario(n_obstacles, n_dynamic, seed, P, SIM)
         ep = run_episode(scenario, KBAgent(kb, escape), P, SIM, body=HumanoidBody(h))
-        outcomes.append(ep.outcome)
+        outcomes.append((ep.outcome, ep.ticks))
         assert ep.body == "humanoid"
         steps = np.hypot(*np.diff(ep.robot, axis=0).T)
         assert steps.max() <= h.max_speed * P.dt + EPS  # the walker moved, not the 0.5 m/s robot
@@ -147,4 +156,4 @@ def test_the_shipped_kbs_drive_the_humanoid_unchanged(kbs, n_obstacles, n_dynami
             ball = scenario.goals[0]
             walked = math.dist(scenario.robot, (ball.x, ball.y)) - P.rad_vz
             assert ep.time >= walked / h.max_speed - P.dt
-    assert outcomes.count("success") >= 4, outcomes
+    assert outcomes == HUMANOID_EPISODES[n_obstacles, n_dynamic]

@@ -89,7 +89,7 @@ def test_interrupted_write_leaves_the_old_file(tmp_path, result, monkeypatch):
         raise OSError("disk full")
 
     monkeypatch.setattr(kbfile.os, "replace", broken_replace)
-    with pytest.raises(OSError):
+    with pytest.raises(OSError, match="disk full"):
         write_kb(target, result)
     assert target.read_text() == "old contents\n"
     assert os.listdir(tmp_path) == ["kb.pl"]  # no temporary file left behind

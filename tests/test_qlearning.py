@@ -5,10 +5,18 @@ import pytest
 from hypothesis import given, strategies as st
 
 from qlkb.learning import rng
+from qlkb.learning.abstraction import ACTIONS
 from qlkb.learning.qlearning import q_update, score_policy, train
 from qlkb.params import Params
 
 SMALL = Params(episodes=3000, seed=7)
+SHORT = {"north": "N", "northeast": "NE", "east": "E", "southeast": "SE", "south": "S", "southwest": "SW",
+         "west": "W", "northwest": "NW"}
+
+
+def policy_text(policy):
+    """A policy (16 action indices) as compass abbreviations, as docs/method.md prints them."""
+    return " ".join(SHORT[ACTIONS[a]] for a in policy)
 
 finite = st.floats(min_value=-40, max_value=40, allow_nan=False)
 
@@ -79,12 +87,17 @@ def test_exit_update_end_counts_one_update_per_not_safe_move():
     assert r.visits.sum() == r.not_safe_moves
 
 
-def test_learned_policy_beats_a_fixed_one():
+def test_learned_policy_beats_every_fixed_one():
+    """Deterministic (seeded): the learned policy and its score are pinned; it beats the best
+    one-action policy by 100 victories in 4,000 and collides ten times less than any of them."""
     result, = train(Params(episodes=20000, seed=3))
+    assert policy_text(result.greedy_policy()) == "NW E E N W SW N W W S NW W S E E NE"
     learned = score_policy(result.greedy_policy(), result.params, 4000, seed=11)
-    always_north = score_policy(np.zeros(16, dtype=np.int64), result.params, 4000, seed=11)
-    assert learned.success_rate > always_north.success_rate + 0.02
-    assert learned.victories + learned.collisions + learned.timeouts == 4000
+    assert (learned.victories, learned.collisions, learned.timeouts) == (3948, 8, 44)
+    fixed = [score_policy(np.full(16, a, dtype=np.int64), result.params, 4000, seed=11) for a in range(8)]
+    assert all(f.victories + f.collisions + f.timeouts == 4000 for f in fixed)
+    assert learned.victories >= max(f.victories for f in fixed) + 100
+    assert 10 * learned.collisions <= min(f.collisions for f in fixed)
 
 
 def test_generator_is_reproducible_and_in_range():
