@@ -149,3 +149,22 @@ def test_the_compiled_path_gives_each_scenario_files_outcome_and_ticks_of_asking
     assert fast == per_tick
     outcomes = {o for _, o, _ in per_tick}
     assert {"success", "collision"} <= outcomes, per_tick  # the set exercises both ends
+
+
+def test_stop_has_one_code_and_the_fast_path_holds_still_on_it():
+    from qlkb.experiments import fast
+    from qlkb.learning import abstraction
+    from qlkb.reactive import bodies, simulator
+
+    assert fast.STOP == bodies.STOP == simulator.STOP == abstraction.STOP == -1
+    assert fast.SUCCESS not in range(8) and fast.SUCCESS != fast.STOP
+    table = decision_table(build_controller(SPECS[0]).kb.name)
+    assert set(np.unique(table)) <= set(range(8)) | {fast.SUCCESS, fast.STOP}
+    still = np.full((4, 4, 4, 8), fast.STOP, dtype=np.int8)
+    # an obstacle 0.71 m to the north-west: STOP read as a compass index (-1: north-west) would hit it
+    s = Scenario(6.05, 4.05, (2.0, 2.0), (Goal(5.0, 3.0),), (Obstacle(1.5, 2.5, 0.3),))
+    codes, ticks = simulate_batch(still, scenario_arrays([s]), P, SIM.replace(max_time=2.0), 6.05, 4.05)
+    assert (OUTCOME_NAMES[codes[0]], ticks[0]) == ("timeout", 20)
+    nw = np.full((4, 4, 4, 8), 7, dtype=np.int8)
+    codes, ticks = simulate_batch(nw, scenario_arrays([s]), P, SIM.replace(max_time=2.0), 6.05, 4.05)
+    assert OUTCOME_NAMES[codes[0]] == "collision" and ticks[0] < 20

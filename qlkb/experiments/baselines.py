@@ -7,7 +7,8 @@
 * :class:`QTableController` — the learned Q-table itself, read from its JSON file, in Python and
   without Prolog: the greedy action in the not-safe zone, the target's direction in the safe
   zone, success in the victory zone, stop in the collision zone. It must take exactly the
-  decisions of the KB written from that Q-table (tests/test_baselines.py checks it).
+  decisions of the KB written from that Q-table (tests/test_agent.py,
+  ``test_raw_q_table_takes_the_kb_decision_at_every_tick``, checks it).
 
 Like the KB's controllers they advance to the next goal in the victory zone and move one compass
 step a tick.

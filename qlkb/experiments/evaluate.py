@@ -143,7 +143,7 @@ DECISION_MODES = ("memo", "prolog")
 
 @lru_cache(maxsize=16)
 def _table(spec: ControllerSpec) -> np.ndarray:
-    from qlkb.experiments.fast import SUCCESS, decision_table
+    from qlkb.experiments.fast import STOP, SUCCESS, decision_table
 
     if spec.kind == "kb":
         from qlkb.instinctive.engine import engine
@@ -160,7 +160,7 @@ def _table(spec: ControllerSpec) -> np.ndarray:
         for t in range(4):
             for o in range(4):
                 table[NOT_SAFE, t, o, :] = greedy_action(q, 4 * t + o)
-        table[COLLISION] = 9  # STOP
+        table[COLLISION] = STOP
     return table  # greedy: straight on in every zone but victory
 
 

@@ -23,12 +23,12 @@ from collections.abc import Sequence
 import numpy as np
 
 from qlkb._jit import njit
-from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, ZONE_NAMES, compass, region, zone
+from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, STOP, ZONE_NAMES, compass, region, zone
 from qlkb.params import Params, SimParams
 from qlkb.reactive.world import Scenario
 
+#: The decision table's code for the KB's "success" (compass moves are 0..7, STOP is abstraction.STOP).
 SUCCESS = 8
-STOP = 9
 OUTCOME_NAMES = ("success", "collision", "timeout")
 
 
@@ -123,7 +123,7 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, paths, path_len, speed,
         if a == SUCCESS:
             return 0, tick + 1
         # execute (OmniBody / move_robot)
-        if a < 8:
+        if a != STOP:
             rx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
             ry = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
         # obstacles (ObstacleField.step / bounce_walls): along their paths, then the bouncing ones

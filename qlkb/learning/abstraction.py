@@ -32,6 +32,9 @@ ZONE_NAMES = ("safe", "not_safe", "victory", "collision")
 # -- the eight compass moves of section 3.1, clockwise from north --------------------------------
 ACTIONS = ("north", "northeast", "east", "southeast", "south", "southwest", "west", "northwest")
 N_ACTIONS = 8
+#: The action code for holding still, which is no compass move: the one encoding everywhere (bodies,
+#: controllers, the fast path's decision tables).
+STOP = -1
 N_REGIONS = 4
 N_STATES = 16
 REGION_NAMES = ("r1", "r2", "r3", "r4")

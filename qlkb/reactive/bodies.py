@@ -12,10 +12,9 @@ from typing import Protocol
 
 import numpy as np
 
+from qlkb.learning.abstraction import STOP
 from qlkb.params import Params
 from qlkb.reactive.world import Scenario, move_robot
-
-STOP = -1  # hold still (also in qlkb.reactive.simulator)
 
 
 class Body(Protocol):

@@ -21,7 +21,6 @@ from typing import Protocol
 
 import numpy as np
 
-from qlkb.learning.abstraction import VICTORY
 from qlkb.params import Params, SimParams
 from qlkb.reactive.bodies import STOP, Body, OmniBody  # noqa: F401 (STOP is part of this module's API)
 from qlkb.reactive.sensing import Sensed, sense
@@ -193,8 +192,3 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
         contact_obstacle=contact_with, controller=controller.name, scenario=scenario.name, body=body.name,
         **record.fields(),
     )
-
-
-def reached(sensed: Sensed) -> bool:
-    """The goal is reached: the robot is in its victory zone."""
-    return sensed.zone == VICTORY
