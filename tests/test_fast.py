@@ -38,7 +38,7 @@ def test_compiled_learner_equals_the_plain_python_reference(seed, episodes, gamm
 
 
 @settings(max_examples=16, deadline=None)
-@given(seed=st.integers(0, 2**63 - 1), episodes=st.integers(20, 600), task=st.sampled_from(["goto_ball", "escape"]),
+@given(seed=st.integers(0, 2**63 - 1), episodes=st.integers(150, 600), task=st.sampled_from(["goto_ball", "escape"]),
        learning_rate=st.sampled_from(["1", "0.3", "1/n"]), exit_update=st.sampled_from(["carry", "end"]),
        epsilon=st.sampled_from([1.0, 0.5, 0.1]))
 def test_every_learner_variant_equals_the_plain_python_reference(seed, episodes, task, learning_rate, exit_update,

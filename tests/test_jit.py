@@ -145,11 +145,12 @@ def test_a_changed_callee_reaches_its_cached_caller_in_a_new_process(tmp_path):
     """numba alone would load the caller compiled with the old callee (numba issue #1833)."""
     _fake_package(tmp_path, "4.0")
     assert _run_caller(tmp_path) == "8.0"
-    assert _run_caller(tmp_path) == "8.0"  # from the cache
-    first = [p.name for p in (tmp_path / "fakepkg" / "__pycache__" / "numba").iterdir()]
-    assert len(first) == 1 and any((tmp_path / "fakepkg" / "__pycache__" / "numba" / first[0]).rglob("*.nbc"))
+    base = tmp_path / "fakepkg" / "__pycache__" / "numba"
+    (first,) = base.iterdir()
+    assert any(first.rglob("*.nbc"))  # the caller and the callee were cached
     _fake_package(tmp_path, "400.0")
     assert _run_caller(tmp_path) == "800.0"
+    assert len(list(base.iterdir())) == 2  # a new folder for the new sources; the old one kept (KEEP = 3)
 
 
 def test_pruning_keeps_the_current_and_the_most_recently_used_folders(tmp_path):
