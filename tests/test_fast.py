@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from qlkb.experiments.evaluate import ControllerSpec, build_controller, evaluate
+from qlkb.experiments.evaluate import ControllerSpec, build_controller, evaluate, evaluation_scenario
 from qlkb.experiments.fast import OUTCOME_NAMES, decision_table, scenario_arrays, simulate_batch
 from qlkb.learning.qlearning import train
 from qlkb.params import Params, SimParams
@@ -168,3 +168,13 @@ def test_stop_has_one_code_and_the_fast_path_holds_still_on_it():
     nw = np.full((4, 4, 4, 8), 7, dtype=np.int8)
     codes, ticks = simulate_batch(nw, scenario_arrays([s]), P, SIM.replace(max_time=2.0), 6.05, 4.05)
     assert OUTCOME_NAMES[codes[0]] == "collision" and ticks[0] < 20
+
+
+def test_the_compiled_path_gives_each_random_scenarios_outcome_and_ticks_of_asking_prolog_every_tick():
+    """The evaluation's own random scenarios, scenario by scenario (not only the aggregate rows)."""
+    controller = build_controller(SPECS[1])
+    scenarios = [evaluation_scenario(2, n, i, 0.5, P, SIM) for n in (3, 6, 9) for i in range(8)]
+    per_tick = [(e.outcome, e.ticks) for e in (run_episode(s, controller, P, SIM) for s in scenarios)]
+    codes, ticks = simulate_batch(decision_table(controller.kb.name), scenario_arrays(scenarios), P, SIM,
+                                  P.field_length, P.field_width)
+    assert [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)] == per_tick
