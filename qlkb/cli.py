@@ -305,12 +305,15 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--world", type=click.Path(dir_okay=False), help="with --backend irsim: the IR-SIM world YAML file")
 @click.option("--watchdog-ticks", type=click.IntRange(0, 1000), default=2, show_default=True,
               help="with --remote: ticks the last decision is kept without a new one; then the robot holds")
+@click.option("--allow-remote", is_flag=True, help="with --remote: allow a server that is not on this host")
+@click.option("--key-file", type=click.Path(dir_okay=False),
+              help="with --remote: the shared key that signs every datagram (HMAC-SHA256; docs/protocol.md)")
 @_sim_options
 @_humanoid_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
              obstacles: int, dynamic: int, seed: Any, mission: str | None, plot: str | None,
-             timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, body: str,
-             backend: str, world: str | None, **values: Any) -> None:
+             timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, allow_remote: bool,
+             key_file: str | None, body: str, backend: str, world: str | None, **values: Any) -> None:
     """Run one episode and print its outcome, the rules fired and the cognitive switches."""
     import json
 
@@ -319,6 +322,9 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
     from qlkb.reactive.world import random_scenario
 
     sim = _sim(values)
+    if (allow_remote or key_file) and not remote:
+        raise click.BadParameter("goes with --remote", param_hint="--allow-remote/--key-file")
+    remote_key = _remote_checks(_address(remote)[0], allow_remote, key_file, "--remote") if remote else None
     if backend == "irsim" and not world:
         raise click.BadParameter("--backend irsim needs --world FILE.yaml", param_hint="--world")
     if world and backend != "irsim":
@@ -362,7 +368,11 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         from qlkb.remote.client import RemoteController
 
         host, port = _address(remote)
-        driver = RemoteController(host, port, name=f"remote:{remote}", watchdog_ticks=watchdog_ticks)
+        try:
+            driver = RemoteController(host, port, name=f"remote:{remote}", watchdog_ticks=watchdog_ticks,
+                                      key=remote_key)
+        except OSError as err:
+            raise click.ClickException(f"--remote {remote}: {err.strerror or err}") from None
     else:
         driver = _controller(controller, kb, escape, qtable)
         if goal_kbs and controller == "agent":
@@ -390,7 +400,9 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
     if remote:
         trips = sorted(driver.round_trips)
         summary["remote"] = {"faults": len(driver.faults_at), "fault_ticks": driver.faults_at[:100],
-                             "ignored_replies": driver.ignored, "errors": driver.errors[:10],
+                             "ignored_replies": driver.ignored, "foreign_datagrams": driver.foreign,
+                             "invalid_replies": driver.invalid, "client": driver.client_id,
+                             "handshakes": driver.handshakes, "errors": driver.errors[:10],
                              "rtt_p50_ms": round(1000 * trips[len(trips) // 2], 3) if trips else None}
         driver.close()
     if as_json:
@@ -541,6 +553,44 @@ def _address(text: str) -> tuple[str, int]:
     return host, int(port)
 
 
+def _is_loopback(host: str) -> bool:
+    """Whether every address ``host`` names is a loopback address."""
+    import ipaddress
+    import socket
+
+    try:
+        infos = socket.getaddrinfo(host, None, type=socket.SOCK_DGRAM)
+    except (OSError, UnicodeError):
+        return False
+    return bool(infos) and all(ipaddress.ip_address(i[4][0].split("%")[0]).is_loopback for i in infos)
+
+
+def _remote_checks(host: str, allow_remote: bool, key_file: str | None, hint: str) -> bytes | None:
+    """Refuse a non-loopback ``host`` without --allow-remote (and warn with it); the shared key."""
+    from qlkb.remote.protocol import read_key_file
+
+    if not _is_loopback(host):
+        if not allow_remote:
+            raise click.BadParameter(f"{host!r} is not a loopback address: anyone who can reach it could drive "
+                                     "the robot; add --allow-remote (and --key-file) to mean it", param_hint=hint)
+        click.echo(f"warning: {host} is not a loopback address; "
+                   + ("datagrams are signed with the shared key, but not encrypted" if key_file else
+                      "datagrams are NOT authenticated: give --key-file"), err=True)
+    if key_file is None:
+        return None
+    try:
+        return read_key_file(key_file)
+    except ValueError as err:
+        raise click.BadParameter(str(err), param_hint="--key-file") from None
+
+
+def _limits_options(func: Any) -> Any:
+    """One ``--name`` option per ServerLimits field."""
+    from qlkb.remote.server import ServerLimits
+
+    return _dataclass_options(ServerLimits)(func)
+
+
 @main.command()
 @click.option("--kb", required=True, type=click.Path(dir_okay=False), help="the goal's KB")
 @click.option("--escape-kb", default=str(SHIPPED_ESCAPE_KB), show_default="kbs/escape_500000.pl",
@@ -548,14 +598,21 @@ def _address(text: str) -> tuple[str, int]:
 @click.option("--mission", type=click.Path(dir_okay=False), help="mission JSON file: goal names and KBs")
 @click.option("--host", default="127.0.0.1", show_default=True, help="address to listen on (loopback by default)")
 @click.option("--port", type=click.IntRange(0, 65535), default=5800, show_default=True, help="UDP port (0: any free one)")
+@click.option("--allow-remote", is_flag=True, help="allow a --host that is not a loopback address")
+@click.option("--key-file", type=click.Path(dir_okay=False),
+              help="a shared key: every datagram must carry its HMAC-SHA256, and replies are signed (docs/protocol.md)")
+@_limits_options
 @_sim_options
-def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, **values: Any) -> None:
+def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, allow_remote: bool,
+          key_file: str | None, **values: Any) -> None:
     """Serve the instinctive and cognitive levels over UDP (docs/protocol.md)."""
-    from qlkb.remote.server import DecisionServer, serve as run_server
+    from qlkb.remote.server import DecisionServer, ServerLimits, serve as run_server
 
+    key = _remote_checks(host, allow_remote, key_file, "--host")
+    limits = _from_options(ServerLimits, values)
     sim = _sim(values)
     goals = _mission_goals(kb, None if escape_kb in ("", "none") else escape_kb, mission)
-    server = DecisionServer(goals, Params.from_meta(goals.kbs[0].meta), sim)
+    server = DecisionServer(goals, Params.from_meta(goals.kbs[0].meta), sim, limits=limits, key=key)
 
     def ready(address: tuple[str, int]) -> None:
         click.echo(f"serving {', '.join(k.name for k in goals.kbs)} on udp://{address[0]}:{address[1]}")
