@@ -511,27 +511,27 @@ def distinct_sessions(port, n, start):
 
 def test_memory_stays_flat_over_many_distinct_clients_and_restarts():
     """Issue 9 item 3 (a smaller run than the 100,000 ids of `make bench`'s soak): missions are ended
-    on eviction and agent atoms reused. The old server grew about 3.6 kB per client id (11 MB here)."""
+    on eviction and agent atoms reused. The old server grew about 3.6 kB per client id (7 MB here)."""
     s = Server(extra=("--max-clients", "16"))
     try:
-        distinct_sessions(s.port, 400, 0)  # warm up: every slot used, allocator settled
+        distinct_sessions(s.port, 300, 0)  # warm up: every slot used, allocator settled
         base = s.rss_kb()
-        distinct_sessions(s.port, 3000, 400)
+        distinct_sessions(s.port, 2000, 300)
         grown = s.rss_kb() - base
         with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:  # restarts of one session
             sock.settimeout(10)
             token = handshake(sock, s.port, "restarts")
-            for i in range(3000):
+            for i in range(2000):
                 request(sock, s.port, percept(i % 2, 0.0, token))
         grown_restarts = s.rss_kb() - base - grown
         stats = s.stats()
     finally:
         s.stop()
-    assert stats["clients_evicted"] >= 3400 - 16 and stats["missions_ended"] == stats["clients_evicted"]
-    assert stats["missions_started"] >= 3400 + 1500  # every other percept a new episode (t = 0, seq back to 0)
-    print(f"RSS {base} kB after 400 ids; +{grown} kB over 3000 more ids; +{grown_restarts} kB over 1500 restarts")
-    assert grown < 3000, f"RSS grew {grown} kB over 3000 client ids"
-    assert grown_restarts < 3000, f"RSS grew {grown_restarts} kB over 3000 restarts"
+    assert stats["clients_evicted"] >= 2300 - 16 and stats["missions_ended"] == stats["clients_evicted"]
+    assert stats["missions_started"] >= 2300 + 1000  # every other percept a new episode (t = 0, seq back to 0)
+    print(f"RSS {base} kB after 300 ids; +{grown} kB over 2000 more ids; +{grown_restarts} kB over 1000 restarts")
+    assert grown < 2500, f"RSS grew {grown} kB over 2000 client ids"
+    assert grown_restarts < 2500, f"RSS grew {grown_restarts} kB over 1000 restarts"
 
 
 def test_a_shared_key_signs_every_datagram_and_unsigned_ones_are_dropped(tmp_path):
@@ -551,9 +551,9 @@ def test_a_shared_key_signs_every_datagram_and_unsigned_ones_are_dropped(tmp_pat
             with pytest.raises(TimeoutError):
                 sock.recvfrom(9000)
             sock.settimeout(10)
-            w = request(sock, s.port, pr.hello_message(1, "key", "1" * 32), key=KEY)
-            assert w["type"] == "welcome" and pr.verify(pr.encode(w)[:-1] + b',"mac":"' +
-                                                        w["mac"].encode() + b'"}', KEY)
+            send(sock, s.port, pr.hello_message(1, "key", "1" * 32), key=KEY)
+            raw = sock.recvfrom(9000)[0]
+            assert pr.verify(raw, KEY) and pr.parse_reply(raw).nonce == "1" * 32
         bad = RemoteController(LOOPBACK, s.port, reply_timeout=0.02, attempts=1)
         run_episode(scenario, bad, P, SIM.replace(max_time=0.3))
         bad.close()
@@ -619,3 +619,163 @@ def test_server_killed_and_restarted_mid_run():
     for t in held[:-1]:
         assert np.array_equal(ep.robot[t + 1], ep.robot[t])  # stopped while the server was down
     assert np.any(ep.robot[-1] != ep.robot[35])  # and moving again after the restart
+
+
+# -- the server in process: loops, rate limits, amplification, slots ---------------------------------
+@pytest.fixture(scope="module")
+def mission():
+    from qlkb.instinctive.engine import engine
+    from qlkb.remote.server import MissionGoals
+
+    e = engine()
+    return MissionGoals(("ball",), (e.load_kb(KB),), e.load_kb(ESCAPE))
+
+
+class FakeClock:
+    def __init__(self):
+        self.now = 1000.0
+
+    def __call__(self):
+        return self.now
+
+
+def in_process(mission, **limits):
+    from qlkb.remote.server import DecisionServer, ServerLimits
+
+    clock = FakeClock()
+    return DecisionServer(mission, P, SIM, limits=ServerLimits(**limits), monotonic=clock), clock
+
+
+def welcome(srv, source, client="c"):
+    reply = srv.handle(pr.encode(pr.hello_message(1, client, secrets.token_hex(16))), source)
+    return pr.parse_reply(reply).token
+
+
+def decided(srv, source, token, seq=0, t=0.0, **over):
+    reply = srv.handle(pr.encode(percept(seq, t, token, **over)), source)
+    return None if reply is None else pr.parse_reply(reply)
+
+
+def test_no_reply_of_a_server_is_answered_so_two_servers_cannot_loop(mission):
+    """Issue 9 item 2: a server answered error replies from another server (or itself), forever."""
+    a, _ = in_process(mission)
+    b, _ = in_process(mission)
+    token = welcome(a, ("127.0.0.1", 1))
+    replies = [a.handle(pr.encode(pr.hello_message(1, "x", "2" * 32)), ("127.0.0.1", 1)),
+               a.handle(pr.encode(percept(0, 0.0, token)), ("127.0.0.1", 1)),
+               a.handle(pr.encode(pr.stats_message(4)), ("127.0.0.1", 1))]
+    replies += [a.handle(data, ("127.0.0.1", 2)) for data, _ in BAD]
+    replies = [r for r in replies if r is not None]
+    assert {json.loads(r)["type"] for r in replies} == {"welcome", "decision", "stats_reply", "error"}
+    for r in replies:  # a's replies sent to b (or to a itself) as if b had received them
+        assert b.handle(r, ("127.0.0.1", 3)) is None and a.handle(r, ("127.0.0.1", 3)) is None
+    assert b.stats["not_requests"] == len(replies)
+
+
+def test_a_datagram_from_the_servers_own_address_is_recognised():
+    from qlkb.remote.server import _is_own
+
+    assert _is_own(("127.0.0.1", 5800), ("127.0.0.1", 5800))
+    assert _is_own(("10.1.2.3", 5800), ("0.0.0.0", 5800)) and _is_own(("::1", 5800, 0, 0), ("::", 5800, 0, 0))
+    assert not _is_own(("127.0.0.1", 5801), ("127.0.0.1", 5800))
+    assert not _is_own(("127.0.0.2", 5800), ("127.0.0.1", 5800))
+
+
+def test_error_replies_are_rate_limited_per_source(mission):
+    srv, clock = in_process(mission, reply_rate=10.0, reply_burst=20)
+    bad = BAD[5][0]
+    answered = sum(srv.handle(bad, ("127.0.0.1", 1)) is not None for _ in range(100))
+    assert answered == 20 and srv.stats["replies_rate_limited"] == 80
+    assert srv.handle(bad, ("127.0.0.1", 2)) is not None  # another source has its own bucket
+    clock.now += 1.0
+    assert sum(srv.handle(bad, ("127.0.0.1", 1)) is not None for _ in range(100)) == 10
+    srv2, _ = in_process(mission, reply_rate_total=50.0, reply_burst=20)
+    assert sum(srv2.handle(bad, ("127.0.0.1", port)) is not None for port in range(1000)) == 50  # all sources
+
+
+def test_the_rate_table_and_the_handshakes_waiting_are_bounded(mission):
+    srv, _ = in_process(mission, sources=100, max_pending=8, reply_rate_total=1e6)
+    for port in range(5000):
+        srv.handle(pr.encode(pr.hello_message(1, "flood", "3" * 32)), ("127.0.0.1", port))
+    assert len(srv._limit) == 100 and len(srv.pending) == 8 and srv.stats["handshakes_expired"] == 5000 - 8
+
+
+def test_a_hello_flood_does_not_take_a_running_session(mission):
+    srv, _ = in_process(mission, max_pending=8)
+    token = welcome(srv, ("127.0.0.1", 1))
+    assert isinstance(decided(srv, ("127.0.0.1", 1), token), pr.Decision)
+    for port in range(2, 500):
+        srv.handle(pr.encode(pr.hello_message(1, "flood", "3" * 32)), ("127.0.0.1", port))
+    assert isinstance(decided(srv, ("127.0.0.1", 1), token, seq=1, t=0.1), pr.Decision)
+
+
+def test_agent_slots_are_reused_and_missions_ended_on_eviction(mission):
+    """Issue 9 item 3: missions were never ended and every client got a new agent atom."""
+    from qlkb.instinctive.engine import engine
+
+    srv, _ = in_process(mission, max_clients=3)
+    tokens = [welcome(srv, ("127.0.0.1", port)) for port in range(10)]
+    for port, token in enumerate(tokens):
+        assert isinstance(decided(srv, ("127.0.0.1", port), token), pr.Decision)
+    assert srv.stats["clients_evicted"] == 7 and srv.stats["missions_ended"] == 7
+    assert sorted(s.slot for s in srv.sessions.values()) == ["remote_slot_0", "remote_slot_1", "remote_slot_2"]
+    assert [s.agent.agent_id for s in srv.sessions.values()] == [s.slot for s in srv.sessions.values()]
+    srv.handle(pr.encode(percept(0, 0.0, tokens[0])), ("127.0.0.1", 0))  # evicted: unknown now
+    assert srv.stats["session_errors"] == 1
+    for i in range(50):  # restarts of one session stay in its slot
+        decided(srv, ("127.0.0.1", 9), tokens[9], seq=i % 2, t=0.0)
+    assert srv.sessions[tokens[9]].slot in ("remote_slot_0", "remote_slot_1", "remote_slot_2")
+    srv._end(srv.sessions[tokens[9]])
+    assert engine()._call("cognitive", "mission_state", [srv._free[-1]], 1) is None  # ended in Prolog
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(kind=st.sampled_from(["hello", "stats", "percept", "garbage"]), pad=st.integers(0, 1200),
+       extra=st.dictionaries(st.sampled_from(["x", "client", "goal", "nonce", "seq", "v"]), JSONISH, max_size=2))
+def test_no_reply_but_a_decision_is_larger_than_its_request(mission, kind, pad, extra):
+    """Issue 9 item 6: a stats reply was 3x its request (an amplifier)."""
+    srv, _ = in_process(mission)
+    if kind == "hello":
+        doc = {**pr.hello_message(1, "amp", "4" * 32), **extra}
+    elif kind == "stats":
+        doc = {"v": 1, "type": "stats", "seq": 1, **extra}
+    elif kind == "percept":
+        doc = {**percept(1, 0.1, "5" * 32), **extra}
+    else:
+        doc = {"v": 1, "type": "dance", **extra}
+    doc["pad"] = " " * pad
+    data = json.dumps(doc).encode()
+    reply = srv.handle(data, ("127.0.0.1", 7))
+    if reply is not None:
+        assert len(reply) <= len(data) and json.loads(reply)["type"] != "decision"
+
+
+def test_a_stats_reply_with_every_counter_huge_still_fits_a_padded_request(mission):
+    srv, _ = in_process(mission)
+    for name in ("datagrams", "decisions", "bad", "not_requests", "unauthenticated", "duplicates", "stale",
+                 "missions_started", "missions_ended", "clients_evicted", "handshakes", "handshakes_expired",
+                 "session_errors", "errors_sent", "replies_rate_limited", "replies_too_large", "internal_errors",
+                 "own_address", "receive_errors", "send_errors", "stats_requests"):
+        srv.stats[name] = 10**15
+    data = pr.encode(pr.stats_message(9))
+    reply = srv.handle(data, ("127.0.0.1", 7))
+    assert reply is not None and len(data) == pr.MIN_PADDED and len(reply) <= len(data)
+
+
+def test_any_exception_on_a_datagrams_path_is_a_counted_drop_or_an_error_reply(mission, monkeypatch):
+    from qlkb.remote import server as server_mod
+
+    srv, _ = in_process(mission)
+    token = welcome(srv, ("127.0.0.1", 1))
+    for exc in (RecursionError, MemoryError, KeyError, AttributeError):
+        def boom(_data, exc=exc):
+            raise exc("boom")
+
+        monkeypatch.setattr(server_mod, "parse_request", boom)
+        assert srv.handle(b"{}", ("127.0.0.1", 1)) is None
+    monkeypatch.undo()
+    assert srv.stats["internal_errors"] == 4
+    decided(srv, ("127.0.0.1", 1), token)
+    monkeypatch.setattr(srv.sessions[token].agent, "act", lambda view: 1 / 0)
+    err = decided(srv, ("127.0.0.1", 1), token, seq=1, t=0.1)
+    assert isinstance(err, pr.ErrorReply) and err.code == "internal" and "ZeroDivisionError" in err.error

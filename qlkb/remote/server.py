@@ -152,12 +152,13 @@ class DecisionServer:
     sessions: OrderedDict = field(default_factory=OrderedDict)   # token -> _Session with a mission
     pending: OrderedDict = field(default_factory=OrderedDict)    # token -> _Session before its first percept
     stats: Counter = field(default_factory=Counter)
-    clock: Callable[[], float] = time.time
+    clock: Callable[[], float] = time.time            # the time stamps of replies
+    monotonic: Callable[[], float] = time.monotonic   # the rate limits' clock
 
     def __post_init__(self) -> None:
         self._free = [f"remote_slot_{i}" for i in reversed(range(self.limits.max_clients))]
         self._limit = RateLimit(self.limits.reply_rate, self.limits.reply_burst, self.limits.reply_rate_total,
-                                self.limits.sources, time.monotonic)
+                                self.limits.sources, self.monotonic)
 
     # -- one datagram -------------------------------------------------------------------------
     def handle(self, data: bytes, source: Any = None) -> bytes | None:
