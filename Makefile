@@ -49,10 +49,17 @@ kbs: $(STAMP)
 		--learning-rate 1 --exit-update end \
 		--out 'kbs/paper_goto_ball_{episodes}.pl' --qtable 'kbs/paper_goto_ball_{episodes}.qtable.json'
 
-# Speed: every figure against its target and against the pure-Python reference (docs/performance.md).
+# Speed: every figure against its target and against the pure-Python reference (docs/performance.md);
+# then the soak: `qlkb serve` under mixed good and hostile traffic (docs/protocol.md).
+SOAK_MINUTES := 10
+
 bench: $(STAMP)
+	@echo "== bench/run.py: training, KB and simulation speed against their targets and the pure-Python reference"
 	$(PY) bench/run.py
+	@echo "== bench/latency.py: one decision in process (decide/5, cognitive tick) and a round trip over loopback UDP"
 	$(PY) bench/latency.py
+	@echo "== bench/soak.py: $(SOAK_MINUTES) min of good and hostile UDP traffic against qlkb serve (RSS drift, decisions, faults)"
+	$(PY) bench/soak.py --minutes $(SOAK_MINUTES)
 
 clean:
 	rm -rf $(OUT) .pytest_cache .hypothesis

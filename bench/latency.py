@@ -31,6 +31,7 @@ from qlkb.params import Params, SimParams  # noqa: E402
 from qlkb.reactive.simulator import run_episode  # noqa: E402
 from qlkb.reactive.world import random_scenario  # noqa: E402
 from qlkb.remote.client import RemoteController  # noqa: E402
+from qlkb.remote.protocol import encode, stats_message  # noqa: E402
 
 KB = ROOT / "kbs" / "goto_ball_500000.pl"
 ESCAPE = ROOT / "kbs" / "escape_500000.pl"
@@ -101,7 +102,7 @@ def main() -> None:
         client.close()
         with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
             s.settimeout(5)
-            s.sendto(json.dumps({"v": 1, "type": "stats", "seq": 1}).encode(), ("127.0.0.1", port))
+            s.sendto(encode(stats_message(1)), ("127.0.0.1", port))
             stats = json.loads(s.recvfrom(9000)[0])["stats"]
     finally:
         server.terminate()
