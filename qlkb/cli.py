@@ -553,15 +553,16 @@ def _address(text: str) -> tuple[str, int]:
     return host, int(port)
 
 
-def _is_loopback(host: str) -> bool:
-    """Whether every address ``host`` names is a loopback address."""
+def _is_loopback(host: str, hint: str) -> bool:
+    """Whether every address ``host`` names is a loopback address (BadParameter if it names none)."""
     import ipaddress
     import socket
 
     try:
         infos = socket.getaddrinfo(host, None, type=socket.SOCK_DGRAM)
-    except (OSError, UnicodeError):
-        return False
+    except (OSError, UnicodeError) as err:
+        raise click.BadParameter(f"{host!r}: cannot resolve this host ({getattr(err, 'strerror', None) or err})",
+                                 param_hint=hint) from None
     return bool(infos) and all(ipaddress.ip_address(i[4][0].split("%")[0]).is_loopback for i in infos)
 
 
@@ -569,7 +570,7 @@ def _remote_checks(host: str, allow_remote: bool, key_file: str | None, hint: st
     """Refuse a non-loopback ``host`` without --allow-remote (and warn with it); the shared key."""
     from qlkb.remote.protocol import read_key_file
 
-    if not _is_loopback(host):
+    if not _is_loopback(host, hint):
         if not allow_remote:
             raise click.BadParameter(f"{host!r} is not a loopback address: anyone who can reach it could drive "
                                      "the robot; add --allow-remote (and --key-file) to mean it", param_hint=hint)

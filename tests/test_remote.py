@@ -305,6 +305,24 @@ def test_a_malformed_reply_is_a_fault_for_the_watchdog_never_a_traceback(over):
     assert np.all(ep.robot == ep.robot[0]) and set(ep.rules) == {"watchdog:hold"}
 
 
+def test_simulate_remote_against_a_lying_server_reports_faults_without_a_traceback():
+    from click.testing import CliRunner
+
+    from qlkb.cli import main
+
+    fake = FakeServer(lambda doc: fake_decision(doc, cf="abc") if doc["seq"] % 2 else fake_decision(doc, action="fly"))
+    try:
+        r = CliRunner().invoke(main, ["simulate", "--kb", KB, "--obstacles", "2", "--dynamic", "0", "--max-time", "0.3",
+                                      "--remote", f"127.0.0.1:{fake.port}", "--json"])
+    finally:
+        fake.close()
+    assert r.exit_code == 0, r.output
+    remote = json.loads(r.output)["remote"]
+    assert remote["faults"] == 3 and remote["invalid_replies"] == 3 and "Traceback" not in r.output
+    assert any("action: must be one of" in e for e in remote["errors"])
+    assert any("cf: must be a number" in e for e in remote["errors"])
+
+
 def test_replies_from_another_address_or_for_another_token_are_not_executed(server):
     """Issue 9 item 5: 400 decisions injected by another local process were executed."""
     scenario = random_scenario(8, 4, 28, P, SIM)
