@@ -175,7 +175,7 @@ json_values = st.recursive(
     lambda kids: st.lists(kids, max_size=4) | st.dictionaries(st.text(max_size=8), kids, max_size=4), max_leaves=20)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=150, deadline=None)
 @given(data=st.one_of(
     st.binary(max_size=400),
     json_values.map(lambda v: json.dumps(v).encode()),

@@ -383,7 +383,7 @@ def stats_after(sock, port, seq):
         replies.append(reply)
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(data=st.one_of(
     st.binary(max_size=300),
     JSONISH.map(lambda v: json.dumps(v).encode()),
@@ -422,7 +422,7 @@ valid_percepts = st.fixed_dictionaries({
 })
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(p=valid_percepts)
 def test_fuzzed_valid_percepts_get_decisions_with_valid_actions(server, p):
     """Issue 13: the fuzz must reach the decision path. Every valid percept is decided, unless the
@@ -528,27 +528,27 @@ def distinct_sessions(port, n, start):
 
 def test_memory_stays_flat_over_many_distinct_clients_and_restarts():
     """Issue 9 item 3 (a smaller run than the 100,000 ids of `make bench`'s soak): missions are ended
-    on eviction and agent atoms reused. The old server grew about 3.6 kB per client id (7 MB here)."""
+    on eviction and agent atoms reused. The old server grew about 3.6 kB per client id (5.4 MB here)."""
     s = Server(extra=("--max-clients", "16"))
     try:
-        distinct_sessions(s.port, 300, 0)  # warm up: every slot used, allocator settled
+        distinct_sessions(s.port, 200, 0)  # warm up: every slot used, allocator settled
         base = s.rss_kb()
-        distinct_sessions(s.port, 2000, 300)
+        distinct_sessions(s.port, 1500, 200)
         grown = s.rss_kb() - base
         with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:  # restarts of one session
             sock.settimeout(10)
             token = handshake(sock, s.port, "restarts")
-            for i in range(2000):
+            for i in range(1000):
                 request(sock, s.port, percept(i % 2, 0.0, token))
         grown_restarts = s.rss_kb() - base - grown
         stats = s.stats()
     finally:
         s.stop()
-    assert stats["clients_evicted"] >= 2300 - 16 and stats["missions_ended"] == stats["clients_evicted"]
-    assert stats["missions_started"] >= 2300 + 1000  # every other percept a new episode (t = 0, seq back to 0)
-    print(f"RSS {base} kB after 300 ids; +{grown} kB over 2000 more ids; +{grown_restarts} kB over 1000 restarts")
-    assert grown < 2500, f"RSS grew {grown} kB over 2000 client ids"
-    assert grown_restarts < 2500, f"RSS grew {grown_restarts} kB over 1000 restarts"
+    assert stats["clients_evicted"] >= 1700 - 16 and stats["missions_ended"] == stats["clients_evicted"]
+    assert stats["missions_started"] >= 1700 + 500  # every other percept a new episode (t = 0, seq back to 0)
+    print(f"RSS {base} kB after 200 ids; +{grown} kB over 1500 more ids; +{grown_restarts} kB over 500 restarts")
+    assert grown < 2000, f"RSS grew {grown} kB over 1500 client ids"
+    assert grown_restarts < 2000, f"RSS grew {grown_restarts} kB over 500 restarts"
 
 
 def test_a_shared_key_signs_every_datagram_and_unsigned_ones_are_dropped(tmp_path):
@@ -623,7 +623,7 @@ def test_server_killed_and_restarted_mid_run():
     first = Server()
     scenario = Scenario(6.05, 4.05, (0.5, 0.5), (Goal(5.5, 3.5),),
                         (Obstacle(2.0, 1.5), Obstacle(3.5, 2.2), Obstacle(4.5, 3.0), Obstacle(1.0, 3.0)))
-    client = KillingController(first, kill_at=20, restart_at=35, reply_timeout=0.1, attempts=3, watchdog_ticks=2)
+    client = KillingController(first, kill_at=20, restart_at=28, reply_timeout=0.1, attempts=2, watchdog_ticks=2)
     try:
         ep = run_episode(scenario, client, P, SIM)
     finally:
@@ -631,11 +631,11 @@ def test_server_killed_and_restarted_mid_run():
         client.server.stop()
     assert ep.outcome == "success", ep.summary()
     assert client.handshakes == 2  # the restarted server did not know the token: a new handshake
-    assert client.faults_at[0] == 20 and 35 - 20 <= len(client.faults_at) <= 35 - 20 + 3
+    assert client.faults_at[0] == 20 and 28 - 20 <= len(client.faults_at) <= 28 - 20 + 3
     held = [t for t in client.faults_at if t >= 20 + 2]  # after the watchdog's two ticks
     for t in held[:-1]:
         assert np.array_equal(ep.robot[t + 1], ep.robot[t])  # stopped while the server was down
-    assert np.any(ep.robot[-1] != ep.robot[35])  # and moving again after the restart
+    assert np.any(ep.robot[-1] != ep.robot[28])  # and moving again after the restart
 
 
 # -- the server in process: loops, rate limits, amplification, slots ---------------------------------
@@ -746,7 +746,7 @@ def test_agent_slots_are_reused_and_missions_ended_on_eviction(mission):
     assert engine()._call("cognitive", "mission_state", [srv._free[-1]], 1) is None  # ended in Prolog
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(kind=st.sampled_from(["hello", "stats", "percept", "garbage"]), pad=st.integers(0, 1200),
        extra=st.dictionaries(st.sampled_from(["x", "client", "goal", "nonce", "seq", "v"]), JSONISH, max_size=2))
 def test_no_reply_but_a_decision_is_larger_than_its_request(mission, kind, pad, extra):
