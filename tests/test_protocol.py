@@ -4,7 +4,6 @@ HMAC, and the key file."""
 
 import json
 import os
-import time
 
 import pytest
 from hypothesis import given, settings, strategies as st
@@ -184,17 +183,28 @@ json_values = st.recursive(
     .map(lambda d: json.dumps({"v": 1, "type": "percept", **d}).encode()),
     st.integers(1, 20000).map(lambda n: b"[" * n),
 ))
-def test_fuzzed_bytes_are_a_request_or_a_protocol_error_quickly(data):
-    start = time.perf_counter()
+def test_fuzzed_bytes_are_a_request_or_a_protocol_error_and_the_json_parser_sees_only_bounded_input(data):
+    """No exception but ProtocolError, and the work is bounded by construction (not by a clock): the
+    JSON parser is only ever given at most 8192 bytes with at most 128 arrays and objects."""
+    seen = []
+    real = pr.json.loads
+
+    def loads(text, **kw):
+        seen.append(text)
+        return real(text, **kw)
+
+    pr.json.loads = loads
     try:
-        parse_request(data)
-    except ProtocolError:
-        pass
-    try:
-        parse_reply(data)
-    except ProtocolError:
-        pass
-    assert time.perf_counter() - start < 1.0  # bounded: no pathological input (a generous bound)
+        for parse in (parse_request, parse_reply):
+            try:
+                parse(data)
+            except ProtocolError:
+                pass
+    finally:
+        pr.json.loads = real
+    for text in seen:
+        assert len(text.encode("utf-8", "surrogatepass")) <= pr.MAX_DATAGRAM
+        assert text.count("[") + text.count("{") <= pr.MAX_NESTING
 
 
 # -- replies --------------------------------------------------------------------------------------

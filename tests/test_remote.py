@@ -796,3 +796,25 @@ def test_any_exception_on_a_datagrams_path_is_a_counted_drop_or_an_error_reply(m
     monkeypatch.setattr(srv.sessions[token].agent, "act", lambda view: 1 / 0)
     err = decided(srv, ("127.0.0.1", 1), token, seq=1, t=0.1)
     assert isinstance(err, pr.ErrorReply) and err.code == "internal" and "ZeroDivisionError" in err.error
+
+
+def test_the_client_sends_the_64_nearest_obstacles_when_there_are_more():
+    """The protocol takes at most 64 obstacles; `simulate` allows 200: the nearest surfaces go."""
+    from qlkb.reactive.simulator import View
+    from qlkb.reactive.world import ObstacleField
+
+    obstacles = tuple(Obstacle(0.3 + 0.05 * i, 0.3 + 0.035 * (i % 90), radius=0.05 + 0.001 * (i % 7))
+                      for i in range(100))
+    scenario = Scenario(6.05, 4.05, (3.0, 2.0), (Goal(5.0, 2.0),), obstacles)
+    client = RemoteController(LOOPBACK, 9)
+    client.reset(scenario, P, SIM)
+    field = ObstacleField(scenario)
+    robot = np.array([3.0, 2.0])
+    req = client._percept(View(0, None, robot, np.array([5.0, 2.0]), 0, field))
+    client.close()
+    gaps = np.hypot(*(field.pos - robot).T) - field.radius
+    nearest = set(np.argsort(gaps, kind="stable")[:64])
+    assert len(req.obstacles) == 64
+    assert {(o.x, o.y, o.r) for o in req.obstacles} == {(field.pos[i][0], field.pos[i][1], field.radius[i])
+                                                        for i in nearest}
+    assert len(pr.encode(pr.percept_message(req), KEY)) <= pr.MAX_DATAGRAM
