@@ -59,9 +59,15 @@ class Server:
 
     def stop(self, kill=False):
         (self.proc.kill if kill else self.proc.terminate)()
-        self.proc.wait(timeout=20)
-        self.proc.stdout.close()
-        self.proc.stderr.close()
+        try:
+            self.proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait(timeout=30)
+            raise AssertionError(f"the server did not stop within 30 s of SIGTERM: {self.proc.stderr.read()}")
+        finally:
+            self.proc.stdout.close()
+            self.proc.stderr.close()
 
 
 @pytest.fixture(scope="module")
