@@ -64,7 +64,7 @@ class Server:
         except subprocess.TimeoutExpired:
             self.proc.kill()
             self.proc.wait(timeout=30)
-            raise AssertionError(f"the server did not stop within 30 s of SIGTERM: {self.proc.stderr.read()}")
+            raise AssertionError(f"the server did not stop within 30 s of SIGTERM: {self.proc.stderr.read()}") from None
         finally:
             self.proc.stdout.close()
             self.proc.stderr.close()
