@@ -4,10 +4,15 @@
             mission_state/2,            % +Agent, -State
             mission_log/2,              % +Agent, -Events
             end_mission/1,              % +Agent
+            goal_reached/3,             % +Agent, +GoalIndex, +Tick
+            plan_route/5,               % +Agent, +Situation, +Extra, +Margin, -Result
+            shield_move/5,              % +Agent, +Situation, +Action, -Safe, -Gap
             meta_rule_doc/2             % ?Name, ?Text
           ]).
 :- use_module(instinctive, [decide/5]).
-:- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3]).
+:- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2]).
+:- use_module(library(heaps), [singleton_heap/3, add_to_heap/4, get_from_heap/4]).
+:- use_module(library(apply), [foldl/4, exclude/3]).
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
 
@@ -73,7 +78,23 @@ situation is a list of:
 %     - oscillation_window(W): W ticks without progress, with changes
 %       of zone (safe, not-safe, collision), is an oscillation; 3W ticks
 %       without progress, whatever the zones, is `stuck` (24);
-%     - detour_ticks(T): the longest detour (40).
+%     - detour_ticks(T): the longest detour (40);
+%     - world(L, W, R, OR, Step, DT, VZ, Col, NZ): the field (L x W m),
+%       the robot's radius R, the trained obstacle radius OR, one move's
+%       length Step, the tick DT (s) and the zone radii.  Without it
+%       (default `none`) the meta-rules that need geometry (the shield,
+%       the planner, the final approach, the reachability check) are
+%       off, and the situation's robot/goal/obstacles are not used;
+%     - static_obstacles(Os): the static obstacles, o(X, Y, R), that the
+%       planner plans around ([]);
+%     - shield_horizon(H): the shield predicts moving obstacles H s ahead
+%       (0.6); shield_margin(M): the least surface gap it allows (0.03 m);
+%     - plan_resolution(Res): the planner's grid cell (0.1 m);
+%       plan_margin(M): the surface gap its route keeps (0.08 m);
+%       waypoint_reach(D): a subgoal is reached within D m (0.15);
+%       plan_budget(N): plans per goal before giving up (4);
+%     - give_up_ticks(T): give up after T ticks without getting closer
+%       to the goal than ever before (450).
 
 start_mission(Agent, Goals, Options) :-
     must_be(atom, Agent),
@@ -88,10 +109,33 @@ start_mission(Agent, Goals, Options) :-
     option(stop_patience(SP), Options, 15),
     option(oscillation_window(OW), Options, 24),
     option(detour_ticks(DT), Options, 40),
+    option(world(World), Options, none),
+    (   option(world(L, W, R, OR, Step, Tick, VZ, Col, NZ), Options)
+    ->  World1 = world(L, W, R, OR, Step, Tick, VZ, Col, NZ),
+        forall(member(X, [L, W, R, OR, Step, Tick, VZ, Col, NZ]), must_be_positive(X))
+    ;   World1 = World
+    ),
+    option(static_obstacles(Statics), Options, []),
+    option(shield_horizon(SH), Options, 0.6),
+    option(shield_margin(SM), Options, 0.03),
+    option(plan_resolution(PR), Options, 0.1),
+    option(plan_margin(PM), Options, 0.08),
+    option(waypoint_reach(WR), Options, 0.15),
+    option(plan_budget(PB), Options, 4),
+    option(give_up_ticks(GU), Options, 450),
     must_be(between(1, 4), SQ),
     must_be(positive_integer, SP),
     must_be(positive_integer, OW),
     must_be(positive_integer, DT),
+    must_be(list, Statics),
+    forall(member(O, Statics), must_be_static(O)),
+    must_be_positive(SH),
+    must_be_nonneg_number(SM),
+    must_be_positive(PR),
+    must_be_nonneg_number(PM),
+    must_be_positive(WR),
+    must_be(positive_integer, PB),
+    must_be(positive_integer, GU),
     (   Escape == none
     ->  true
     ;   must_be(atom, Escape)
@@ -100,8 +144,11 @@ start_mission(Agent, Goals, Options) :-
     assertz(agenda(Agent, Goals)),
     assertz(mode(Agent, go)),
     forall(member(K-V, [escape_kb-Escape, surround_quadrants-SQ, stop_patience-SP,
-                        oscillation_window-OW, detour_ticks-DT]),
+                        oscillation_window-OW, detour_ticks-DT, world-World1,
+                        statics-Statics, shield-shield(SH, SM),
+                        plan-plan(PR, PM, WR, PB), give_up_ticks-GU]),
            assertz(setting(Agent, K, V))),
+    assertz(counter(Agent, goal_index, 0)),
     reset_counters(Agent).
 
 must_be_goal(goal(Name, KB)) :-
@@ -109,6 +156,26 @@ must_be_goal(goal(Name, KB)) :-
     !.
 must_be_goal(G) :-
     domain_error(goal(name, kb), G).
+
+must_be_positive(X) :-
+    must_be(number, X),
+    (   X > 0
+    ->  true
+    ;   domain_error(positive_number, X)
+    ).
+
+must_be_nonneg_number(X) :-
+    must_be(number, X),
+    (   X >= 0
+    ->  true
+    ;   domain_error(non_negative_number, X)
+    ).
+
+must_be_static(o(X, Y, R)) :-
+    number(X), number(Y), number(R), R > 0,
+    !.
+must_be_static(O) :-
+    domain_error(static_obstacle(x, y, radius), O).
 
 %!  end_mission(+Agent) is det.
 %
@@ -123,13 +190,11 @@ end_mission(Agent) :-
     retractall(log_entry(Agent, _, _, _)).
 
 reset_counters(Agent) :-
-    retractall(counter(Agent, failed_side, _)),
-    retractall(counter(Agent, stop_ticks, _)),
-    retractall(counter(Agent, flat_ticks, _)),
-    retractall(counter(Agent, flips, _)),
-    assertz(counter(Agent, stop_ticks, 0)),
-    assertz(counter(Agent, flat_ticks, 0)),
-    assertz(counter(Agent, flips, 0)).
+    forall(member(C, [failed_side, stop_ticks, flat_ticks, flips, stale, level, plans,
+                      best_wp, verdict]),
+           retractall(counter(Agent, C, _))),
+    forall(member(C, [stop_ticks, flat_ticks, flips, stale, level, plans]),
+           assertz(counter(Agent, C, 0))).
 
 %!  mission_state(+Agent, -State) is det.
 %
@@ -148,17 +213,61 @@ mission_state(Agent, state(Mode, Goals)) :-
 mission_log(Agent, Events) :-
     findall(event(T, M, W), log_entry(Agent, T, M, W), Events).
 
+%!  goal_reached(+Agent, +GoalIndex, +Tick) is det.
+%
+%   The world says that at tick Tick the robot pursues goal GoalIndex
+%   (counted from 0): every goal before it is reached.  Drop the goals
+%   (and their subgoals) the cognitive level had not yet seen reached,
+%   and log each as world_goal_reached.  Only the world reaches goals;
+%   this keeps the agenda in step with it.  A GoalIndex not ahead of the
+%   mission's does nothing.
+
+goal_reached(Agent, Index, Tick) :-
+    must_be(nonneg, Index),
+    must_be(integer, Tick),
+    (   mode(Agent, _)
+    ->  true
+    ;   existence_error(mission, Agent)
+    ),
+    counter(Agent, goal_index, I0),
+    (   I0 < Index,
+        agenda(Agent, Goals),
+        strip_subgoals(Goals, [goal(Name, _)|Rest])
+    ->  retractall(agenda(Agent, _)),
+        assertz(agenda(Agent, Rest)),
+        I1 is I0 + 1,
+        set_counter(Agent, goal_index, I1),
+        reset_counters(Agent),
+        (   Rest == []
+        ->  set_mode(Agent, done)
+        ;   set_mode(Agent, go)
+        ),
+        format(atom(What), 'the world says ~w is reached', [Name]),
+        assertz(log_entry(Agent, Tick, world_goal_reached, What)),
+        goal_reached(Agent, Index, Tick)
+    ;   true
+    ).
+
+strip_subgoals([subgoal(_, _)|Gs], Rest) :-
+    !,
+    strip_subgoals(Gs, Rest).
+strip_subgoals(Gs, Gs).
+
 %!  tick(+Agent, +Percept, +Situation, -Command) is det.
 %
 %   One cycle of the cognitive level.  Command is
 %   command(Action, Advance, KB, RuleId, CF, Mode, Events):
 %
 %     - Action: a compass action, or `stop` (hold still);
-%     - Advance: `true` if the current goal was reached this tick (the
-%       reactive level then pursues the next goal), else `false`;
+%     - Advance: `true` if the KB concluded the current goal reached this
+%       tick (a claim: the world decides), else `false`;
 %     - KB, RuleId, CF: the instinctive decision behind Action (RuleId is
-%       `detour` for a detour move);
-%     - Mode: the mode after this tick;
+%       `detour` for a detour move, `plan` for a move towards a subgoal
+%       the KB would not make, `approach` for the final approach and
+%       `shield` for a move the shield chose instead of a vetoed one);
+%     - Mode: the mode after this tick.  `unreachable` and `gave_up` end
+%       the mission with that outcome (the reason is the text of the
+%       event that set it);
 %     - Events: the event(MetaRule, What) switches made this tick.
 %
 %   When the last goal is reached, Advance is `true`, Action `stop` and
@@ -166,27 +275,36 @@ mission_log(Agent, Events) :-
 %   an agent with no mission, and a domain_error for a percept without
 %   robot(zone, Z) or a situation without tick(T), before changing
 %   anything.
+%
+%   With the world option, the situation may also carry `robot(X, Y)`,
+%   `goal(X, Y)` (the goal's position) and `obstacles(Os)`, the sensed
+%   obstacles near the robot, each o(X, Y, R, VX, VY).
 
-tick(Agent, Percept, Situation, Command) :-
-    must_be(list, Percept),
+tick(Agent, Percept0, Situation, Command) :-
+    must_be(list, Percept0),
     must_be(list, Situation),
     (   mode(Agent, _)
     ->  true
     ;   existence_error(mission, Agent)
     ),
-    (   memberchk(robot(zone, _), Percept)
+    (   memberchk(robot(zone, _), Percept0)
     ->  true
-    ;   domain_error(percept_with_zone, Percept)
+    ;   domain_error(percept_with_zone, Percept0)
     ),
     (   memberchk(tick(T0), Situation), integer(T0)
     ->  true
     ;   domain_error(situation_with_tick, Situation)
     ),
-    (   mode(Agent, done)
-    ->  Command = command(stop, false, none, none, 0.0, done, [])
-    ;   update_counters(Agent, Percept, Situation),
-        mode(Agent, Mode0),
-        cycle(Agent, Percept, Situation, Mode0, 0, [], Fired, Decision, Mode, Advance),
+    mode(Agent, Mode0),
+    (   ended(Mode0)
+    ->  Command = command(stop, false, none, none, 0.0, Mode0, [])
+    ;   target_percept(Agent, Percept0, Situation, Percept),
+        update_counters(Agent, Percept, Situation),
+        cycle(Agent, Percept0, Situation, Mode0, 0, [], Fired0, Decision0, Mode, Advance),
+        (   Advance == false, \+ ended(Mode)
+        ->  shield(Agent, Situation, Decision0, Decision, Fired0, Fired)
+        ;   Decision = Decision0, Fired = Fired0
+        ),
         set_mode(Agent, Mode),
         memberchk(tick(T), Situation),
         reverse(Fired, Events),
@@ -194,6 +312,10 @@ tick(Agent, Percept, Situation, Command) :-
         Decision = decision(Action, KB, Rule, CF),
         Command = command(Action, Advance, KB, Rule, CF, Mode, Events)
     ).
+
+ended(done).
+ended(unreachable).
+ended(gave_up).
 
 set_mode(Agent, Mode) :-
     retractall(mode(Agent, _)),
@@ -206,8 +328,11 @@ set_mode(Agent, Mode) :-
 %   that applies.  A meta-rule that changes the mode makes the cycle run
 %   again (at most three rounds), so that the behaviour executed comes
 %   from the KB of the new mode.  A meta-rule fires at most once a tick.
+%   A meta-rule that ends the mission (an outcome) ends the cycle with
+%   the robot holding still.
 
-cycle(Agent, Percept, Situation, Mode0, Round, Fired0, Fired, Decision, Mode, Advance) :-
+cycle(Agent, Percept0, Situation, Mode0, Round, Fired0, Fired, Decision, Mode, Advance) :-
+    target_percept(Agent, Percept0, Situation, Percept),
     instinct(Agent, Mode0, Percept, Situation, Decision0),
     (   Round < 3,
         meta_rule(Name, Agent, Percept, Situation, Mode0, Decision0, Mode1, Effect),
@@ -218,12 +343,42 @@ cycle(Agent, Percept, Situation, Mode0, Round, Fired0, Fired, Decision, Mode, Ad
         ->  Fired = Fired1, Mode = Mode1, Advance = true,
             Decision = decision(stop, KB0, Rule0, CF0),
             Decision0 = decision(_, KB0, Rule0, CF0)
+        ;   ended(Mode1)
+        ->  Fired = Fired1, Mode = Mode1, Advance = false,
+            Decision = decision(stop, KB0, Mode1, 0.0),
+            Decision0 = decision(_, KB0, _, _)
         ;   Round1 is Round + 1,
-            cycle(Agent, Percept, Situation, Mode1, Round1, Fired1, Fired, Decision, Mode, Advance)
+            cycle(Agent, Percept0, Situation, Mode1, Round1, Fired1, Fired, Decision, Mode, Advance)
         )
     ;   behaviour(Agent, Percept, Situation, Mode0, Decision0, Mode, Decision),
         Fired = Fired0,
         Advance = false
+    ).
+
+%   target_percept(+Agent, +Percept0, +Situation, -Percept)
+%
+%   The percept towards the current target.  While a subgoal heads the
+%   agenda, the target's quadrant and compass direction are those of
+%   the subgoal, seen from the robot (the zone and the obstacle's
+%   quadrant do not depend on the target); unless the goal itself is
+%   reached (victory), which only the goal's percept can say.
+
+target_percept(Agent, P0, Situation, P) :-
+    agenda(Agent, [subgoal(X, Y)|_]),
+    \+ memberchk(robot(zone, victory), P0),
+    memberchk(robot(RX, RY), Situation),
+    !,
+    DX is X - RX, DY is Y - RY,
+    region(DX, DY, Q),
+    compass(DX, DY, D),
+    replace_fact(target(quadrant, _), target(quadrant, Q), P0, P1),
+    replace_fact(target(direction, _), target(direction, D), P1, P).
+target_percept(_, P, _, P).
+
+replace_fact(Old, New, P0, P) :-
+    (   select(Old, P0, New, P1)
+    ->  P = P1
+    ;   P = P0
     ).
 
 %   instinct(+Agent, +Mode, +Percept, +Situation, -Decision)
@@ -264,7 +419,10 @@ current_goal(Agent, Goal) :-
 %
 %   The behaviour to execute when no meta-rule switched: the instinctive
 %   decision, except in a detour, where the robot follows the closest
-%   obstacle's boundary.
+%   obstacle's boundary; in the final approach, where it moves straight
+%   towards the goal (the shield keeps its clearance); and towards a
+%   subgoal, where a KB move more than 90 degrees off the subgoal's
+%   direction, or a stop, is replaced by the move towards it (`plan`).
 
 behaviour(_Agent, Percept, Situation, detour(Side, Left), Decision0, Mode, Decision) :-
     memberchk(robot(zone, Z), Percept),
@@ -276,6 +434,18 @@ behaviour(_Agent, Percept, Situation, detour(Side, Left), Decision0, Mode, Decis
     Decision = decision(Dir, KB, detour, CF),
     Left1 is Left - 1,
     Mode = detour(Side, Left1).
+behaviour(_Agent, Percept, _, approach, decision(_, KB, _, CF), approach,
+          decision(D, KB, approach, CF)) :-
+    memberchk(target(direction, D), Percept),
+    !.
+behaviour(_Agent, Percept, _, subgoal, decision(A0, KB, R, CF), subgoal, Decision) :-
+    memberchk(target(direction, D), Percept),
+    !,
+    (   A0 \== stop, A0 \== success,
+        compass_gap(A0, D, Gap), Gap =< 2
+    ->  Decision = decision(A0, KB, R, CF)
+    ;   Decision = decision(D, KB, plan, CF)
+    ).
 behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) :-
     movement(A0, A).
 
@@ -285,12 +455,23 @@ movement(A, A).
 
 %!  meta_rule_doc(?Name, ?Text) is nondet.
 %
-%   A one-line description of each meta-rule, in priority order.
+%   A one-line description of each meta-rule, in priority order (then
+%   the shield, which checks the move chosen, and the world's report).
 
 meta_rule_doc(goal_reached,
               'the KB concludes success: the goal is reached, pursue the next one').
+meta_rule_doc(unreachable_goal,
+              'the goal''s victory zone is inside the obstacles'' contact band, or no route reaches it: unreachable').
+meta_rule_doc(give_up,
+              'no step closer to the goal for give_up_ticks ticks, whatever was tried: gave_up').
 meta_rule_doc(escape_done,
               'escaping and the escape KB concludes success (safe): back to the goal''s KB').
+meta_rule_doc(subgoal_reached,
+              'a subgoal is within waypoint_reach, or the next target is in clear sight: pop it').
+meta_rule_doc(subgoal_blocked,
+              'an obstacle now stands on the current subgoal: plan the route again').
+meta_rule_doc(final_approach,
+              'the goal lies in an obstacle''s collision band and is near: approach it straight, shielded').
 meta_rule_doc(surrounded,
               'obstacles in the not-safe zone in enough quadrants: switch to the escape KB').
 meta_rule_doc(evade,
@@ -302,31 +483,93 @@ meta_rule_doc(wait_for_mover,
 meta_rule_doc(cleared,
               'waiting and the KB no longer says stop: go on').
 meta_rule_doc(oscillation,
-              'no progress for oscillation_window ticks while changing zone (safe, not-safe, collision): detour').
+              'no progress for oscillation_window ticks while changing zone (safe, not-safe, collision): escalate (detour, then plan, then give up)').
 meta_rule_doc(stuck,
-              'no progress for three oscillation windows, whatever the zones: detour').
+              'no progress for three oscillation windows, whatever the zones and the mode: escalate (detour, then plan, then give up)').
 meta_rule_doc(detour_done,
               'in a detour and the obstacle is no longer between the robot and its goal, or the detour is used up: go on').
+meta_rule_doc(shield,
+              'the move chosen would bring a sensed obstacle within shield_margin in shield_horizon: veto it, take the best safe move').
+meta_rule_doc(world_goal_reached,
+              'the world reports the goal reached (not a meta-rule: keeps the agenda in step)').
 
 %   meta_rule(?Name, +Agent, +Percept, +Situation, +Mode, +Decision, -NewMode, -Effect)
 %
 %   The meta-rules, in priority order (the first that holds fires).
 %   Effect is advance(KB) (next goal), switch(From, To) (a change of KB
-%   or mode) or detour_end(Side, KB) (back to the goal's KB after a
-%   detour, which starts the watch for oscillation afresh).
+%   or mode), detour_end(Side, KB) (back to the goal's KB after a
+%   detour, which starts the watch for oscillation afresh), escalate(E)
+%   (a response to a stall: E is detour(Side), push(Waypoints), clear or
+%   outcome(O, Reason)), outcome(O, Reason) (the mission ends),
+%   pop_subgoal, replace(Waypoints) or approach.
 
 meta_rule(goal_reached, Agent, _, _, Mode, decision(success, KB, _, _), NewMode, advance(KB)) :-
     Mode \== escape,
-    (   agenda(Agent, [_, _|_])
+    (   agenda(Agent, Gs), strip_subgoals(Gs, [_, _|_])
     ->  NewMode = go
     ;   NewMode = done
     ).
-meta_rule(escape_done, Agent, _, _, escape, decision(success, KB, _, _), go,
+meta_rule(unreachable_goal, Agent, _, _, _, _, unreachable,
+          outcome(unreachable, Reason)) :-
+    counter(Agent, verdict, unreachable(Reason)).
+meta_rule(give_up, Agent, _, _, _, _, gave_up, outcome(gave_up, Reason)) :-
+    setting(Agent, give_up_ticks, G),
+    counter(Agent, stale, S), S >= G,
+    format(atom(Reason), 'no step closer to the goal in ~w ticks', [S]).
+meta_rule(escape_done, Agent, _, _, escape, decision(success, KB, _, _), Mode,
           switch(KB, GoalKB)) :-
-    current_goal(Agent, goal(_, GoalKB)).
+    current_goal(Agent, goal(_, GoalKB)),
+    pursue_mode(Agent, Mode).
+meta_rule(subgoal_reached, Agent, _, Situation, Mode, _, NewMode, pop_subgoal) :-
+    agenda(Agent, [subgoal(X, Y), Next|_]),
+    memberchk(robot(RX, RY), Situation),
+    setting(Agent, plan, plan(_, PM, Reach, _)),
+    distance(RX, RY, X, Y, DW),
+    (   DW =< Reach
+    ->  true
+    ;   target_point(Next, Situation, NX, NY),
+        setting(Agent, world, world(_, _, R, _, _, _, _, _, _)),
+        Clear is R + PM / 2,
+        plan_obstacles(Agent, Situation, Os),
+        line_clear(RX, RY, NX, NY, Os, Clear)
+    ),
+    (   memberchk(Mode, [go, subgoal])
+    ->  (   Next = subgoal(_, _) -> NewMode = subgoal ; NewMode = go )
+    ;   NewMode = Mode
+    ).
+meta_rule(subgoal_blocked, Agent, _, Situation, Mode, _, NewMode, replace(WPs)) :-
+    agenda(Agent, [subgoal(X, Y)|_]),
+    memberchk(obstacles(Sensed), Situation),
+    setting(Agent, world, world(_, _, R, _, _, _, _, _, _)),
+    setting(Agent, plan, plan(_, PM, _, _)),
+    member(o(OX, OY, OR, VX, VY), Sensed),
+    \+ (VX =:= 0, VY =:= 0),
+    distance(X, Y, OX, OY, DB),
+    DB < OR + R + PM,
+    !,
+    (   plan_route(Agent, Situation, [o(OX, OY, OR)], PM, route(WPs))
+    ->  true
+    ;   WPs = []
+    ),
+    (   WPs == [], memberchk(Mode, [go, subgoal])
+    ->  NewMode = go
+    ;   WPs \== [], memberchk(Mode, [go, subgoal])
+    ->  NewMode = subgoal
+    ;   NewMode = Mode
+    ).
+meta_rule(final_approach, Agent, _, Situation, Mode, decision(_, KB, _, _), approach,
+          switch(KB, approach)) :-
+    memberchk(Mode, [go, subgoal, detour(_, _)]),
+    counter(Agent, verdict, approach),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    setting(Agent, world, world(_, _, _, _, _, _, _, _, NZ)),
+    distance(RX, RY, GX, GY, DG),
+    DG =< NZ.
 meta_rule(surrounded, Agent, _, Situation, Mode, decision(_, KB, _, _), escape,
           switch(KB, EscapeKB)) :-
-    Mode \== escape,
+    Mode \== escape, Mode \== approach,
+    \+ ( Mode == subgoal, memberchk(closest(static), Situation) ),
     setting(Agent, escape_kb, EscapeKB), EscapeKB \== none,
     setting(Agent, surround_quadrants, K),
     memberchk(danger_quadrants(N), Situation),
@@ -336,7 +579,7 @@ meta_rule(evade, Agent, _, Situation, Mode, decision(stop, KB, _, _), escape,
     Mode \== escape,
     setting(Agent, escape_kb, EscapeKB), EscapeKB \== none,
     (   memberchk(closest(static), Situation)
-    ->  true
+    ->  Mode \== subgoal, Mode \== approach
     ;   memberchk(approaching(true), Situation)
     ).
 meta_rule(give_up_waiting, Agent, _, _, wait, decision(stop, KB, _, _), escape,
@@ -345,33 +588,97 @@ meta_rule(give_up_waiting, Agent, _, _, wait, decision(stop, KB, _, _), escape,
     setting(Agent, stop_patience, P),
     counter(Agent, stop_ticks, S),
     S >= P.
-meta_rule(wait_for_mover, _, _, _, Mode, decision(stop, KB, _, _), wait, switch(KB, wait)) :-
-    Mode \== wait, Mode \== escape.
-meta_rule(cleared, _, _, _, wait, decision(A, KB, _, _), go, switch(wait, KB)) :-
-    A \== stop.
-meta_rule(oscillation, Agent, Percept, Situation, go, decision(_, KB, _, _), detour(Side, Ticks),
-          switch(KB, detour(Side))) :-
+meta_rule(wait_for_mover, _, _, Situation, Mode, decision(stop, KB, _, _), wait, switch(KB, wait)) :-
+    Mode \== wait, Mode \== escape,
+    \+ ( memberchk(Mode, [subgoal, approach]), memberchk(closest(static), Situation) ).
+meta_rule(cleared, Agent, _, _, wait, decision(A, KB, _, _), Mode, switch(wait, KB)) :-
+    A \== stop,
+    pursue_mode(Agent, Mode).
+meta_rule(oscillation, Agent, Percept, Situation, Mode, decision(_, KB, _, _), NewMode,
+          escalate(Response)) :-
+    memberchk(Mode, [go, subgoal]),
     setting(Agent, oscillation_window, W),
     counter(Agent, flat_ticks, F), F >= W,
     counter(Agent, flips, Flips), Flips >= 2,
-    setting(Agent, detour_ticks, Ticks),
-    memberchk(obstacle(direction, OD), Situation),
-    memberchk(target(direction, GD), Percept),
-    detour_side(Agent, OD, GD, Side).
-meta_rule(stuck, Agent, Percept, Situation, go, decision(_, KB, _, _), detour(Side, Ticks),
-          switch(KB, detour(Side))) :-
+    stall_response(Agent, Percept, Situation, KB, NewMode, Response).
+meta_rule(stuck, Agent, Percept, Situation, Mode, decision(_, KB, _, _), NewMode,
+          escalate(Response)) :-
+    memberchk(Mode, [go, subgoal, escape, wait, approach, detour(_, _)]),
     setting(Agent, oscillation_window, W),
     counter(Agent, flat_ticks, F), F >= 3 * W,
-    setting(Agent, detour_ticks, Ticks),
-    memberchk(obstacle(direction, OD), Situation),
-    memberchk(target(direction, GD), Percept),
-    detour_side(Agent, OD, GD, Side).
-meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_, KB, _, _), go,
+    stall_response(Agent, Percept, Situation, KB, NewMode, Response).
+meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_, KB, _, _), Mode,
           detour_end(Side, KB)) :-
     (   path_clear(Percept, Situation)
     ->  true
     ;   Left =< 0,
         assertz(counter(Agent, failed_side, Side))
+    ),
+    pursue_mode(Agent, Mode).
+
+%   pursue_mode(+Agent, -Mode): subgoal while a subgoal heads the agenda, else go.
+
+pursue_mode(Agent, Mode) :-
+    (   agenda(Agent, [subgoal(_, _)|_])
+    ->  Mode = subgoal
+    ;   Mode = go
+    ).
+
+%   stall_response(+Agent, +Percept, +Situation, +KB, -Mode, -Response)
+%
+%   The escalating answer to a stall (oscillation or stuck), by the
+%   number of stalls already answered for this goal (level): the first
+%   is a detour round the closest obstacle; the next ones a plan round
+%   the sensed obstacles, whose waypoints become subgoals; when no route
+%   exists the goal is unreachable, and after plan_budget plans the
+%   agent gives up.  Without the geometry (no world option) every stall
+%   is answered by a detour, as before.
+
+stall_response(Agent, Percept, Situation, KB, Mode, Response) :-
+    counter(Agent, level, Level),
+    (   Level =:= 0
+    ;   setting(Agent, world, none)
+    ;   \+ memberchk(robot(_, _), Situation)
+    ),
+    !,
+    setting(Agent, detour_ticks, Ticks),
+    memberchk(obstacle(direction, OD), Situation),
+    memberchk(target(direction, GD), Percept),
+    detour_side(Agent, OD, GD, Side),
+    Mode = detour(Side, Ticks),
+    Response = detour(KB, Side).
+stall_response(Agent, _, _, _, gave_up, outcome(gave_up, Reason)) :-
+    setting(Agent, plan, plan(_, _, _, Budget)),
+    counter(Agent, plans, P), P >= Budget,
+    !,
+    format(atom(Reason), 'still stalled after ~w plans', [P]).
+stall_response(Agent, _, Situation, _, Mode, Response) :-
+    setting(Agent, plan, plan(_, PM, _, _)),
+    plan_with_fallback(Agent, Situation, PM, Result),
+    (   Result = route([_|_])
+    ->  Result = route(WPs), Mode = subgoal, Response = push(WPs)
+    ;   Result = route([])
+    ->  Mode = go, Response = clear
+    ;   Result = no_route(Reason),
+        Mode = unreachable, Response = outcome(unreachable, Reason)
+    ).
+
+%   plan_with_fallback(+Agent, +Situation, +Margin, -Result)
+%
+%   A route keeping Margin of surface gap, else half of it, else none
+%   (contact only): a narrow passage is taken rather than none.
+
+plan_with_fallback(Agent, Situation, PM, Result) :-
+    PM2 is PM / 2,
+    plan_margins([PM, PM2, 0.0], Agent, Situation, Result).
+
+plan_margins([M|Ms], Agent, Situation, Result) :-
+    plan_route(Agent, Situation, [], M, R0),
+    (   R0 = route(_)
+    ->  Result = R0
+    ;   Ms == []
+    ->  Result = R0
+    ;   plan_margins(Ms, Agent, Situation, Result)
     ).
 
 %   path_clear(+Percept, +Situation)
@@ -418,9 +725,14 @@ compass_gap(A, B, Gap) :-
     D is abs(I - J) mod 8,
     Gap is min(D, 8 - D).
 
-compass_index(Dir, I) :-
-    nth0(I, [north, northeast, east, southeast, south, southwest, west, northwest], Dir),
-    !.
+compass_index(north, 0).
+compass_index(northeast, 1).
+compass_index(east, 2).
+compass_index(southeast, 3).
+compass_index(south, 4).
+compass_index(southwest, 5).
+compass_index(west, 6).
+compass_index(northwest, 7).
 
 other_side(left, right).
 other_side(right, left).
@@ -428,8 +740,12 @@ other_side(right, left).
 %   apply_effect(+Effect, +Agent, -What, -Advance)
 
 apply_effect(advance(KB), Agent, What, true) :-
-    retract(agenda(Agent, [goal(Name, _)|Rest])),
+    retract(agenda(Agent, Goals)),
+    strip_subgoals(Goals, [goal(Name, _)|Rest]),
     assertz(agenda(Agent, Rest)),
+    counter(Agent, goal_index, I0),
+    I1 is I0 + 1,
+    set_counter(Agent, goal_index, I1),
     reset_counters(Agent),
     (   Rest = [goal(Next, NextKB)|_]
     ->  format(atom(What), 'reached ~w with ~w; next goal ~w with ~w', [Name, KB, Next, NextKB])
@@ -438,18 +754,66 @@ apply_effect(advance(KB), Agent, What, true) :-
 apply_effect(switch(From, To), _Agent, What, false) :-
     format(atom(What), '~w -> ~w', [From, To]).
 apply_effect(detour_end(Side, KB), Agent, What, false) :-
-    set_counter(Agent, flat_ticks, 0),
-    set_counter(Agent, flips, 0),
+    restart_watch(Agent),
     format(atom(What), '~w -> ~w', [detour(Side), KB]).
+apply_effect(outcome(_, Reason), _Agent, Reason, false).
+apply_effect(escalate(Response), Agent, What, false) :-
+    bump(Agent, level),
+    restart_watch(Agent),
+    respond(Response, Agent, What).
+apply_effect(pop_subgoal, Agent, What, false) :-
+    retract(agenda(Agent, [subgoal(X, Y)|Rest])),
+    assertz(agenda(Agent, Rest)),
+    restart_watch(Agent),
+    retractall(counter(Agent, best_wp, _)),
+    format(atom(What), 'subgoal (~2f, ~2f) reached', [X, Y]).
+apply_effect(replace(WPs), Agent, What, false) :-
+    retract(agenda(Agent, Goals)),
+    strip_subgoals(Goals, Rest),
+    subgoals(WPs, Rest, Agenda),
+    assertz(agenda(Agent, Agenda)),
+    retractall(counter(Agent, best_wp, _)),
+    length(WPs, N),
+    format(atom(What), 'subgoal blocked: re-planned, ~w waypoints ~w', [N, WPs]).
+
+respond(detour(KB, Side), _Agent, What) :-
+    format(atom(What), '~w -> ~w', [KB, detour(Side)]).
+respond(push(WPs), Agent, What) :-
+    bump(Agent, plans),
+    retract(agenda(Agent, Goals)),
+    strip_subgoals(Goals, Rest),
+    subgoals(WPs, Rest, Agenda),
+    assertz(agenda(Agent, Agenda)),
+    retractall(counter(Agent, best_wp, _)),
+    length(WPs, N),
+    format(atom(What), 'planned a route: ~w waypoints ~w', [N, WPs]).
+respond(clear, Agent, 'planned: the straight way is clear of static obstacles, go on') :-
+    bump(Agent, plans).
+respond(outcome(_, Reason), _Agent, Reason).
+
+subgoals(WPs, Rest, Agenda) :-
+    reverse(WPs, Rev),
+    foldl(push_subgoal, Rev, Rest, Agenda).
+
+push_subgoal(p(X, Y), A0, [subgoal(X, Y)|A0]).
+
+restart_watch(Agent) :-
+    set_counter(Agent, flat_ticks, 0),
+    set_counter(Agent, flips, 0).
 
 %   update_counters(+Agent, +Percept, +Situation)
 %
 %   stop_ticks: consecutive ticks in the collision zone; flat_ticks:
-%   ticks since the robot last got closer to its goal; flips: changes
-%   between the safe, not-safe and collision zones in that time.  Only
-%   progress and a new goal reset the last two: a switch of KB or mode
-%   does not, so that a loop through several meta-rules (go, stop,
-%   evade, escape, safe, go ...) is seen as the oscillation it is.
+%   ticks since the robot last got closer to its target (the goal, or
+%   the subgoal heading the agenda); flips: changes between the safe,
+%   not-safe and collision zones in that time; stale: ticks since the
+%   robot last got closer to its goal than ever before, whatever it
+%   did.  Only progress, a new goal, the end of a detour and a response
+%   to a stall reset flat_ticks and flips: a switch of KB or mode does
+%   not, so that a loop through several meta-rules (go, stop, evade,
+%   escape, safe, go ...) is seen as the oscillation it is.  On the
+%   first tick of a goal, its verdict (clear, approach or unreachable)
+%   is made (goal_verdict/3).
 
 update_counters(Agent, Percept, Situation) :-
     memberchk(robot(zone, Z), Percept),
@@ -458,6 +822,12 @@ update_counters(Agent, Percept, Situation) :-
     ;   set_counter(Agent, stop_ticks, 0)
     ),
     (   memberchk(progress(true), Situation)
+    ->  GoalProgress = true,
+        set_counter(Agent, stale, 0)
+    ;   GoalProgress = false,
+        bump(Agent, stale)
+    ),
+    (   target_progress(Agent, Situation, GoalProgress)
     ->  set_counter(Agent, flat_ticks, 0),
         set_counter(Agent, flips, 0)
     ;   bump(Agent, flat_ticks)
@@ -469,7 +839,35 @@ update_counters(Agent, Percept, Situation) :-
     ;   true
     ),
     retractall(last_zone(Agent, _)),
-    assertz(last_zone(Agent, Z)).
+    assertz(last_zone(Agent, Z)),
+    (   counter(Agent, verdict, _)
+    ->  true
+    ;   goal_verdict(Agent, Situation, V)
+    ->  assertz(counter(Agent, verdict, V))
+    ;   true
+    ).
+
+%   target_progress(+Agent, +Situation, +GoalProgress)
+%
+%   The robot got closer to its target: to the subgoal heading the
+%   agenda than ever since it became the target, else to the goal.
+
+target_progress(Agent, Situation, GoalProgress) :-
+    (   agenda(Agent, [subgoal(X, Y)|_]),
+        memberchk(robot(RX, RY), Situation)
+    ->  D is sqrt((X - RX)**2 + (Y - RY)**2),
+        (   counter(Agent, best_wp, B)
+        ->  true
+        ;   B = 1.0e10
+        ),
+        retractall(counter(Agent, best_wp, _)),
+        (   D < B - 1.0e-9
+        ->  assertz(counter(Agent, best_wp, D))
+        ;   assertz(counter(Agent, best_wp, B)),
+            fail
+        )
+    ;   GoalProgress == true
+    ).
 
 bump(Agent, Name) :-
     (   retract(counter(Agent, Name, V0))
@@ -495,3 +893,471 @@ tangent(OD, Side, Dir) :-
     ;   J is (I + 6) mod 8
     ),
     compass_index(Dir, J).
+
+
+                 /*******************************
+                 *           GEOMETRY           *
+                 *******************************/
+
+%   The geometry below works on the situation's robot(X, Y), goal(X, Y)
+%   and obstacles(Os) (sensed: o(X, Y, R, VX, VY)) and the mission's
+%   static obstacles (o(X, Y, R)), in metres, with the field's origin at
+%   its south-west corner.
+
+distance(X1, Y1, X2, Y2, D) :-
+    DX is X2 - X1, DY is Y2 - Y1,
+    D is sqrt(DX * DX + DY * DY).
+
+%   region(+DX, +DY, -Quadrant): the quadrant r1..r4 of a vector, as
+%   qlkb.learning.abstraction.region (half-open by angle).
+
+region(DX, DY, r1) :- DX > 0, DY >= 0, !.
+region(DX, DY, r2) :- DX =< 0, DY > 0, !.
+region(DX, DY, r3) :- DX < 0, DY =< 0, !.
+region(DX, DY, r4) :- DX >= 0, DY < 0, !.
+region(_, _, r1).
+
+%   compass(+DX, +DY, -Direction): the compass move closest in angle to
+%   a vector, as qlkb.learning.abstraction.compass.
+
+compass(DX, DY, D) :-
+    AX is abs(DX), AY is abs(DY),
+    T = 0.41421356237309503,                    % tan(22.5 degrees)
+    (   AX =:= 0, AY =:= 0
+    ->  D = east
+    ;   AY < T * AX
+    ->  ( DX > 0 -> D = east ; D = west )
+    ;   AX < T * AY
+    ->  ( DY > 0 -> D = north ; D = south )
+    ;   DX > 0
+    ->  ( DY > 0 -> D = northeast ; D = southeast )
+    ;   DY > 0
+    ->  D = northwest
+    ;   D = southwest
+    ).
+
+%   move_vector(?Move, -UX, -UY): the unit vector of a compass move (0 for stop).
+
+move_vector(north, 0.0, 1.0).
+move_vector(northeast, 0.7071067811865476, 0.7071067811865476).
+move_vector(east, 1.0, 0.0).
+move_vector(southeast, 0.7071067811865476, -0.7071067811865476).
+move_vector(south, 0.0, -1.0).
+move_vector(southwest, -0.7071067811865476, -0.7071067811865476).
+move_vector(west, -1.0, 0.0).
+move_vector(northwest, -0.7071067811865476, 0.7071067811865476).
+move_vector(stop, 0.0, 0.0).
+
+target_point(subgoal(X, Y), _, X, Y).
+target_point(goal(_, _), Situation, X, Y) :-
+    memberchk(goal(X, Y), Situation).
+
+plan_obstacles(Agent, _Situation, Os) :-
+    setting(Agent, statics, Os).
+
+%   line_clear(+AX, +AY, +BX, +BY, +Obstacles, +Clear)
+%
+%   The segment from A to B keeps at least Clear (m) from the surface of
+%   every o(X, Y, R) of Obstacles (Clear is the robot's radius plus a margin).
+
+line_clear(AX, AY, BX, BY, Os, Clear) :-
+    DX is BX - AX, DY is BY - AY,
+    L2 is DX * DX + DY * DY,
+    \+ ( member(o(X, Y, R), Os),
+         segment_gap2(AX, AY, DX, DY, L2, X, Y, D2),
+         D2 < (R + Clear) * (R + Clear)
+       ).
+
+segment_gap2(AX, AY, DX, DY, L2, X, Y, D2) :-
+    (   L2 =:= 0
+    ->  T = 0.0
+    ;   T0 is ((X - AX) * DX + (Y - AY) * DY) / L2,
+        T is max(0.0, min(1.0, T0))
+    ),
+    PX is AX + T * DX - X,
+    PY is AY + T * DY - Y,
+    D2 is PX * PX + PY * PY.
+
+
+                 /*******************************
+                 *        GOAL VERDICT          *
+                 *******************************/
+
+%   goal_verdict(+Agent, +Situation, -Verdict)
+%
+%   Made once, on the first tick of a goal (with the world option):
+%
+%     - unreachable(Reason) if no point of the goal's victory zone lets
+%       the robot stand shield_margin clear of the static obstacles and
+%       inside the field, or if the straight way is blocked and no route
+%       exists even with contact as the only limit (plan_route/5 with
+%       margin 0);
+%     - approach if the goal lies in the collision band (rad_col, for an
+%       obstacle of the trained radius) of a static obstacle: near it the
+%       final approach takes over from the KB, whose collision rule would
+%       only say stop;
+%     - clear otherwise.
+
+goal_verdict(Agent, Situation, V) :-
+    setting(Agent, world, world(L, W, R, OR, _, _, VZ, Col, _)),
+    memberchk(goal(GX, GY), Situation),
+    memberchk(robot(RX, RY), Situation),
+    setting(Agent, statics, Os),
+    setting(Agent, shield, shield(_, M)),
+    (   \+ victory_point(GX, GY, VZ, L, W, R, M, Os)
+    ->  format(atom(Reason),
+               'unreachable: no point of the goal''s victory zone (~2f m round (~2f, ~2f)) is ~2f m clear of the obstacles',
+               [VZ, GX, GY, M]),
+        V = unreachable(Reason)
+    ;   \+ line_clear(RX, RY, GX, GY, Os, R),
+        plan_route(Agent, Situation, [], 0.0, no_route(Why))
+    ->  atom_concat('unreachable: ', Why, Reason),
+        V = unreachable(Reason)
+    ;   member(o(X, Y, Ro), Os),
+        distance(GX, GY, X, Y, D),
+        D - Ro + OR =< Col
+    ->  V = approach
+    ;   V = clear
+    ).
+
+%   victory_point(+GX, +GY, +VZ, +L, +W, +R, +M, +Obstacles): the goal, or
+%   one of 16 points at 0.9 VZ round it, is a place for the robot.
+
+victory_point(GX, GY, VZ, L, W, R, M, Os) :-
+    between(0, 16, K),
+    (   K =:= 0
+    ->  PX = GX, PY = GY
+    ;   A is (K - 1) * pi / 8,
+        PX is GX + 0.9 * VZ * cos(A),
+        PY is GY + 0.9 * VZ * sin(A)
+    ),
+    PX >= R, PX =< L - R, PY >= R, PY =< W - R,
+    \+ ( member(o(X, Y, Ro), Os),
+         distance(PX, PY, X, Y, D),
+         D < Ro + R + M
+       ),
+    !.
+
+
+                 /*******************************
+                 *           SHIELD             *
+                 *******************************/
+
+%   shield(+Agent, +Situation, +Decision0, -Decision, +Fired0, -Fired)
+%
+%   The safety shield (shielded RL, Alshiekh et al. 2018): before the
+%   move of Decision0 is executed, predict the sensed obstacles at their
+%   current velocity (no bounces) and the robot on that move, and veto
+%   the move if some obstacle's surface comes within shield_margin of
+%   the robot's: for a moving obstacle at any time from one tick to
+%   shield_horizon seconds ahead, for a static one after this tick.  A
+%   vetoed move is replaced by the safe move (stop included) closest in
+%   direction to it, the one with the larger predicted gap on a tie (or,
+%   when the KB said stop, the safe move with the largest gap); when no
+%   move is safe, by the move with the largest predicted gap.  The KB
+%   and CF of the decision are kept, the rule becomes `shield`, and each
+%   veto is logged.
+
+shield(Agent, Situation, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
+    memberchk(obstacles(Os), Situation),
+    Os \== [],
+    memberchk(A, [north, northeast, east, southeast, south, southwest, west, northwest, stop]),
+    shield_move(Agent, Situation, A, Safe, _),
+    !,
+    (   Safe == true
+    ->  Decision = decision(A, KB, Rule, CF), Fired = Fired0
+    ;   findall(K-(Mv-G),
+                ( move_vector(Mv, _, _), Mv \== A,
+                  shield_move(Agent, Situation, Mv, S, G),
+                  rank(A, Mv, S, G, K)
+                ),
+                Pairs),
+        keysort(Pairs, [_-(Best-BestGap)|_]),
+        setting(Agent, shield, shield(H, M)),
+        (   BestGap >= M
+        ->  Note = ''
+        ;   Note = ' (no safe move: the largest gap)'
+        ),
+        format(atom(What), 'vetoed ~w: an obstacle within ~2f m in ~2f s; ~w instead, gap ~3f m~w',
+               [A, M, H, Best, BestGap, Note]),
+        Decision = decision(Best, KB, shield, CF),
+        Fired = [event(shield, What)|Fired0]
+    ).
+shield(_, _, Decision, Decision, Fired, Fired).
+
+%   rank(+Vetoed, +Move, +Safe, +Gap, -Key): the smaller Key, the better.
+
+rank(A, Mv, Safe, G, k(S, D, NG)) :-
+    ( Safe == true -> S = 0 ; S = 1 ),
+    (   S =:= 1 ; A == stop
+    ->  D = 0
+    ;   Mv == stop
+    ->  D = 2
+    ;   compass_gap(A, Mv, D)
+    ),
+    NG is -G.
+
+%!  shield_move(+Agent, +Situation, +Move, -Safe, -Gap) is semidet.
+%
+%   Gap is the least predicted surface gap between the robot making Move
+%   (a compass move or stop) and the sensed obstacles of Situation (see
+%   shield/6); Safe is `true` if Gap >= shield_margin, else `false`.
+%   Fails without the world option or robot(X, Y) and obstacles(Os).
+%   A move into a wall the robot touches keeps only its component along
+%   the wall, as the reactive level clips it.
+
+shield_move(Agent, Situation, Move, Safe, Gap) :-
+    setting(Agent, world, world(L, W, R, _, Step, DT, _, _, _)),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(obstacles(Os), Situation),
+    setting(Agent, shield, shield(H, M)),
+    move_vector(Move, UX0, UY0),
+    V is Step / DT,
+    wall_clip(UX0, RX, R, L, UX),
+    wall_clip(UY0, RY, R, W, UY),
+    VRX is UX * V, VRY is UY * V,
+    foldl(obstacle_gap(RX, RY, VRX, VRY, R, DT, H), Os, 1.0e9, Gap),
+    ( Gap >= M -> Safe = true ; Safe = false ).
+
+wall_clip(U0, P, R, Size, U) :-
+    (   U0 < 0, P =< R + 1.0e-6
+    ->  U = 0.0
+    ;   U0 > 0, P >= Size - R - 1.0e-6
+    ->  U = 0.0
+    ;   U = U0
+    ).
+
+obstacle_gap(RX, RY, VRX, VRY, R, DT, H, o(X, Y, Ro, VX, VY), G0, G) :-
+    PX is X - RX, PY is Y - RY,
+    WX is VX - VRX, WY is VY - VRY,
+    (   VX =:= 0, VY =:= 0
+    ->  T = DT
+    ;   W2 is WX * WX + WY * WY,
+        (   W2 =:= 0
+        ->  T = DT
+        ;   T0 is -(PX * WX + PY * WY) / W2,
+            T is max(DT, min(H, T0))
+        )
+    ),
+    DX is PX + WX * T, DY is PY + WY * T,
+    G1 is sqrt(DX * DX + DY * DY) - Ro - R,
+    G is min(G0, G1).
+
+
+                 /*******************************
+                 *           PLANNER            *
+                 *******************************/
+
+%!  plan_route(+Agent, +Situation, +Extra, +Margin, -Result) is semidet.
+%
+%   A* on a grid of plan_resolution cells over the field, 8-connected
+%   (no corner cutting), round the mission's static obstacles and the
+%   Extra ones (o(X, Y, R)): a cell is free when its centre keeps Margin
+%   of surface gap from every obstacle and the robot fits inside the
+%   field there.  The route goes from the robot (from the nearest free
+%   cell if the robot's own is not free) to the goal's cell (or the
+%   nearest free cell within rad_nz of the goal), and is shortened by
+%   pulling the string: a corner is kept only where the straight segment
+%   past it would come closer than Margin / 2 to an obstacle.  Result is
+%   route(Waypoints), the corners before the goal as p(X, Y) (empty when
+%   the way is straight), or no_route(Reason).  Fails without the world
+%   option or robot(X, Y) and goal(X, Y) in Situation.
+
+plan_route(Agent, Situation, Extra, Margin, Result) :-
+    setting(Agent, world, world(L, W, R, _, _, _, _, _, NZ)),
+    setting(Agent, plan, plan(Res, _, _, _)),
+    setting(Agent, statics, Statics),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    !,
+    append(Extra, Statics, Os),
+    NX is max(1, floor(L / Res)), NY is max(1, floor(W / Res)),
+    N is NX * NY,
+    functor(Blocked, cells, N),
+    I0 is max(0, ceiling(R / Res - 0.5)), I1 is min(NX - 1, floor((L - R) / Res - 0.5)),
+    J0 is max(0, ceiling(R / Res - 0.5)), J1 is min(NY - 1, floor((W - R) / Res - 0.5)),
+    Grid = grid(NX, Res, I0, I1, J0, J1, Blocked),
+    forall(member(o(X, Y, Ro), Os),
+           ( C is Ro + R + Margin, mark_disc(Grid, X, Y, C) )),
+    (   free_cell_near(Grid, RX, RY, 0.6, Start)
+    ->  (   free_cell_near(Grid, GX, GY, NZ, Goal)
+        ->  (   astar(Grid, Start, Goal, Cells)
+            ->  Clear is R + Margin / 2,
+                route_points(Grid, Cells, RX, RY, GX, GY, Points),
+                pull_string(Points, Os, Clear, [_|Pulled]),
+                (   last(Pulled, p(GX, GY))
+                ->  append(WPs0, [_], Pulled)
+                ;   WPs0 = Pulled
+                ),
+                maplist_round(WPs0, WPs),
+                Result = route(WPs)
+            ;   format(atom(Why), 'no route round the obstacles (grid ~2f m, margin ~2f m)', [Res, Margin]),
+                Result = no_route(Why)
+            )
+        ;   format(atom(Why), 'the goal is enclosed: no free cell within ~2f m of it (margin ~2f m)', [NZ, Margin]),
+            Result = no_route(Why)
+        )
+    ;   format(atom(Why), 'the robot is hemmed in: no free cell within 0.60 m (margin ~2f m)', [Margin]),
+        Result = no_route(Why)
+    ).
+
+maplist_round([], []).
+maplist_round([p(X0, Y0)|Ps0], [p(X, Y)|Ps]) :-
+    X is round(X0 * 1000) / 1000,
+    Y is round(Y0 * 1000) / 1000,
+    maplist_round(Ps0, Ps).
+
+mark_disc(grid(NX, Res, I0, I1, J0, J1, B), X, Y, C) :-
+    IA is max(I0, floor((X - C) / Res)), IB is min(I1, floor((X + C) / Res)),
+    JA is max(J0, floor((Y - C) / Res)), JB is min(J1, floor((Y + C) / Res)),
+    C2 is C * C,
+    forall(( between(IA, IB, I), between(JA, JB, J),
+             CX is (I + 0.5) * Res - X, CY is (J + 0.5) * Res - Y,
+             CX * CX + CY * CY < C2
+           ),
+           ( K is J * NX + I + 1, nb_setarg(K, B, 1) )).
+
+cell_free(grid(NX, _, I0, I1, J0, J1, B), I, J) :-
+    I >= I0, I =< I1, J >= J0, J =< J1,
+    K is J * NX + I + 1,
+    arg(K, B, V),
+    var(V).
+
+cell_centre(grid(_, Res, _, _, _, _, _), I, J, X, Y) :-
+    X is (I + 0.5) * Res, Y is (J + 0.5) * Res.
+
+%   free_cell_near(+Grid, +X, +Y, +Radius, -Cell): the point's own cell
+%   if it is free, else the free cell nearest to it within Radius.
+
+free_cell_near(Grid, X, Y, Radius, c(I, J)) :-
+    Grid = grid(_, Res, _, _, _, _, _),
+    I00 is floor(X / Res), J00 is floor(Y / Res),
+    (   cell_free(Grid, I00, J00)
+    ->  I = I00, J = J00
+    ;   Rc is ceiling(Radius / Res),
+        findall(D-c(CI, CJ),
+                ( between(-Rc, Rc, DI), between(-Rc, Rc, DJ),
+                  CI is I00 + DI, CJ is J00 + DJ,
+                  cell_free(Grid, CI, CJ),
+                  cell_centre(Grid, CI, CJ, CX, CY),
+                  distance(X, Y, CX, CY, D), D =< Radius
+                ),
+                Near),
+        keysort(Near, [_-c(I, J)|_])
+    ).
+
+%   astar(+Grid, +Start, +Goal, -Cells): the cells c(I, J) of a shortest
+%   8-connected path from Start to Goal, both included.
+
+astar(Grid, c(SI, SJ), c(GI, GJ), Cells) :-
+    Grid = grid(NX, Res, _, _, _, _, Blocked),
+    functor(Blocked, _, N),
+    functor(Gs, g, N), functor(Parents, p, N), functor(Closed, c, N),
+    SK is SJ * NX + SI + 1,
+    GK is GJ * NX + GI + 1,
+    nb_setarg(SK, Gs, 0.0),
+    Ctx = ctx(Grid, Gs, Parents, Closed, GI, GJ, Res),
+    heuristic(Ctx, SI, SJ, H0),
+    singleton_heap(Heap, H0, SK),
+    astar_loop(Heap, Ctx, GK),
+    path_cells(GK, SK, Parents, NX, [], Cells).
+
+astar_loop(Heap0, Ctx, GK) :-
+    get_from_heap(Heap0, _, K, Heap1),
+    (   K =:= GK
+    ->  true
+    ;   Ctx = ctx(_, _, _, Closed, _, _, _),
+        arg(K, Closed, C), nonvar(C)
+    ->  astar_loop(Heap1, Ctx, GK)
+    ;   Ctx = ctx(grid(NX, _, _, _, _, _, _), Gs, _, Closed, _, _, _),
+        nb_setarg(K, Closed, 1),
+        arg(K, Gs, G),
+        I is (K - 1) mod NX, J is (K - 1) // NX,
+        foldl(relax(Ctx, K, I, J, G),
+              [1-0, -1-0, 0-1, 0-(-1), 1-1, 1-(-1), -1-1, -1-(-1)], Heap1, Heap2),
+        astar_loop(Heap2, Ctx, GK)
+    ).
+
+relax(Ctx, K, I, J, G, DI-DJ, H0, H) :-
+    Ctx = ctx(Grid, Gs, Parents, Closed, _, _, Res),
+    Grid = grid(NX, _, _, _, _, _, _),
+    NI is I + DI, NJ is J + DJ,
+    (   cell_free(Grid, NI, NJ),
+        NK is NJ * NX + NI + 1,
+        arg(NK, Closed, C), var(C),
+        (   DI =:= 0
+        ->  Step = 1.0
+        ;   DJ =:= 0
+        ->  Step = 1.0
+        ;   cell_free(Grid, NI, J), cell_free(Grid, I, NJ),
+            Step = 1.4142135623730951
+        )
+    ->  relax_cell(Ctx, K, NK, NI, NJ, G, Step, Res, Gs, Parents, H0, H)
+    ;   H = H0
+    ).
+
+relax_cell(Ctx, K, NK, NI, NJ, G, Step, Res, Gs, Parents, H0, H) :-
+    NG is G + Step * Res,
+    arg(NK, Gs, Old),
+    (   ( var(Old) ; NG < Old )
+    ->  nb_setarg(NK, Gs, NG),
+        nb_setarg(NK, Parents, K),
+        heuristic(Ctx, NI, NJ, HN),
+        F is NG + HN,
+        add_to_heap(H0, F, NK, H)
+    ;   H = H0
+    ).
+
+heuristic(ctx(_, _, _, _, GI, GJ, Res), I, J, H) :-
+    DX is abs(I - GI), DY is abs(J - GJ),
+    H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)).
+
+path_cells(K, SK, _, NX, Acc, [c(I, J)|Acc]) :-
+    K =:= SK,
+    !,
+    I is (K - 1) mod NX, J is (K - 1) // NX.
+path_cells(K, SK, Parents, NX, Acc, Cells) :-
+    I is (K - 1) mod NX, J is (K - 1) // NX,
+    arg(K, Parents, P),
+    path_cells(P, SK, Parents, NX, [c(I, J)|Acc], Cells).
+
+%   route_points(+Grid, +Cells, +RX, +RY, +GX, +GY, -Points): the robot,
+%   the centres of the path's cells after its own, and the goal in place
+%   of its own cell's centre.
+
+route_points(Grid, [c(SI, SJ)|Cells], RX, RY, GX, GY, [p(RX, RY)|Points]) :-
+    Grid = grid(_, Res, _, _, _, _, _),
+    (   SI =:= floor(RX / Res), SJ =:= floor(RY / Res)
+    ->  Rest = Cells
+    ;   Rest = [c(SI, SJ)|Cells]
+    ),
+    cells_points(Grid, Rest, GX, GY, Points).
+
+cells_points(_, [], GX, GY, [p(GX, GY)]).
+cells_points(Grid, [c(I, J)], GX, GY, Points) :-
+    !,
+    Grid = grid(_, Res, _, _, _, _, _),
+    (   I =:= floor(GX / Res), J =:= floor(GY / Res)
+    ->  Points = [p(GX, GY)]
+    ;   cell_centre(Grid, I, J, X, Y),
+        Points = [p(X, Y), p(GX, GY)]
+    ).
+cells_points(Grid, [c(I, J)|Cells], GX, GY, [p(X, Y)|Points]) :-
+    cell_centre(Grid, I, J, X, Y),
+    cells_points(Grid, Cells, GX, GY, Points).
+
+%   pull_string(+Points, +Obstacles, +Clear, -Pulled): the first point,
+%   then only the corners the straight way cannot cut, then the last.
+
+pull_string([P], _, _, [P]) :- !.
+pull_string([P0|Ps], Os, Clear, [P0|Pulled]) :-
+    pull(P0, Ps, Os, Clear, Pulled).
+
+pull(_, [P], _, _, [P]) :- !.
+pull(p(AX, AY), [P1, P2|Ps], Os, Clear, Out) :-
+    P2 = p(BX, BY),
+    (   line_clear(AX, AY, BX, BY, Os, Clear)
+    ->  pull(p(AX, AY), [P2|Ps], Os, Clear, Out)
+    ;   Out = [P1|Out1],
+        pull(P1, [P2|Ps], Os, Clear, Out1)
+    ).

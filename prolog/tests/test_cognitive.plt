@@ -340,9 +340,11 @@ test(end_mission_forgets) :-
 test(end_mission_unknown_agent) :-
     end_mission(nobody).
 
-test(meta_rule_docs, true(Names == [goal_reached, escape_done, surrounded, evade,
-                                    give_up_waiting, wait_for_mover, cleared,
-                                    oscillation, stuck, detour_done])) :-
+test(meta_rule_docs, true(Names == [goal_reached, unreachable_goal, give_up, escape_done,
+                                    subgoal_reached, subgoal_blocked, final_approach,
+                                    surrounded, evade, give_up_waiting, wait_for_mover,
+                                    cleared, oscillation, stuck, detour_done, shield,
+                                    world_goal_reached])) :-
     findall(N, meta_rule_doc(N, _), Names),
     forall(meta_rule_doc(_, Text), assertion(atom(Text))).
 
@@ -943,7 +945,7 @@ test(one_flip_through_collision, [setup(start_detour(t1)), cleanup(end_mission(t
     quiet(t1, 4, 11, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
     step(t1, not_safe(r1, r3, northeast), 12, [progress(false)], C12),
     assertion(C12 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
-                            [event(stuck, 'goto_ball_500000 -> detour(left)')])).
+                            [event(stuck, 'escape_500000 -> detour(left)')])).
 
 test(switch_keeps_flat_ticks, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
     % go -> wait_for_mover -> cleared, all in the not_safe zone: neither
@@ -967,36 +969,32 @@ test(switch_keeps_flat_ticks, [setup(start_detour(t1)), cleanup(end_mission(t1))
                      event(12, stuck, _)]).
 
 test(escape_keeps_the_watch, [setup(start_detour_escape(t1)), cleanup(end_mission(t1))]) :-
-    % surrounded -> escape -> escape_done: the zone flips and the ticks
-    % without progress of the escape count; back in go, the oscillation
-    % fires at once (it comes before stuck, which holds too: 13 >= 12)
+    % surrounded -> escape: the zone flips and the ticks without progress
+    % of the escape count; the watch covers escape too, so after 3 x W
+    % ticks without progress stuck fires in escape mode (a detour: the
+    % first answer to a stall)
     step(t1, not_safe(r1, r3, northeast), 1, [progress(false), danger_quadrants(3)], C1),
     assertion(C1 = command(north, false, escape_500000, rule_7, _, escape,
                            [event(surrounded, 'goto_ball_500000 -> escape_500000')])),
-    forall(between(2, 12, T),
+    forall(between(2, 11, T),
            ( oscillating(northeast, T, Spec, Over),
              step(t1, Spec, T, Over, C),
              assertion(C = command(north, false, escape_500000, rule_7, _, escape, []))
            )),
-    escape_percept(safe(south), Safe),
-    step(t1, safe(northeast), 13, [progress(false), Safe], C13),
-    assertion(C13 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
-                            [ event(escape_done, 'escape_500000 -> goto_ball_500000'),
-                              event(oscillation, 'goto_ball_500000 -> detour(left)')
-                            ])).
+    oscillating(northeast, 12, Spec12, Over12),
+    step(t1, Spec12, 12, Over12, C12),
+    assertion(C12 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                            [event(stuck, 'escape_500000 -> detour(left)')])).
 
 test(escape_keeps_flat_ticks, [setup(start_detour_escape(t1)), cleanup(end_mission(t1))]) :-
-    % as above, but the zone never changes: stuck
+    % as above, but the zone never changes: stuck in escape mode all the same
     step(t1, not_safe(r1, r3, northeast), 1, [progress(false), danger_quadrants(3)], C1),
     assertion(C1 = command(north, false, escape_500000, rule_7, _, escape, [event(surrounded, _)])),
-    quiet(t1, 2, 12, flat_escaping,
+    quiet(t1, 2, 11, flat_escaping,
           command(north, false, escape_500000, rule_7, _, escape, [])),
-    escape_percept(safe(south), Safe),
-    step(t1, not_safe(r1, r3, northeast), 13, [progress(false), Safe], C13),
-    assertion(C13 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
-                            [ event(escape_done, 'escape_500000 -> goto_ball_500000'),
-                              event(stuck, 'goto_ball_500000 -> detour(left)')
-                            ])).
+    step(t1, not_safe(r1, r3, northeast), 12, [progress(false)], C12),
+    assertion(C12 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
+                            [event(stuck, 'escape_500000 -> detour(left)')])).
 
 test(stuck, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
     % 3 x W ticks without progress and without flips: a detour, the side
@@ -1088,18 +1086,21 @@ test(stuck_used_up_other_side, [setup(start_detour(t1)), cleanup(end_mission(t1)
     assertion(C27 = command(west, false, goto_ball_500000, detour, _, detour(right, 2),
                             [event(stuck, 'goto_ball_500000 -> detour(right)')])).
 
-test(no_stuck_while_waiting, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
-    % stuck holds in go only; waiting longer than 3 x W, the robot waits,
-    % and when the wait is cleared, stuck fires in the same tick
+test(stuck_while_waiting, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
+    % the watch covers waiting too: waiting 3 x W ticks without progress
+    % is stuck, and the answer is a detour; as the KB still says stop
+    % for the (moving) obstacle, the detour waits in the same tick
     step(t1, blind(not_safe, northeast), 1, [progress(false)], C1),
     assertion(C1 = command(stop, false, goto_ball_500000, no_rule, _, wait,
                            [event(wait_for_mover, _)])),
-    quiet(t1, 2, 13, flat_blind, command(stop, false, goto_ball_500000, no_rule, _, wait, [])),
-    step(t1, not_safe(r1, r3, northeast), 14, [progress(false)], C14),
-    assertion(C14 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
-                            [ event(cleared, 'wait -> goto_ball_500000'),
-                              event(stuck, 'goto_ball_500000 -> detour(left)')
-                            ])).
+    quiet(t1, 2, 11, flat_blind, command(stop, false, goto_ball_500000, no_rule, _, wait, [])),
+    step(t1, blind(not_safe, northeast), 12, [progress(false)], C12),
+    assertion(C12 = command(stop, false, goto_ball_500000, no_rule, _, wait,
+                            [ event(stuck, 'goto_ball_500000 -> detour(left)'),
+                              event(wait_for_mover, 'goto_ball_500000 -> wait')
+                            ])),
+    mission_log(t1, Log),
+    assertion(Log = [event(1, wait_for_mover, _), event(12, stuck, _), event(12, wait_for_mover, _)]).
 
 test(detour_follows_obstacle, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
     oscillate(t1, northeast, _),
