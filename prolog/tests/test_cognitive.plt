@@ -984,7 +984,9 @@ test(escape_keeps_the_watch, [setup(start_detour_escape(t1)), cleanup(end_missio
     oscillating(northeast, 12, Spec12, Over12),
     step(t1, Spec12, 12, Over12, C12),
     assertion(C12 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
-                            [event(stuck, 'escape_500000 -> detour(left)')])).
+                            [event(stuck, _)])),
+    mission_mode(t1, Mode),
+    assertion(Mode == detour(left, 2)).
 
 test(escape_keeps_flat_ticks, [setup(start_detour_escape(t1)), cleanup(end_mission(t1))]) :-
     % as above, but the zone never changes: stuck in escape mode all the same
