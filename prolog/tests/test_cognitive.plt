@@ -945,7 +945,7 @@ test(one_flip_through_collision, [setup(start_detour(t1)), cleanup(end_mission(t
     quiet(t1, 4, 11, flat, command(east, false, goto_ball_500000, rule_3, _, go, [])),
     step(t1, not_safe(r1, r3, northeast), 12, [progress(false)], C12),
     assertion(C12 = command(east, false, goto_ball_500000, detour, _, detour(left, 2),
-                            [event(stuck, 'escape_500000 -> detour(left)')])).
+                            [event(stuck, 'goto_ball_500000 -> detour(left)')])).
 
 test(switch_keeps_flat_ticks, [setup(start_detour(t1)), cleanup(end_mission(t1))]) :-
     % go -> wait_for_mover -> cleared, all in the not_safe zone: neither
