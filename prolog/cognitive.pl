@@ -413,7 +413,8 @@ collision_as_not_safe(P0, P) :-
     ).
 
 current_goal(Agent, Goal) :-
-    agenda(Agent, [Goal|_]).
+    agenda(Agent, Goals),
+    strip_subgoals(Goals, [Goal|_]).
 
 %   behaviour(+Agent, +Percept, +Situation, +Mode0, +Decision0, -Mode, -Decision)
 %
@@ -1089,7 +1090,7 @@ shield(_, _, Decision, Decision, Fired, Fired).
 
 rank(A, Mv, Safe, G, k(S, D, NG)) :-
     ( Safe == true -> S = 0 ; S = 1 ),
-    (   S =:= 1 ; A == stop
+    (   ( S =:= 1 ; A == stop )
     ->  D = 0
     ;   Mv == stop
     ->  D = 2
@@ -1234,9 +1235,9 @@ free_cell_near(Grid, X, Y, Radius, c(I, J)) :-
     I00 is floor(X / Res), J00 is floor(Y / Res),
     (   cell_free(Grid, I00, J00)
     ->  I = I00, J = J00
-    ;   Rc is ceiling(Radius / Res),
+    ;   Rc is ceiling(Radius / Res), NRc is -Rc,
         findall(D-c(CI, CJ),
-                ( between(-Rc, Rc, DI), between(-Rc, Rc, DJ),
+                ( between(NRc, Rc, DI), between(NRc, Rc, DJ),
                   CI is I00 + DI, CJ is J00 + DJ,
                   cell_free(Grid, CI, CJ),
                   cell_centre(Grid, CI, CJ, CX, CY),

@@ -168,6 +168,33 @@ class SimParams:
         metadata={"doc": "ticks without getting closer to the goal, with safe/not-safe flips, that count as oscillation"},
     )
     detour_ticks: int = field(default=40, metadata={"doc": "longest detour around an obstacle (ticks)"})
+    deliberate: bool = field(
+        default=True,
+        metadata={"doc": "the cognitive level deliberates with the geometry it senses: shield, planned subgoals,"
+                  " final approach, reachability (False: the meta-rules on the percept only)"},
+    )
+    shield_horizon: float = field(
+        default=0.6, metadata={"doc": "how far ahead (s) the shield predicts the moving obstacles it senses"},
+    )
+    shield_margin: float = field(
+        default=0.03,
+        metadata={"doc": "least surface gap (m) between robot and obstacle the shield allows in its prediction"},
+    )
+    plan_resolution: float = field(default=0.1, metadata={"doc": "cell size (m) of the planner's A* grid"})
+    plan_margin: float = field(
+        default=0.08, metadata={"doc": "surface gap (m) a planned route keeps from static obstacles"},
+    )
+    waypoint_reach: float = field(
+        default=0.15, metadata={"doc": "a planned subgoal counts as reached within this distance (m)"},
+    )
+    plan_budget: int = field(
+        default=4, metadata={"doc": "plans per goal; a stall after that many ends the episode as gave_up"},
+    )
+    give_up_time: float = field(
+        default=45.0,
+        metadata={"doc": "seconds without getting closer to the goal than ever before, after which the agent"
+                  " gives up (gave_up)"},
+    )
 
     def __post_init__(self) -> None:
         problems = []
@@ -180,9 +207,19 @@ class SimParams:
             problems.append("need 0 <= obstacle_speed_min <= obstacle_speed_max")
         if not 1 <= self.surround_quadrants <= 4:
             problems.append("surround_quadrants must be 1..4")
-        for name in ("stop_patience", "oscillation_window", "detour_ticks"):
+        for name in ("stop_patience", "oscillation_window", "detour_ticks", "plan_budget"):
             if getattr(self, name) < 1:
                 problems.append(f"{name} must be >= 1")
+        for name in ("shield_horizon", "plan_resolution", "waypoint_reach", "give_up_time"):
+            if not getattr(self, name) > 0:
+                problems.append(f"{name} must be > 0")
+        for name in ("shield_margin", "plan_margin"):
+            if not getattr(self, name) >= 0:
+                problems.append(f"{name} must be >= 0")
+        for name in ("shield_horizon", "shield_margin", "plan_resolution", "plan_margin", "waypoint_reach",
+                     "give_up_time"):
+            if not math.isfinite(getattr(self, name)):
+                problems.append(f"{name} must be finite")
         if problems:
             raise ValueError("; ".join(problems))
 

@@ -12,12 +12,14 @@ from __future__ import annotations
 import itertools
 import math
 
+import numpy as np
+
 from qlkb.instinctive.engine import KnowledgeBase, engine
 from qlkb.learning.abstraction import ACTIONS, SAFE
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, escape_point, sense
 from qlkb.reactive.simulator import STOP, Command, View
-from qlkb.reactive.world import Scenario
+from qlkb.reactive.world import ObstacleField, Scenario
 
 _agent_ids = itertools.count(1)
 
@@ -38,11 +40,28 @@ class KBAgent:
         self.scenario, self.params, self.sim = scenario, params, sim
         goals = [(g.name if g.name else f"goal_{i}", self.goal_kbs.get(i, self.kb).name)
                  for i, g in enumerate(scenario.goals)]
-        options = {"surround_quadrants": sim.surround_quadrants, "stop_patience": sim.stop_patience,
-                   "oscillation_window": sim.oscillation_window, "detour_ticks": sim.detour_ticks}
+        options: dict = {"surround_quadrants": sim.surround_quadrants, "stop_patience": sim.stop_patience,
+                         "oscillation_window": sim.oscillation_window, "detour_ticks": sim.detour_ticks}
         if self.escape_kb is not None:
             options["escape_kb"] = self.escape_kb.name
-        self.engine.start_mission(self.agent_id, goals, options)
+        self.deliberate = sim.deliberate
+        if self.deliberate:
+            p = params
+            options["world"] = ("world", float(scenario.field_length), float(scenario.field_width),
+                                float(p.robot_radius), float(p.obstacle_radius), float(p.step_length),
+                                float(p.dt), float(p.rad_vz), float(p.rad_col), float(p.rad_nz))
+            options["static_obstacles"] = [("o", float(o.x), float(o.y), float(o.radius))
+                                           for o in scenario.obstacles if not o.moving]
+            options.update(shield_horizon=float(sim.shield_horizon), shield_margin=float(sim.shield_margin),
+                           plan_resolution=float(sim.plan_resolution), plan_margin=float(sim.plan_margin),
+                           waypoint_reach=float(sim.waypoint_reach), plan_budget=sim.plan_budget,
+                           give_up_ticks=max(1, int(round(sim.give_up_time / params.dt))))
+            # The shield senses an obstacle whose surface could come within its margin of the robot's
+            # during its horizon (or, a static one, during one move), with a step to spare.
+            self._reach_static = float(sim.shield_margin + 2 * p.step_length)
+            self._horizon = float(sim.shield_horizon)
+            self._reach_moving = float(sim.shield_margin + p.step_length + sim.shield_horizon * p.speed)
+        self.engine.start_mission(self.agent_id, [(n, k) for n, k in goals], options)
         self.best = math.inf
         self.goal_index = 0
         self.mode = "go"
@@ -53,9 +72,22 @@ class KBAgent:
         return [("robot", "zone", zone), ("target", "quadrant", target),
                 ("obstacle", "quadrant", obstacle), ("target", "direction", direction)]
 
+    def _sensed_obstacles(self, robot: np.ndarray, obs: ObstacleField) -> list:
+        """The obstacles the shield must see: o(X, Y, R, VX, VY) for each that could come close."""
+        if not len(obs.pos):
+            return []
+        rel = obs.pos - robot
+        gap = np.hypot(rel[:, 0], rel[:, 1]) - obs.radius - self.params.robot_radius
+        speed = np.hypot(obs.vel[:, 0], obs.vel[:, 1])
+        reach = np.where(speed > 0, self._reach_moving + self._horizon * speed, self._reach_static)
+        return [("o", float(obs.pos[i, 0]), float(obs.pos[i, 1]), float(obs.radius[i]),
+                 float(obs.vel[i, 0]), float(obs.vel[i, 1])) for i in np.nonzero(gap <= reach)[0]]
+
     def act(self, view: View) -> Command:
         tick, sensed, robot, goal_index, obs = view.tick, view.sensed, view.robot, view.goal_index, view.obstacles
         if goal_index != self.goal_index:
+            if goal_index > self.goal_index:  # the world says the goal is reached: keep the agenda in step
+                self.engine.goal_reached(self.agent_id, goal_index, tick)
             self.goal_index, self.best = goal_index, math.inf
         progress = sensed.d_rg < self.best - 1e-9
         self.best = min(self.best, sensed.d_rg)
@@ -66,6 +98,10 @@ class KBAgent:
             ("progress", "true" if progress else "false"),
             ("obstacle", "direction", ACTIONS[sensed.obstacle_direction]),
         ]
+        if self.deliberate:
+            situation += [("robot", float(robot[0]), float(robot[1])),
+                          ("goal", float(view.goal[0]), float(view.goal[1])),
+                          ("obstacles", self._sensed_obstacles(robot, obs))]
         # The escape percept is only needed where a meta-rule can hand over to the escape KB
         # (the not-safe or collision zone) or while it is in charge; elsewhere it is not computed.
         if self.escape_kb is not None and len(obs.pos) and (sensed.zone != SAFE or self.mode == "escape"):
@@ -73,8 +109,9 @@ class KBAgent:
                                  self.scenario.field_width)
             escape = sense(robot, point, obs.pos, obs.radius, obs.vel, obs.moving, self.params)
             situation.append(("escape", self._facts(escape)))
-        action, advance, kb, rule, cf, mode, events = self.engine.cognitive_tick(
-            self.agent_id, self._facts(sensed), situation)
-        self.mode = mode
-        return Command(action=STOP if action == "stop" else ACTIONS.index(action), advance=advance,
-                       rule=rule, cf=cf, kb=kb, mode=mode, events=tuple(events))
+        c = self.engine.cognitive_tick(self.agent_id, self._facts(sensed), situation)
+        self.mode = c.mode
+        if c.advance:  # the KB's claim; the world decides, and its goal_index is followed next tick
+            self.goal_index, self.best = self.goal_index + 1, math.inf
+        return Command(action=STOP if c.action == "stop" else ACTIONS.index(c.action), advance=c.advance,
+                       rule=c.rule, cf=c.cf, kb=c.kb, mode=c.mode, events=tuple(c.events), outcome=c.outcome)

@@ -21,7 +21,7 @@ import os
 import threading
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from qlkb.knowledge.rules import Rule
 
@@ -30,7 +30,8 @@ ENGINE_FILE = PROLOG_DIR / "instinctive.pl"
 COGNITIVE_FILE = PROLOG_DIR / "cognitive.pl"
 _REQUIRED = {
     ENGINE_FILE: ("instinctive", ("decide/5", "load_kb_result/3", "check_kb/2", "kb_summary/3", "unload_kb/1")),
-    COGNITIVE_FILE: ("cognitive", ("start_mission/3", "tick/4", "mission_log/2", "end_mission/1")),
+    COGNITIVE_FILE: ("cognitive", ("start_mission/3", "tick/4", "mission_log/2", "end_mission/1",
+                                    "goal_reached/3")),
 }
 
 
@@ -171,14 +172,21 @@ class Engine:
         if self._call("cognitive", "start_mission", [agent, goal_terms, option_terms], 0) is None:
             raise EngineError(f"start_mission/3 failed for {agent}")
 
-    def cognitive_tick(self, agent: str, percept: list[Any], situation: list[Any]) -> tuple:
-        """One tick of the cognitive level: (action, advance, kb, rule, cf, mode, events)."""
+    def cognitive_tick(self, agent: str, percept: list[Any], situation: list[Any]) -> CognitiveCommand:
+        """One tick of the cognitive level, as a :class:`CognitiveCommand`."""
         out = self._call("cognitive", "tick", [agent, percept, situation], 1)
         if out is None:
             raise EngineError(f"cognitive tick/4 failed for {agent}")
         _, action, advance, kb, rule, cf, mode, events = out[0]
-        return (action, advance == "true", kb, rule, float(cf), _term_text(mode),
-                [(e[1], str(e[2])) for e in events])
+        mode_text = _term_text(mode)
+        return CognitiveCommand(action, advance == "true", kb, rule, float(cf), mode_text,
+                                [(e[1], str(e[2])) for e in events],
+                                mode_text if mode_text in ENDING_MODES else "")
+
+    def goal_reached(self, agent: str, goal_index: int, tick: int) -> None:
+        """Tell the cognitive level the world says ``agent`` now pursues goal ``goal_index``."""
+        if self._call("cognitive", "goal_reached", [agent, int(goal_index), int(tick)], 0) is None:
+            raise EngineError(f"goal_reached/3 failed for {agent}")
 
     def mission_log(self, agent: str) -> list[tuple[int, str, str]]:
         """Every switch of ``agent``'s mission so far: (tick, meta-rule, what)."""
@@ -187,6 +195,27 @@ class Engine:
 
     def end_mission(self, agent: str) -> None:
         self._call("cognitive", "end_mission", [agent], 0)
+
+
+#: Modes of cognitive.pl that end the mission with an outcome of the agent's own (Command.outcome).
+ENDING_MODES = ("unreachable", "gave_up")
+
+
+class CognitiveCommand(NamedTuple):
+    """What cognitive:tick/4 answers: its command/7, with the outcome the mode carries.
+
+    outcome is "" to carry on, or "unreachable" / "gave_up" when the mode says the mission ends
+    so (the reason is the text of the last event).
+    """
+
+    action: str
+    advance: bool
+    kb: str
+    rule: str
+    cf: float
+    mode: str
+    events: list[tuple[str, str]]
+    outcome: str
 
 
 def _rule(row: tuple) -> Rule:
