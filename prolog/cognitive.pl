@@ -422,8 +422,11 @@ current_goal(Agent, Goal) :-
 %   decision, except in a detour, where the robot follows the closest
 %   obstacle's boundary; in the final approach, where it moves straight
 %   towards the goal (the shield keeps its clearance); and towards a
-%   subgoal, where a KB move more than 90 degrees off the subgoal's
-%   direction, or a stop, is replaced by the move towards it (`plan`).
+%   subgoal, where a KB move more than 45 degrees off the subgoal's
+%   direction, or a stop, is replaced by the move towards it (`plan`):
+%   the route already keeps clear of the static obstacles, and a KB
+%   torn between two obstacles of the route (east, west, east, ...)
+%   would not follow it.
 
 behaviour(_Agent, Percept, Situation, detour(Side, Left), Decision0, Mode, Decision) :-
     memberchk(robot(zone, Z), Percept),
@@ -443,7 +446,7 @@ behaviour(_Agent, Percept, _, subgoal, decision(A0, KB, R, CF), subgoal, Decisio
     memberchk(target(direction, D), Percept),
     !,
     (   A0 \== stop, A0 \== success,
-        compass_gap(A0, D, Gap), Gap =< 2
+        compass_gap(A0, D, Gap), Gap =< 1
     ->  Decision = decision(A0, KB, R, CF)
     ;   Decision = decision(D, KB, plan, CF)
     ).
@@ -468,7 +471,7 @@ meta_rule_doc(give_up,
 meta_rule_doc(escape_done,
               'escaping and the escape KB concludes success (safe): back to the goal''s KB').
 meta_rule_doc(subgoal_reached,
-              'a subgoal is within waypoint_reach, or the next target is in clear sight: pop it').
+              'a subgoal is within waypoint_reach, or the way to the next target stays out of every static obstacle''s not-safe zone: pop it').
 meta_rule_doc(subgoal_blocked,
               'an obstacle now stands on the current subgoal: plan the route again').
 meta_rule_doc(final_approach,
@@ -500,7 +503,7 @@ meta_rule_doc(world_goal_reached,
 %   Effect is advance(KB) (next goal), switch(From, To) (a change of KB
 %   or mode), detour_end(Side, KB) (back to the goal's KB after a
 %   detour, which starts the watch for oscillation afresh), escalate(E)
-%   (a response to a stall: E is detour(Side), push(Waypoints), clear or
+%   (a response to a stall: E is detour(KB, Side), push(Waypoints) or
 %   outcome(O, Reason)), outcome(O, Reason) (the mission ends),
 %   pop_subgoal, replace(Waypoints) or approach.
 
@@ -524,13 +527,17 @@ meta_rule(escape_done, Agent, _, _, escape, decision(success, KB, _, _), Mode,
 meta_rule(subgoal_reached, Agent, _, Situation, Mode, _, NewMode, pop_subgoal) :-
     agenda(Agent, [subgoal(X, Y), Next|_]),
     memberchk(robot(RX, RY), Situation),
-    setting(Agent, plan, plan(_, PM, Reach, _)),
+    setting(Agent, plan, plan(_, _, Reach0, _)),
+    memberchk(goal(GX, GY), Situation),
+    distance(X, Y, GX, GY, ToGoal),
+    ToGoal > 1.0e-6,                     % a subgoal on the goal: only the world reaches it
+    Reach is min(Reach0, ToGoal),
     distance(RX, RY, X, Y, DW),
     (   DW =< Reach
     ->  true
     ;   target_point(Next, Situation, NX, NY),
-        setting(Agent, world, world(_, _, R, _, _, _, _, _, _)),
-        Clear is R + PM / 2,
+        setting(Agent, world, world(_, _, _, OR, _, _, _, _, NZ)),
+        Clear is NZ - OR,
         plan_obstacles(Agent, Situation, Os),
         line_clear(RX, RY, NX, NY, Os, Clear)
     ),
@@ -630,9 +637,13 @@ pursue_mode(Agent, Mode) :-
 %   The escalating answer to a stall (oscillation or stuck), by the
 %   number of stalls already answered for this goal (level): the first
 %   is a detour round the closest obstacle; the next ones a plan round
-%   the sensed obstacles, whose waypoints become subgoals; when no route
-%   exists the goal is unreachable, and after plan_budget plans the
-%   agent gives up.  Without the geometry (no world option) every stall
+%   the static and the sensed moving obstacles, whose waypoints become
+%   subgoals (when the way is straight, the goal's own position is the
+%   one subgoal: the robot then heads for it with the subgoal rules,
+%   which keep a KB move only within 45 degrees of it); when no route
+%   exists the goal is unreachable; after plan_budget plans, a stall
+%   gives up if the robot has not got closer to the goal for a third of
+%   give_up_ticks, else it is answered by a detour again.  Without the geometry (no world option) every stall
 %   is answered by a detour, as before.
 
 stall_response(Agent, Percept, Situation, KB, Mode, Response) :-
@@ -648,18 +659,31 @@ stall_response(Agent, Percept, Situation, KB, Mode, Response) :-
     detour_side(Agent, OD, GD, Side),
     Mode = detour(Side, Ticks),
     Response = detour(KB, Side).
-stall_response(Agent, _, _, _, gave_up, outcome(gave_up, Reason)) :-
+stall_response(Agent, Percept, Situation, KB, Mode, Response) :-
     setting(Agent, plan, plan(_, _, _, Budget)),
     counter(Agent, plans, P), P >= Budget,
     !,
-    format(atom(Reason), 'still stalled after ~w plans', [P]).
+    setting(Agent, give_up_ticks, G),
+    counter(Agent, stale, S),
+    (   S * 3 >= G
+    ->  format(atom(Reason), 'still stalled after ~w plans, ~w ticks without a step closer to the goal',
+               [P, S]),
+        Mode = gave_up, Response = outcome(gave_up, Reason)
+    ;   setting(Agent, detour_ticks, Ticks),
+        memberchk(obstacle(direction, OD), Situation),
+        memberchk(target(direction, GD), Percept),
+        detour_side(Agent, OD, GD, Side),
+        Mode = detour(Side, Ticks),
+        Response = detour(KB, Side)
+    ).
 stall_response(Agent, _, Situation, _, Mode, Response) :-
     setting(Agent, plan, plan(_, PM, _, _)),
     plan_with_fallback(Agent, Situation, PM, Result),
     (   Result = route([_|_])
     ->  Result = route(WPs), Mode = subgoal, Response = push(WPs)
     ;   Result = route([])
-    ->  Mode = go, Response = clear
+    ->  memberchk(goal(GX, GY), Situation),       % the straight way: the goal itself, as a subgoal
+        Mode = subgoal, Response = push([p(GX, GY)])
     ;   Result = no_route(Reason),
         Mode = unreachable, Response = outcome(unreachable, Reason)
     ).
@@ -674,12 +698,29 @@ plan_with_fallback(Agent, Situation, PM, Result) :-
     plan_margins([PM, PM2, 0.0], Agent, Situation, Result).
 
 plan_margins([M|Ms], Agent, Situation, Result) :-
-    plan_route(Agent, Situation, [], M, R0),
+    movers_as_obstacles(Situation, Extra),
+    plan_route(Agent, Situation, Extra, M, R0),
     (   R0 = route(_)
     ->  Result = R0
     ;   Ms == []
     ->  Result = R0
     ;   plan_margins(Ms, Agent, Situation, Result)
+    ).
+
+%   movers_as_obstacles(+Situation, -Obstacles)
+%
+%   The sensed moving obstacles, for the planner, as static ones where
+%   they are, each grown by the distance it covers in half a second.
+
+movers_as_obstacles(Situation, Extra) :-
+    (   memberchk(obstacles(Sensed), Situation)
+    ->  findall(o(X, Y, R1),
+                ( member(o(X, Y, R, VX, VY), Sensed),
+                  \+ (VX =:= 0, VY =:= 0),
+                  R1 is R + 0.5 * sqrt(VX * VX + VY * VY)
+                ),
+                Extra)
+    ;   Extra = []
     ).
 
 %   path_clear(+Percept, +Situation)
@@ -788,8 +829,6 @@ respond(push(WPs), Agent, What) :-
     retractall(counter(Agent, best_wp, _)),
     length(WPs, N),
     format(atom(What), 'planned a route: ~w waypoints ~w', [N, WPs]).
-respond(clear, Agent, 'planned: the straight way is clear of static obstacles, go on') :-
-    bump(Agent, plans).
 respond(outcome(_, Reason), _Agent, Reason).
 
 subgoals(WPs, Rest, Agenda) :-
