@@ -123,6 +123,10 @@ start_mission(Agent, Goals, Options) :-
     option(waypoint_reach(WR), Options, 0.15),
     option(plan_budget(PB), Options, 4),
     option(give_up_ticks(GU), Options, 450),
+    option(first_response(FR), Options, plan),
+    option(progress_efficiency(PE), Options, 0.5),
+    must_be_nonneg_number(PE),
+    must_be(oneof([plan, detour]), FR),
     must_be(between(1, 4), SQ),
     must_be(positive_integer, SP),
     must_be(positive_integer, OW),
@@ -146,7 +150,8 @@ start_mission(Agent, Goals, Options) :-
     forall(member(K-V, [escape_kb-Escape, surround_quadrants-SQ, stop_patience-SP,
                         oscillation_window-OW, detour_ticks-DT, world-World1,
                         statics-Statics, shield-shield(SH, SM),
-                        plan-plan(PR, PM, WR, PB), give_up_ticks-GU]),
+                        plan-plan(PR, PM, WR, PB), give_up_ticks-GU,
+                        first_response-FR, efficiency-PE]),
            assertz(setting(Agent, K, V))),
     assertz(counter(Agent, goal_index, 0)),
     reset_counters(Agent).
@@ -191,7 +196,7 @@ end_mission(Agent) :-
 
 reset_counters(Agent) :-
     forall(member(C, [failed_side, stop_ticks, flat_ticks, flips, stale, level, plans,
-                      best_wp, verdict]),
+                      best_wp, verdict, slow, window]),
            retractall(counter(Agent, C, _))),
     forall(member(C, [stop_ticks, flat_ticks, flips, stale, level, plans]),
            assertz(counter(Agent, C, 0))).
@@ -490,6 +495,8 @@ meta_rule_doc(oscillation,
               'no progress for oscillation_window ticks while changing zone (safe, not-safe, collision): escalate (detour, then plan, then give up)').
 meta_rule_doc(stuck,
               'no progress for three oscillation windows, whatever the zones and the mode: escalate (detour, then plan, then give up)').
+meta_rule_doc(slow_progress,
+              'pursuing the goal, and over the last oscillation_window ticks the robot got closer by less than progress_efficiency of the way it could have made: escalate').
 meta_rule_doc(detour_done,
               'in a detour and the obstacle is no longer between the robot and its goal, or the detour is used up: go on').
 meta_rule_doc(shield,
@@ -538,7 +545,9 @@ meta_rule(subgoal_reached, Agent, _, Situation, Mode, _, NewMode, pop_subgoal) :
     ;   target_point(Next, Situation, NX, NY),
         setting(Agent, world, world(_, _, _, OR, _, _, _, _, NZ)),
         Clear is NZ - OR,
-        plan_obstacles(Agent, Situation, Os),
+        plan_obstacles(Agent, Situation, Os0),
+        movers_as_obstacles(Situation, Movers),
+        append(Movers, Os0, Os),
         line_clear(RX, RY, NX, NY, Os, Clear)
     ),
     (   memberchk(Mode, [go, subgoal])
@@ -547,6 +556,8 @@ meta_rule(subgoal_reached, Agent, _, Situation, Mode, _, NewMode, pop_subgoal) :
     ).
 meta_rule(subgoal_blocked, Agent, _, Situation, Mode, _, NewMode, replace(WPs)) :-
     agenda(Agent, [subgoal(X, Y)|_]),
+    memberchk(goal(GX, GY), Situation),
+    \+ (X =:= GX, Y =:= GY),                % the goal itself is not moved round a mover
     memberchk(obstacles(Sensed), Situation),
     setting(Agent, world, world(_, _, R, _, _, _, _, _, _)),
     setting(Agent, plan, plan(_, PM, _, _)),
@@ -555,8 +566,9 @@ meta_rule(subgoal_blocked, Agent, _, Situation, Mode, _, NewMode, replace(WPs)) 
     distance(X, Y, OX, OY, DB),
     DB < OR + R + PM,
     !,
-    (   plan_route(Agent, Situation, [o(OX, OY, OR)], PM, route(WPs))
-    ->  true
+    movers_as_obstacles(Situation, Extra),
+    (   plan_route(Agent, Situation, Extra, PM, route(WPs0))
+    ->  append(WPs0, [p(GX, GY)], WPs)
     ;   WPs = []
     ),
     (   WPs == [], memberchk(Mode, [go, subgoal])
@@ -615,6 +627,10 @@ meta_rule(stuck, Agent, Percept, Situation, Mode, decision(_, KB, _, _), NewMode
     setting(Agent, oscillation_window, W),
     counter(Agent, flat_ticks, F), F >= 3 * W,
     stall_response(Agent, Percept, Situation, KB, NewMode, Response).
+meta_rule(slow_progress, Agent, Percept, Situation, go, decision(_, KB, _, _), NewMode,
+          escalate(Response)) :-
+    counter(Agent, slow, true),
+    stall_response(Agent, Percept, Situation, KB, NewMode, Response).
 meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_, KB, _, _), Mode,
           detour_end(Side, KB)) :-
     (   path_clear(Percept, Situation)
@@ -648,7 +664,7 @@ pursue_mode(Agent, Mode) :-
 
 stall_response(Agent, Percept, Situation, KB, Mode, Response) :-
     counter(Agent, level, Level),
-    (   Level =:= 0
+    (   Level =:= 0, setting(Agent, first_response, detour)
     ;   setting(Agent, world, none)
     ;   \+ memberchk(robot(_, _), Situation)
     ),
@@ -679,11 +695,10 @@ stall_response(Agent, Percept, Situation, KB, Mode, Response) :-
 stall_response(Agent, _, Situation, _, Mode, Response) :-
     setting(Agent, plan, plan(_, PM, _, _)),
     plan_with_fallback(Agent, Situation, PM, Result),
-    (   Result = route([_|_])
-    ->  Result = route(WPs), Mode = subgoal, Response = push(WPs)
-    ;   Result = route([])
-    ->  memberchk(goal(GX, GY), Situation),       % the straight way: the goal itself, as a subgoal
-        Mode = subgoal, Response = push([p(GX, GY)])
+    (   Result = route(WPs0)
+    ->  memberchk(goal(GX, GY), Situation),       % the route ends on the goal itself, as a subgoal
+        append(WPs0, [p(GX, GY)], WPs),
+        Mode = subgoal, Response = push(WPs)
     ;   Result = no_route(Reason),
         Mode = unreachable, Response = outcome(unreachable, Reason)
     ).
@@ -839,7 +854,9 @@ push_subgoal(p(X, Y), A0, [subgoal(X, Y)|A0]).
 
 restart_watch(Agent) :-
     set_counter(Agent, flat_ticks, 0),
-    set_counter(Agent, flips, 0).
+    set_counter(Agent, flips, 0),
+    retractall(counter(Agent, slow, _)),
+    retractall(counter(Agent, window, _)).
 
 %   update_counters(+Agent, +Percept, +Situation)
 %
@@ -880,12 +897,45 @@ update_counters(Agent, Percept, Situation) :-
     ),
     retractall(last_zone(Agent, _)),
     assertz(last_zone(Agent, Z)),
+    watch_efficiency(Agent, Situation),
     (   counter(Agent, verdict, _)
     ->  true
     ;   goal_verdict(Agent, Situation, V)
     ->  assertz(counter(Agent, verdict, V))
     ;   true
     ).
+
+%   watch_efficiency(+Agent, +Situation)
+%
+%   With the geometry: every oscillation_window ticks, compare how much
+%   closer to the goal the robot got (its least distance so far) with
+%   the way it could have made (one move a tick); below the
+%   progress_efficiency fraction, set the slow flag for the
+%   slow_progress meta-rule.  The window is one fact, window(N, Best0, Best).
+
+watch_efficiency(Agent, Situation) :-
+    setting(Agent, efficiency, E), E > 0,
+    setting(Agent, world, world(_, _, _, _, Step, _, _, _, _)),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    !,
+    distance(RX, RY, GX, GY, D),
+    (   retract(counter(Agent, window, window(N0, B0, Best0)))
+    ->  true
+    ;   N0 = 0, B0 = D, Best0 = D
+    ),
+    Best is min(Best0, D),
+    N is N0 + 1,
+    setting(Agent, oscillation_window, W),
+    (   N >= W
+    ->  (   B0 - Best < E * W * Step
+        ->  set_counter(Agent, slow, true)
+        ;   retractall(counter(Agent, slow, _))
+        ),
+        assertz(counter(Agent, window, window(0, Best, Best)))
+    ;   assertz(counter(Agent, window, window(N, B0, Best)))
+    ).
+watch_efficiency(_, _).
 
 %   target_progress(+Agent, +Situation, +GoalProgress)
 %
