@@ -323,8 +323,11 @@ ended(unreachable).
 ended(gave_up).
 
 set_mode(Agent, Mode) :-
-    retractall(mode(Agent, _)),
-    assertz(mode(Agent, Mode)).
+    (   mode(Agent, Mode0), Mode0 == Mode
+    ->  true
+    ;   retractall(mode(Agent, _)),
+        assertz(mode(Agent, Mode))
+    ).
 
 %   cycle(+Agent, +Percept, +Situation, +Mode0, +Round, +Fired0, -Fired,
 %         -Decision, -Mode, -Advance)
@@ -895,8 +898,11 @@ update_counters(Agent, Percept, Situation) :-
     ->  bump(Agent, flips)
     ;   true
     ),
-    retractall(last_zone(Agent, _)),
-    assertz(last_zone(Agent, Z)),
+    (   last_zone(Agent, Z)
+    ->  true
+    ;   retractall(last_zone(Agent, _)),
+        assertz(last_zone(Agent, Z))
+    ),
     watch_efficiency(Agent, Situation),
     (   counter(Agent, verdict, _)
     ->  true
@@ -967,8 +973,14 @@ bump(Agent, Name) :-
     assertz(counter(Agent, Name, V)).
 
 set_counter(Agent, Name, V) :-
-    retractall(counter(Agent, Name, _)),
-    assertz(counter(Agent, Name, V)).
+    (   counter(Agent, Name, V0)
+    ->  (   V0 == V
+        ->  true
+        ;   retract(counter(Agent, Name, V0)),
+            assertz(counter(Agent, Name, V))
+        )
+    ;   assertz(counter(Agent, Name, V))
+    ).
 
 %   tangent(+ObstacleDirection, +Side, -Direction)
 %

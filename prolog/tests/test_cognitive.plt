@@ -343,7 +343,7 @@ test(end_mission_unknown_agent) :-
 test(meta_rule_docs, true(Names == [goal_reached, unreachable_goal, give_up, escape_done,
                                     subgoal_reached, subgoal_blocked, final_approach,
                                     surrounded, evade, give_up_waiting, wait_for_mover,
-                                    cleared, oscillation, stuck, detour_done, shield,
+                                    cleared, oscillation, stuck, slow_progress, detour_done, shield,
                                     world_goal_reached])) :-
     findall(N, meta_rule_doc(N, _), Names),
     forall(meta_rule_doc(_, Text), assertion(atom(Text))).

@@ -61,6 +61,10 @@ class KBAgent:
             self._reach_static = float(sim.shield_margin + 2 * p.step_length)
             self._horizon = float(sim.shield_horizon)
             self._reach_moving = float(sim.shield_margin + p.step_length + sim.shield_horizon * p.speed)
+            fastest = max([math.hypot(o.vx, o.vy) for o in scenario.obstacles]
+                          + [o.speed for o in scenario.obstacles], default=0.0)
+            # Beyond this surface gap from the closest obstacle, none can matter to the shield.
+            self._reach_any = max(self._reach_static, self._reach_moving + self._horizon * fastest)
         self.engine.start_mission(self.agent_id, [(n, k) for n, k in goals], options)
         self.best = math.inf
         self.goal_index = 0
@@ -101,7 +105,9 @@ class KBAgent:
         if self.deliberate:
             situation += [("robot", float(robot[0]), float(robot[1])),
                           ("goal", float(view.goal[0]), float(view.goal[1])),
-                          ("obstacles", self._sensed_obstacles(robot, obs))]
+                          ("obstacles", self._sensed_obstacles(robot, obs)
+                           if sensed.d_ro - self.params.obstacle_radius - self.params.robot_radius
+                           <= self._reach_any else [])]
         # The escape percept is only needed where a meta-rule can hand over to the escape KB
         # (the not-safe or collision zone) or while it is in charge; elsewhere it is not computed.
         if self.escape_kb is not None and len(obs.pos) and (sensed.zone != SAFE or self.mode == "escape"):
