@@ -976,7 +976,7 @@ set_counter(Agent, Name, V) :-
     (   counter(Agent, Name, V0)
     ->  (   V0 == V
         ->  true
-        ;   retract(counter(Agent, Name, V0)),
+        ;   once(retract(counter(Agent, Name, V0))),
             assertz(counter(Agent, Name, V))
         )
     ;   assertz(counter(Agent, Name, V))
