@@ -143,7 +143,7 @@ def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], 
 
 
 SHIPPED_ESCAPE_KB = Path(__file__).resolve().parent.parent / "kbs" / "escape_500000.pl"
-CONTROLLERS = ("agent", "kb", "qtable", "greedy", "potential_field")
+CONTROLLERS = ("agent", "kb", "qtable", "greedy", "potential_field", "orca", "orca_compass")
 
 
 class ScenarioSeed(click.ParamType):
@@ -200,6 +200,19 @@ def _humanoid_options(func: Any) -> Any:
     from qlkb.reactive.humanoid import HumanoidParams
 
     return _dataclass_options(HumanoidParams, "humanoid-")(func)
+
+
+def _suite_options(func: Any) -> Any:
+    """One ``--suite-name`` option per SuiteParams field."""
+    from qlkb.params import SuiteParams
+
+    return _dataclass_options(SuiteParams, "suite-")(func)
+
+
+def _suite(values: dict[str, Any]) -> Any:
+    from qlkb.params import SuiteParams
+
+    return _from_options(SuiteParams, values, "suite-")
 
 
 def _sim(values: dict[str, Any]) -> Any:
@@ -259,13 +272,23 @@ def _kb_params(kb_paths: list[str]) -> Params:
               help="goals: the ball, then random points")
 @click.option("--seed", type=ScenarioSeed(), default="1", show_default=True,
               help="scenario seed: an integer, or integers a,b,c (the evaluation's scenario i of n obstacles is SEED,n,i)")
-@click.option("--out", required=True, type=click.Path(dir_okay=False), help="scenario JSON file to write")
+@click.option("--out", type=click.Path(dir_okay=False), help="scenario JSON file to write")
+@click.option("--family", help="a hard family (docs/scenarios.md#hard-families), or 'all' with --out-dir")
+@click.option("--out-dir", type=click.Path(file_okay=False),
+              help="with --family: write instances 0..suite-seeds-1 of the family (or all) here as FAMILY_SEED.json")
 @_sim_options
-def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str, **values: Any) -> None:
-    """Write a seeded random scenario as a JSON file (docs/scenarios.md)."""
+@_suite_options
+def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str | None, family: str | None,
+             out_dir: str | None, **values: Any) -> None:
+    """Write a seeded random scenario, or instances of a hard family, as JSON files (docs/scenarios.md)."""
     from qlkb.reactive.scenario_file import save_scenario
     from qlkb.reactive.world import random_scenario
 
+    if (out is None) == (out_dir is None):
+        raise click.UsageError("give --out FILE (one scenario) or --out-dir DIR (with --family)")
+    if family is not None or out_dir is not None:
+        _family_scenarios(family, seed, out, out_dir, _sim(values), _suite(values))
+        return
     if dynamic > obstacles:
         raise click.BadParameter("cannot exceed --obstacles", param_hint="--dynamic")
     try:
@@ -273,6 +296,32 @@ def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str, **va
     except ValueError as err:
         raise click.UsageError(str(err)) from None
     click.echo(f"wrote {save_scenario(out, made)}")
+
+
+def _family_scenarios(family: str | None, seed: Any, out: str | None, out_dir: str | None, sim: Any,
+                      suite: Any) -> None:
+    """``scenario --family``: one instance to --out, or every seed of one or all families to --out-dir."""
+    from qlkb.reactive.families import FAMILIES, family_scenario
+    from qlkb.reactive.scenario_file import save_scenario
+
+    if family is None:
+        raise click.UsageError("--out-dir goes with --family NAME (or --family all)")
+    names = list(FAMILIES) if family == "all" and out_dir else [family]
+    if any(n not in FAMILIES for n in names):
+        raise click.BadParameter(f"unknown family {family!r}; families are {', '.join(FAMILIES)}"
+                                 + (" (or 'all' with --out-dir)" if not out_dir else ""), param_hint="--family")
+    if out:
+        if not isinstance(seed, int):
+            raise click.BadParameter("a family instance's seed is one integer", param_hint="--seed")
+        click.echo(f"wrote {save_scenario(out, family_scenario(family, seed, DEFAULTS, sim, suite))}")
+        return
+    folder = Path(out_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    for name in names:
+        for k in range(suite.seeds):
+            save_scenario(folder / f"{name}_{k:03d}.json", family_scenario(name, k, DEFAULTS, sim, suite))
+    click.echo(f"wrote {len(names) * suite.seeds} scenarios ({', '.join(names)}; seeds 0-{suite.seeds - 1}) "
+               f"to {folder}")
 
 
 def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | None) -> Any:
@@ -437,14 +486,21 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
               help="processes (started with spawn, each with its own SWI-Prolog); results are the same")
 @click.option("--body", "bodies", default="omni", show_default=True,
               help="bodies to compare on the same scenarios: omni, humanoid (comma-separated)")
+@click.option("--scenario-files", help="run these scenario files instead of random ones: a folder (its *.json, "
+              "recursively) or a glob; grouped by family (the files' suite.family, else their folder)")
 @click.option("--out", type=click.Path(dir_okay=False), help="write the results as JSON here")
+@click.option("--records", type=click.Path(dir_okay=False),
+              help="per-scenario records as JSON lines here, and as CSV beside it (.csv); default with --out: "
+                   "OUT without .json + .records.jsonl")
 @click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
 @_sim_options
 @_humanoid_options
 def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
              baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
-             decisions: str, workers: int, bodies: str, out: str | None, plot: str | None, **values: Any) -> None:
-    """The paper's evaluation: success rate against the number of obstacles, for every KB."""
+             decisions: str, workers: int, bodies: str, scenario_files: str | None, out: str | None,
+             records: str | None, plot: str | None, **values: Any) -> None:
+    """The paper's evaluation: success rate against the number of obstacles, for every KB (or on a
+    set of scenario files, by family)."""
     import glob
     import json
 
@@ -463,13 +519,23 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     bad = [c for c in kinds if c not in ("agent", "kb", "qtable")]
     if bad:
         raise click.BadParameter(f"unknown controller {bad[0]!r}", param_hint="--controllers")
+    from qlkb.experiments.evaluate import BASELINES
+
     base_kinds = [b for b in baselines.split(",") if b]
-    bad = [b for b in base_kinds if b not in ("greedy", "potential_field")]
+    bad = [b for b in base_kinds if b not in BASELINES]
     if bad:
-        raise click.BadParameter(f"unknown baseline {bad[0]!r}; baselines are greedy, potential_field",
+        raise click.BadParameter(f"unknown baseline {bad[0]!r}; baselines are {', '.join(BASELINES)}",
                                  param_hint="--baselines")
     if kinds and not kbs:
         raise click.UsageError("give the KBs to evaluate with --kbs (or --controllers '')")
+    if "orca" in base_kinds or "orca_compass" in base_kinds:
+        import importlib.util
+
+        if importlib.util.find_spec("pyrvo") is None:
+            raise click.ClickException("the ORCA baselines need the pyrvo package: pip install 'qlkb[orca]'")
+        if "orca" in base_kinds and any(b != "omni" for b in bodies.split(",") if b):
+            raise click.BadParameter("the orca baseline drives continuous velocities, which only the omni body "
+                                     "executes (use orca_compass)", param_hint="--baselines")
     escape = "" if escape_kb in ("", "none") else escape_kb
     counts = _obstacle_counts(obstacles)
     body_names = [b for b in bodies.split(",") if b]
@@ -491,11 +557,35 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     for spec in specs:
         if spec.kind in ("agent", "kb"):
             _load(spec.kb)
+    file_groups = None
+    if scenario_files:
+        from qlkb.experiments.evaluate import file_sets
+        from qlkb.reactive.scenario_file import ScenarioError
+
+        paths = _scenario_paths(scenario_files)
+        try:
+            file_groups = file_sets(paths, params, sim)
+        except ScenarioError as err:
+            raise click.ClickException(str(err)) from None
+    goal_kinds = ["ball"]  # every random scenario's goal is the ball
+    if file_groups is not None:
+        from qlkb.reactive.scenario_file import load_scenario
+
+        goal_kinds = sorted({g.kind for group in file_groups for p in group.paths
+                             for g in load_scenario(p, params, sim).goals})
     for path in kbs:
-        _warn_task(path, ["ball"])  # every random scenario's goal is the ball
+        _warn_task(path, goal_kinds)
     if escape:
         _load(escape)
-    total = len(specs) * len(counts) * scenarios
+    per_spec = sum(len(g.paths) for g in file_groups) if file_groups is not None else len(counts) * scenarios
+    total = len(specs) * per_spec
+    if out and not records:
+        records = str(Path(out).with_suffix("")) + ".records.jsonl"
+    writer = None
+    if records:
+        from qlkb.experiments.report import RecordWriter
+
+        writer = RecordWriter(records)
     start = time.perf_counter()
     executor = None
     if workers > 1:
@@ -507,25 +597,54 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         with click.progressbar(length=total, label="evaluating", file=sys.stderr,
                                hidden=not sys.stderr.isatty()) as bar:
             rows = run_evaluation(specs, counts, scenarios, seed, params, sim, dynamic_fraction,
-                                  progress=bar.update, decisions=decisions, executor=executor)
+                                  progress=bar.update, decisions=decisions, executor=executor,
+                                  scenario_files=file_groups, on_records=writer.write if writer else None)
+        if writer is not None:
+            writer.close()
     finally:
         if executor is not None:
             executor.shutdown()
-    click.echo(results_table(rows))
+        if writer is not None:
+            writer.abort()
+    if file_groups is None:
+        click.echo(results_table(rows))
+    else:
+        from qlkb.experiments.report import family_table
+
+        click.echo(family_table(rows))
     click.echo(f"{total} episodes in {time.perf_counter() - start:.1f} s")
+    if writer is not None:
+        click.echo(f"wrote {writer.path} and {writer.csv_path}")
     if out:
         from qlkb.knowledge.kbfile import write_atomically
 
         doc = {"format": 1, "seed": seed, "scenarios": scenarios, "obstacles": counts,
                "dynamic_fraction": dynamic_fraction, "params": params.as_dict(),
                "sim": {f.name: getattr(sim, f.name) for f in fields(sim)}, "rows": rows}
+        if file_groups is not None:
+            doc.update(scenarios=per_spec, obstacles=None, scenario_files=scenario_files,
+                       families=[g.family for g in file_groups])
+        if writer is not None:
+            doc["records"] = [str(writer.path), str(writer.csv_path)]
         write_atomically(out, json.dumps(doc, indent=1, sort_keys=True) + "\n")
         click.echo(f"wrote {out}")
     if plot:
-        from qlkb.experiments.figures import plot_success
+        from qlkb.experiments.figures import plot_families, plot_success
 
-        plot_success(rows, plot)
+        (plot_success if file_groups is None else plot_families)(rows, plot)
         click.echo(f"wrote {plot}")
+
+
+def _scenario_paths(spec: str) -> list[str]:
+    """The scenario files of ``--scenario-files``: a folder's *.json (recursively) or a glob's matches."""
+    import glob
+
+    folder = Path(spec)
+    paths = sorted(str(p) for p in folder.rglob("*.json")) if folder.is_dir() else sorted(glob.glob(spec, recursive=True))
+    paths = [p for p in paths if Path(p).is_file()]
+    if not paths:
+        raise click.BadParameter(f"no scenario file matches {spec!r}", param_hint="--scenario-files")
+    return paths
 
 
 def _mission_goals(kb: str, escape_kb: str | None, mission: str | None) -> Any:
