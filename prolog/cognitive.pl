@@ -1089,15 +1089,16 @@ segment_gap2(AX, AY, DX, DY, L2, X, Y, D2) :-
 %
 %   Made once, on the first tick of a goal (with the world option):
 %
-%     - unreachable(Reason) if no point of the goal's victory zone lets
-%       the robot stand shield_margin clear of the static obstacles and
-%       inside the field, or if the straight way is blocked and no route
-%       exists even with contact as the only limit (plan_route/5 with
-%       margin 0);
-%     - approach if the goal lies in the collision band (rad_col, for an
-%       obstacle of the trained radius) of a static obstacle: near it the
-%       final approach takes over from the KB, whose collision rule would
-%       only say stop;
+%     - unreachable(Reason) if every point of the goal's victory zone
+%       (rad_vz round it) inside the field lies in the collision band of
+%       a static obstacle (rad_col from an obstacle of the trained
+%       radius, at the same surface gap): the robot would have to enter
+%       the band, which the project's safety margins forbid; or if the
+%       straight way is blocked and no route exists even with contact as
+%       the only limit (plan_route/5 with margin 0);
+%     - approach if the goal itself lies in such a band (part of its
+%       victory zone does not): near it the final approach takes over
+%       from the KB, whose collision rule would only say stop;
 %     - clear otherwise.
 
 goal_verdict(Agent, Situation, V) :-
@@ -1105,39 +1106,41 @@ goal_verdict(Agent, Situation, V) :-
     memberchk(goal(GX, GY), Situation),
     memberchk(robot(RX, RY), Situation),
     setting(Agent, statics, Os),
-    setting(Agent, shield, shield(_, M)),
-    (   \+ victory_point(GX, GY, VZ, L, W, R, M, Os)
+    (   \+ victory_point(GX, GY, VZ, L, W, R, OR, Col, Os)
     ->  format(atom(Reason),
-               'unreachable: no point of the goal''s victory zone (~2f m round (~2f, ~2f)) is ~2f m clear of the obstacles',
-               [VZ, GX, GY, M]),
+               'unreachable: the goal''s victory zone (~2f m round (~2f, ~2f)) lies within the collision band (~2f m) of the obstacles',
+               [VZ, GX, GY, Col]),
         V = unreachable(Reason)
     ;   \+ line_clear(RX, RY, GX, GY, Os, R),
         plan_route(Agent, Situation, [], 0.0, no_route(Why))
     ->  atom_concat('unreachable: ', Why, Reason),
         V = unreachable(Reason)
-    ;   member(o(X, Y, Ro), Os),
-        distance(GX, GY, X, Y, D),
-        D - Ro + OR =< Col
+    ;   in_band(GX, GY, OR, Col, Os)
     ->  V = approach
     ;   V = clear
     ).
 
-%   victory_point(+GX, +GY, +VZ, +L, +W, +R, +M, +Obstacles): the goal, or
-%   one of 16 points at 0.9 VZ round it, is a place for the robot.
+%   victory_point(+GX, +GY, +VZ, +L, +W, +R, +OR, +Col, +Obstacles): the
+%   goal, or one of 32 points at 0.5 and 0.95 VZ round it, is a place for
+%   the robot inside the field and outside every obstacle's collision band.
 
-victory_point(GX, GY, VZ, L, W, R, M, Os) :-
-    between(0, 16, K),
+victory_point(GX, GY, VZ, L, W, R, OR, Col, Os) :-
+    between(0, 32, K),
     (   K =:= 0
     ->  PX = GX, PY = GY
-    ;   A is (K - 1) * pi / 8,
-        PX is GX + 0.9 * VZ * cos(A),
-        PY is GY + 0.9 * VZ * sin(A)
+    ;   A is (K mod 16) * pi / 8,
+        ( K =< 16 -> F = 0.95 ; F = 0.5 ),
+        PX is GX + F * VZ * cos(A),
+        PY is GY + F * VZ * sin(A)
     ),
     PX >= R, PX =< L - R, PY >= R, PY =< W - R,
-    \+ ( member(o(X, Y, Ro), Os),
-         distance(PX, PY, X, Y, D),
-         D < Ro + R + M
-       ),
+    \+ in_band(PX, PY, OR, Col, Os),
+    !.
+
+in_band(X, Y, OR, Col, Os) :-
+    member(o(OX, OY, Ro), Os),
+    distance(X, Y, OX, OY, D),
+    D - Ro + OR =< Col,
     !.
 
 
