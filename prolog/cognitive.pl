@@ -1275,6 +1275,9 @@ plan_route(Agent, Situation, Extra, Margin, Result) :-
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
     !,
+    once(plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result)).
+
+plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result) :-
     append(Extra, Statics, Os),
     NX is max(1, floor(L / Res)), NY is max(1, floor(W / Res)),
     N is NX * NY,
@@ -1290,8 +1293,8 @@ plan_route(Agent, Situation, Extra, Margin, Result) :-
             ->  Clear is R + Margin / 2,
                 route_points(Grid, Cells, RX, RY, GX, GY, Points),
                 pull_string(Points, Os, Clear, [_|Pulled]),
-                (   last(Pulled, p(GX, GY))
-                ->  append(WPs0, [_], Pulled)
+                (   append(WPs1, [p(LX, LY)], Pulled), LX =:= GX, LY =:= GY
+                ->  WPs0 = WPs1
                 ;   WPs0 = Pulled
                 ),
                 maplist_round(WPs0, WPs),

@@ -165,7 +165,7 @@ checked_tick(Agent, Percept, Situation, Command) :-
     findall(M, member(event(M, _), Events), Names),
     assertion(is_set(Names)),               % a meta-rule fires at most once a tick
     length(Names, NEvents),
-    assertion(NEvents =< 3),                % at most three rounds of meta-rules
+    assertion(NEvents =< 4),                % at most three rounds of meta-rules, and the shield
     memberchk(tick(T), Situation),
     findall(event(T, M, W), member(event(M, W), Events), Logged),
     mission_log(Agent, Log),
@@ -205,6 +205,10 @@ well_formed_mode(go).
 well_formed_mode(wait).
 well_formed_mode(escape).
 well_formed_mode(done).
+well_formed_mode(subgoal).
+well_formed_mode(approach).
+well_formed_mode(unreachable).
+well_formed_mode(gave_up).
 well_formed_mode(detour(Side, Left)) :-
     memberchk(Side, [left, right]),
     integer(Left).
@@ -1558,3 +1562,218 @@ test(separate_detours, [cleanup((end_mission(a1), end_mission(a2)))]) :-
     assertion(mission_mode(a1, detour(left, 2))).
 
 :- end_tests(cognitive_agents).
+
+
+                 /*******************************
+                 *         DELIBERATION         *
+                 *******************************/
+
+%   Missions with the world option: the F180 field and the trained
+%   robot (radius 0.09, one move 0.05 m a tick of 0.1 s, zones 0.10,
+%   0.25, 0.50).  Percepts are made up as above; the situation adds the
+%   robot's and the goal's positions and the sensed obstacles.
+
+world_option(world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, 0.5)).
+
+start_world(Agent, Statics, Options) :-
+    world_option(World),
+    start_escape(Agent, [World, static_obstacles(Statics)|Options]).
+
+%   A wall across the way from (1, 2) to (5, 2): x = 3, y from 1.2 to 2.8.
+wall_statics(Os) :-
+    findall(o(3.0, Y, 0.09), ( between(0, 10, K), Y is 1.2 + 0.16 * K ), Os).
+
+%   A sealed ring of radius 0.5 round (3, 2).
+ring_statics(Os) :-
+    findall(o(X, Y, 0.09),
+            ( between(0, 23, K), A is K * pi / 12,
+              X is 3.0 + 0.5 * cos(A), Y is 2.0 + 0.5 * sin(A) ),
+            Os).
+
+at(RX, RY, GX, GY, Obstacles, [robot(RX, RY), goal(GX, GY), obstacles(Obstacles)]).
+
+:- begin_tests(cognitive_deliberation, [setup(unit_setup), cleanup(unit_cleanup)]).
+
+test(unreachable_goal_in_collision_band, [cleanup(end_mission(t1))]) :-
+    % every point within rad_vz of (3.1, 2) is within 0.2 m of the
+    % obstacle's centre: inside its collision band (0.25)
+    start_world(t1, [o(3.0, 2.0, 0.09)], []),
+    at(1.0, 2.0, 3.1, 2.0, [], At),
+    step(t1, safe(east), 0, At, C0),
+    C0 = command(stop, false, goto_ball_500000, unreachable, _, unreachable,
+                 [event(unreachable_goal, Reason)]),
+    assertion(sub_atom(Reason, _, _, _, 'collision band')),
+    % the mission is over: every later tick holds still and says so
+    step(t1, safe(east), 1, At, C1),
+    assertion(C1 == command(stop, false, none, none, 0.0, unreachable, [])).
+
+test(unreachable_goal_without_route, [cleanup(end_mission(t1))]) :-
+    ring_statics(Ring),
+    start_world(t1, Ring, []),
+    at(1.0, 2.0, 3.0, 2.0, [], At),
+    step(t1, safe(east), 0, At, C0),
+    C0 = command(stop, false, _, unreachable, _, unreachable, [event(unreachable_goal, Reason)]),
+    assertion(sub_atom(Reason, _, _, _, 'no route')).
+
+test(goal_beside_obstacle_is_reachable, [cleanup(end_mission(t1))]) :-
+    % the goal 0.2 m from an obstacle's centre is in its band, but part
+    % of its victory zone is not: no outcome, the mission goes on
+    start_world(t1, [o(3.0, 2.0, 0.09)], []),
+    at(1.0, 2.0, 3.2, 2.0, [], At),
+    step(t1, safe(east), 0, At, C0),
+    assertion(C0 = command(east, false, goto_ball_500000, rule_17, _, go, [])).
+
+test(final_approach, [cleanup(end_mission(t1))]) :-
+    % near that goal, in the obstacle's collision zone, the KB says stop:
+    % the final approach moves straight at the goal instead
+    start_world(t1, [o(3.0, 2.0, 0.09)], []),
+    at(3.3, 2.3, 3.2, 2.0, [o(3.0, 2.0, 0.09, 0.0, 0.0)], At),
+    step(t1, collision(r3, r3, southwest), 0, [closest(static)|At], C0),
+    assertion(C0 = command(southwest, false, goto_ball_500000, approach, _, approach,
+                           [event(final_approach, 'goto_ball_500000 -> approach')])).
+
+test(give_up, [cleanup(end_mission(t1))]) :-
+    % give_up_ticks ticks without a step closer to the goal
+    start_world(t1, [], [give_up_ticks(5)]),
+    at(1.0, 2.0, 5.0, 2.0, [], At),
+    quiet(t1, 1, 4, stale(At), command(east, false, goto_ball_500000, rule_17, _, go, [])),
+    step(t1, safe(east), 5, [progress(false)|At], C5),
+    C5 = command(stop, false, goto_ball_500000, gave_up, _, gave_up, [event(give_up, Reason)]),
+    assertion(Reason == 'no step closer to the goal in 5 ticks').
+
+stale(At, _, safe(east), [progress(false)|At]).
+
+test(shield_vetoes_head_on_mover, [cleanup(end_mission(t1))]) :-
+    % a mover 0.3 m east, coming west at 0.4 m/s: east would touch it
+    start_world(t1, [], []),
+    Mover = o(1.3, 2.0, 0.09, -0.4, 0.0),
+    at(1.0, 2.0, 5.0, 2.0, [Mover], At),
+    situation(0, At, S),
+    assertion(shield_move(t1, S, east, false, _)),
+    step(t1, safe(east), 0, At, C0),
+    C0 = command(Action, false, goto_ball_500000, Rule, _, go, [event(shield, What)]),
+    assertion(Rule == shield),
+    assertion(Action \== east),
+    assertion(shield_move(t1, S, Action, true, _)),
+    assertion(sub_atom(What, 0, _, _, 'vetoed east')).
+
+test(shield_lets_safe_move_pass, [cleanup(end_mission(t1))]) :-
+    start_world(t1, [], []),
+    at(1.0, 2.0, 5.0, 2.0, [o(1.0, 3.0, 0.09, 0.0, -0.1)], At),
+    step(t1, safe(east), 0, At, C0),
+    assertion(C0 = command(east, false, goto_ball_500000, rule_17, _, go, [])).
+
+test(shield_move_gap) :-
+    % a static obstacle 0.3 m east: one move east leaves 0.3 - 0.05 - 0.18
+    start_world(t1, [], []),
+    situation(0, [robot(1.0, 2.0), obstacles([o(1.3, 2.0, 0.09, 0.0, 0.0)])], S),
+    shield_move(t1, S, east, Safe, Gap),
+    end_mission(t1),
+    assertion(Safe == true),
+    assertion(approx(Gap, 0.07)).
+
+test(plan_route_round_wall, [cleanup(end_mission(t1))]) :-
+    wall_statics(Wall),
+    start_world(t1, Wall, []),
+    at(1.0, 2.0, 5.0, 2.0, [], At),
+    plan_route(t1, At, [], 0.08, route(WPs)),
+    assertion(WPs = [_|_]),
+    % every leg of the route keeps clear of the wall
+    append([p(1.0, 2.0)|WPs], [p(5.0, 2.0)], Points),
+    forall(append(_, [p(AX, AY), p(BX, BY)|_], Points),
+           assertion(cognitive:line_clear(AX, AY, BX, BY, Wall, 0.09))).
+
+test(plan_route_sealed_ring, [cleanup(end_mission(t1))]) :-
+    ring_statics(Ring),
+    start_world(t1, Ring, []),
+    at(1.0, 2.0, 3.0, 2.0, [], At),
+    plan_route(t1, At, [], 0.0, Result),
+    assertion(Result = no_route(_)).
+
+test(oscillation_plans_subgoals, [cleanup(end_mission(t1))]) :-
+    % with the geometry, the first answer to an oscillation is a plan:
+    % its waypoints head the agenda as subgoals, ending on the goal
+    wall_statics(Wall),
+    start_world(t1, Wall, [oscillation_window(4), detour_ticks(3)]),
+    at(2.6, 2.0, 5.0, 2.0, [], At),
+    plan_oscillation(t1, At, C4),
+    C4 = command(_, false, goto_ball_500000, _, _, subgoal, [event(oscillation, What)]),
+    assertion(sub_atom(What, 0, _, _, 'planned a route')),
+    mission_goals(t1, Goals),
+    assertion(Goals = [subgoal(_, _)|_]),
+    assertion(append(_, [subgoal(5.0, 2.0), goal(ball, goto_ball_500000)], Goals)).
+
+plan_oscillation(Agent, At, C4) :-
+    forall(between(1, 3, T),
+           ( oscillating(east, T, Spec, Over),
+             append(Over, At, Over1),
+             step(Agent, Spec, T, Over1, _)
+           )),
+    oscillating(east, 4, Spec4, Over4),
+    append(Over4, At, Over4a),
+    step(Agent, Spec4, 4, Over4a, C4).
+
+test(subgoal_percept_and_reached, [cleanup(end_mission(t1))]) :-
+    wall_statics(Wall),
+    start_world(t1, Wall, [oscillation_window(4), detour_ticks(3)]),
+    at(2.6, 2.0, 5.0, 2.0, [], At),
+    plan_oscillation(t1, At, _),
+    mission_goals(t1, [subgoal(X, Y)|Rest]),
+    % the KB now pursues the subgoal: seen from below it, it is north
+    % (r2 or r1), whatever the goal's percept says
+    X1 is X, Y1 is Y - 1.0,
+    at(X1, Y1, 5.0, 2.0, [], Below),
+    step(t1, safe(east), 5, [progress(true)|Below], C5),
+    assertion(C5 = command(north, false, goto_ball_500000, rule_17, _, subgoal, [])),
+    % within waypoint_reach of it: popped
+    X2 is X + 0.05,
+    at(X2, Y, 5.0, 2.0, [], Near),
+    step(t1, safe(east), 6, [progress(true)|Near], C6),
+    events(C6, [event(subgoal_reached, _)|_]),
+    assertion(mission_goals(t1, Rest)).
+
+test(subgoal_blocked_replans, [cleanup(end_mission(t1))]) :-
+    wall_statics(Wall),
+    start_world(t1, Wall, [oscillation_window(4), detour_ticks(3)]),
+    at(2.6, 2.0, 5.0, 2.0, [], At),
+    plan_oscillation(t1, At, _),
+    mission_goals(t1, [subgoal(X, Y)|_]),
+    % a mover now stands on the subgoal
+    at(2.6, 2.0, 5.0, 2.0, [o(X, Y, 0.09, 0.1, 0.0)], Blocked),
+    step(t1, safe(east), 5, [progress(false)|Blocked], C5),
+    event_names(C5, Names),
+    assertion(memberchk(subgoal_blocked, Names)),
+    mission_goals(t1, [subgoal(X1, Y1)|_]),
+    assertion((X1, Y1) \== (X, Y)).
+
+test(slow_progress_plans, [cleanup(end_mission(t1))]) :-
+    % the robot keeps its distance to the goal for a whole window
+    % (oscillation_window 4), in one zone: not an oscillation, but slow
+    wall_statics(Wall),
+    start_world(t1, Wall, [oscillation_window(4)]),
+    at(2.6, 2.0, 5.0, 2.0, [], At),
+    quiet(t1, 1, 3, stale(At), command(east, false, goto_ball_500000, rule_17, _, go, [])),
+    step(t1, safe(east), 4, [progress(false)|At], C4),
+    assertion(C4 = command(_, false, goto_ball_500000, _, _, subgoal,
+                           [event(slow_progress, _)])).
+
+test(goal_reached_by_the_world, [cleanup(end_mission(t1))]) :-
+    two_goals(Goals),
+    start_mission(t1, Goals, []),
+    step(t1, safe(east), 1, [], _),
+    goal_reached(t1, 1, 2),
+    assertion(mission_goals(t1, [goal(post, goto_ball_500000)])),
+    assertion(mission_mode(t1, go)),
+    goal_reached(t1, 1, 3),                       % not ahead: nothing
+    assertion(mission_goals(t1, [goal(post, goto_ball_500000)])),
+    goal_reached(t1, 2, 4),
+    assertion(mission_mode(t1, done)),
+    mission_log(t1, Log),
+    assertion(Log = [event(2, world_goal_reached, 'the world says ball is reached'),
+                     event(4, world_goal_reached, 'the world says post is reached')]).
+
+test(bad_world_option, [error(domain_error(positive_number, -1))]) :-
+    start_mission(t1, [goal(ball, goto_ball_500000)],
+                  [world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, -1)]).
+
+:- end_tests(cognitive_deliberation).
