@@ -431,7 +431,8 @@ current_goal(Agent, Goal) :-
 %   obstacle's boundary; in the final approach, where it moves straight
 %   towards the goal (the shield keeps its clearance); and towards a
 %   subgoal, where a KB move more than 45 degrees off the subgoal's
-%   direction, or a stop, is replaced by the move towards it (`plan`):
+%   direction, or into a wall the robot touches, or a stop, is replaced
+%   by the move towards it (`plan`):
 %   the route already keeps clear of the static obstacles, and a KB
 %   torn between two obstacles of the route (east, west, east, ...)
 %   would not follow it.
@@ -450,16 +451,30 @@ behaviour(_Agent, Percept, _, approach, decision(_, KB, _, CF), approach,
           decision(D, KB, approach, CF)) :-
     memberchk(target(direction, D), Percept),
     !.
-behaviour(_Agent, Percept, _, subgoal, decision(A0, KB, R, CF), subgoal, Decision) :-
+behaviour(Agent, Percept, Situation, subgoal, decision(A0, KB, R, CF), subgoal, Decision) :-
     memberchk(target(direction, D), Percept),
     !,
     (   A0 \== stop, A0 \== success,
-        compass_gap(A0, D, Gap), Gap =< 1
+        compass_gap(A0, D, Gap), Gap =< 1,
+        \+ walled(Agent, Situation, A0)
     ->  Decision = decision(A0, KB, R, CF)
     ;   Decision = decision(D, KB, plan, CF)
     ).
 behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) :-
     movement(A0, A).
+
+%   walled(+Agent, +Situation, +Move): the robot touches a wall and Move
+%   heads into it, so that the reactive level's clipping leaves only its
+%   component along the wall (a diagonal) or nothing (a straight move).
+
+walled(Agent, Situation, Move) :-
+    setting(Agent, world, world(L, W, R, _, _, _, _, _, _)),
+    memberchk(robot(RX, RY), Situation),
+    move_vector(Move, UX0, UY0),
+    wall_clip(UX0, RX, R, L, UX),
+    wall_clip(UY0, RY, R, W, UY),
+    ( UX =\= UX0 ; UY =\= UY0 ),
+    !.
 
 %   movement(+Conclusion, -Action): success and stop both hold the robot.
 movement(success, stop) :- !.
