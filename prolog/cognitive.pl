@@ -93,6 +93,12 @@ situation is a list of:
 %       plan_margin(M): the surface gap its route keeps (0.08 m);
 %       waypoint_reach(D): a subgoal is reached within D m (0.15);
 %       plan_budget(N): plans per goal before giving up (4);
+%       plan_ahead(B): plan on a goal's first tick when the straight way
+%       passes a static obstacle's not-safe zone (true);
+%       first_response(R): `plan` (default) or `detour`, the first
+%       answer to a stall when the geometry is known;
+%       progress_efficiency(E): the slow_progress threshold (0.65; 0
+%       turns that watch off);
 %     - give_up_ticks(T): give up after T ticks without getting closer
 %       to the goal than ever before (450).
 
@@ -124,7 +130,9 @@ start_mission(Agent, Goals, Options) :-
     option(plan_budget(PB), Options, 4),
     option(give_up_ticks(GU), Options, 450),
     option(first_response(FR), Options, plan),
-    option(progress_efficiency(PE), Options, 0.5),
+    option(plan_ahead(PA), Options, true),
+    must_be(boolean, PA),
+    option(progress_efficiency(PE), Options, 0.65),
     must_be_nonneg_number(PE),
     must_be(oneof([plan, detour]), FR),
     must_be(between(1, 4), SQ),
@@ -151,7 +159,7 @@ start_mission(Agent, Goals, Options) :-
                         oscillation_window-OW, detour_ticks-DT, world-World1,
                         statics-Statics, shield-shield(SH, SM),
                         plan-plan(PR, PM, WR, PB), give_up_ticks-GU,
-                        first_response-FR, efficiency-PE]),
+                        first_response-FR, efficiency-PE, plan_ahead-PA]),
            assertz(setting(Agent, K, V))),
     assertz(counter(Agent, goal_index, 0)),
     reset_counters(Agent).
@@ -196,7 +204,7 @@ end_mission(Agent) :-
 
 reset_counters(Agent) :-
     forall(member(C, [failed_side, stop_ticks, flat_ticks, flips, stale, level, plans,
-                      best_wp, verdict, slow, window]),
+                      best_wp, verdict, slow, window, ahead]),
            retractall(counter(Agent, C, _))),
     forall(member(C, [stop_ticks, flat_ticks, flips, stale, level, plans]),
            assertz(counter(Agent, C, 0))).
@@ -509,6 +517,8 @@ meta_rule_doc(wait_for_mover,
               'the KB says stop and the closest obstacle moves but not towards us: wait').
 meta_rule_doc(cleared,
               'waiting and the KB no longer says stop: go on').
+meta_rule_doc(plan_ahead,
+              'on a goal''s first tick, the straight way to it passes a static obstacle''s not-safe zone: plan the route at once (with plan_ahead)').
 meta_rule_doc(oscillation,
               'no progress for oscillation_window ticks while changing zone (safe, not-safe, collision): escalate (detour, then plan, then give up)').
 meta_rule_doc(stuck,
@@ -632,6 +642,13 @@ meta_rule(wait_for_mover, _, _, Situation, Mode, decision(stop, KB, _, _), wait,
 meta_rule(cleared, Agent, _, _, wait, decision(A, KB, _, _), Mode, switch(wait, KB)) :-
     A \== stop,
     pursue_mode(Agent, Mode).
+meta_rule(plan_ahead, Agent, _, Situation, go, _, subgoal, push_ahead(WPs)) :-
+    counter(Agent, ahead, pending),
+    set_counter(Agent, ahead, done),
+    setting(Agent, plan, plan(_, PM, _, _)),
+    plan_with_fallback(Agent, Situation, PM, route(WPs0)),
+    memberchk(goal(GX, GY), Situation),
+    append(WPs0, [p(GX, GY)], WPs).
 meta_rule(oscillation, Agent, Percept, Situation, Mode, decision(_, KB, _, _), NewMode,
           escalate(Response)) :-
     memberchk(Mode, [go, subgoal]),
@@ -836,6 +853,8 @@ apply_effect(escalate(Response), Agent, What, false) :-
     bump(Agent, level),
     restart_watch(Agent),
     respond(Response, Agent, What).
+apply_effect(push_ahead(WPs), Agent, What, false) :-
+    respond(push(WPs), Agent, What).
 apply_effect(pop_subgoal, Agent, What, false) :-
     retract(agenda(Agent, [subgoal(X, Y)|Rest])),
     assertz(agenda(Agent, Rest)),
@@ -922,9 +941,26 @@ update_counters(Agent, Percept, Situation) :-
     (   counter(Agent, verdict, _)
     ->  true
     ;   goal_verdict(Agent, Situation, V)
-    ->  assertz(counter(Agent, verdict, V))
+    ->  assertz(counter(Agent, verdict, V)),
+        (   V \= unreachable(_),
+            setting(Agent, plan_ahead, true),
+            way_blocked(Agent, Situation)
+        ->  set_counter(Agent, ahead, pending)
+        ;   true
+        )
     ;   true
     ).
+
+%   way_blocked(+Agent, +Situation): the straight way from the robot to
+%   the goal passes through a static obstacle's not-safe zone.
+
+way_blocked(Agent, Situation) :-
+    setting(Agent, world, world(_, _, _, OR, _, _, _, _, NZ)),
+    setting(Agent, statics, Os),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    Clear is NZ - OR,
+    \+ line_clear(RX, RY, GX, GY, Os, Clear).
 
 %   watch_efficiency(+Agent, +Situation)
 %

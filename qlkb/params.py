@@ -190,6 +190,16 @@ class SimParams:
     plan_budget: int = field(
         default=4, metadata={"doc": "plans per goal; a stall after that many ends the episode as gave_up"},
     )
+    progress_efficiency: float = field(
+        default=0.65,
+        metadata={"doc": "slow progress: over an oscillation window the robot got closer to the goal by less than"
+                  " this fraction of the way it moved could have made (0 turns the watch off)"},
+    )
+    plan_ahead: bool = field(
+        default=True,
+        metadata={"doc": "plan a route on a goal's first tick when the straight way passes a static obstacle's"
+                  " not-safe zone (else only when progress stalls)"},
+    )
     give_up_time: float = field(
         default=45.0,
         metadata={"doc": "seconds without getting closer to the goal than ever before, after which the agent"
@@ -213,6 +223,8 @@ class SimParams:
         for name in ("shield_horizon", "plan_resolution", "waypoint_reach", "give_up_time"):
             if not getattr(self, name) > 0:
                 problems.append(f"{name} must be > 0")
+        if not 0 <= self.progress_efficiency <= 1:
+            problems.append("progress_efficiency must be in [0, 1]")
         for name in ("shield_margin", "plan_margin"):
             if not getattr(self, name) >= 0:
                 problems.append(f"{name} must be >= 0")

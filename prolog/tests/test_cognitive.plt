@@ -347,7 +347,8 @@ test(end_mission_unknown_agent) :-
 test(meta_rule_docs, true(Names == [goal_reached, unreachable_goal, give_up, escape_done,
                                     subgoal_reached, subgoal_blocked, final_approach,
                                     surrounded, evade, give_up_waiting, wait_for_mover,
-                                    cleared, oscillation, stuck, slow_progress, detour_done, shield,
+                                    cleared, plan_ahead, oscillation, stuck, slow_progress,
+                                    detour_done, shield,
                                     world_goal_reached])) :-
     findall(N, meta_rule_doc(N, _), Names),
     forall(meta_rule_doc(_, Text), assertion(atom(Text))).
@@ -1577,7 +1578,8 @@ world_option(world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, 0.5)).
 
 start_world(Agent, Statics, Options) :-
     world_option(World),
-    start_escape(Agent, [World, static_obstacles(Statics)|Options]).
+    append(Options, [plan_ahead(false)], Options1),    % an option given first wins
+    start_escape(Agent, [World, static_obstacles(Statics)|Options1]).
 
 %   A wall across the way from (1, 2) to (5, 2): x = 3, y from 1.2 to 2.8.
 wall_statics(Os) :-
@@ -1771,6 +1773,27 @@ test(goal_reached_by_the_world, [cleanup(end_mission(t1))]) :-
     mission_log(t1, Log),
     assertion(Log = [event(2, world_goal_reached, 'the world says ball is reached'),
                      event(4, world_goal_reached, 'the world says post is reached')]).
+
+test(plan_ahead, [cleanup(end_mission(t1))]) :-
+    % with plan_ahead, a wall across the straight way is planned round
+    % on the goal's first tick, before any stall
+    wall_statics(Wall),
+    start_world(t1, Wall, [plan_ahead(true)]),
+    at(1.0, 2.0, 5.0, 2.0, [], At),
+    step(t1, safe(east), 0, At, C0),
+    C0 = command(_, false, goto_ball_500000, _, _, subgoal, [event(plan_ahead, What)]),
+    assertion(sub_atom(What, 0, _, _, 'planned a route')),
+    % not on a later tick
+    step(t1, safe(east), 1, At, C1),
+    event_names(C1, Names1),
+    assertion(\+ memberchk(plan_ahead, Names1)).
+
+test(no_plan_ahead_on_a_clear_way, [cleanup(end_mission(t1))]) :-
+    wall_statics(Wall),
+    start_world(t1, Wall, [plan_ahead(true)]),
+    at(1.0, 3.5, 5.0, 3.5, [], At),
+    step(t1, safe(east), 0, At, C0),
+    assertion(C0 = command(east, false, goto_ball_500000, rule_17, _, go, [])).
 
 test(bad_world_option, [error(domain_error(positive_number, -1))]) :-
     start_mission(t1, [goal(ball, goto_ball_500000)],

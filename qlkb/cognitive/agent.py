@@ -55,6 +55,8 @@ class KBAgent:
             options.update(shield_horizon=float(sim.shield_horizon), shield_margin=float(sim.shield_margin),
                            plan_resolution=float(sim.plan_resolution), plan_margin=float(sim.plan_margin),
                            waypoint_reach=float(sim.waypoint_reach), plan_budget=sim.plan_budget,
+                           progress_efficiency=float(sim.progress_efficiency),
+                           plan_ahead="true" if sim.plan_ahead else "false",
                            give_up_ticks=max(1, int(round(sim.give_up_time / params.dt))))
             # The shield senses an obstacle whose surface could come within its margin of the robot's
             # during its horizon (or, a static one, during one move), with a step to spare.
