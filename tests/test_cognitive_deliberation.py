@@ -12,9 +12,9 @@ import pytest
 
 from qlkb.cognitive.agent import KBAgent
 from qlkb.params import Params, SimParams
+from qlkb.reactive.sensing import sense
 from qlkb.reactive.simulator import View, run_episode
 from qlkb.reactive.world import Goal, Obstacle, ObstacleField, Scenario
-from qlkb.reactive.sensing import sense
 
 from .conftest import ROOT
 
