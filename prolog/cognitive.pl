@@ -524,7 +524,7 @@ meta_rule_doc(oscillation,
 meta_rule_doc(stuck,
               'no progress for three oscillation windows, whatever the zones and the mode: escalate (detour, then plan, then give up)').
 meta_rule_doc(slow_progress,
-              'pursuing the goal, and over the last oscillation_window ticks the robot got closer by less than progress_efficiency of the way it could have made: escalate').
+              'pursuing the goal or a subgoal, and over the last oscillation_window ticks the robot got closer to it by less than progress_efficiency of the way it could have made: escalate').
 meta_rule_doc(detour_done,
               'in a detour and the obstacle is no longer between the robot and its goal, or the detour is used up: go on').
 meta_rule_doc(shield,
@@ -662,8 +662,9 @@ meta_rule(stuck, Agent, Percept, Situation, Mode, decision(_, KB, _, _), NewMode
     setting(Agent, oscillation_window, W),
     counter(Agent, flat_ticks, F), F >= 3 * W,
     stall_response(Agent, Percept, Situation, KB, NewMode, Response).
-meta_rule(slow_progress, Agent, Percept, Situation, go, decision(_, KB, _, _), NewMode,
+meta_rule(slow_progress, Agent, Percept, Situation, Mode, decision(_, KB, _, _), NewMode,
           escalate(Response)) :-
+    memberchk(Mode, [go, subgoal]),
     counter(Agent, slow, true),
     stall_response(Agent, Percept, Situation, KB, NewMode, Response).
 meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_, KB, _, _), Mode,
@@ -965,7 +966,8 @@ way_blocked(Agent, Situation) :-
 %   watch_efficiency(+Agent, +Situation)
 %
 %   With the geometry: every oscillation_window ticks, compare how much
-%   closer to the goal the robot got (its least distance so far) with
+%   closer to its target (the subgoal heading the agenda, else the goal)
+%   the robot got (its least distance so far) with
 %   the way it could have made (one move a tick); below the
 %   progress_efficiency fraction, set the slow flag for the
 %   slow_progress meta-rule.  The window is one fact, window(N, Best0, Best).
@@ -974,8 +976,12 @@ watch_efficiency(Agent, Situation) :-
     setting(Agent, efficiency, E), E > 0,
     setting(Agent, world, world(_, _, _, _, Step, _, _, _, _)),
     memberchk(robot(RX, RY), Situation),
-    memberchk(goal(GX, GY), Situation),
+    memberchk(goal(GX0, GY0), Situation),
     !,
+    (   agenda(Agent, [subgoal(GX, GY)|_])
+    ->  true
+    ;   GX = GX0, GY = GY0
+    ),
     distance(RX, RY, GX, GY, D),
     (   retract(counter(Agent, window, window(N0, B0, Best0)))
     ->  true
