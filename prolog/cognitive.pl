@@ -628,7 +628,8 @@ meta_rule(evade, Agent, _, Situation, Mode, decision(stop, KB, _, _), escape,
     setting(Agent, escape_kb, EscapeKB), EscapeKB \== none,
     (   memberchk(closest(static), Situation)
     ->  Mode \== subgoal, Mode \== approach
-    ;   memberchk(approaching(true), Situation)
+    ;   memberchk(approaching(true), Situation),
+        \+ shielded(Agent, Situation)
     ).
 meta_rule(give_up_waiting, Agent, _, _, wait, decision(stop, KB, _, _), escape,
           switch(KB, EscapeKB)) :-
@@ -675,6 +676,13 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
         assertz(counter(Agent, failed_side, Side))
     ),
     pursue_mode(Agent, Mode).
+
+%   shielded(+Agent, +Situation): the shield watches the moving obstacles
+%   (the geometry is known and the sensed obstacles are given).
+
+shielded(Agent, Situation) :-
+    \+ setting(Agent, world, none),
+    memberchk(obstacles(_), Situation).
 
 %   pursue_mode(+Agent, -Mode): subgoal while a subgoal heads the agenda, else go.
 

@@ -1795,6 +1795,20 @@ test(no_plan_ahead_on_a_clear_way, [cleanup(end_mission(t1))]) :-
     step(t1, safe(east), 0, At, C0),
     assertion(C0 = command(east, false, goto_ball_500000, rule_17, _, go, [])).
 
+test(approaching_mover_left_to_the_shield, [cleanup(end_mission(t1))]) :-
+    % with the shield watching, a mover coming at the robot in the
+    % collision zone is not a reason to hand over to the escape KB: the
+    % robot waits, the shield vetoes holding still, and the goal's KB
+    % stays in charge
+    start_world(t1, [], []),
+    Mover = o(1.2, 2.0, 0.09, -0.4, 0.0),
+    at(1.0, 2.0, 5.0, 2.0, [Mover], At),
+    step(t1, collision(r1, r1, east), 0, [closest(moving), approaching(true)|At], C0),
+    C0 = command(Action, false, goto_ball_500000, shield, _, wait,
+                 [event(wait_for_mover, _), event(shield, What)]),
+    assertion(sub_atom(What, 0, _, _, 'vetoed stop')),
+    assertion(memberchk(Action, [west, northwest, southwest])).
+
 test(bad_world_option, [error(domain_error(positive_number, -1))]) :-
     start_mission(t1, [goal(ball, goto_ball_500000)],
                   [world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, -1)]).
