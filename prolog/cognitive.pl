@@ -510,7 +510,7 @@ meta_rule_doc(final_approach,
 meta_rule_doc(surrounded,
               'obstacles in the not-safe zone in enough quadrants: switch to the escape KB').
 meta_rule_doc(evade,
-              'the KB says stop and the closest obstacle is static or approaching: escape').
+              'the KB says stop and the closest obstacle is static, or approaching with no shield watching: escape').
 meta_rule_doc(give_up_waiting,
               'waiting and stop has lasted stop_patience ticks: escape').
 meta_rule_doc(wait_for_mover,
