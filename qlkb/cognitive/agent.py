@@ -5,6 +5,14 @@ what it senses into the percept and the situation, and hands them to the cogniti
 (``tick/4`` of prolog/cognitive.pl), which asks the instinctive level (``decide/5`` of
 prolog/instinctive.pl) with the KB of the current goal, applies its meta-rules and answers with
 the behaviour to execute. All decisions are made in Prolog.
+
+With ``SimParams.deliberate`` (the default) the cognitive level also gets the geometry: the field
+and the robot (a ``world`` option), the static obstacles (once, at the mission's start), and each
+tick the robot's and the goal's positions and the obstacles near enough to matter to its safety
+shield. It can then plan round obstacles (subgoals), veto unsafe moves, and end an episode
+honestly (``Command.outcome``: ``unreachable`` or ``gave_up``). The agent follows the world's
+goal index: when the world says a goal is reached, the cognitive level's agenda is told
+(``goal_reached/3``).
 """
 
 from __future__ import annotations
