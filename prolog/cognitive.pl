@@ -749,21 +749,28 @@ stall_response(Agent, _, Situation, _, Mode, Response) :-
 
 %   plan_with_fallback(+Agent, +Situation, +Margin, -Result)
 %
-%   A route keeping Margin of surface gap, else half of it, else none
-%   (contact only): a narrow passage is taken rather than none.
+%   A route round the static obstacles and the sensed movers keeping
+%   Margin of surface gap, else half of it; else round the static
+%   obstacles alone with Margin, half of it, or contact only: a narrow
+%   passage is taken rather than none.  Only the last can say that no
+%   route exists: movers move, so they never make a goal unreachable.
 
 plan_with_fallback(Agent, Situation, PM, Result) :-
     PM2 is PM / 2,
-    plan_margins([PM, PM2, 0.0], Agent, Situation, Result).
+    movers_as_obstacles(Situation, Movers),
+    (   Movers == []
+    ->  Tries = [[]-PM, []-PM2, []-0.0]
+    ;   Tries = [Movers-PM, Movers-PM2, []-PM, []-PM2, []-0.0]
+    ),
+    plan_tries(Tries, Agent, Situation, Result).
 
-plan_margins([M|Ms], Agent, Situation, Result) :-
-    movers_as_obstacles(Situation, Extra),
+plan_tries([Extra-M|Tries], Agent, Situation, Result) :-
     plan_route(Agent, Situation, Extra, M, R0),
     (   R0 = route(_)
     ->  Result = R0
-    ;   Ms == []
+    ;   Tries == []
     ->  Result = R0
-    ;   plan_margins(Ms, Agent, Situation, Result)
+    ;   plan_tries(Tries, Agent, Situation, Result)
     ).
 
 %   movers_as_obstacles(+Situation, -Obstacles)

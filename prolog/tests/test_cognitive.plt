@@ -1809,6 +1809,24 @@ test(approaching_mover_left_to_the_shield, [cleanup(end_mission(t1))]) :-
     assertion(sub_atom(What, 0, _, _, 'vetoed stop')),
     assertion(memberchk(Action, [west, northwest, southwest])).
 
+test(movers_never_make_a_goal_unreachable, [cleanup(end_mission(t1))]) :-
+    % the robot inside a ring whose gap (east) a big mover blocks: round
+    % the mover there is no route, round the static ring there is one;
+    % the answer to the stall is that route, not `unreachable`
+    findall(o(X, Y, 0.09),
+            ( between(3, 21, K), A is K * pi / 12,
+              X is 3.0 + 0.8 * cos(A), Y is 2.0 + 0.8 * sin(A) ),
+            Ring),
+    start_world(t1, Ring, [oscillation_window(4)]),
+    Mover = o(3.75, 2.0, 0.6, 0.0, 0.1),
+    at(2.6, 2.0, 5.0, 2.0, [Mover], At),
+    situation(0, At, S0),
+    plan_route(t1, S0, [o(3.75, 2.0, 0.65)], 0.0, Blocked),
+    assertion(Blocked = no_route(_)),
+    quiet(t1, 1, 3, stale(At), command(east, false, goto_ball_500000, rule_17, _, go, [])),
+    step(t1, safe(east), 4, [progress(false)|At], C4),
+    assertion(C4 = command(_, false, goto_ball_500000, _, _, subgoal, [event(slow_progress, _)|_])).
+
 test(bad_world_option, [error(domain_error(positive_number, -1))]) :-
     start_mission(t1, [goal(ball, goto_ball_500000)],
                   [world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, -1)]).
