@@ -39,7 +39,22 @@ Modes:
   - `escape`: use the escape KB, with the percept of the escape point,
     until the robot is safe;
   - `detour(Side, Left)`: follow the closest obstacle's boundary, keeping
-    it on one Side (`left` or `right`), for at most Left more ticks.
+    it on one Side (`left` or `right`), for at most Left more ticks;
+  - `subgoal`: pursue the planned subgoal heading the agenda with the
+    goal's KB;
+  - `approach`: the final approach to a goal in an obstacle's collision
+    band;
+  - `done`, `unreachable`, `gave_up`: the mission is over, with that
+    outcome (only the world decides success; the other two are the
+    cognitive level's honest verdicts, with the reason as an event).
+
+With the geometry (the `world` option) the cognitive level also
+deliberates: a safety shield checks every move against the predicted
+motion of the sensed obstacles (shield/6), an A* planner (plan_route/5)
+turns stalls into subgoals, a verdict on each goal's first tick reports
+unreachable goals at once, and every mode is watched for loops, with
+escalating answers (stall_response/6) that end in `gave_up` rather than a
+timeout.  See docs/agent.md.
 
 Every switch is logged with the meta-rule that fired (mission_log/2).
 
@@ -54,7 +69,9 @@ situation is a list of:
   - `progress(B)`: `true` if the robot is closer to the current goal than
     ever before while pursuing it;
   - `obstacle(direction, D)`: the compass direction of the closest obstacle;
-  - `escape(Percept)`: the percept with the escape point as its target.
+  - `escape(Percept)`: the percept with the escape point as its target;
+  - with the world option: `robot(X, Y)`, `goal(X, Y)` and `obstacles(Os)`,
+    the sensed obstacles o(X, Y, R, VX, VY) near the robot.
 */
 
 :- dynamic
