@@ -3,7 +3,6 @@
 import json
 
 import matplotlib.image as mpimg
-import pytest
 from click.testing import CliRunner
 
 from qlkb.cli import main
@@ -43,8 +42,6 @@ def test_simulate_json_outcome_and_a_mission():
     assert reached == ["ball", "corner", "point_2", "ball again"]  # the world's events, in order
 
 
-@pytest.mark.xfail(strict=True, reason="KBAgent must sync its Prolog agenda with View.goal_index now that the "
-                   "world decides (issue 8 item 3); remove this mark when it does")
 def test_simulate_a_mission_uses_each_goals_own_kb():
     res = run("simulate", "--kb", KB, "--scenario", FIXTURES / "corridor.json",
               "--mission", FIXTURES / "tour_mission.json", "--json")
