@@ -151,3 +151,27 @@ def test_cli_simulate_reports_unreachable(in_tmp):
     summary = json.loads(result.output[result.output.index("{"):])
     assert summary["outcome"] == "unreachable"
     assert any(s["meta_rule"] == "unreachable_goal" for s in summary["switches"])
+
+
+class BlindStart:
+    """A KBAgent started, as a remote body starts it, with a scenario that lists no obstacles."""
+
+    def __init__(self, agent):
+        self.agent, self.name = agent, agent.name
+
+    def reset(self, scenario, params, sim):
+        self.agent.reset(Scenario(scenario.field_length, scenario.field_width, scenario.robot, scenario.goals, ()),
+                         params, sim)
+
+    def act(self, view):
+        return self.agent.act(view)
+
+
+@pytest.mark.parametrize("make", [wall, head_on])
+def test_an_agent_started_without_the_obstacles_takes_them_from_its_first_view(kbs, make):
+    kb, escape = kbs
+    told = run_episode(make(), KBAgent(kb, escape), P, SIM)
+    seen = run_episode(make(), BlindStart(KBAgent(kb, escape)), P, SIM)
+    assert (seen.outcome, seen.ticks) == (told.outcome, told.ticks)
+    assert np.array_equal(seen.robot, told.robot)
+    assert seen.events == told.events

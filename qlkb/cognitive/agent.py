@@ -60,6 +60,7 @@ class KBAgent:
                                 float(p.dt), float(p.rad_vz), float(p.rad_col), float(p.rad_nz))
             options["static_obstacles"] = [("o", float(o.x), float(o.y), float(o.radius))
                                            for o in scenario.obstacles if not o.moving]
+            self._options, self._goals = options, goals
             options.update(shield_horizon=float(sim.shield_horizon), shield_margin=float(sim.shield_margin),
                            plan_resolution=float(sim.plan_resolution), plan_margin=float(sim.plan_margin),
                            waypoint_reach=float(sim.waypoint_reach), plan_budget=sim.plan_budget,
@@ -75,6 +76,7 @@ class KBAgent:
                           + [o.speed for o in scenario.obstacles], default=0.0)
             # Beyond this surface gap from the closest obstacle, none can matter to the shield.
             self._reach_any = max(self._reach_static, self._reach_moving + self._horizon * fastest)
+            self._first = True
         self.engine.start_mission(self.agent_id, [(n, k) for n, k in goals], options)
         self.best = math.inf
         self.goal_index = 0
@@ -97,8 +99,28 @@ class KBAgent:
         return [("o", float(obs.pos[i, 0]), float(obs.pos[i, 1]), float(obs.radius[i]),
                  float(obs.vel[i, 0]), float(obs.vel[i, 1])) for i in np.nonzero(gap <= reach)[0]]
 
+    def _world_from_view(self, obs: ObstacleField) -> None:
+        """On the first tick, take the obstacles from what is sensed when the scenario did not give them.
+
+        A remote body (``qlkb serve``) starts the agent with a scenario that has no obstacles; the
+        view of its first tick has them all. The mission then starts again with its static ones, so
+        that the planner knows them and the shield's sensing reach covers the fastest mover.
+        """
+        self._first = False
+        moving = np.asarray(obs.moving, dtype=bool)
+        statics = [("o", float(obs.pos[i, 0]), float(obs.pos[i, 1]), float(obs.radius[i]))
+                   for i in range(len(obs.pos)) if not moving[i]]
+        speeds = np.hypot(obs.vel[:, 0], obs.vel[:, 1]) if len(obs.pos) else np.zeros(0)
+        fastest = float(speeds.max()) if len(speeds) else 0.0
+        self._reach_any = max(self._reach_any, self._reach_moving + self._horizon * fastest)
+        if statics != self._options["static_obstacles"]:
+            self._options["static_obstacles"] = statics
+            self.engine.start_mission(self.agent_id, self._goals, self._options)
+
     def act(self, view: View) -> Command:
         tick, sensed, robot, goal_index, obs = view.tick, view.sensed, view.robot, view.goal_index, view.obstacles
+        if self.deliberate and self._first:
+            self._world_from_view(obs)
         if goal_index != self.goal_index:
             if goal_index > self.goal_index:  # the world says the goal is reached: keep the agenda in step
                 self.engine.goal_reached(self.agent_id, goal_index, tick)
