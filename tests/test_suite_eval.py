@@ -48,7 +48,7 @@ def test_scenario_files_by_family_with_records_that_replay(tmp_path, monkeypatch
     assert len(rows) == 3 * 10 and {r["scenarios"] for r in rows} == {2}
     lines = (tmp_path / "suite.records.jsonl").read_text().splitlines()
     records = [json.loads(line) for line in lines]
-    assert len(records) == 3 * 20 and doc["records"][0].endswith("suite.records.jsonl")
+    assert len(records) == 3 * 20
     with open(tmp_path / "suite.records.csv", newline="") as f:
         table = list(csv.DictReader(f))
     assert [r["scenario"] for r in table] == [r["scenario"] for r in records]
@@ -155,3 +155,13 @@ def test_orca_refuses_a_body_without_velocities(tmp_path):
     res = run("evaluate", "--baselines", "orca", "--controllers", "", "--body", "humanoid", "--scenarios", 1,
               "--obstacles", 3)
     assert res.exit_code == 2 and "only the omni body" in res.output
+
+
+def test_a_replay_command_carries_the_options_that_differ_from_their_defaults():
+    from qlkb.experiments.evaluate import replay_command, sim_options
+    from qlkb.reactive.humanoid import HumanoidParams
+
+    spec = ControllerSpec("kb", "kbs/k.pl", body="humanoid", humanoid=HumanoidParams(max_speed=0.25))
+    command = replay_command(spec, {"file": "my dir/s.json", "sim_options": sim_options(SIM.replace(max_time=9.0))})
+    assert shlex.split(command) == ["qlkb", "simulate", "--kb", "kbs/k.pl", "--controller", "kb", "--body", "humanoid",
+                                    "--humanoid-max-speed", "0.25", "--scenario", "my dir/s.json", "--max-time", "9.0"]

@@ -9,6 +9,7 @@ Rates come with 95 % Wilson score intervals.
 from __future__ import annotations
 
 import math
+import shlex
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass
@@ -188,8 +189,10 @@ def _metrics(robot: np.ndarray, obstacles: np.ndarray, radii: np.ndarray, robot_
 
 
 def record(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, path: float, gap: float,
-           params: Params, source: dict, events: Sequence[tuple[int, str, str]] = (), reason: str = "") -> dict:
-    """The per-scenario record of one episode (:data:`RECORD_FIELDS`)."""
+           params: Params, source: dict, events: Sequence[tuple[int, str, str]] = (), reason: str = "",
+           claims: int | None = None) -> dict:
+    """The per-scenario record of one episode (:data:`RECORD_FIELDS`); ``claims``: the false
+    claims of success, if not counted from ``events`` (the compiled path logs no events)."""
     goal = scenario.goals[0]
     straight = math.hypot(goal.x - scenario.robot[0], goal.y - scenario.robot[1])
     switches = [t for t, m, _ in events if m not in ("goal_reached", "false_claim")]
@@ -205,7 +208,8 @@ def record(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, p
            "min_clearance": round(gap, 6) if math.isfinite(gap) else None,
            "switches": len(switches),
            "last_switch_time": round(switches[-1] * params.dt, 6) if switches else None,
-           "false_claims": sum(m == "false_claim" for _, m, _ in events), "reason": reason}
+           "false_claims": sum(m == "false_claim" for _, m, _ in events) if claims is None else claims,
+           "reason": reason}
     out["replay"] = replay_command(spec, source)
     return out
 
@@ -213,43 +217,59 @@ def record(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, p
 def replay_command(spec: ControllerSpec, source: dict) -> str:
     """The ``qlkb simulate`` command that runs this episode again (``source`` says where the
     scenario came from: ``file``, or ``seed``/``obstacles``/``dynamic`` and ``sim_options``)."""
-    def shown(path: str) -> str:
-        """A path as given, or relative to the current folder if it lies inside it."""
-        try:
-            return str(Path(path).resolve().relative_to(Path.cwd())) if Path(path).is_absolute() else path
-        except ValueError:
-            return path
-
-    parts = ["qlkb simulate"]
-    if spec.kind in ("agent", "kb"):
-        parts += ["--kb", shown(spec.kb), "--controller", spec.kind]
-        if spec.kind == "agent":
-            parts += ["--escape-kb", shown(spec.escape_kb) if spec.escape_kb else "none"]
-    elif spec.kind == "qtable":
-        parts += ["--controller", "qtable", "--qtable", shown(spec.qtable)]
-    else:
-        parts += ["--controller", spec.kind]
-    if spec.body != "omni":
-        parts += ["--body", spec.body]
+    parts = list(_replay_driver(spec))
     if source.get("file"):
-        parts += ["--scenario", shown(source["file"])]
+        parts += ["--scenario", _shown(source["file"])]
     else:
         parts += ["--seed", ",".join(map(str, source["seed"])), "--obstacles", str(source["obstacles"]),
                   "--dynamic", str(source["dynamic"])]
     parts += list(source.get("sim_options", ()))
-    return " ".join(parts)
+    return shlex.join(parts)
+
+
+@lru_cache(maxsize=256)
+def _shown(path: str) -> str:
+    """A path as given, or relative to the current folder if it is absolute and lies inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd())) if Path(path).is_absolute() else path
+    except ValueError:
+        return path
+
+
+@lru_cache(maxsize=64)
+def _replay_driver(spec: ControllerSpec) -> tuple[str, ...]:
+    """``qlkb simulate`` and the options that choose the controller and body of ``spec``."""
+    parts = ["qlkb", "simulate"]
+    if spec.kind in ("agent", "kb"):
+        parts += ["--kb", _shown(spec.kb), "--controller", spec.kind]
+        if spec.kind == "agent":
+            parts += ["--escape-kb", _shown(spec.escape_kb) if spec.escape_kb else "none"]
+    elif spec.kind == "qtable":
+        parts += ["--controller", "qtable", "--qtable", _shown(spec.qtable)]
+    else:
+        parts += ["--controller", spec.kind]
+    if spec.body != "omni":
+        parts += ["--body", spec.body]
+        if spec.humanoid is not None:
+            parts += _changed_options(spec.humanoid, HumanoidParams(), "humanoid-")
+    return tuple(parts)
+
+
+def _changed_options(values: object, default: object, prefix: str = "") -> list[str]:
+    """The command-line options (``--prefix-name value``) of the dataclass fields of ``values``
+    that differ from ``default``."""
+    from dataclasses import fields
+
+    out: list[str] = []
+    for f in fields(values):  # type: ignore[arg-type]
+        if getattr(values, f.name) != getattr(default, f.name):
+            out += [f"--{prefix}{f.name.replace('_', '-')}", repr(getattr(values, f.name))]
+    return out
 
 
 def sim_options(sim: SimParams) -> tuple[str, ...]:
     """The command-line options that set every field of ``sim`` that is not its default."""
-    from dataclasses import fields
-
-    default = SimParams()
-    out: list[str] = []
-    for f in fields(sim):
-        if getattr(sim, f.name) != getattr(default, f.name):
-            out += [f"--{f.name.replace('_', '-')}", repr(getattr(sim, f.name))]
-    return tuple(out)
+    return tuple(_changed_options(sim, SimParams()))
 
 
 #: Controllers whose decision is a function of the percept alone, so the fast path can memoise it.
@@ -300,8 +320,9 @@ class Grid:
 
     def scenarios(self, start: int, stop: int, params: Params, sim: SimParams) -> list[tuple[Scenario, dict]]:
         n, d = self.n_obstacles, dynamic_count(self.n_obstacles, self.dynamic_fraction)
+        options = sim_options(sim)
         return [(_scenario(self.seed, n, i, self.dynamic_fraction, params, sim),
-                 {"seed": [self.seed, n, i], "obstacles": n, "dynamic": d, "sim_options": sim_options(sim)})
+                 {"seed": [self.seed, n, i], "obstacles": n, "dynamic": d, "sim_options": options})
                 for i in range(start, stop)]
 
 
@@ -317,8 +338,8 @@ class Files:
     def scenarios(self, start: int, stop: int, params: Params, sim: SimParams) -> list[tuple[Scenario, dict]]:
         from qlkb.reactive.scenario_file import load_scenario
 
-        return [(load_scenario(path, params, sim), {"file": path, "family": self.family,
-                                                    "sim_options": sim_options(sim)})
+        options = sim_options(sim)
+        return [(load_scenario(path, params, sim), {"file": path, "family": self.family, "sim_options": options})
                 for path in self.paths[start:stop]]
 
 
@@ -345,25 +366,37 @@ def file_sets(paths: Sequence[str], params: Params = DEFAULTS, sim: SimParams = 
             for name in names]
 
 
+def _brief(scenario: Scenario, spec: ControllerSpec, outcome: str, ticks: int, path: float, gap: float,
+           params: Params, source: dict, events: Sequence[tuple[int, str, str]] = (), reason: str = "",
+           claims: int | None = None) -> dict:
+    """The part of a record that the rows summarise (:func:`summarise`), made as :func:`record` makes it."""
+    goal = scenario.goals[0]
+    straight = math.hypot(goal.x - scenario.robot[0], goal.y - scenario.robot[1])
+    return {"outcome": outcome, "time": round(ticks * params.dt, 6),
+            "path_ratio": round(path / straight, 6) if straight > 0 else None}
+
+
 def run_chunk(spec: ControllerSpec, group: Grid | Files, start: int, stop: int, params: Params, sim: SimParams,
-              decisions: str = "memo") -> list[dict]:
-    """The per-scenario records of scenarios start..stop-1 of ``group`` (in any process)."""
+              decisions: str = "memo", full: bool = True) -> list[dict]:
+    """The per-scenario records of scenarios start..stop-1 of ``group`` (in any process); with
+    ``full=False`` only the outcome, time and path ratio of each (what the rows need)."""
+    make = record if full else _brief
     scenarios = group.scenarios(start, stop, params, sim)
     if decisions == "memo" and spec.kind in TABULAR_KINDS and spec.body == "omni" and _fast_ok(scenarios):
         from qlkb.experiments.fast import OUTCOME_NAMES, scenario_arrays, simulate_batch
 
-        codes, ticks, paths, gaps = simulate_batch(_table(spec), scenario_arrays([s for s, _ in scenarios]),
-                                                   params, sim, params.field_length, params.field_width)
-        return [record(s, spec, OUTCOME_NAMES[c], int(t), float(p), float(g), params, source)
-                for (s, source), c, t, p, g in zip(scenarios, codes, ticks, paths, gaps)]
+        codes, ticks, paths, gaps, claims = simulate_batch(_table(spec), scenario_arrays([s for s, _ in scenarios]),
+                                                           params, sim, params.field_length, params.field_width)
+        return [make(s, spec, OUTCOME_NAMES[c], int(t), float(p), float(g), params, source,
+                     claims=int(k)) for (s, source), c, t, p, g, k in zip(scenarios, codes, ticks, paths, gaps, claims)]
     controller = _controller(spec)
     out = []
     for scenario, source in scenarios:
         episode = run_episode(scenario, controller, params, sim, build_body(spec.body, spec.humanoid))
         radii = np.array([o.radius for o in scenario.obstacles])
         path, gap = _metrics(episode.robot, episode.obstacles, radii, params.robot_radius)
-        out.append(record(scenario, spec, episode.outcome, episode.ticks, path, gap, params, source,
-                          episode.events, episode.reason))
+        out.append(make(scenario, spec, episode.outcome, episode.ticks, path, gap, params, source,
+                        episode.events, episode.reason))
     return out
 
 
@@ -405,7 +438,7 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
 
     def arguments(job):
         spec, group, start, stop = job
-        return spec, group, start, stop, params, sim, decisions
+        return spec, group, start, stop, params, sim, decisions, on_records is not None
 
     futures = None if executor is None else [executor.submit(run_chunk, *arguments(job)) for job in jobs]
     kept: dict[tuple, list[dict]] = {}
