@@ -535,7 +535,7 @@ meta_rule_doc(wait_for_mover,
 meta_rule_doc(cleared,
               'waiting and the KB no longer says stop: go on').
 meta_rule_doc(plan_ahead,
-              'on a goal''s first tick, the straight way to it passes a static obstacle''s not-safe zone: plan the route at once (with plan_ahead)').
+              'on a goal''s first tick, the straight way to it passes a static obstacle''s collision band, or a not-safe zone the robot is not in: plan the route at once (with plan_ahead)').
 meta_rule_doc(oscillation,
               'no progress for oscillation_window ticks while changing zone (safe, not-safe, collision): escalate (detour, then plan, then give up)').
 meta_rule_doc(stuck,
@@ -985,15 +985,26 @@ update_counters(Agent, Percept, Situation) :-
     ).
 
 %   way_blocked(+Agent, +Situation): the straight way from the robot to
-%   the goal passes through a static obstacle's not-safe zone.
+%   the goal passes through a static obstacle's collision band, or
+%   through the not-safe zone of one the robot is not already in (the
+%   KB's not-safe rules deal with that one).
 
 way_blocked(Agent, Situation) :-
-    setting(Agent, world, world(_, _, _, OR, _, _, _, _, NZ)),
+    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, NZ)),
     setting(Agent, statics, Os),
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
-    Clear is NZ - OR,
-    \+ line_clear(RX, RY, GX, GY, Os, Clear).
+    Band is Col - OR,
+    (   \+ line_clear(RX, RY, GX, GY, Os, Band)
+    ->  true
+    ;   Zone is NZ - OR,
+        exclude(holds_robot(RX, RY, Zone), Os, Far),
+        \+ line_clear(RX, RY, GX, GY, Far, Zone)
+    ).
+
+holds_robot(RX, RY, Zone, o(X, Y, R)) :-
+    distance(RX, RY, X, Y, D),
+    D =< R + Zone.
 
 %   watch_efficiency(+Agent, +Situation)
 %

@@ -198,7 +198,7 @@ class SimParams:
     plan_ahead: bool = field(
         default=True,
         metadata={"doc": "plan a route on a goal's first tick when the straight way passes a static obstacle's"
-                  " not-safe zone (else only when progress stalls)"},
+                  " collision band, or a not-safe zone the robot is not in (else only when progress stalls)"},
     )
     give_up_time: float = field(
         default=45.0,

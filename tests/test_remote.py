@@ -69,7 +69,7 @@ def raw_request(sock, port, doc):
 def percept(seq, t, **over):
     doc = {"v": 1, "type": "percept", "seq": seq, "client": "raw", "t": t, "goal": 0,
            "robot": {"x": 1.0, "y": 2.0}, "target": {"x": 5.0, "y": 2.0},
-           "obstacles": [{"x": 1.4, "y": 2.1, "r": 0.09}]}
+           "obstacles": [{"x": 1.3, "y": 2.3, "r": 0.09}]}
     doc.update(over)
     return doc
 
@@ -79,7 +79,8 @@ def test_raw_socket_client_written_from_the_protocol_doc(server):
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         s.settimeout(5)
         d = raw_request(s, server.port, percept(0, 0.0))
-        # obstacle 0.41 m to the east-north-east (R1), goal east (R1): not-safe state 1
+        # obstacle 0.42 m to the north-east (R1), goal east (R1): not-safe state 1 (the straight way
+        # to the goal keeps out of the obstacle's collision band, so the cognitive level plans nothing)
         assert d["type"] == "decision" and d["seq"] == 0 and d["rule"] == "rule_1"
         assert d["action"] == "southeast" and d["kb"] == "goto_ball_500000" and d["advance"] is False
         assert d["received"] <= d["sent"]
