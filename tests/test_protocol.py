@@ -229,6 +229,8 @@ def test_a_valid_decision_is_read_exactly():
     ({"advance": 1}, "advance"), ({"events": [["a"]]}, "events"), ({"events": [["a", 1]]}, "events"),
     ({"events": "none"}, "events"), ({"rule": 5}, "rule"), ({"extra": 1}, "unknown field 'extra'"),
     ({"token": None}, "token"), ({"v": True}, "v:"), ({"seq": 3.0}, "seq"), ({"goal": -1}, "goal"),
+    ({"outcome": "success"}, "outcome: must be one of"), ({"outcome": 1}, "outcome: must be one of"),
+    ({"outcome": "gave_up"}, "the reason must be given as an event"),
 ])
 def test_a_malformed_decision_is_refused_naming_the_field(over, needle):
     doc = decision(**over)
@@ -241,6 +243,13 @@ def test_a_malformed_decision_is_refused_naming_the_field(over, needle):
         assert info.value.seq == 3  # so the client can tell it is this tick's reply
     if "token" not in over:
         assert info.value.token == TOKEN
+
+
+def test_a_decision_carries_the_agents_honest_outcome_with_its_reason():
+    d = parse_reply(raw(decision(outcome="unreachable", events=[["unreachable_goal", "inside the band"]])))
+    assert d.outcome == "unreachable" and d.events == (("unreachable_goal", "inside the band"),)
+    assert parse_reply(encode(pr.decision_message(d))) == d
+    assert parse_reply(raw(decision())).outcome == ""  # optional: a reply without it carries on
 
 
 def test_an_error_reply_and_a_welcome_are_read():

@@ -102,7 +102,7 @@ def handshake(sock, port, client="raw", key=None):
 def percept(seq, t, token, **over):
     doc = {"v": 1, "type": "percept", "seq": seq, "token": token, "t": t, "goal": 0,
            "robot": {"x": 1.0, "y": 2.0}, "target": {"x": 5.0, "y": 2.0},
-           "obstacles": [{"x": 1.4, "y": 2.1, "r": 0.09}]}
+           "obstacles": [{"x": 1.3, "y": 2.3, "r": 0.09}]}
     doc.update(over)
     return doc
 
@@ -117,7 +117,8 @@ def test_raw_socket_client_written_from_the_protocol_doc(server):
         assert w["type"] == "welcome" and w["client"] == "doc_robot" and w["goals"] == 1
         token = w["token"]
         d = request(s, server.port, percept(0, 0.0, token))
-        # obstacle 0.41 m to the east-north-east (R1), goal east (R1): not-safe state 1
+        # obstacle 0.42 m to the north-east (R1), goal east (R1): not-safe state 1 (the straight way
+        # to the goal keeps out of the obstacle's collision band, so the cognitive level plans nothing)
         assert d["type"] == "decision" and d["seq"] == 0 and d["rule"] == "rule_1" and d["token"] == token
         assert d["action"] == "southeast" and d["kb"] == "goto_ball_500000" and d["advance"] is False
         assert d["received"] <= d["sent"]

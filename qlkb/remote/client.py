@@ -272,7 +272,7 @@ class RemoteController:
         if reply is not None:
             action = STOP if reply.action == "stop" else ACTIONS.index(reply.action)
             cmd = Command(action, advance=reply.advance, rule=reply.rule, cf=reply.cf, kb=reply.kb,
-                          mode=reply.mode, events=reply.events)
+                          mode=reply.mode, events=reply.events, outcome=reply.outcome)
             self.last, self.age = cmd, 0
             return cmd
         self.faults_at.append(view.tick)

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from qlkb.learning.abstraction import ACTIONS
+from qlkb.reactive.simulator import ABANDON_OUTCOMES
 
 VERSION = 1
 MAX_DATAGRAM = 8192          # bytes, requests and replies
@@ -46,6 +47,8 @@ _MAC_DOMAIN = b"qlkb-udp-v1\n"
 REQUEST_TYPES = ("hello", "percept", "stats")
 REPLY_TYPES = ("welcome", "decision", "stats_reply", "error")
 ACTION_NAMES = (*ACTIONS, "stop")
+#: A decision's outcome: "" to carry on, or how the agent ends the episode (Command.outcome).
+REPLY_OUTCOMES = ("", *ABANDON_OUTCOMES)
 MAX_KEY_FILE = 4096          # bytes
 MIN_KEY = 16                 # bytes of shared key at least
 
@@ -128,6 +131,7 @@ class Decision:
     events: tuple[tuple[str, str], ...]
     received: float
     sent: float
+    outcome: str = ""
 
 
 @dataclass(frozen=True)
@@ -382,7 +386,7 @@ def _reply(doc: dict) -> Reply:
             raise ProtocolError("stats: must be an object of counts")
         return StatsReply(seq, dict(stats), _integer(doc, "clients", 0, 2**31))
     _only(doc, {"v", "type", "seq", "token", "t", "goal", "action", "advance", "cf", "rule", "kb", "mode",
-                "events", "received", "sent", "mac"})
+                "events", "received", "sent", "outcome", "mac"})
     action = doc.get("action")
     if action not in ACTION_NAMES:
         raise ProtocolError(f"action: must be one of {', '.join(ACTION_NAMES)}, got {str(action)[:40]!r}")
@@ -393,19 +397,24 @@ def _reply(doc: dict) -> Reply:
             isinstance(e, list) and len(e) == 2 and all(isinstance(s, str) and len(s) <= MAX_TEXT for s in e)
             for e in events):
         raise ProtocolError(f"events: must be a list of at most {MAX_EVENTS} [meta_rule, what] pairs of strings")
+    outcome = doc.get("outcome", "")
+    if outcome not in REPLY_OUTCOMES:
+        raise ProtocolError(f"outcome: must be one of {', '.join(map(repr, REPLY_OUTCOMES))}, got {str(outcome)[:40]!r}")
+    if outcome and not events:
+        raise ProtocolError(f"outcome {outcome}: the reason must be given as an event")
     return Decision(
         seq=seq, token=_text(doc, "token", _HEX32, _TOKEN_RULE), t=_number(doc, "t", "", 1e9),
         goal=_integer(doc, "goal", 0, MAX_GOALS), action=action, advance=doc["advance"],
         cf=_number(doc, "cf", "", 1.0), rule=_text(doc, "rule"), kb=_text(doc, "kb"), mode=_text(doc, "mode"),
         events=tuple((m, w) for m, w in events),
-        received=_number(doc, "received", "", 1e12), sent=_number(doc, "sent", "", 1e12),
+        received=_number(doc, "received", "", 1e12), sent=_number(doc, "sent", "", 1e12), outcome=outcome,
     )
 
 
 def decision_message(d: Decision) -> dict:
     return {"v": VERSION, "type": "decision", "seq": d.seq, "token": d.token, "t": d.t, "goal": d.goal,
             "action": d.action, "advance": d.advance, "cf": d.cf, "rule": d.rule, "kb": d.kb, "mode": d.mode,
-            "events": [[m, w] for m, w in d.events], "received": d.received, "sent": d.sent}
+            "events": [[m, w] for m, w in d.events], "received": d.received, "sent": d.sent, "outcome": d.outcome}
 
 
 def error_message(message: str, seq: int | None, token: str | None = None, code: str = "bad_request") -> dict:

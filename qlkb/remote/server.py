@@ -327,6 +327,7 @@ class DecisionServer:
             "action": "stop" if cmd.action == STOP else ACTIONS[cmd.action], "advance": cmd.advance,
             "cf": cmd.cf, "rule": cmd.rule, "kb": cmd.kb, "mode": cmd.mode,
             "events": [[m, w] for m, w in cmd.events], "received": received, "sent": self.clock(),
+            "outcome": cmd.outcome,
         }, self.key)
 
 
