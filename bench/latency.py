@@ -70,6 +70,7 @@ def main() -> None:
     views = recorder.views
     percepts = [Percept(*v.sensed.facts()) for v in views]
 
+    print(f"latency: decide/5 in process, {args.decisions} calls ...", file=sys.stderr, flush=True)
     times = []
     for i in range(args.decisions):
         t0 = time.perf_counter()
@@ -77,6 +78,7 @@ def main() -> None:
         times.append(time.perf_counter() - t0)
     lines = [row("decide/5 in process", times)]
 
+    print(f"latency: the cognitive tick in process, {args.decisions} ticks ...", file=sys.stderr, flush=True)
     agent = KBAgent(kb, escape)
     times = []
     for i in range(args.decisions):
@@ -87,6 +89,7 @@ def main() -> None:
         times.append(time.perf_counter() - t0)
     lines.append(row("cognitive tick in process", times))
 
+    print(f"latency: {args.decisions} round trips to qlkb serve over loopback UDP ...", file=sys.stderr, flush=True)
     server = subprocess.Popen([sys.executable, "-m", "qlkb.cli", "serve", "--kb", str(KB), "--escape-kb",
                                str(ESCAPE), "--port", "0"], stdout=subprocess.PIPE, text=True, cwd=ROOT)
     try:

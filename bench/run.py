@@ -52,6 +52,11 @@ def machine() -> str:
     return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, {platform.system()}"
 
 
+def say(what: str) -> None:
+    """What the bench is measuring now (stderr, at once: the table comes at the end)."""
+    print(f"bench: {what} ...", file=sys.stderr, flush=True)
+
+
 def timed(f, *args, **kw):
     t0 = time.perf_counter()
     out = f(*args, **kw)
@@ -68,6 +73,7 @@ def main() -> None:
     p, sim = Params(), SimParams()
 
     # -- training ------------------------------------------------------------------------------
+    say(f"training: compiling, then the reference learner on {ref_episodes:,} episodes, then 500,000 episodes twice")
     train(p.replace(episodes=1000))  # compile (numba caches it on disk after the first run)
     fast_ref, _ = timed(train, p.replace(episodes=ref_episodes))
     q_ref, t_ref = timed(train_reference, p.replace(episodes=ref_episodes), ref_episodes)
@@ -79,6 +85,8 @@ def main() -> None:
                  f"reference: {ref_episodes:,} episodes x {p.episodes // ref_episodes}; Q-tables identical"))
 
     # -- evaluation -----------------------------------------------------------------------------
+    say(f"evaluation grid: memoised against Prolog every tick on {2 * len(COUNTS) * ref_scenarios} episodes, "
+        "then the whole grid with 1 and 2 workers")
     specs = [ControllerSpec("kb", str(k)) for k in KBS]
     evaluate(specs[:1], [3], 5, 1, p, sim)  # compile
     subset = dict(obstacle_counts=COUNTS, n_scenarios=ref_scenarios, seed=1, params=p, sim=sim)
@@ -102,6 +110,7 @@ def main() -> None:
                  "includes starting 2 processes, each with its own SWI-Prolog; tables identical to 1 worker"))
     rows.append(("evaluation grid, Prolog at every tick", per_episode_prolog * grid_episodes, "s", None, None,
                  f"scaled from {2 * len(COUNTS) * ref_scenarios} episodes"))
+    say(f"the agent with its cognitive level on {len(COUNTS) * ref_scenarios} episodes")
     agent_spec = [ControllerSpec("agent", str(KBS[-1]), str(ROOT / "kbs" / "escape_500000.pl"))]
     _, t_agent = timed(evaluate, agent_spec, COUNTS, ref_scenarios, 1, p, sim)
     rows.append(("evaluation grid, agent with cognitive level", t_agent / (len(COUNTS) * ref_scenarios)
@@ -109,6 +118,7 @@ def main() -> None:
                  f"meta-rules each tick (not memoisable); scaled from {len(COUNTS) * ref_scenarios} episodes"))
 
     # -- decision latency -----------------------------------------------------------------------
+    say("decide/5 through pyswip, 20,000 calls")
     from qlkb.instinctive.engine import Percept, engine
 
     e = engine()
@@ -126,6 +136,7 @@ def main() -> None:
     rows.append(("decision through pyswip, p99", 1e6 * float(np.percentile(times, 99)), "us", None, None, ""))
 
     # -- memory -----------------------------------------------------------------------------------
+    say("peak memory of qlkb evaluate on the whole memoised grid, in a process of its own")
     cmd = [sys.executable, "-m", "qlkb.cli", "evaluate", "--kbs", *map(str, KBS), "--controllers", "kb",
            "--baselines", "greedy", "--scenarios", str(SCENARIOS), "--obstacles", "3-9"]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT)

@@ -512,12 +512,13 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
               help="per-scenario records as JSON lines here, and as CSV beside it (.csv); default with --out: "
                    "OUT without .json + .records.jsonl")
 @click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
+@click.option("--quiet", is_flag=True, help="no progress lines on stderr (every 10 %% or 10 s, with an ETA)")
 @_sim_options
 @_humanoid_options
 def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
              baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
              decisions: str, workers: int, bodies: str, scenario_files: str | None, out: str | None,
-             records: str | None, plot: str | None, **values: Any) -> None:
+             records: str | None, plot: str | None, quiet: bool, **values: Any) -> None:
     """The paper's evaluation: success rate against the number of obstacles, for every KB (or on a
     set of scenario files, by family)."""
     import glob
@@ -614,11 +615,12 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
 
         executor = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
     try:
-        with click.progressbar(length=total, label="evaluating", file=sys.stderr,
-                               hidden=not sys.stderr.isatty()) as bar:
-            rows = run_evaluation(specs, counts, scenarios, seed, params, sim, dynamic_fraction,
-                                  progress=bar.update, decisions=decisions, executor=executor,
-                                  scenario_files=file_groups, on_records=writer.write if writer else None)
+        from qlkb.experiments.evaluate import progress_reporter
+
+        reporter = None if quiet else progress_reporter(specs, per_spec, decisions)
+        rows = run_evaluation(specs, counts, scenarios, seed, params, sim, dynamic_fraction,
+                              decisions=decisions, executor=executor, scenario_files=file_groups,
+                              on_records=writer.write if writer else None, reporter=reporter)
         if writer is not None:
             writer.close()
     finally:

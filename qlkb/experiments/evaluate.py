@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from qlkb.experiments.progress import Progress, cost_class
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, VICTORY
 from qlkb.params import DEFAULTS, SIM_DEFAULTS, Params, SimParams
 from qlkb.reactive.humanoid import HumanoidParams
@@ -412,7 +413,8 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
              progress: Callable[[int], None] | None = None, decisions: str = "memo",
              executor: Executor | None = None, chunk: int = 100,
              scenario_files: Sequence[Files] | None = None,
-             on_records: Callable[[list[dict]], None] | None = None) -> list[dict]:
+             on_records: Callable[[list[dict]], None] | None = None,
+             reporter: Progress | None = None) -> list[dict]:
     """Run every controller on the same scenarios: ``n_scenarios`` random ones per obstacle
     count, or the ``scenario_files`` (grouped by family, see :func:`file_sets`) instead.
 
@@ -423,7 +425,9 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
     a Dask client's executor, ...) the scenarios are run in chunks of ``chunk`` on it; the
     results are the same as in one process. ``on_records`` is given each chunk's per-scenario
     records (:func:`record`) as soon as the chunk is done, in a fixed order, so that they can be
-    written out rather than kept; the rows keep only what their summaries need.
+    written out rather than kept; the rows keep only what their summaries need. A ``reporter``
+    (:class:`qlkb.experiments.progress.Progress`, made by :func:`progress_reporter`) is told
+    each job's cost class and episodes as it finishes.
     """
     if decisions not in DECISION_MODES:
         raise ValueError(f"decisions must be one of {DECISION_MODES}, not {decisions!r}")
@@ -450,6 +454,8 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
         kept.setdefault((job[0], job[1]), []).extend({f: r[f] for f in keep} for r in records)
         if progress is not None:
             progress(job[3] - job[2])
+        if reporter is not None:
+            reporter.done(job_class(job[0], decisions), job[3] - job[2])
     rows = []
     for spec in specs:
         for g in groups:
@@ -459,3 +465,17 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
             else:
                 rows.append(summarise(spec, None, None, records, family=g.family, expect=g.expect))
     return rows
+
+
+def job_class(spec: ControllerSpec, decisions: str) -> str:
+    """The cost class (:func:`qlkb.experiments.progress.cost_class`) of ``spec``'s episodes."""
+    return cost_class(spec.kind, decisions, spec.kind in TABULAR_KINDS and spec.body == "omni")
+
+
+def progress_reporter(specs: Sequence[ControllerSpec], per_spec: int, decisions: str, **options) -> Progress:
+    """A :class:`Progress` for ``per_spec`` episodes of every spec (``options`` go to it)."""
+    total: dict[str, int] = {}
+    for spec in specs:
+        klass = job_class(spec, decisions)
+        total[klass] = total.get(klass, 0) + per_spec
+    return Progress(total, **options)
