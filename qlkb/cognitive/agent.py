@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from qlkb.instinctive.engine import KnowledgeBase, engine
+from qlkb.instinctive.engine import CognitiveCommand, KnowledgeBase, engine
 from qlkb.learning.abstraction import ACTIONS, SAFE
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, escape_point, sense
@@ -118,6 +118,12 @@ class KBAgent:
             self.engine.start_mission(self.agent_id, self._goals, self._options)
 
     def act(self, view: View) -> Command:
+        percept, situation = self.prepare(view)
+        return self.finish(self.engine.cognitive_tick(self.agent_id, percept, situation))
+
+    def prepare(self, view: View) -> tuple[list, list]:
+        """The percept and the situation of this tick for ``cognitive:tick/4`` (what :meth:`act`
+        sends; the lockstep batches of qlkb.experiments.batch send the same)."""
         tick, sensed, robot, goal_index, obs = view.tick, view.sensed, view.robot, view.goal_index, view.obstacles
         if self.deliberate and self._first:
             self._world_from_view(obs)
@@ -147,7 +153,10 @@ class KBAgent:
                                  self.scenario.field_width)
             escape = sense(robot, point, obs.pos, obs.radius, obs.vel, obs.moving, self.params)
             situation.append(("escape", self._facts(escape)))
-        c = self.engine.cognitive_tick(self.agent_id, self._facts(sensed), situation)
+        return self._facts(sensed), situation
+
+    def finish(self, c: CognitiveCommand) -> Command:
+        """The command to execute for the cognitive level's answer ``c`` to :meth:`prepare`'s tick."""
         self.mode = c.mode
         if c.advance:  # the KB's claim; the world decides, and its goal_index is followed next tick
             self.goal_index, self.best = self.goal_index + 1, math.inf

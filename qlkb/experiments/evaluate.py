@@ -275,7 +275,7 @@ def sim_options(sim: SimParams) -> tuple[str, ...]:
 
 #: Controllers whose decision is a function of the percept alone, so the fast path can memoise it.
 TABULAR_KINDS = ("kb", "qtable", "greedy")
-DECISION_MODES = ("memo", "prolog")
+DECISION_MODES = ("memo", "prolog", "batch")
 
 
 @lru_cache(maxsize=16)
@@ -383,7 +383,9 @@ def run_chunk(spec: ControllerSpec, group: Grid | Files, start: int, stop: int, 
     ``full=False`` only the outcome, time and path ratio of each (what the rows need)."""
     make = record if full else _brief
     scenarios = group.scenarios(start, stop, params, sim)
-    if decisions == "memo" and spec.kind in TABULAR_KINDS and spec.body == "omni" and _fast_ok(scenarios):
+    if decisions == "batch" and spec.kind == "agent" and spec.body == "omni":
+        return _run_batch(spec, scenarios, params, sim, make)
+    if decisions in ("memo", "batch") and spec.kind in TABULAR_KINDS and spec.body == "omni" and _fast_ok(scenarios):
         from qlkb.experiments.fast import OUTCOME_NAMES, scenario_arrays, simulate_batch
 
         codes, ticks, paths, gaps, claims = simulate_batch(_table(spec), scenario_arrays([s for s, _ in scenarios]),
@@ -399,6 +401,22 @@ def run_chunk(spec: ControllerSpec, group: Grid | Files, start: int, stop: int, 
         out.append(make(scenario, spec, episode.outcome, episode.ticks, path, gap, params, source,
                         episode.events, episode.reason))
     return out
+
+
+def _run_batch(spec: ControllerSpec, scenarios: Sequence[tuple[Scenario, dict]], params: Params, sim: SimParams,
+               make: Callable[..., dict]) -> list[dict]:
+    """The agent's episodes of ``scenarios`` in one lockstep batch (:mod:`qlkb.experiments.batch`)."""
+    from qlkb.experiments.batch import agent_pool, episode_metrics, run_lockstep
+
+    out: list[dict | None] = [None] * len(scenarios)
+
+    def done(index: int, run) -> None:
+        scenario, source = scenarios[index]
+        path, gap = episode_metrics(run)
+        out[index] = make(scenario, spec, run.outcome, run.tick, path, gap, params, source, run.events, run.reason)
+
+    run_lockstep(agent_pool(spec.kb, spec.escape_kb, len(scenarios)), [s for s, _ in scenarios], params, sim, done)
+    return out  # type: ignore[return-value]
 
 
 def _fast_ok(scenarios: Sequence[tuple[Scenario, dict]]) -> bool:
@@ -420,7 +438,10 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
 
     ``decisions='memo'`` runs the controllers whose decision depends on the percept alone (the
     KB's instinctive level, the Q-table, greedy) through the fast path of
-    :mod:`qlkb.experiments.fast`; ``'prolog'`` asks the engine at every tick of every scenario.
+    :mod:`qlkb.experiments.fast`; ``'prolog'`` asks the engine at every tick of every scenario;
+    ``'batch'`` runs the agent's episodes of each chunk in lockstep, one call into Prolog per tick
+    for all of them (:mod:`qlkb.experiments.batch`; the same records as ``'prolog'``), and the
+    others as ``'memo'`` does.
     With an ``executor`` (any :class:`concurrent.futures.Executor`: processes started with spawn,
     a Dask client's executor, ...) the scenarios are run in chunks of ``chunk`` on it; the
     results are the same as in one process. ``on_records`` is given each chunk's per-scenario

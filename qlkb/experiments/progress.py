@@ -31,7 +31,7 @@ def cost_class(kind: str, decisions: str, tabular: bool) -> str:
     compiled fast path) or ``python`` (the baselines and the Q-table in Python)."""
     if kind == "agent":
         return "agent"
-    if decisions == "memo" and tabular:
+    if decisions in ("memo", "batch") and tabular:
         return "memo"
     if kind == "kb":
         return "prolog"

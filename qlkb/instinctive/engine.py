@@ -31,10 +31,12 @@ from qlkb.params import DEFAULTS, Params, validate
 PROLOG_DIR = Path(__file__).resolve().parents[2] / "prolog"
 ENGINE_FILE = PROLOG_DIR / "instinctive.pl"
 COGNITIVE_FILE = PROLOG_DIR / "cognitive.pl"
+BATCH_FILE = PROLOG_DIR / "batch.pl"
 _REQUIRED = {
     ENGINE_FILE: ("instinctive", ("decide/5", "load_kb_result/3", "check_kb/3", "kb_summary/3", "unload_kb/1")),
     COGNITIVE_FILE: ("cognitive", ("start_mission/3", "tick/4", "mission_log/2", "end_mission/1",
                                     "goal_reached/3")),
+    BATCH_FILE: ("batch", ("tick_all/4",)),
 }
 
 
@@ -204,11 +206,16 @@ class Engine:
         out = self._call("cognitive", "tick", [agent, percept, situation], 1)
         if out is None:
             raise EngineError(f"cognitive tick/4 failed for {agent}")
-        _, action, advance, kb, rule, cf, mode, events = out[0]
-        mode_text = _term_text(mode)
-        return CognitiveCommand(action, advance == "true", kb, rule, float(cf), mode_text,
-                                [(e[1], str(e[2])) for e in events],
-                                mode_text if mode_text in ENDING_MODES else "")
+        return _command(out[0])
+
+    def cognitive_tick_all(self, agents: list[str], percepts: list[list[Any]],
+                           situations: list[list[Any]]) -> list[CognitiveCommand]:
+        """One tick of the cognitive level for every agent of a batch, in ONE call into Prolog
+        (``batch:tick_all/4``, prolog/batch.pl): what :meth:`cognitive_tick` gives each, in order."""
+        out = self._call("batch", "tick_all", [agents, percepts, situations], 1)
+        if out is None:
+            raise EngineError(f"batch tick_all/4 failed for a batch of {len(agents)} agents")
+        return [_command(c) for c in out[0]]
 
     def goal_reached(self, agent: str, goal_index: int, tick: int) -> None:
         """Tell the cognitive level the world says ``agent`` now pursues goal ``goal_index``."""
@@ -308,6 +315,14 @@ class CognitiveCommand(NamedTuple):
     mode: str
     events: list[tuple[str, str]]
     outcome: str
+
+
+def _command(term: tuple) -> CognitiveCommand:
+    """A :class:`CognitiveCommand` from cognitive:tick/4's command/7 term."""
+    _, action, advance, kb, rule, cf, mode, events = term
+    mode_text = _term_text(mode)
+    return CognitiveCommand(action, advance == "true", kb, rule, float(cf), mode_text,
+                            [(e[1], str(e[2])) for e in events], mode_text if mode_text in ENDING_MODES else "")
 
 
 def _rule(row: tuple) -> Rule:

@@ -1,0 +1,178 @@
+"""Lockstep batches of agent episodes: every tick of every episode decided by Prolog, one call per tick.
+
+The knowledge-based agent (:class:`qlkb.cognitive.agent.KBAgent`) cannot be memoised: its
+meta-rules keep state. Run one episode at a time, each tick crosses from Python into Prolog
+and back. Here the episodes of a chunk run side by side, one tick at a time: each in-flight
+episode senses and builds its percept and situation (with :meth:`KBAgent.prepare`, the very code
+the per-tick agent runs), then ONE call, ``batch:tick_all/4`` (prolog/batch.pl, a tick of
+``cognitive:tick/4`` for every agent), decides for all of them, and each executes its answer
+(:meth:`KBAgent.finish`) and steps its world. Episodes that end drop out; the next scenarios of
+the chunk join in their place, up to ``width`` at once.
+
+Each episode is stepped by :class:`EpisodeRun`, the loop of
+:func:`qlkb.reactive.simulator.run_episode` for the omnidirectional body, split at the
+controller's decision, with the same operations in the same order (the simulator's own
+functions: sensing, the body, the obstacle field, the world's goal test), so batched runs give
+the per-tick reference's records exactly (``tests/test_batch.py`` checks it, scenario by
+scenario).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+
+import numpy as np
+
+from qlkb.cognitive.agent import KBAgent
+from qlkb.instinctive.engine import CognitiveCommand, engine
+from qlkb.params import Params, SimParams
+from qlkb.reactive.bodies import OmniBody
+from qlkb.reactive.sensing import sense
+from qlkb.reactive.simulator import View, abandon_reason, advance_reached, claim_events
+from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
+
+
+class EpisodeRun:
+    """One episode of ``agent`` in ``scenario`` (omnidirectional body), a tick at a time:
+    :meth:`prepare` the tick's percept and situation, then :meth:`apply` the cognitive level's
+    answer; :attr:`finished` once it has ended. What it records is what the evaluation's
+    records need: the outcome, ticks, positions (for the path and the clearance), the events
+    and the reason."""
+
+    def __init__(self, scenario: Scenario, agent: KBAgent, params: Params, sim: SimParams):
+        self.scenario, self.agent, self.params = scenario, agent, params
+        agent.reset(scenario, params, sim)
+        self.body = OmniBody()
+        self.obstacles = ObstacleField(scenario)
+        self.goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
+        self.goal_vel = [np.array([g.vx, g.vy], dtype=np.float64) for g in scenario.goals]
+        self.robot = self.body.reset(scenario, params).copy()
+        self.contact = params.robot_radius + self.obstacles.radius
+        self.max_ticks = int(round(sim.max_time / params.dt))
+        self.robots = [self.robot.copy()]
+        self.positions = [self.obstacles.pos.copy()]
+        self.events: list[tuple[int, str, str]] = []
+        self.outcome, self.reason, self.tick = "timeout", "", 0
+        self.ball_radius = np.array([sim.ball_radius])
+        self.goal_index = advance_reached(scenario, self.goals, 0, self.robot, params, 0, self.events)
+        if self.goal_index == len(self.goals):
+            self.outcome = "success"
+
+    @property
+    def finished(self) -> bool:
+        return self.outcome != "timeout" or self.tick >= self.max_ticks
+
+    def prepare(self) -> tuple[list, list]:
+        obstacles, goal = self.obstacles, self.goals[self.goal_index]
+        self.sensed = sense(self.robot, goal, obstacles.pos, obstacles.radius, obstacles.vel, obstacles.moving,
+                            self.params)
+        return self.agent.prepare(View(self.tick, self.sensed, self.robot, goal, self.goal_index, obstacles))
+
+    def apply(self, c: CognitiveCommand) -> None:
+        params, obstacles = self.params, self.obstacles
+        cmd = self.agent.finish(c)
+        claims = claim_events(cmd, self.sensed.d_rg, self.agent.name)
+        if claims:
+            cmd = replace(cmd, events=cmd.events + claims)
+        self.events.extend((self.tick, m, w) for m, w in cmd.events)
+        if cmd.outcome:
+            self.outcome, self.reason = cmd.outcome, abandon_reason(cmd)
+            self.tick += 1
+            self._positions()
+            return
+        self.robot = self.body.execute(cmd.action, params.dt).copy()
+        obstacles.step(params.dt)
+        for g, v in zip(self.goals, self.goal_vel):
+            if v.any():
+                g += v * params.dt
+                bounce_walls(g[None, :], v[None, :], self.ball_radius, self.scenario.field_length,
+                             self.scenario.field_width)
+        self.tick += 1
+        if len(self.contact):
+            gaps = np.hypot(*(obstacles.pos - self.robot).T) - self.contact
+            if (gaps < 0).any():
+                self.outcome = "collision"
+                self._positions()
+                return
+        self.goal_index = advance_reached(self.scenario, self.goals, self.goal_index, self.robot, params,
+                                          self.tick, self.events)
+        self._positions()
+        if self.goal_index == len(self.goals):
+            self.outcome = "success"
+
+    def _positions(self) -> None:
+        self.robots.append(self.robot.copy())
+        self.positions.append(self.obstacles.pos.copy())
+
+    def trajectories(self) -> tuple[np.ndarray, np.ndarray]:
+        """The robot's positions (ticks + 1, 2) and the obstacles' (ticks + 1, n, 2), as the simulator records them."""
+        return np.array(self.robots), np.array(self.positions).reshape(len(self.positions), -1, 2)
+
+
+def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], params: Params, sim: SimParams,
+                 done: Callable[[int, EpisodeRun], None], width: int | None = None) -> int:
+    """Run every scenario with the agents, ``len(agents)`` (or ``width``, if smaller) at once, in
+    lockstep: one ``batch:tick_all/4`` call per tick for all the episodes in flight. Each episode,
+    as it ends, is given to ``done`` with its scenario's index. Returns how many calls into
+    ``tick_all`` were made."""
+    e = engine()
+    width = len(agents) if width is None else min(width, len(agents))
+    if width < 1:
+        raise ValueError("a lockstep batch needs at least one agent")
+    free = deque(agents[:width])
+    queue = deque(enumerate(scenarios))
+    active: list[tuple[int, EpisodeRun]] = []
+    calls = 0
+    while queue or active:
+        while queue and free:
+            index, scenario = queue.popleft()
+            run = EpisodeRun(scenario, free.popleft(), params, sim)
+            if run.finished:
+                free.append(run.agent)
+                done(index, run)
+            else:
+                active.append((index, run))
+        if not active:
+            continue
+        inputs = [run.prepare() for _, run in active]
+        commands = e.cognitive_tick_all([run.agent.agent_id for _, run in active], [p for p, _ in inputs],
+                                        [s for _, s in inputs])
+        calls += 1
+        still = []
+        for (index, run), c in zip(active, commands):
+            run.apply(c)
+            if run.finished:
+                free.append(run.agent)
+                done(index, run)
+            else:
+                still.append((index, run))
+        active = still
+    return calls
+
+
+_POOLS: dict[tuple[str, str], list[KBAgent]] = {}
+
+
+def agent_pool(kb_path: str, escape_path: str, n: int) -> list[KBAgent]:
+    """``n`` agents of the KB (and escape KB) of these files, kept for the process's later batches
+    (each agent's mission is started again for every episode it runs)."""
+    pool = _POOLS.setdefault((kb_path, escape_path), [])
+    if len(pool) < n:
+        e = engine()
+        kb = e.load_kb(kb_path)
+        escape = e.load_kb(escape_path) if escape_path else None
+        pool += [KBAgent(kb, escape) for _ in range(n - len(pool))]
+    return pool[:n]
+
+
+def episode_metrics(run: EpisodeRun) -> tuple[float, float]:
+    """Path length and smallest surface gap of a finished run, as the evaluation computes them."""
+    from qlkb.experiments.evaluate import _metrics
+
+    robot, obstacles = run.trajectories()
+    radii = np.array([o.radius for o in run.scenario.obstacles])
+    path, gap = _metrics(robot, obstacles, radii, run.params.robot_radius)
+    return path, (gap if radii.size else math.inf)
