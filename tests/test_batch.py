@@ -1,0 +1,92 @@
+"""Lockstep batches (qlkb.experiments.batch, evaluate --decisions batch): exactly the rows and the
+per-scenario records of the per-tick reference (--decisions prolog), with the cognitive level,
+the escape KB, the shield and planned subgoals (the hard suite's files), mixed radii and movers;
+episodes joining and leaving a batch; several processes and a Dask cluster."""
+
+from __future__ import annotations
+
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import pytest
+
+from qlkb.experiments.batch import agent_pool, run_lockstep
+from qlkb.experiments.evaluate import ControllerSpec, evaluate, file_sets
+from qlkb.instinctive.engine import EngineError, engine
+from qlkb.params import Params, SimParams
+
+ROOT = Path(__file__).resolve().parent.parent
+KB = str(ROOT / "kbs" / "goto_ball_500000.pl")
+ESCAPE = str(ROOT / "kbs" / "escape_500000.pl")
+AGENT = ControllerSpec("agent", KB, ESCAPE)
+P = Params()
+SIM = SimParams(max_time=25.0)
+HARD = sorted(str(p) for p in (ROOT / "suites" / "hard").glob("*.json"))
+
+
+def _run(specs, decisions, **kw):
+    records: list[dict] = []
+    rows = evaluate(specs, kw.pop("counts", [3, 6, 9]), kw.pop("n", 8), kw.pop("seed", 11), P, kw.pop("sim", SIM),
+                    decisions=decisions, on_records=records.extend, **kw)
+    return rows, records
+
+
+def test_batch_gives_the_per_tick_rows_and_records_on_the_random_grid():
+    specs = [AGENT, ControllerSpec("agent", KB), ControllerSpec("kb", KB), ControllerSpec("greedy")]
+    reference = _run(specs, "prolog", chunk=5)
+    batched = _run(specs, "batch", chunk=5)
+    assert batched == reference
+    agents = [r for r in batched[1] if r["controller"] == "agent"]
+    assert len(agents) == 2 * 3 * 8 and sum(r["switches"] > 0 for r in agents) >= 5
+
+
+def test_batch_gives_the_per_tick_records_on_the_hard_suite_with_shield_and_subgoals():
+    sample = HARD[::12]  # every family of the hard suite, mixed radii, paths of waypoints, movers
+    groups = file_sets(sample, P, SIM)
+    reference = _run([AGENT], "prolog", scenario_files=groups, chunk=16)
+    batched = _run([AGENT], "batch", scenario_files=groups, chunk=16)
+    assert batched == reference
+    records = batched[1]
+    assert len(records) == len(sample) and len({r["family"] for r in records}) >= 5
+    assert sum(r["switches"] for r in records) > 0  # the meta-rules switched (shield, subgoals, escape ...)
+    assert len({r["outcome"] for r in records}) >= 2
+
+
+def test_episodes_join_and_leave_a_narrow_batch_with_the_same_results():
+    from qlkb.experiments.evaluate import Grid
+
+    scenarios = [s for s, _ in Grid(7, 3, 0.5).scenarios(0, 12, P, SIM)]
+    results = {}
+    for width in (12, 3, 1):
+        seen: dict[int, tuple] = {}
+        calls = run_lockstep(agent_pool(KB, ESCAPE, 12), scenarios, P, SIM,
+                             lambda i, run, seen=seen: seen.__setitem__(i, (run.outcome, run.tick, run.events)),
+                             width=width)
+        results[width] = seen
+        ticks = [t for _, t, _ in seen.values()]
+        # one call per tick of the batch: as long as the longest episode when all run at once,
+        # the sum of the episodes' ticks when one runs at a time
+        assert calls == {12: max(ticks), 1: sum(ticks)}.get(width, calls)
+    assert sorted(results[12]) == list(range(12))
+    assert results[12] == results[3] == results[1]
+
+
+def test_tick_all_with_lists_of_other_lengths_is_an_error():
+    e = engine()
+    with pytest.raises(EngineError, match="batch_of_equal_lengths"):
+        e.cognitive_tick_all(["a", "b"], [[]], [[], []])
+
+
+def test_batches_on_two_spawned_processes_give_the_same_results():
+    alone = _run([AGENT], "batch", counts=[5], n=10, chunk=4)
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        assert _run([AGENT], "batch", counts=[5], n=10, chunk=4, executor=pool) == alone
+
+
+def test_batches_on_a_dask_local_cluster_give_the_same_results():
+    distributed = pytest.importorskip("dask.distributed")
+    alone = _run([AGENT], "batch", counts=[4], n=6, chunk=3)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        assert _run([AGENT], "batch", counts=[4], n=6, chunk=3, executor=client.get_executor()) == alone
