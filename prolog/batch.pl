@@ -1,5 +1,6 @@
 :- module(batch,
-          [ tick_all/4                  % +Agents, +Percepts, +Situations, -Commands
+          [ tick_all/4,                 % +Agents, +Percepts, +Situations, -Commands
+            tick_all_timed/5            % +Agents, +Percepts, +Situations, -Commands, -Seconds
           ]).
 :- use_module(cognitive, [tick/4]).
 :- use_module(library(apply), [maplist/5]).
@@ -34,3 +35,15 @@ tick_all(Agents, Percepts, Situations, Commands) :-
     ;   domain_error(batch_of_equal_lengths, lengths(Agents, Percepts, Situations))
     ),
     maplist(tick, Agents, Percepts, Situations, Commands).
+
+%!  tick_all_timed(+Agents, +Percepts, +Situations, -Commands, -Seconds) is det.
+%
+%   As tick_all/4, and Seconds is the CPU time of the process that the
+%   ticks took inside Prolog (for bench/batch.py: the cost per agent-tick
+%   without the crossing from Python).
+
+tick_all_timed(Agents, Percepts, Situations, Commands, Seconds) :-
+    statistics(process_cputime, T0),
+    tick_all(Agents, Percepts, Situations, Commands),
+    statistics(process_cputime, T1),
+    Seconds is T1 - T0.

@@ -12,7 +12,9 @@ the chunk join in their place, up to ``width`` at once.
 Each episode is stepped by :class:`EpisodeRun`, the loop of
 :func:`qlkb.reactive.simulator.run_episode` for the omnidirectional body, split at the
 controller's decision, with the same operations in the same order (the simulator's own
-functions: sensing, the body, the obstacle field, the world's goal test), so batched runs give
+functions: sensing, the body, the obstacle field, the world's goal test; obstacles without
+paths of waypoints are stepped by compiled code that does what ObstacleField.step does for
+them, as :mod:`qlkb.experiments.fast` does), so batched runs give
 the per-tick reference's records exactly (``tests/test_batch.py`` checks it, scenario by
 scenario).
 """
@@ -26,6 +28,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from qlkb._jit import njit
 from qlkb.cognitive.agent import KBAgent
 from qlkb.instinctive.engine import CognitiveCommand, engine
 from qlkb.params import Params, SimParams
@@ -33,6 +36,30 @@ from qlkb.reactive.bodies import OmniBody
 from qlkb.reactive.sensing import sense
 from qlkb.reactive.simulator import View, abandon_reason, advance_reached, claim_events
 from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
+
+
+@njit(cache=True)
+def _step_bouncing(pos, vel, radius, bouncing, length, width, dt):
+    """ObstacleField.step for obstacles without paths, compiled: the bouncing ones move by
+    ``vel * dt`` and are reflected off the walls (the same operations, in the same order)."""
+    n = pos.shape[0]
+    for j in range(n):
+        if bouncing[j]:
+            pos[j, 0] += vel[j, 0] * dt
+            pos[j, 1] += vel[j, 1] * dt
+    for axis in range(2):
+        size = length if axis == 0 else width
+        for j in range(n):
+            if not bouncing[j]:
+                continue
+            lo = radius[j]
+            hi = size - radius[j]
+            if pos[j, axis] < lo:
+                pos[j, axis] = 2 * lo - pos[j, axis]
+                vel[j, axis] = abs(vel[j, axis])
+            elif pos[j, axis] > hi:
+                pos[j, axis] = 2 * hi - pos[j, axis]
+                vel[j, axis] = -abs(vel[j, axis])
 
 
 class EpisodeRun:
@@ -57,6 +84,9 @@ class EpisodeRun:
         self.events: list[tuple[int, str, str]] = []
         self.outcome, self.reason, self.tick = "timeout", "", 0
         self.ball_radius = np.array([sim.ball_radius])
+        # without paths of waypoints, the obstacles are stepped by compiled code (_step_bouncing)
+        self.compiled = not any(self.obstacles.paths) and len(self.obstacles.pos) > 0
+        self.bouncing = self.obstacles.moving.copy()
         self.goal_index = advance_reached(scenario, self.goals, 0, self.robot, params, 0, self.events)
         if self.goal_index == len(self.goals):
             self.outcome = "success"
@@ -84,7 +114,11 @@ class EpisodeRun:
             self._positions()
             return
         self.robot = self.body.execute(cmd.action, params.dt).copy()
-        obstacles.step(params.dt)
+        if self.compiled:
+            _step_bouncing(obstacles.pos, obstacles.vel, obstacles.radius, self.bouncing, obstacles.length,
+                           obstacles.width, params.dt)
+        else:
+            obstacles.step(params.dt)
         for g, v in zip(self.goals, self.goal_vel):
             if v.any():
                 g += v * params.dt
@@ -113,11 +147,21 @@ class EpisodeRun:
 
 
 def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], params: Params, sim: SimParams,
-                 done: Callable[[int, EpisodeRun], None], width: int | None = None) -> int:
+                 done: Callable[[int, EpisodeRun], None], width: int | None = None,
+                 timing: dict[str, float] | None = None) -> int:
     """Run every scenario with the agents, ``len(agents)`` (or ``width``, if smaller) at once, in
     lockstep: one ``batch:tick_all/4`` call per tick for all the episodes in flight. Each episode,
     as it ends, is given to ``done`` with its scenario's index. Returns how many calls into
-    ``tick_all`` were made."""
+    ``tick_all`` were made.
+
+    With a ``timing`` dict, adds to it the CPU seconds of the process (``time.process_time``;
+    Prolog runs in this thread) of each part: ``start``
+    (joining episodes), ``prepare`` (sensing, percepts and situations), ``call`` (the call into
+    Prolog, crossing included), ``prolog`` (the ticks' CPU time inside Prolog), ``apply``
+    (executing, stepping the worlds, ending episodes), and ``agent_ticks``."""
+    from time import process_time
+
+    clock = process_time if timing is not None else None
     e = engine()
     width = len(agents) if width is None else min(width, len(agents))
     if width < 1:
@@ -127,6 +171,7 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
     active: list[tuple[int, EpisodeRun]] = []
     calls = 0
     while queue or active:
+        t0 = clock() if clock else 0.0
         while queue and free:
             index, scenario = queue.popleft()
             run = EpisodeRun(scenario, free.popleft(), params, sim)
@@ -137,9 +182,18 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
                 active.append((index, run))
         if not active:
             continue
+        t1 = clock() if clock else 0.0
         inputs = [run.prepare() for _, run in active]
-        commands = e.cognitive_tick_all([run.agent.agent_id for _, run in active], [p for p, _ in inputs],
-                                        [s for _, s in inputs])
+        agent_ids, percepts, situations = [run.agent.agent_id for _, run in active], [p for p, _ in inputs], \
+            [s for _, s in inputs]
+        t2 = clock() if clock else 0.0
+        if timing is None:
+            commands = e.cognitive_tick_all(agent_ids, percepts, situations)
+        else:
+            commands, inside = e.cognitive_tick_all_timed(agent_ids, percepts, situations)
+            timing["prolog"] = timing.get("prolog", 0.0) + inside
+            timing["agent_ticks"] = timing.get("agent_ticks", 0) + len(active)
+        t3 = clock() if clock else 0.0
         calls += 1
         still = []
         for (index, run), c in zip(active, commands):
@@ -150,6 +204,10 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
             else:
                 still.append((index, run))
         active = still
+        if timing is not None:
+            t4 = clock()
+            for key, seconds in (("start", t1 - t0), ("prepare", t2 - t1), ("call", t3 - t2), ("apply", t4 - t3)):
+                timing[key] = timing.get(key, 0.0) + seconds
     return calls
 
 

@@ -217,6 +217,14 @@ class Engine:
             raise EngineError(f"batch tick_all/4 failed for a batch of {len(agents)} agents")
         return [_command(c) for c in out[0]]
 
+    def cognitive_tick_all_timed(self, agents: list[str], percepts: list[list[Any]],
+                                 situations: list[list[Any]]) -> tuple[list[CognitiveCommand], float]:
+        """As :meth:`cognitive_tick_all`, with the CPU seconds the ticks took inside Prolog."""
+        out = self._call("batch", "tick_all_timed", [agents, percepts, situations], 2)
+        if out is None:
+            raise EngineError(f"batch tick_all_timed/5 failed for a batch of {len(agents)} agents")
+        return [_command(c) for c in out[0]], float(out[1])
+
     def goal_reached(self, agent: str, goal_index: int, tick: int) -> None:
         """Tell the cognitive level the world says ``agent`` now pursues goal ``goal_index``."""
         if self._call("cognitive", "goal_reached", [agent, int(goal_index), int(tick)], 0) is None:

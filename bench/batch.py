@@ -1,0 +1,74 @@
+"""The cognitive level in lockstep batches: where an agent-tick's time goes (``make bench``).
+
+    .venv/bin/python bench/batch.py [--agents 256] [--scenarios 512] [--obstacles 3-9]
+
+Runs the agent (goto_ball_500000 with the escape KB) on the evaluation's random scenarios
+(seed 1), ``--agents`` episodes at once in lockstep (qlkb.experiments.batch: one call into
+Prolog per tick for the whole batch, ``batch:tick_all_timed/5``), and prints per agent-tick the
+CPU time of the ticks inside Prolog, the CPU time of the call (the crossing: building the terms
+in Python, reading the answers back), of sensing and building the percepts and situations, and of
+executing and stepping the worlds; with the process's CPU time (user + sys) and its peak memory.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from qlkb.experiments.batch import agent_pool, run_lockstep  # noqa: E402
+from qlkb.experiments.evaluate import Grid  # noqa: E402
+from qlkb.params import Params, SimParams  # noqa: E402
+
+KB = str(ROOT / "kbs" / "goto_ball_500000.pl")
+ESCAPE = str(ROOT / "kbs" / "escape_500000.pl")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--agents", type=int, default=256, help="episodes in flight at once (the batch)")
+    ap.add_argument("--scenarios", type=int, default=512, help="episodes in all, spread over the obstacle counts")
+    ap.add_argument("--obstacles", default="3-9")
+    args = ap.parse_args()
+    lo, _, hi = args.obstacles.partition("-")
+    counts = list(range(int(lo), int(hi or lo) + 1))
+    p, sim = Params(), SimParams()
+    per = -(-args.scenarios // len(counts))
+    scenarios = [s for n in counts for s, _ in Grid(n, 1, 0.5).scenarios(0, per, p, sim)][:args.scenarios]
+    agents = agent_pool(KB, ESCAPE, args.agents)
+    run_lockstep(agents[:8], scenarios[:8], p, sim, lambda i, r: None)  # warm up (KBs loaded, code paths run)
+    print(f"batch: {len(scenarios)} agent episodes, {args.agents} at once ...", file=sys.stderr, flush=True)
+    timing: dict[str, float] = {}
+    outcomes: dict[str, int] = {}
+
+    def done(i, run):
+        outcomes[run.outcome] = outcomes.get(run.outcome, 0) + 1
+
+    t0, c0 = time.perf_counter(), os.times()
+    calls = run_lockstep(agents, scenarios, p, sim, done, timing=timing)
+    wall, c1 = time.perf_counter() - t0, os.times()
+    cpu = (c1.user - c0.user) + (c1.system - c0.system)
+    n = timing["agent_ticks"]
+    print(f"{len(scenarios)} episodes, {n:,} agent-ticks in {calls:,} calls of {n / calls:.0f} agents on average; "
+          f"{wall:.2f} s wall, {cpu:.2f} s CPU (user+sys); outcomes {dict(sorted(outcomes.items()))}")
+    print(f"{'per agent-tick':<52} {'us':>8}")
+    rows = [("ticks inside Prolog (CPU, batch:tick_all_timed/5)", timing["prolog"]),
+            ("the call, crossing included (CPU)", timing["call"]),
+            ("  of which the crossing (call - inside Prolog)", timing["call"] - timing["prolog"]),
+            ("sensing, percepts and situations (CPU)", timing["prepare"]),
+            ("executing and stepping the worlds (CPU)", timing["apply"]),
+            ("episodes joining (mission start) (CPU)", timing["start"]),
+            ("all (CPU, user+sys of the process)", cpu)]
+    for name, seconds in rows:
+        print(f"{name:<52} {1e6 * seconds / n:>8.1f}")
+    print(f"peak memory {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB")
+
+
+if __name__ == "__main__":
+    main()
