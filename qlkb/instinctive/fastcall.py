@@ -64,11 +64,17 @@ PL_get_nchars = _fn("PL_get_nchars", c_int, _term, POINTER(c_size_t), POINTER(c_
 PL_get_name_arity = _fn("PL_get_name_arity_sz", c_int, _term, POINTER(_atom), POINTER(c_size_t))
 PL_get_arg = _fn("PL_get_arg_sz", c_int, c_size_t, _term, _term)
 PL_get_list = _fn("PL_get_list", c_int, _term, _term, _term)
+PL_record = _fn("PL_record", c_void_p, _term)
+PL_recorded = _fn("PL_recorded", c_int, c_void_p, _term)
 
 _FLAGS = _core.PL_Q_NODEBUG | _core.PL_Q_CATCH_EXCEPTION
 _CVT = 0x1 | 0x2 | 0x4 | 0x8 | 0x20 | 0x40 | 0x80  # atom, string, list, integer, float, variable, write
 _REP_UTF8 = _core.REP_UTF8
 _CVT_ATOM_INTEGER = 0x1 | 0x8
+
+
+#: How many compounds of atoms are kept recorded (the percepts' facts and the like: a few hundred).
+_MAX_RECORDS = 4096
 
 
 class _Var:
@@ -93,6 +99,7 @@ class FastProlog:
         self._names: dict[int, str] = {}
         self._functors: dict[tuple[str, int], int] = {}
         self._predicates: dict[tuple[str, str, int], int] = {}
+        self._records: dict[tuple, int] = {}  # compounds of atoms only (robot(zone, safe)), recorded once
 
     # -- Python → Prolog -----------------------------------------------------------------
     def atom(self, name: str) -> int:
@@ -124,11 +131,19 @@ class FastProlog:
         elif isinstance(value, float):
             PL_put_float(t, value)
         elif isinstance(value, tuple):
+            atoms_only = type(value[-1]) is str and all(type(a) is str for a in value)
+            if atoms_only:
+                rec = self._records.get(value)
+                if rec is not None:  # a copy of the term recorded the first time (one C call)
+                    PL_recorded(rec, t)
+                    return
             n = len(value) - 1
             args = PL_new_term_refs(n)
             for i, arg in enumerate(value[1:]):
                 self.put(args + i, arg)
             PL_cons_functor_v(t, self._functor(value[0], n), args)
+            if atoms_only and len(self._records) < _MAX_RECORDS:
+                self._records[value] = PL_record(t)
         elif isinstance(value, list):
             PL_put_nil(t)
             head = PL_new_term_ref()
