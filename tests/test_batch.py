@@ -90,3 +90,15 @@ def test_batches_on_a_dask_local_cluster_give_the_same_results():
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
         assert _run([AGENT], "batch", counts=[4], n=6, chunk=3, executor=client.get_executor()) == alone
+
+
+def test_atoms_read_back_keep_their_names_after_atom_garbage_collection():
+    """Regression: fastcall remembered atoms read from Prolog by handle without registering them;
+    after atom GC a handle was reused, and a KB's name came back as an old event's text (a long
+    batch run then failed in kb_summary)."""
+    pl = engine()._pl
+    for i in range(3000):
+        assert pl.call("user", "atom_concat", [f"gc_old_{i}_", "x"], 1) == [f"gc_old_{i}_x"]
+    assert pl.call("user", "garbage_collect_atoms", [], 0) == []
+    for i in range(3000):
+        assert pl.call("user", "atom_concat", [f"gc_new_{i}_", "y"], 1) == [f"gc_new_{i}_y"]

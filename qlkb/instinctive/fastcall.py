@@ -64,6 +64,7 @@ PL_get_nchars = _fn("PL_get_nchars", c_int, _term, POINTER(c_size_t), POINTER(c_
 PL_get_name_arity = _fn("PL_get_name_arity_sz", c_int, _term, POINTER(_atom), POINTER(c_size_t))
 PL_get_arg = _fn("PL_get_arg_sz", c_int, c_size_t, _term, _term)
 PL_get_list = _fn("PL_get_list", c_int, _term, _term, _term)
+PL_register_atom = _fn("PL_register_atom", None, _atom)
 PL_record = _fn("PL_record", c_void_p, _term)
 PL_recorded = _fn("PL_recorded", c_int, c_void_p, _term)
 
@@ -75,6 +76,8 @@ _CVT_ATOM_INTEGER = 0x1 | 0x8
 
 #: How many compounds of atoms are kept recorded (the percepts' facts and the like: a few hundred).
 _MAX_RECORDS = 4096
+#: How many atoms read from Prolog are kept registered and remembered by handle.
+_MAX_ATOMS = 16384
 
 
 class _Var:
@@ -107,6 +110,7 @@ class FastProlog:
         a = self._atoms.get(name)
         if a is None:
             data = name.encode("utf-8", "surrogateescape")
+            # PL_new_atom_* gives the atom registered (a reference count of 1): atom GC keeps it
             a = self._atoms[name] = PL_new_atom_mbchars(_REP_UTF8, len(data), data)
             self._names[a] = name
         return a
@@ -163,7 +167,12 @@ class FastProlog:
             if not PL_atom_mbchars(a, byref(size), byref(s), _REP_UTF8):
                 return "<atom>"
             name = ctypes.string_at(s, size.value).decode("utf-8", "replace")
-            self._names[a] = name
+            # Only registered atoms are remembered by handle: an unregistered one may be collected
+            # by atom GC and its handle reused for another atom (long texts such as events' are
+            # read afresh each time, so that they do not fill the table).
+            if len(name) <= 40 and len(self._names) < _MAX_ATOMS:
+                PL_register_atom(a)
+                self._names[a] = name
         return name
 
     def get(self, t: int) -> Any:
