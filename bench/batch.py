@@ -8,6 +8,7 @@ Prolog per tick for the whole batch, ``batch:tick_all_timed/5``), and prints per
 CPU time of the ticks inside Prolog, the CPU time of the call (the crossing: building the terms
 in Python, reading the answers back), of sensing and building the percepts and situations, and of
 executing and stepping the worlds; with the process's CPU time (user + sys) and its peak memory.
+``--compare N`` checks instead that batched and per-tick runs give identical rows and records.
 """
 
 from __future__ import annotations
@@ -30,12 +31,40 @@ KB = str(ROOT / "kbs" / "goto_ball_500000.pl")
 ESCAPE = str(ROOT / "kbs" / "escape_500000.pl")
 
 
+def compare(per_count: int) -> None:
+    """The agent's rows and per-scenario records on ``per_count`` scenarios per obstacle count
+    (3-9, seed 1, the 500,000-episode KB with the escape KB), per tick (``--decisions prolog``)
+    and in lockstep batches (``--decisions batch``): identical or an AssertionError; both timed."""
+    from qlkb.experiments.evaluate import ControllerSpec, evaluate
+
+    p, sim = Params(), SimParams()
+    spec = [ControllerSpec("agent", KB, ESCAPE)]
+    out = {}
+    for mode in ("prolog", "batch"):
+        print(f"compare: {7 * per_count} agent episodes with --decisions {mode} ...", file=sys.stderr, flush=True)
+        records: list[dict] = []
+        t0, c0 = time.perf_counter(), os.times()
+        rows = evaluate(spec, list(range(3, 10)), per_count, 1, p, sim, decisions=mode, on_records=records.extend)
+        wall, c1 = time.perf_counter() - t0, os.times()
+        out[mode] = (rows, records)
+        print(f"--decisions {mode:<6}: {len(records)} episodes in {wall:.2f} s wall, "
+              f"{(c1.user - c0.user) + (c1.system - c0.system):.2f} s CPU (user+sys)")
+    assert out["batch"] == out["prolog"], "batched and per-tick decisions disagree"
+    print(f"rows and {len(out['batch'][1])} per-scenario records identical")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--agents", type=int, default=256, help="episodes in flight at once (the batch)")
     ap.add_argument("--scenarios", type=int, default=512, help="episodes in all, spread over the obstacle counts")
     ap.add_argument("--obstacles", default="3-9")
+    ap.add_argument("--compare", type=int, metavar="N",
+                    help="instead: N scenarios per obstacle count 3-9 per tick and batched; identical rows and "
+                         "records, and the time of each")
     args = ap.parse_args()
+    if args.compare:
+        compare(args.compare)
+        return
     lo, _, hi = args.obstacles.partition("-")
     counts = list(range(int(lo), int(hi or lo) + 1))
     p, sim = Params(), SimParams()

@@ -110,12 +110,18 @@ def main() -> None:
                  "includes starting 2 processes, each with its own SWI-Prolog; tables identical to 1 worker"))
     rows.append(("evaluation grid, Prolog at every tick", per_episode_prolog * grid_episodes, "s", None, None,
                  f"scaled from {2 * len(COUNTS) * ref_scenarios} episodes"))
-    say(f"the agent with its cognitive level on {len(COUNTS) * ref_scenarios} episodes")
+    say(f"the agent with its cognitive level on {len(COUNTS) * ref_scenarios} episodes, per tick and in batches")
     agent_spec = [ControllerSpec("agent", str(KBS[-1]), str(ROOT / "kbs" / "escape_500000.pl"))]
-    _, t_agent = timed(evaluate, agent_spec, COUNTS, ref_scenarios, 1, p, sim)
-    rows.append(("evaluation grid, agent with cognitive level", t_agent / (len(COUNTS) * ref_scenarios)
+    per_tick, t_agent = timed(evaluate, agent_spec, COUNTS, ref_scenarios, 1, p, sim, decisions="prolog")
+    batched, t_batch = timed(evaluate, agent_spec, COUNTS, ref_scenarios, 1, p, sim, decisions="batch")
+    assert per_tick == batched, "the agent's batched and per-tick rows disagree"
+    rows.append(("evaluation grid, agent, Prolog per tick", t_agent / (len(COUNTS) * ref_scenarios)
                  * grid_episodes, "s", None, None,
                  f"meta-rules each tick (not memoisable); scaled from {len(COUNTS) * ref_scenarios} episodes"))
+    rows.append(("evaluation grid, agent, lockstep batches", t_batch / (len(COUNTS) * ref_scenarios)
+                 * grid_episodes, "s", 40.0, t_agent / (len(COUNTS) * ref_scenarios) * grid_episodes,
+                 f"one Prolog call per tick per chunk; scaled from {len(COUNTS) * ref_scenarios} episodes; "
+                 "rows identical to per tick"))
 
     # -- decision latency -----------------------------------------------------------------------
     say("decide/5 through pyswip, 20,000 calls")

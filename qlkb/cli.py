@@ -499,9 +499,10 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
               help="fraction of the obstacles that move (rounded down)")
 @click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
 @click.option("--decisions", type=click.Choice(["memo", "prolog", "batch"]), default="memo", show_default=True,
-              help="memo: ask the engine once per KB and percept, then run compiled (KB alone, Q-table, greedy); "
-                   "prolog: ask the engine at every tick of every scenario; batch: as memo, and the agent's "
-                   "episodes in lockstep, one call into Prolog per tick for a chunk of them (same results)")
+              help="memo: ask the engine once per KB and percept, then run compiled (KB alone, Q-table, greedy), "
+                   "and the agent's episodes in lockstep batches, one call into Prolog per tick for a chunk of "
+                   "them (same results as prolog); batch: the same; prolog: ask the engine at every tick of every "
+                   "episode, one at a time (the reference)")
 @click.option("--workers", type=click.IntRange(1, 64), default=1, show_default=True,
               help="processes (started with spawn, each with its own SWI-Prolog); results are the same")
 @click.option("--body", "bodies", default="omni", show_default=True,

@@ -28,38 +28,14 @@ from dataclasses import replace
 
 import numpy as np
 
-from qlkb._jit import njit
 from qlkb.cognitive.agent import KBAgent
+from qlkb.experiments.fast import step_bouncing
 from qlkb.instinctive.engine import CognitiveCommand, engine
 from qlkb.params import Params, SimParams
 from qlkb.reactive.bodies import OmniBody
 from qlkb.reactive.sensing import sense
 from qlkb.reactive.simulator import View, abandon_reason, advance_reached, claim_events
 from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
-
-
-@njit(cache=True)
-def _step_bouncing(pos, vel, radius, bouncing, length, width, dt):
-    """ObstacleField.step for obstacles without paths, compiled: the bouncing ones move by
-    ``vel * dt`` and are reflected off the walls (the same operations, in the same order)."""
-    n = pos.shape[0]
-    for j in range(n):
-        if bouncing[j]:
-            pos[j, 0] += vel[j, 0] * dt
-            pos[j, 1] += vel[j, 1] * dt
-    for axis in range(2):
-        size = length if axis == 0 else width
-        for j in range(n):
-            if not bouncing[j]:
-                continue
-            lo = radius[j]
-            hi = size - radius[j]
-            if pos[j, axis] < lo:
-                pos[j, axis] = 2 * lo - pos[j, axis]
-                vel[j, axis] = abs(vel[j, axis])
-            elif pos[j, axis] > hi:
-                pos[j, axis] = 2 * hi - pos[j, axis]
-                vel[j, axis] = -abs(vel[j, axis])
 
 
 class EpisodeRun:
@@ -84,7 +60,7 @@ class EpisodeRun:
         self.events: list[tuple[int, str, str]] = []
         self.outcome, self.reason, self.tick = "timeout", "", 0
         self.ball_radius = np.array([sim.ball_radius])
-        # without paths of waypoints, the obstacles are stepped by compiled code (_step_bouncing)
+        # without paths of waypoints, the obstacles are stepped by compiled code (fast.step_bouncing)
         self.compiled = not any(self.obstacles.paths) and len(self.obstacles.pos) > 0
         self.bouncing = self.obstacles.moving.copy()
         self.goal_index = advance_reached(scenario, self.goals, 0, self.robot, params, 0, self.events)
@@ -115,7 +91,7 @@ class EpisodeRun:
             return
         self.robot = self.body.execute(cmd.action, params.dt).copy()
         if self.compiled:
-            _step_bouncing(obstacles.pos, obstacles.vel, obstacles.radius, self.bouncing, obstacles.length,
+            step_bouncing(obstacles.pos, obstacles.vel, obstacles.radius, self.bouncing, obstacles.length,
                            obstacles.width, params.dt)
         else:
             obstacles.step(params.dt)

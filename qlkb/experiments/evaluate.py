@@ -383,7 +383,7 @@ def run_chunk(spec: ControllerSpec, group: Grid | Files, start: int, stop: int, 
     ``full=False`` only the outcome, time and path ratio of each (what the rows need)."""
     make = record if full else _brief
     scenarios = group.scenarios(start, stop, params, sim)
-    if decisions == "batch" and spec.kind == "agent" and spec.body == "omni":
+    if decisions in ("memo", "batch") and spec.kind == "agent" and spec.body == "omni":
         return _run_batch(spec, scenarios, params, sim, make)
     if decisions in ("memo", "batch") and spec.kind in TABULAR_KINDS and spec.body == "omni" and _fast_ok(scenarios):
         from qlkb.experiments.fast import OUTCOME_NAMES, scenario_arrays, simulate_batch
@@ -438,10 +438,11 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
 
     ``decisions='memo'`` runs the controllers whose decision depends on the percept alone (the
     KB's instinctive level, the Q-table, greedy) through the fast path of
-    :mod:`qlkb.experiments.fast`; ``'prolog'`` asks the engine at every tick of every scenario;
-    ``'batch'`` runs the agent's episodes of each chunk in lockstep, one call into Prolog per tick
-    for all of them (:mod:`qlkb.experiments.batch`; the same records as ``'prolog'``), and the
-    others as ``'memo'`` does.
+    :mod:`qlkb.experiments.fast`, and the agent (omnidirectional body) in lockstep batches: the
+    episodes of each chunk side by side, one call into Prolog per tick for all of them
+    (:mod:`qlkb.experiments.batch`; the same records as the per-tick reference, which
+    tests/test_batch.py checks); ``'batch'`` is the same; ``'prolog'`` asks the engine at every
+    tick of every scenario, one episode at a time (the reference).
     With an ``executor`` (any :class:`concurrent.futures.Executor`: processes started with spawn,
     a Dask client's executor, ...) the scenarios are run in chunks of ``chunk`` on it; the
     results are the same as in one process. ``on_records`` is given each chunk's per-scenario
