@@ -102,3 +102,21 @@ def test_atoms_read_back_keep_their_names_after_atom_garbage_collection():
     assert pl.call("user", "garbage_collect_atoms", [], 0) == []
     for i in range(3000):
         assert pl.call("user", "atom_concat", [f"gc_new_{i}_", "y"], 1) == [f"gc_new_{i}_y"]
+
+
+def test_evaluate_decisions_batch_writes_the_per_tick_table_and_records(tmp_path):
+    from click.testing import CliRunner
+
+    from qlkb.cli import main
+
+    out = {}
+    for mode in ("prolog", "batch", "memo"):
+        records = tmp_path / f"{mode}.jsonl"
+        run = CliRunner().invoke(main, ["evaluate", "--kbs", KB, "--controllers", "agent,kb", "--baselines", "",
+                                        "--scenarios", "5", "--obstacles", "4,8", "--max-time", "20", "--quiet",
+                                        "--decisions", mode, "--records", str(records)])
+        assert run.exit_code == 0, run.output
+        table = [line for line in run.stdout.splitlines() if " episodes in " not in line and "wrote" not in line]
+        out[mode] = (table, records.read_text())
+    assert out["batch"] == out["prolog"] == out["memo"]
+    assert out["batch"][1].count("\n") == 2 * 2 * 5
