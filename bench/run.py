@@ -32,6 +32,7 @@ import numpy as np  # noqa: E402
 from reference import evaluate_reference, train_reference  # noqa: E402
 
 from qlkb.experiments.evaluate import ControllerSpec, evaluate  # noqa: E402
+from qlkb.knowledge.kbfile import write_atomically  # noqa: E402
 from qlkb.learning.qlearning import train  # noqa: E402
 from qlkb.params import Params, SimParams  # noqa: E402
 
@@ -147,8 +148,7 @@ def main() -> None:
         speed = f"{reference / value:,.0f}x" if reference else "-"
         print(f"{figure:<46} {value:>7.2f} {unit:<2} {tgt:>9} {ratio:>8} {ref:>11} {speed:>9}  {note}")
     out = ROOT / "out" / "bench.json"
-    out.parent.mkdir(exist_ok=True)
-    out.write_text(json.dumps({"machine": machine(), "rows": rows}, indent=1) + "\n")
+    write_atomically(out, json.dumps({"machine": machine(), "rows": rows}, indent=1) + "\n")
 
 
 if __name__ == "__main__":

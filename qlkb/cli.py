@@ -6,20 +6,80 @@ dataclass, so the defaults live in one place.
 
 from __future__ import annotations
 
+import math
 import os
-import shutil
+import signal
 import sys
-import time
-from dataclasses import fields
-from pathlib import Path
-from typing import Any
 
-import click
+INTERRUPTED_STATUS = 130  # 128 + SIGINT, as a shell reports it
 
-from qlkb.params import DEFAULTS, Params
+
+def _interrupted(*_: Any) -> None:
+    """SIGINT at any point: one line on stderr, no traceback, exit status 130.
+
+    The process ends at once (``os._exit``) so that no half-finished step can print a traceback;
+    a write cut short leaves at most its temporary file, which the next write to that path removes
+    (:func:`qlkb.knowledge.kbfile.remove_stale_temps`); the target is never partial.
+    """
+    try:
+        os.write(2, b"\nqlkb: interrupted\n")
+    except OSError:
+        pass
+    try:
+        import multiprocessing
+
+        for child in multiprocessing.active_children():  # evaluate --workers
+            child.terminate()
+    except Exception:  # noqa: BLE001 - nothing may stop the exit
+        pass
+    os._exit(INTERRUPTED_STATUS)
+
+
+try:  # an interrupt while the imports run gets the same one-line message
+    import shutil
+    import time
+    from dataclasses import fields
+    from pathlib import Path
+    from typing import Any
+
+    import click
+
+    from qlkb.params import DEFAULTS, Params
+except KeyboardInterrupt:  # pragma: no cover - timing dependent
+    _interrupted()
 
 PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
 ENGINE_FILE = PROLOG_DIR / "instinctive.pl"
+
+
+class FiniteFloat(click.ParamType):
+    """A float that is finite: ``inf``, ``nan`` and overflowing numbers are refused by name."""
+
+    name = "float"
+
+    def convert(self, value: Any, param: Any, ctx: Any) -> Any:
+        try:
+            number = float(value)
+        except (TypeError, ValueError, OverflowError):
+            self.fail(f"{value!r} is not a number", param, ctx)
+        if not math.isfinite(number):
+            self.fail(f"{value!r} is not a finite number", param, ctx)
+        return number
+
+
+#: The largest integer an option takes: numbers beyond int64 would overflow the compiled code.
+INT64_MAX = 2**63 - 1
+
+
+def _option_type(default: Any) -> Any:
+    """The click type of an option made from a dataclass field with this default."""
+    if isinstance(default, bool):
+        return bool
+    if isinstance(default, float):
+        return FiniteFloat()
+    if isinstance(default, int):
+        return click.IntRange(-INT64_MAX, INT64_MAX)
+    return type(default)
 
 
 def _param_options(func: Any) -> Any:
@@ -29,7 +89,7 @@ def _param_options(func: Any) -> Any:
         if "choices" in f.metadata:
             kind: Any = click.Choice(f.metadata["choices"])
         else:
-            kind = type(default)
+            kind = _option_type(default)
         func = click.option(
             f"--{f.name.replace('_', '-')}", f.name, type=kind, default=default, show_default=True,
             help=f.metadata["doc"],
@@ -45,20 +105,119 @@ def _params(**values: Any) -> Params:
         raise click.UsageError(str(err)) from None
 
 
-def _int_list(text: str | None, what: str = "episode counts", minimum: int = 1) -> list[int]:
+#: The most items a comma-separated list option (seeds, checkpoints) takes.
+MAX_LIST_ITEMS = 1000
+
+
+def _int_list(text: str | None, what: str = "episode counts", minimum: int = 1, maximum: int = INT64_MAX,
+              option: str | None = None) -> list[int]:
+    """A comma-separated list of integers in [minimum, maximum], or a usage error naming it."""
     if not text:
         return []
+    items = [x for x in text.split(",") if x.strip()]
+    if len(items) > MAX_LIST_ITEMS:
+        raise click.BadParameter(f"at most {MAX_LIST_ITEMS} {what}, not {len(items)}", param_hint=option)
     try:
-        values = [int(x.replace("_", "")) for x in text.split(",") if x.strip()]
+        values = [int(x.replace("_", "")) for x in items]
     except ValueError:
-        raise click.BadParameter(f"{text!r} is not a comma-separated list of {what}") from None
-    if any(v < minimum for v in values):
-        raise click.BadParameter(f"{what} must be at least {minimum}")
+        raise click.BadParameter(f"{_printable(repr(text))} is not a comma-separated list of {what}",
+                                 param_hint=option) from None
+    if any(not minimum <= v <= maximum for v in values):
+        raise click.BadParameter(f"{what} must be from {minimum} to {maximum}", param_hint=option)
     return values
+
+
+def _printable(text: str) -> str:
+    """``text`` safe for a terminal: control, format (bidi) and surrogate characters escaped.
+
+    Newlines and tabs stay. A lone surrogate (from a JSON ``\\ud800`` or an undecodable file
+    name) cannot be encoded, and an escape sequence could rewrite the screen: both are shown as
+    ``\\uXXXX``.
+    """
+    import unicodedata
+
+    out = []
+    for ch in text:
+        if ch in "\n\t" or unicodedata.category(ch) not in ("Cc", "Cf", "Cs", "Co", "Cn"):
+            out.append(ch)
+        else:
+            code = ord(ch)
+            out.append(f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}" if code < 0x10000 else f"\\U{code:08x}")
+    return "".join(out)
+
+
+def _echo(text: Any = "", err: bool = False) -> None:
+    """``click.echo`` of text that may hold names from files (scenarios, KBs, paths): escaped."""
+    click.echo(_printable(str(text)), err=err)
+
+
+def _template(text: str, option: str) -> str:
+    """Check an output name template: ``{episodes}`` is its one placeholder (``{{``/``}}`` for braces).
+
+    Done before any work, so a bad template never costs a training run.
+    """
+    import string
+
+    if not text.strip():
+        raise click.BadParameter("an empty file name", param_hint=option)
+    try:
+        for _, field, _spec, conversion in string.Formatter().parse(text):
+            if field is None:
+                continue
+            if field != "episodes" or conversion is not None:
+                raise ValueError(f"unknown placeholder {{{field}}}")
+        text.format(episodes=1)
+    except (ValueError, KeyError, IndexError, AttributeError, TypeError) as err:
+        raise click.BadParameter(
+            f"{_printable(repr(text))}: {err}; the one placeholder is {{episodes}} (write {{{{ and }}}} for a brace)",
+            param_hint=option) from None
+    return text
+
+
+def _distinct_outputs(outputs: list[tuple[str, str | None]], inputs: list[tuple[str, str | None]] = ()) -> None:
+    """Refuse, before any work, two outputs on one file, or an output on one of the inputs.
+
+    ``outputs`` and ``inputs`` are (option, path) pairs; paths are compared resolved (symbolic
+    links followed, ``..`` removed) and, when both exist, by device and inode (hard links).
+    """
+    from qlkb.knowledge.kbfile import output_target
+
+    def same(a: str, b: str) -> bool:
+        if os.path.realpath(a) == os.path.realpath(b):
+            return True
+        try:
+            return os.path.samefile(a, b)
+        except OSError:
+            return False
+
+    seen: list[tuple[str, str]] = []
+    for option, path in outputs:
+        if not path:
+            continue
+        output_target(path)  # a directory, device or FIFO: refused now, not after the work
+        for other_option, other in [*seen, *((o, p) for o, p in inputs if p)]:
+            if same(path, other):
+                what = "the same file as" if (other_option, other) in seen else "the input of"
+                raise click.UsageError(f"{option} {_printable(path)} is {what} {other_option} {_printable(other)}: "
+                                       "one would overwrite the other")
+        seen.append((option, path))
 
 
 class _Group(click.Group):
     """Turns the errors a user can cause (files, KBs, SWI-Prolog) into messages, not tracebacks."""
+
+    def main(self, *args: Any, **kwargs: Any) -> Any:
+        """Run the command with SIGINT ending it cleanly (:func:`_interrupted`) and safe output."""
+        previous = signal.signal(signal.SIGINT, _interrupted)
+        for stream in (sys.stdout, sys.stderr):
+            try:  # a character that cannot be encoded is escaped, never a UnicodeEncodeError
+                stream.reconfigure(errors="backslashreplace")  # type: ignore[union-attr]
+            except (AttributeError, ValueError):
+                pass
+        try:
+            return super().main(*args, **kwargs)
+        finally:
+            signal.signal(signal.SIGINT, previous)
 
     def invoke(self, ctx: click.Context) -> Any:
         from qlkb.instinctive.engine import EngineError, KBError
@@ -67,9 +226,9 @@ class _Group(click.Group):
             return super().invoke(ctx)
         except OSError as err:
             where = f"{err.filename}: " if err.filename else ""
-            raise click.ClickException(f"{where}{err.strerror or err}") from None
+            raise click.ClickException(_printable(f"{where}{err.strerror or err}")) from None
         except (EngineError, KBError) as err:
-            raise click.ClickException(str(err)) from None
+            raise click.ClickException(_printable(str(err))) from None
 
 
 @click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
@@ -92,25 +251,35 @@ def main() -> None:
 def train(episodes: int, seed: int, out: str, checkpoints: str, qtable: str | None, quiet: bool,
           **values: Any) -> None:
     """Learn a Q-table and write its greedy policy as a knowledge base of 19 rules."""
-    from qlkb.knowledge.kbfile import write_kb
+    from qlkb.knowledge.kbfile import kb_text, write_kb
     from qlkb.knowledge.qtable import write_qtable
     from qlkb.learning.qlearning import train as learn
 
     params = _params(episodes=episodes, seed=seed, **values)
-    stops = _int_list(checkpoints)
+    stops = _int_list(checkpoints, option="--checkpoints")
     if any(c >= episodes for c in stops):
         raise click.BadParameter("checkpoints must be below --episodes", param_hint="--checkpoints")
     if stops and "{episodes}" not in out:
         raise click.BadParameter("with --checkpoints, --out must contain {episodes}", param_hint="--out")
+    # Every name is checked before training starts, so a bad one never costs the run.
+    _template(out, "--out")
+    if qtable is not None:
+        _template(qtable, "--qtable")
+    counts = sorted(set(stops)) + [episodes]
+    outputs = [(f"--out ({n} episodes)", out.format(episodes=n)) for n in counts]
+    if qtable is not None:
+        outputs += [(f"--qtable ({n} episodes)", qtable.format(episodes=n)) for n in counts]
+    _distinct_outputs(outputs)
     start = time.perf_counter()
     with click.progressbar(length=episodes, label="training", file=sys.stderr,
                            hidden=quiet or not sys.stderr.isatty()) as bar:
         results = learn(params, checkpoints=stops, progress=bar.update)
     for result in results:
-        path = write_kb(out.format(episodes=result.episodes), result)
-        click.echo(f"wrote {path} ({result.episodes} episodes)")
-        if qtable:
-            click.echo(f"wrote {write_qtable(qtable.format(episodes=result.episodes), result)}")
+        text = kb_text(result)
+        path = write_kb(out.format(episodes=result.episodes), result, text)
+        _echo(f"wrote {path} ({result.episodes} episodes)")
+        if qtable is not None:  # the Q-table records the KB's digest: a reader can tell a stale pair
+            _echo(f"wrote {write_qtable(qtable.format(episodes=result.episodes), result, text)}")
     click.echo(f"trained {episodes} episodes in {time.perf_counter() - start:.2f} s")
 
 
@@ -136,14 +305,17 @@ def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], 
     base = _params(episodes=episodes)
     for lr in learning_rates:
         _params(learning_rate=lr)
-    seed_list = _int_list(seeds, "seeds", minimum=0) or [1]
-    rows = study(base, learning_rates, exit_updates, epsilons, seed_list, _int_list(checkpoints),
-                 score_episodes, score_seed)
+    seed_list = _int_list(seeds, "seeds", minimum=0, maximum=INT64_MAX, option="--seeds") or [1]
+    stops = _int_list(checkpoints, option="--checkpoints")  # those at or beyond --episodes are skipped
+    rows = study(base, learning_rates, exit_updates, epsilons, seed_list, stops, score_episodes, score_seed)
     click.echo(convergence_table(rows))
 
 
 SHIPPED_ESCAPE_KB = Path(__file__).resolve().parent.parent / "kbs" / "escape_500000.pl"
 CONTROLLERS = ("agent", "kb", "qtable", "greedy", "potential_field")
+
+
+MAX_SEED_PARTS = 8  # integers in a scenario seed (the evaluation's are SEED,n,i)
 
 
 class ScenarioSeed(click.ParamType):
@@ -154,10 +326,12 @@ class ScenarioSeed(click.ParamType):
     def convert(self, value: Any, param: Any, ctx: Any) -> Any:
         if isinstance(value, (int, tuple)):
             return value
+        if str(value).count(",") >= MAX_SEED_PARTS:
+            self.fail(f"at most {MAX_SEED_PARTS} integers", param, ctx)
         try:
             parts = tuple(int(x) for x in str(value).split(","))
         except ValueError:
-            self.fail(f"{value!r} is not an integer or a list of integers like 1,7,42", param, ctx)
+            self.fail(f"{_printable(repr(value))} is not an integer or a list of integers like 1,7,42", param, ctx)
         if any(not 0 <= x < 2**63 for x in parts):
             self.fail("seeds are integers from 0 to 2**63 - 1", param, ctx)
         return parts[0] if len(parts) == 1 else parts
@@ -171,7 +345,7 @@ def _dataclass_options(cls: Any, prefix: str = "") -> Any:
         for f in reversed(fields(cls)):
             default = getattr(defaults, f.name)
             func = click.option(f"--{prefix}{f.name.replace('_', '-')}", f"{prefix.replace('-', '_')}{f.name}",
-                                type=type(default), default=default, show_default=True,
+                                type=_option_type(default), default=default, show_default=True,
                                 help=f.metadata["doc"])(func)
         return func
 
@@ -214,17 +388,32 @@ def _humanoid(values: dict[str, Any]) -> Any:
     return _from_options(HumanoidParams, values, "humanoid-")
 
 
-def _obstacle_counts(text: str) -> list[int]:
+def _obstacle_counts(text: str, capacity: int = 200) -> list[int]:
+    """Obstacle counts from a range ``3-9`` or a list ``3,5,9``, each from 0 to ``capacity``.
+
+    The bounds are checked before a range is expanded, so ``0-100000000`` costs nothing.
+    """
+    shown = _printable(repr(text))
     try:
         if "-" in text:
             lo, hi = (int(x) for x in text.split("-", 1))
-            counts = list(range(lo, hi + 1))
+            ends = [lo, hi]
         else:
-            counts = [int(x) for x in text.split(",")]
+            items = text.split(",")
+            if len(items) > capacity + 1:
+                raise click.BadParameter(f"{shown}: at most {capacity + 1} obstacle counts", param_hint="--obstacles")
+            ends = [int(x) for x in items]
     except ValueError:
-        raise click.BadParameter(f"{text!r}: give a range like 3-9 or a list like 3,5,9") from None
-    if not counts or min(counts) < 0:
-        raise click.BadParameter(f"{text!r}: obstacle counts must be >= 0")
+        raise click.BadParameter(f"{shown}: give a range like 3-9 or a list like 3,5,9",
+                                 param_hint="--obstacles") from None
+    if min(ends) < 0:
+        raise click.BadParameter(f"{shown}: obstacle counts must be >= 0", param_hint="--obstacles")
+    if max(ends) > capacity:
+        raise click.BadParameter(f"{shown}: at most {capacity} obstacles fit on the field (radii and "
+                                 f"--clearance as given)", param_hint="--obstacles")
+    counts = list(range(ends[0], ends[1] + 1)) if "-" in text else ends
+    if not counts:
+        raise click.BadParameter(f"{shown}: the range is empty", param_hint="--obstacles")
     return counts
 
 
@@ -254,16 +443,32 @@ def _kb_params(kb_paths: list[str]) -> Params:
 @_sim_options
 def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str, **values: Any) -> None:
     """Write a seeded random scenario as a JSON file (docs/scenarios.md)."""
-    from qlkb.reactive.scenario_file import save_scenario
+    from qlkb.reactive.scenario_file import MAX_NAME, ScenarioError, save_scenario
     from qlkb.reactive.world import random_scenario
 
     if dynamic > obstacles:
         raise click.BadParameter("cannot exceed --obstacles", param_hint="--dynamic")
+    _distinct_outputs([("--out", out)])
     try:
         made = random_scenario(obstacles, dynamic, seed, DEFAULTS, _sim(values), n_goals=goals)
     except ValueError as err:
         raise click.UsageError(str(err)) from None
-    click.echo(f"wrote {save_scenario(out, made)}")
+    if len(made.name) > MAX_NAME:  # the name carries the seed; a file's name has at most MAX_NAME characters
+        raise click.BadParameter(f"the scenario's name {made.name[:40]}... would be {len(made.name)} characters "
+                                 f"(at most {MAX_NAME}): use fewer or smaller seed integers", param_hint="--seed")
+    try:
+        _echo(f"wrote {save_scenario(out, made)}")
+    except ScenarioError as err:
+        raise click.ClickException(_printable(str(err))) from None
+
+
+def _check_pair(kb: str, qtable: str) -> None:
+    """Refuse a Q-table that records another KB than ``kb`` (a pair left out of step)."""
+    from qlkb.knowledge.qtable import pair_problem
+
+    problem = pair_problem(kb, qtable)
+    if problem:
+        raise click.ClickException(_printable(problem))
 
 
 def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | None) -> Any:
@@ -275,6 +480,8 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
         qtable = qtable or (str(Path(kb).with_suffix(".qtable.json")) if kb else None)
         if not qtable or not Path(qtable).is_file():
             raise click.UsageError("--controller qtable needs --qtable FILE (or a KB with a .qtable.json beside it)")
+        if kb:
+            _check_pair(kb, qtable)
     try:
         return build_controller(ControllerSpec(kind, kb or "", escape_kb or "", qtable or ""))
     except Exception as err:  # KBError, EngineError, bad JSON: all name the file
@@ -319,6 +526,9 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
     from qlkb.reactive.world import random_scenario
 
     sim = _sim(values)
+    _distinct_outputs([("--plot", plot), ("--timeline", timeline)],
+                      [("--kb", kb), ("--escape-kb", escape_kb if escape_kb not in ("", "none") else None),
+                       ("--qtable", qtable), ("--scenario", scenario_file), ("--mission", mission), ("--world", world)])
     if backend == "irsim" and not world:
         raise click.BadParameter("--backend irsim needs --world FILE.yaml", param_hint="--world")
     if world and backend != "irsim":
@@ -398,10 +608,10 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
     else:
         from qlkb.experiments.report import episode_report
 
-        click.echo(episode_report(summary, n_goals=len(world.goals)))
+        _echo(episode_report(summary, n_goals=len(world.goals)))
         for label, path in (("field", plot), ("timeline", timeline)):
             if path:
-                click.echo(f"wrote {label} figure {path}")
+                _echo(f"wrote {label} figure {path}")
 
 
 @main.command()
@@ -413,8 +623,8 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
               help="how each KB drives: agent (with the cognitive level), kb (alone), qtable (its Q-table)")
 @click.option("--baselines", default="greedy,potential_field", show_default=True,
               help="baselines run on the same scenarios ('' for none)")
-@click.option("--scenarios", type=click.IntRange(min=1), default=500, show_default=True,
-              help="scenarios per obstacle count")
+@click.option("--scenarios", type=click.IntRange(1, 1_000_000), default=500, show_default=True,
+              help="scenarios per obstacle count (at most 1,000,000; 10,000,000 episodes in all)")
 @click.option("--obstacles", default="3-9", show_default=True, help="obstacle counts: a range 3-9 or a list")
 @click.option("--dynamic-fraction", type=click.FloatRange(0, 1), default=0.5, show_default=True,
               help="fraction of the obstacles that move (rounded down)")
@@ -460,13 +670,16 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     if kinds and not kbs:
         raise click.UsageError("give the KBs to evaluate with --kbs (or --controllers '')")
     escape = "" if escape_kb in ("", "none") else escape_kb
-    counts = _obstacle_counts(obstacles)
     body_names = [b for b in bodies.split(",") if b]
     bad = [b for b in body_names if b not in BODIES]
     if bad or not body_names:
         raise click.BadParameter(f"unknown body {bad[0] if bad else ''!r}; bodies are {', '.join(BODIES)}",
                                  param_hint="--body")
+    from qlkb.experiments.evaluate import MAX_EPISODES, obstacle_capacity
+
+    _distinct_outputs([("--out", out), ("--plot", plot)], [("--kbs", k) for k in kbs] + [("--escape-kb", escape)])
     params = _kb_params(kbs)
+    counts = _obstacle_counts(obstacles, obstacle_capacity(params, sim))
     humanoid = _humanoid(values) if "humanoid" in body_names else None
     specs = []
     for body in body_names:
@@ -475,6 +688,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
                 qtable = str(Path(path).with_suffix(".qtable.json")) if kind == "qtable" else ""
                 if kind == "qtable" and not Path(qtable).is_file():
                     raise click.UsageError(f"--controllers qtable: no Q-table {qtable} beside {path}")
+                if kind == "qtable":
+                    _check_pair(path, qtable)
                 specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body, humanoid))
         specs += [ControllerSpec(b, body=body, humanoid=humanoid) for b in base_kinds]
     for spec in specs:
@@ -483,22 +698,29 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     if escape:
         _load(escape)
     total = len(specs) * len(counts) * scenarios
+    if total > MAX_EPISODES:
+        raise click.UsageError(f"{total:,} episodes ({len(specs)} controllers x {len(counts)} obstacle counts x "
+                               f"{scenarios:,} --scenarios): at most {MAX_EPISODES:,} in one evaluation")
     start = time.perf_counter()
     executor = None
     if workers > 1:
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor
 
-        executor = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
+        # the workers leave SIGINT to this process, which ends them (_interrupted)
+        executor = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
+                                       initializer=signal.signal, initargs=(signal.SIGINT, signal.SIG_IGN))
     try:
         with click.progressbar(length=total, label="evaluating", file=sys.stderr,
                                hidden=not sys.stderr.isatty()) as bar:
             rows = run_evaluation(specs, counts, scenarios, seed, params, sim, dynamic_fraction,
                                   progress=bar.update, decisions=decisions, executor=executor)
+    except ValueError as err:  # a scenario that cannot be placed, a bound: named, not a traceback
+        raise click.ClickException(_printable(str(err))) from None
     finally:
         if executor is not None:
-            executor.shutdown()
-    click.echo(results_table(rows))
+            executor.shutdown(cancel_futures=True)
+    _echo(results_table(rows))
     click.echo(f"{total} episodes in {time.perf_counter() - start:.1f} s")
     if out:
         from qlkb.knowledge.kbfile import write_atomically
@@ -507,12 +729,12 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
                "dynamic_fraction": dynamic_fraction, "params": params.as_dict(),
                "sim": {f.name: getattr(sim, f.name) for f in fields(sim)}, "rows": rows}
         write_atomically(out, json.dumps(doc, indent=1, sort_keys=True) + "\n")
-        click.echo(f"wrote {out}")
+        _echo(f"wrote {out}")
     if plot:
         from qlkb.experiments.figures import plot_success
 
         plot_success(rows, plot)
-        click.echo(f"wrote {plot}")
+        _echo(f"wrote {plot}")
 
 
 def _mission_goals(kb: str, escape_kb: str | None, mission: str | None) -> Any:
@@ -598,6 +820,12 @@ def lint(kb: str) -> None:
     handle = _load(kb)
     click.echo(f"{kb}: ok ({len(handle.rules)} rules, goal {handle.meta.get('goal')}, "
                f"{handle.meta.get('episodes')} episodes)")
+    from qlkb.knowledge.qtable import pair_problem
+
+    beside = Path(kb).with_suffix(".qtable.json")
+    problem = pair_problem(kb, beside) if beside.is_file() else None
+    if problem:
+        _echo(f"warning: {problem}", err=True)
 
 
 @main.command()

@@ -193,6 +193,45 @@ def run_chunk(spec: ControllerSpec, n_obstacles: int, start: int, stop: int, see
     return outcomes, times
 
 
+#: Bounds of one evaluation, checked before any work (the CLI checks them too, with the option names).
+MAX_SCENARIOS = 1_000_000    # scenarios per obstacle count
+MAX_EPISODES = 10_000_000    # episodes in all: controllers x obstacle counts x scenarios
+
+
+def obstacle_capacity(params: Params, sim: SimParams, n_goals: int = 1) -> int:
+    """An upper bound on the obstacles a random scenario can hold (more can never be placed).
+
+    Every obstacle, the robot and each goal keeps ``sim.clearance`` from the others, so the discs
+    of their radii plus half the clearance are disjoint, and they lie in the field grown by half
+    the clearance on every side: their areas cannot add up to more than its area. Random
+    placement gives up well before this bound (about half of it with the defaults).
+    """
+    half = sim.clearance / 2
+    room = (params.field_length + 2 * half) * (params.field_width + 2 * half)
+    room -= math.pi * (params.robot_radius + half) ** 2 + n_goals * math.pi * (sim.ball_radius + half) ** 2
+    return max(0, int(room // (math.pi * (params.obstacle_radius + half) ** 2)))
+
+
+def check_bounds(n_specs: int, obstacle_counts: Sequence[int], n_scenarios: int, params: Params,
+                 sim: SimParams) -> None:
+    """Raise ValueError, saying the limit, when an evaluation is too big or cannot be built."""
+    if isinstance(n_scenarios, bool) or not isinstance(n_scenarios, int) or not 1 <= n_scenarios <= MAX_SCENARIOS:
+        raise ValueError(f"scenarios per obstacle count must be an integer from 1 to {MAX_SCENARIOS:,}, "
+                         f"not {n_scenarios!r}")
+    capacity = obstacle_capacity(params, sim)
+    if len(obstacle_counts) > capacity + 1:
+        raise ValueError(f"{len(obstacle_counts):,} obstacle counts: at most {capacity + 1} (0 to {capacity})")
+    for n in obstacle_counts:
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 0 <= n <= capacity:
+            raise ValueError(f"obstacle count {n!r}: at most {capacity} obstacles fit on the "
+                             f"{params.field_length:g} x {params.field_width:g} m field with radius "
+                             f"{params.obstacle_radius:g} m and clearance {sim.clearance:g} m")
+    total = n_specs * len(obstacle_counts) * n_scenarios
+    if total > MAX_EPISODES:
+        raise ValueError(f"{total:,} episodes ({n_specs} controllers x {len(obstacle_counts)} obstacle counts x "
+                         f"{n_scenarios:,} scenarios): at most {MAX_EPISODES:,} in one evaluation")
+
+
 def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_scenarios: int, seed: int,
              params: Params, sim: SimParams, dynamic_fraction: float = 0.5,
              progress: Callable[[int], None] | None = None, decisions: str = "memo",
@@ -204,10 +243,12 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
     :mod:`qlkb.experiments.fast`; ``'prolog'`` asks the engine at every tick of every scenario.
     With an ``executor`` (any :class:`concurrent.futures.Executor`: processes started with spawn,
     a Dask client's executor, ...) the scenarios are run in chunks of ``chunk`` on it; the
-    results are the same as in one process.
+    results are the same as in one process. Sizes beyond :data:`MAX_SCENARIOS`,
+    :data:`MAX_EPISODES` or :func:`obstacle_capacity` raise ValueError before any work.
     """
     if decisions not in DECISION_MODES:
         raise ValueError(f"decisions must be one of {DECISION_MODES}, not {decisions!r}")
+    check_bounds(len(specs), obstacle_counts, n_scenarios, params, sim)
     jobs = [(spec, n, start, min(start + chunk, n_scenarios))
             for spec in specs for n in obstacle_counts for start in range(0, n_scenarios, chunk)]
 

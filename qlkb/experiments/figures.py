@@ -15,6 +15,7 @@ state) and written as PNG without a "Software" stamp, so the same inputs give th
 
 from __future__ import annotations
 
+import io
 import math
 import os
 import re
@@ -31,6 +32,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch, Rectangle
 from matplotlib.ticker import MaxNLocator, PercentFormatter
 
+from qlkb.knowledge.kbfile import output_target, write_atomically
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
 from qlkb.params import Params
 from qlkb.reactive.simulator import Episode
@@ -61,11 +63,14 @@ def _new_figure(width: float, height: float) -> Figure:
 
 
 def _save(fig: Figure, path: str | os.PathLike) -> Path:
-    """Write ``fig`` as a reproducible PNG (no software stamp) at :data:`DPI`; return the path."""
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, format="png", dpi=DPI, metadata={"Software": None})
-    return out
+    """Write ``fig`` as a reproducible PNG (no software stamp) at :data:`DPI`; return the path.
+
+    The PNG is made in memory and written atomically (:func:`qlkb.knowledge.kbfile.write_atomically`).
+    """
+    output_target(path)  # refuse a directory, device or FIFO before drawing
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=DPI, metadata={"Software": None})
+    return write_atomically(path, buffer.getvalue())
 
 
 def _event_styles(episode: Episode) -> dict[str, tuple[str, str]]:

@@ -8,9 +8,12 @@ interrupted write never leaves a partial KB.
 
 from __future__ import annotations
 
+import errno
 import os
 import re
+import stat
 import tempfile
+import time
 from dataclasses import fields
 from pathlib import Path
 
@@ -109,27 +112,137 @@ def kb_text(result: TrainingResult) -> str:
     return "".join(out)
 
 
-def write_atomically(path: str | os.PathLike[str], text: str) -> Path:
-    """Write ``text`` to ``path`` through a temporary file in the same folder and a rename."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+#: A temporary file of ours (``.NAME.PID.XXXXXXXX.tmp``) whose writer died, or that is older than
+#: this many seconds, is stale: the next write to NAME removes it.
+STALE_TEMP_SECONDS = 600.0
+_TEMP_RANDOM = r"[a-z0-9_]{8}"  # tempfile.mkstemp's random part
+
+
+def _temp_pattern(name: str) -> re.Pattern[str]:
+    """Our temporary names for ``name``: with the writer's pid, or (older qlkb) without one."""
+    return re.compile(rf"\.{re.escape(name)}\.(?:(\d+)\.)?{_TEMP_RANDOM}\.tmp\Z")
+
+
+def _pid_alive(pid: int) -> bool:
     try:
-        os.fchmod(fd, 0o644)
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError, ValueError):
+        return True  # someone else's process (or not a pid we can ask about): leave its file alone
+    return True
+
+
+def remove_stale_temps(path: str | os.PathLike[str], now: float | None = None) -> list[Path]:
+    """Remove the stale temporary files of earlier writes to ``path``; return them.
+
+    Only regular files of our own naming (``.NAME.PID.XXXXXXXX.tmp``, or ``.NAME.XXXXXXXX.tmp``
+    from older qlkb), owned by this user, whose writer is dead or that are older than
+    :data:`STALE_TEMP_SECONDS`. A write killed in its window (SIGKILL) leaves such a file behind.
+    """
+    path = Path(path)
+    pattern = _temp_pattern(path.name)
+    now = time.time() if now is None else now
+    removed = []
+    try:
+        entries = os.listdir(path.parent)
+    except OSError:
+        return removed
+    for entry in entries:
+        match = pattern.match(entry)
+        if not match:
+            continue
+        candidate = path.parent / entry
+        try:
+            st = os.lstat(candidate)
+        except OSError:
+            continue
+        if not stat.S_ISREG(st.st_mode) or st.st_uid != os.getuid():
+            continue
+        pid = match.group(1)
+        dead = pid is not None and int(pid) != os.getpid() and not _pid_alive(int(pid))
+        if dead or now - st.st_mtime > STALE_TEMP_SECONDS:
+            try:
+                os.unlink(candidate)
+                removed.append(candidate)
+            except OSError:
+                pass
+    return removed
+
+
+_KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+          (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"))
+
+
+def output_target(path: str | os.PathLike[str]) -> Path:
+    """The file a write to ``path`` replaces: symbolic links are followed (the link stays).
+
+    Raises :class:`OSError` naming ``path`` when the target exists and is not a regular file:
+    qlkb writes only regular files, so ``--out /dev/full``, a FIFO or a directory is refused
+    (docs/cli.md, "Output files").
+    """
+    path = Path(path)
+    target = Path(os.path.realpath(path)) if path.is_symlink() else path
+    try:
+        st = os.stat(target)
+    except FileNotFoundError:
+        return target
+    except NotADirectoryError:
+        raise NotADirectoryError(errno.ENOTDIR, "a folder on the path is a file", os.fspath(path)) from None
+    if not stat.S_ISREG(st.st_mode):
+        kind = next((k for test, k in _KINDS if test(st.st_mode)), "not a regular file")
+        code = errno.EISDIR if stat.S_ISDIR(st.st_mode) else errno.EINVAL
+        via = f" (the link points to {target})" if target != path else ""
+        raise OSError(code, f"is {kind}{via}; qlkb writes only regular files", os.fspath(path))
+    return target
+
+
+def write_atomically(path: str | os.PathLike[str], data: str | bytes) -> Path:
+    """Write ``data`` (text as UTF-8, or bytes) to ``path`` through a temporary file and a rename.
+
+    Every file qlkb writes goes through here: KBs, Q-tables, scenario and results JSON, figures.
+    A reader sees the old file or the new one, never a part. The temporary file is
+    ``.NAME.PID.XXXXXXXX.tmp`` in the target's folder; stale ones of earlier, killed writes are
+    removed first (:func:`remove_stale_temps`). A symbolic link is followed and the file it points
+    to is replaced; a target that is not a regular file is refused (:func:`output_target`).
+    Errors are :class:`OSError` naming ``path``, never the temporary file. Returns ``path``.
+    """
+    shown = Path(path)
+    target = output_target(shown)
+    payload = data.encode("utf-8") if isinstance(data, str) else bytes(data)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        remove_stale_temps(target)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.{os.getpid()}.", suffix=".tmp", dir=target.parent)
+    except OSError as err:
+        raise OSError(err.errno, err.strerror or str(err), os.fspath(shown)) from None
+    try:
+        try:
+            os.fchmod(fd, 0o644)
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(payload)
+                fh.flush()
+                os.fsync(fh.fileno())
+            os.replace(tmp, target)
+        except OSError as err:
+            raise OSError(err.errno, err.strerror or str(err), os.fspath(shown)) from None
     except BaseException:
         try:
             os.unlink(tmp)
         except FileNotFoundError:
             pass
         raise
-    return path
+    try:  # the rename itself survives a crash once the folder is synced
+        dir_fd = os.open(target.parent, os.O_RDONLY)
+        try:
+            os.fsync(dir_fd)
+        finally:
+            os.close(dir_fd)
+    except OSError:
+        pass
+    return shown
 
 
-def write_kb(path: str | os.PathLike[str], result: TrainingResult) -> Path:
-    """Write the knowledge base of ``result`` to ``path`` atomically."""
-    return write_atomically(path, kb_text(result))
+def write_kb(path: str | os.PathLike[str], result: TrainingResult, text: str | None = None) -> Path:
+    """Write the knowledge base of ``result`` (or its already made ``text``) to ``path`` atomically."""
+    return write_atomically(path, kb_text(result) if text is None else text)
