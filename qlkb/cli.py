@@ -35,6 +35,21 @@ def _interrupted(*_: Any) -> None:
     os._exit(INTERRUPTED_STATUS)
 
 
+def _set_sigint(handler: Any) -> Any:
+    """Install a SIGINT handler (from the main thread only); return the previous one."""
+    try:
+        return signal.signal(signal.SIGINT, handler)
+    except ValueError:  # not the main thread (an embedding program's worker): leave signals alone
+        return None
+
+
+# While this module is imported (click decorators, option tables) an interrupt ends the process
+# cleanly too; the previous handler is back at the end of the module, and main() installs it again.
+_SIGINT_BEFORE_IMPORT = _set_sigint(_interrupted)
+# Run as the `qlkb` program (not imported by a test or another program): the handler then stays
+# to the very end, so an interrupt while the interpreter shuts down exits 130 too.
+_AS_PROGRAM = __name__ == "__main__" or os.path.basename(sys.argv[0]) == "qlkb"
+
 try:  # an interrupt while the imports run gets the same one-line message
     import shutil
     import time
@@ -208,7 +223,7 @@ class _Group(click.Group):
 
     def main(self, *args: Any, **kwargs: Any) -> Any:
         """Run the command with SIGINT ending it cleanly (:func:`_interrupted`) and safe output."""
-        previous = signal.signal(signal.SIGINT, _interrupted)
+        previous = _set_sigint(_interrupted)
         for stream in (sys.stdout, sys.stderr):
             try:  # a character that cannot be encoded is escaped, never a UnicodeEncodeError
                 stream.reconfigure(errors="backslashreplace")  # type: ignore[union-attr]
@@ -217,7 +232,8 @@ class _Group(click.Group):
         try:
             return super().main(*args, **kwargs)
         finally:
-            signal.signal(signal.SIGINT, previous)
+            if previous is not None and not _AS_PROGRAM:  # embedded (CliRunner): give the handler back
+                _set_sigint(previous)
 
     def invoke(self, ctx: click.Context) -> Any:
         from qlkb.instinctive.engine import EngineError, KBError
@@ -857,6 +873,9 @@ def repl(kb: tuple[str, ...]) -> None:
         raise click.ClickException("swipl is not on PATH: install SWI-Prolog (Debian: swi-prolog-nox)")
     os.execv(swipl, [swipl, str(ENGINE_FILE), *kb])
 
+
+if _SIGINT_BEFORE_IMPORT is not None:
+    _set_sigint(_SIGINT_BEFORE_IMPORT)
 
 if __name__ == "__main__":  # pragma: no cover
     main()

@@ -106,7 +106,8 @@ def _pursued_goals(episode: Episode) -> list[tuple[int, np.ndarray, np.ndarray]]
 
 def _title(episode: Episode, scenario_name: str) -> str:
     who = episode.controller or "controller"
-    return f"{scenario_name} · {who} · {episode.outcome} at t = {episode.time:.1f} s"
+    text = f"{scenario_name} · {who} · {episode.outcome} at t = {episode.time:.1f} s"
+    return text.encode("utf-8", "backslashreplace").decode("utf-8")  # a lone surrogate cannot be drawn
 
 
 # -- Figure 4: the field ---------------------------------------------------------------------------
