@@ -82,6 +82,14 @@ class FiniteFloat(click.ParamType):
         return number
 
 
+class FiniteFloatRange(click.FloatRange):
+    """A float range that refuses ``nan`` (which compares neither below nor above any bound)."""
+
+    def convert(self, value: Any, param: Any, ctx: Any) -> Any:
+        FiniteFloat().convert(value, param, ctx)
+        return super().convert(value, param, ctx)
+
+
 #: The largest integer an option takes: numbers beyond int64 would overflow the compiled code.
 INT64_MAX = 2**63 - 1
 
@@ -179,8 +187,10 @@ def _template(text: str, option: str) -> str:
         for _, field, _spec, conversion in string.Formatter().parse(text):
             if field is None:
                 continue
-            if field != "episodes" or conversion is not None:
+            if field != "episodes":
                 raise ValueError(f"unknown placeholder {{{field}}}")
+            if conversion is not None:
+                raise ValueError(f"a conversion !{conversion} in {{episodes}}")
         text.format(episodes=1)
     except (ValueError, KeyError, IndexError, AttributeError, TypeError) as err:
         raise click.BadParameter(
@@ -245,6 +255,9 @@ class _Group(click.Group):
             raise click.ClickException(_printable(f"{where}{err.strerror or err}")) from None
         except (EngineError, KBError) as err:
             raise click.ClickException(_printable(str(err))) from None
+        except UnicodeEncodeError as err:  # a name from undecodable bytes (surrogate escapes)
+            raise click.ClickException(f"{_printable(str(err.object))}: not valid UTF-8, which qlkb needs in "
+                                       "file names and text") from None
 
 
 @click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
@@ -254,7 +267,7 @@ def main() -> None:
 
 
 @main.command()
-@click.option("--episodes", type=click.IntRange(min=1), default=DEFAULTS.episodes, show_default=True,
+@click.option("--episodes", type=click.IntRange(1, INT64_MAX), default=DEFAULTS.episodes, show_default=True,
               help="training episodes")
 @click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=DEFAULTS.seed, show_default=True,
               help="random seed; same seed, same bytes")
@@ -304,14 +317,14 @@ def train(episodes: int, seed: int, out: str, checkpoints: str, qtable: str | No
               help="learning rates to compare (repeat the option)")
 @click.option("--exit-update", "exit_updates", multiple=True, type=click.Choice(["carry", "end"]),
               default=("end", "carry"), show_default=True, help="exit updates to compare (repeat the option)")
-@click.option("--epsilon", "epsilons", multiple=True, type=click.FloatRange(0, 1), default=(DEFAULTS.epsilon,),
+@click.option("--epsilon", "epsilons", multiple=True, type=FiniteFloatRange(0, 1), default=(DEFAULTS.epsilon,),
               show_default=True, help="exploration rates to compare (repeat the option)")
 @click.option("--seeds", default="1,2", show_default=True, help="training seeds, comma-separated")
-@click.option("--episodes", type=click.IntRange(min=1), default=500_000, show_default=True)
+@click.option("--episodes", type=click.IntRange(1, INT64_MAX), default=500_000, show_default=True)
 @click.option("--checkpoints", default="10000,25000,50000,100000,250000", show_default=True)
-@click.option("--score-episodes", type=click.IntRange(min=1), default=20_000, show_default=True,
+@click.option("--score-episodes", type=click.IntRange(1, INT64_MAX), default=20_000, show_default=True,
               help="training-task episodes that score each checkpoint's policy")
-@click.option("--score-seed", type=click.IntRange(min=0), default=99, show_default=True)
+@click.option("--score-seed", type=click.IntRange(0, INT64_MAX), default=99, show_default=True)
 def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], epsilons: tuple[float, ...], seeds: str, episodes: int,
                 checkpoints: str, score_episodes: int, score_seed: int) -> None:
     """Compare learner variants: does the greedy policy settle, and how well does it do?"""
@@ -642,7 +655,7 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
 @click.option("--scenarios", type=click.IntRange(1, 1_000_000), default=500, show_default=True,
               help="scenarios per obstacle count (at most 1,000,000; 10,000,000 episodes in all)")
 @click.option("--obstacles", default="3-9", show_default=True, help="obstacle counts: a range 3-9 or a list")
-@click.option("--dynamic-fraction", type=click.FloatRange(0, 1), default=0.5, show_default=True,
+@click.option("--dynamic-fraction", type=FiniteFloatRange(0, 1), default=0.5, show_default=True,
               help="fraction of the obstacles that move (rounded down)")
 @click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
 @click.option("--decisions", type=click.Choice(["memo", "prolog"]), default="memo", show_default=True,
@@ -685,6 +698,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
                                  param_hint="--baselines")
     if kinds and not kbs:
         raise click.UsageError("give the KBs to evaluate with --kbs (or --controllers '')")
+    if not (kinds and kbs) and not base_kinds:
+        raise click.UsageError("nothing to evaluate: give --kbs with --controllers, or --baselines")
     escape = "" if escape_kb in ("", "none") else escape_kb
     body_names = [b for b in bodies.split(",") if b]
     bad = [b for b in body_names if b not in BODIES]

@@ -112,6 +112,9 @@ def validate(p: Params) -> list[str]:
     room = 2 * max(p.robot_radius, p.obstacle_radius) + p.rad_nz
     if min(p.field_length, p.field_width) <= room:
         out.append(f"the field ({p.field_length:g} x {p.field_width:g} m) is too small for the radii")
+    if p.rad_vz + p.rad_col >= min(p.field_length, p.field_width) / 2:  # else training cannot place a goal
+        out.append(f"rad_vz + rad_col ({p.rad_vz + p.rad_col:g} m) must be below half the field's width "
+                   f"({min(p.field_length, p.field_width) / 2:g} m)")
     if p.task not in TASKS:
         out.append(f"task must be one of {', '.join(TASKS)}, not {p.task!r}")
     if not 0.0 <= p.gamma <= 1.0:
@@ -137,6 +140,10 @@ def validate(p: Params) -> list[str]:
 
 
 DEFAULTS = Params()
+
+
+#: The longest episode (s) a simulation runs: its ticks must stay countable.
+MAX_EPISODE_TIME = 86_400.0
 
 
 @dataclass(frozen=True)
@@ -170,7 +177,12 @@ class SimParams:
     detour_ticks: int = field(default=40, metadata={"doc": "longest detour around an obstacle (ticks)"})
 
     def __post_init__(self) -> None:
-        problems = []
+        problems = [f"{f.name} must be finite, not {getattr(self, f.name)}" for f in fields(self)
+                    if isinstance(getattr(self, f.name), float) and not math.isfinite(getattr(self, f.name))]
+        if problems:
+            raise ValueError("; ".join(problems))
+        if self.max_time > MAX_EPISODE_TIME:
+            problems.append(f"max_time must be at most {MAX_EPISODE_TIME:g} s (a day), not {self.max_time:g}")
         for name in ("ball_radius", "max_time"):
             if not getattr(self, name) > 0:
                 problems.append(f"{name} must be > 0")

@@ -17,7 +17,6 @@ import pytest
 from click.testing import CliRunner
 
 from qlkb.cli import main
-from qlkb.knowledge.kbfile import STALE_TEMP_SECONDS, remove_stale_temps, write_atomically
 
 from .conftest import KBS, ROOT
 
@@ -94,6 +93,8 @@ def test_out_a_directory_names_the_path_not_a_temporary_file(tmp_path):
 
 
 def test_write_errors_name_the_target_never_the_temporary_file(tmp_path):
+    from qlkb.knowledge.kbfile import write_atomically
+
     (tmp_path / "file").write_text("x")
     with pytest.raises(OSError) as info:
         write_atomically(tmp_path / "file" / "kb.pl", "text")  # a folder on the path is a file
@@ -179,6 +180,8 @@ def test_simulate_refuses_plot_equal_to_timeline_or_to_its_scenario(tmp_path):
 # -- item 18: temporary files and the KB / Q-table pair -----------------------------------------------
 
 def test_stale_temporary_files_of_our_naming_are_removed_by_the_next_write(tmp_path):
+    from qlkb.knowledge.kbfile import STALE_TEMP_SECONDS
+
     gone = dead_pid()
     old = time.time() - STALE_TEMP_SECONDS - 60
     files = {
@@ -200,6 +203,8 @@ def test_stale_temporary_files_of_our_naming_are_removed_by_the_next_write(tmp_p
 
 
 def test_stale_cleanup_leaves_folders_and_links_alone(tmp_path):
+    from qlkb.knowledge.kbfile import remove_stale_temps
+
     gone = dead_pid()
     (tmp_path / f".kb.pl.{gone}.abcdefgh.tmp").mkdir()
     (tmp_path / f".kb.pl.{gone}.hgfedcba.tmp").symlink_to("elsewhere")

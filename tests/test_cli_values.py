@@ -1,0 +1,208 @@
+"""Hostile CLI values get a message that names the option, never a traceback (issue 9, items 14-15).
+
+End to end through click's CliRunner (and subprocesses for signals and real terminals), on tiny
+budgets: nothing here trains or evaluates more than a few dozen episodes.
+"""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from click.testing import CliRunner
+
+from qlkb.cli import main
+
+from .conftest import KBS, ROOT
+
+EVALUATE = ["evaluate", "--controllers", "", "--baselines", "greedy", "--scenarios", "1", "--obstacles", "1"]
+
+
+def run(*args):
+    return CliRunner().invoke(main, [str(a) for a in args])
+
+
+def refused(res, *fragments, code=2):
+    """The command stopped with ``code`` and a message holding every fragment, no traceback."""
+    assert res.exit_code == code, res.output
+    assert not isinstance(res.exception, Exception) or isinstance(res.exception, SystemExit), res.exception
+    assert "Traceback" not in res.output
+    for fragment in fragments:
+        assert fragment in res.output, (fragment, res.output)
+
+
+# -- item 14 ------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("option", ["--out", "--qtable"])
+@pytest.mark.parametrize("template, why", [("x{foo}.pl", "unknown placeholder {foo}; the one placeholder is {episodes}"),
+                                           ("x{0}.pl", "unknown placeholder {0}"),
+                                           ("x{.pl", "expected '}' before end of string"),
+                                           ("x{episodes!r}.pl", "a conversion !r in {episodes}"),
+                                           ("x{episodes.real}.pl", "unknown placeholder {episodes.real}"),
+                                           ("", "an empty file name")])
+def test_train_refuses_a_bad_name_template_before_training(tmp_path, option, template, why):
+    names = {"--out": str(tmp_path / "kb.pl"), "--qtable": str(tmp_path / "q.json")}
+    names[option] = str(tmp_path / template) if template else ""
+    res = run("train", "--quiet", "--episodes", 20, "--out", names["--out"], "--qtable", names["--qtable"])
+    refused(res, option, why)
+    assert "trained" not in res.output and list(tmp_path.iterdir()) == []
+
+
+def test_train_accepts_escaped_braces_and_the_episodes_placeholder(tmp_path):
+    res = run("train", "--quiet", "--episodes", 20, "--out", tmp_path / "kb{{v}}_{episodes:05d}.pl")
+    assert res.exit_code == 0, res.output
+    assert [p.name for p in tmp_path.iterdir()] == ["kb{v}_00020.pl"]
+
+
+@pytest.mark.parametrize("value", ["inf", "-inf", "nan", "1e400"])
+@pytest.mark.parametrize("command", [
+    ["simulate", "--controller", "greedy", "--obstacles", "1", "--dynamic", "0", "--max-time"],
+    [*EVALUATE, "--max-time"],
+    [*EVALUATE, "--clearance"],
+    ["train", "--out", "never.pl", "--gamma"],
+    ["simulate", "--controller", "greedy", "--humanoid-max-speed"],
+])
+def test_non_finite_numbers_are_refused_by_name(command, value):
+    refused(run(*command, value), f"Invalid value for '{command[-1]}'", "finite number")
+
+
+def test_evaluate_refuses_more_obstacles_than_the_field_holds():
+    res = run(*EVALUATE[:-1], "250")
+    refused(res, "--obstacles", "'250': at most 126 obstacles fit on the field")
+
+
+def test_evaluate_obstacles_that_cannot_be_placed_get_a_message():
+    res = run(*EVALUATE[:-1], "120")  # under the area bound, beyond what random placement manages
+    refused(res, "cannot place the obstacle", code=1)
+
+
+def test_scenario_seed_that_makes_a_name_over_100_characters_is_refused(tmp_path):
+    big = ",".join(["99999999999999999"] * 5)
+    res = run("scenario", "--seed", big, "--out", tmp_path / "s.json")
+    refused(res, "--seed", "would be 110 characters (at most 100)")
+    assert not (tmp_path / "s.json").exists()
+
+
+def test_a_seed_of_too_many_integers_is_refused():
+    refused(run("simulate", "--controller", "greedy", "--seed", ",".join(["1"] * 9)), "--seed", "at most 8 integers")
+
+
+def test_convergence_refuses_seeds_beyond_int64():
+    refused(run("convergence", "--seeds", "99999999999999999999999"), "--seeds", "seeds must be from 0 to 9223372036854775807")
+    refused(run("convergence", "--checkpoints", "1," * 2000), "--checkpoints", "at most 1000")
+
+
+def test_a_lone_surrogate_in_a_scenario_name_is_printed_escaped(tmp_path):
+    """Through a real process: a terminal's stream cannot encode a surrogate, only its escape."""
+    scenario = tmp_path / "s.json"
+    assert run("scenario", "--obstacles", 1, "--dynamic", 0, "--out", scenario).exit_code == 0
+    doc = json.loads(scenario.read_text())
+    doc["name"] = "odd\ud800name"
+    scenario.write_text(json.dumps(doc))  # ensure_ascii: the file holds the escape \ud800
+    proc = subprocess.run([sys.executable, "-m", "qlkb.cli", "simulate", "--controller", "greedy", "--scenario",
+                           str(scenario), "--plot", str(tmp_path / "f.png")],
+                          capture_output=True, text=True, timeout=120, cwd=ROOT,
+                          env={**os.environ, "PYTHONIOENCODING": "utf-8"})
+    assert "Traceback" not in proc.stderr, proc.stderr
+    if proc.returncode == 1:  # a stricter scenario loader may refuse the name outright: then by name
+        assert "name" in proc.stderr and str(scenario) in proc.stderr
+    else:
+        assert proc.returncode == 0, proc.stderr
+        assert "odd\\ud800name" in proc.stdout
+        assert (tmp_path / "f.png").stat().st_size > 0
+
+
+def test_printable_escapes_control_format_and_surrogate_characters():
+    from qlkb.cli import _printable
+
+    assert _printable("a\x1b]0;T\x07b\u202ec\ud800d\n\té") == "a\\x1b]0;T\\x07b\\u202ec\\ud800d\n\té"
+
+
+def _interrupt(args, delay):
+    proc = subprocess.Popen([sys.executable, "-m", "qlkb.cli", *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    time.sleep(delay)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    return proc.returncode, err
+
+
+def test_sigint_at_any_point_of_start_up_and_work_exits_130_with_one_line():
+    """SIGINT at several delays: while importing, starting SWI-Prolog, loading KBs, running.
+
+    The work (500 scenarios, the engine asked at every tick) lasts far longer than the last delay.
+    The first ~50 ms of a Python process (its own start-up, before any qlkb code) are not ours.
+    """
+    args = ["evaluate", "--kbs", str(KBS[0]), "--controllers", "agent", "--baselines", "", "--scenarios", "500",
+            "--obstacles", "8", "--decisions", "prolog"]
+    for delay in (0.4, 0.7, 1.0, 1.5, 2.5):
+        code, err = _interrupt(args, delay)
+        assert code == 130, (delay, code, err)
+        assert err.strip() == "qlkb: interrupted", (delay, err)
+
+
+# -- item 15 ------------------------------------------------------------------------------------------
+
+def test_evaluate_refuses_a_huge_obstacle_range_without_expanding_it():
+    import tracemalloc
+
+    tracemalloc.start()
+    res = run(*EVALUATE[:-1], "0-100000000")
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    refused(res, "--obstacles", "at most 126 obstacles")
+    assert peak < 50_000_000  # a list of 10^8 counts would be gigabytes
+
+
+def test_evaluate_refuses_too_many_scenarios_and_too_many_episodes():
+    from qlkb.cli import evaluate as command
+    from qlkb.experiments.evaluate import MAX_EPISODES, MAX_SCENARIOS
+
+    refused(run(*EVALUATE[:6], "1000000000000", *EVALUATE[7:]), "--scenarios", f"1<=x<={MAX_SCENARIOS}")
+    res = run(*EVALUATE[:6], str(MAX_SCENARIOS), "--obstacles", "0-20")
+    refused(res, f"{21 * MAX_SCENARIOS:,} episodes", f"at most {MAX_EPISODES:,} in one evaluation")
+    option = next(p for p in command.params if p.name == "scenarios")
+    assert option.type.max == MAX_SCENARIOS  # the CLI's range is the entry point's bound
+
+
+def test_the_python_entry_point_checks_the_same_bounds():
+    from qlkb.experiments.evaluate import MAX_EPISODES, ControllerSpec, evaluate
+    from qlkb.params import DEFAULTS, SIM_DEFAULTS
+
+    spec = [ControllerSpec("greedy")]
+    cases = [((spec, [3], 10**12), "scenarios per obstacle count must be an integer from 1 to"),
+             ((spec, [250], 1), "obstacle count 250: at most 126 obstacles fit"),
+             ((spec, range(0, 10**8), 1), "100,000,000 obstacle counts: at most 127"),
+             ((spec * 100, list(range(0, 100)), 10**6), f"at most {MAX_EPISODES:,} in one evaluation")]
+    for (specs, counts, n), message in cases:
+        with pytest.raises(ValueError, match=message):
+            evaluate(specs, counts, n, 1, DEFAULTS, SIM_DEFAULTS)
+
+
+# -- found by trying every option of every command with hostile values --------------------------------
+
+@pytest.mark.parametrize("args, fragments", [
+    (["train", "--out", "never.pl", "--rad-vz", "10"], ["rad_vz + rad_col (10.25 m) must be below half"]),
+    (["train", "--out", "never.pl", "--episodes", "9223372036854775808"], ["--episodes", "9223372036854775807"]),
+    (["train", "--out", "never.pl", "--max-steps", "99999999999999999999999"], ["--max-steps"]),
+    ([*EVALUATE, "--max-time", "1e18"], ["max_time must be at most 86400 s"]),
+    ([*EVALUATE, "--dynamic-fraction", "nan"], ["--dynamic-fraction", "finite number"]),
+    (["evaluate", "--controllers", "", "--baselines", ""], ["nothing to evaluate"]),
+    (["convergence", "--epsilon", "nan"], ["--epsilon", "finite number"]),
+    (["convergence", "--score-seed", "9223372036854775808"], ["--score-seed"]),
+    (["convergence", "--score-episodes", "9223372036854775808"], ["--score-episodes"]),
+    (["convergence", "--episodes", "9223372036854775808"], ["--episodes"]),
+])
+def test_hostile_values_are_refused_by_name(args, fragments):
+    refused(run(*args), *fragments)
+
+
+@pytest.mark.parametrize("command", [["lint"], ["show"], ["simulate", "--kb"], ["evaluate", "--baselines", "",
+                                                                                 "--kbs"]])
+def test_a_file_name_that_is_not_utf8_gets_a_message(command):
+    name = os.fsdecode(b"kb\xff.pl")  # what an undecodable argument becomes: a surrogate escape
+    res = run(*command, name)
+    refused(res, "kb\\udcff.pl", code=1)
