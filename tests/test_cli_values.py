@@ -146,15 +146,25 @@ def test_sigint_at_any_point_of_start_up_and_work_exits_130_with_one_line():
 
 # -- item 15 ------------------------------------------------------------------------------------------
 
-def test_evaluate_refuses_a_huge_obstacle_range_without_expanding_it():
-    import tracemalloc
+def _run_with_memory_cap(code: str, megabytes: int = 2000) -> subprocess.CompletedProcess:
+    """Run Python ``code`` in a process whose heap is capped: a size check that fails cannot eat the machine."""
+    import resource
 
-    tracemalloc.start()
-    res = run(*EVALUATE[:-1], "0-100000000")
-    peak = tracemalloc.get_traced_memory()[1]
-    tracemalloc.stop()
-    refused(res, "--obstacles", "at most 126 obstacles")
-    assert peak < 50_000_000  # a list of 10^8 counts would be gigabytes
+    def cap():
+        resource.setrlimit(resource.RLIMIT_DATA, (megabytes << 20, megabytes << 20))
+
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=ROOT,
+                          preexec_fn=cap)
+
+
+def test_evaluate_refuses_a_huge_obstacle_range_without_expanding_it():
+    proc = _run_with_memory_cap(
+        "from click.testing import CliRunner\nfrom qlkb.cli import main\n"
+        f"r = CliRunner().invoke(main, {[*EVALUATE[:-1], '0-100000000']!r})\n"
+        "print(r.exit_code)\nprint(r.output)")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    code, output = proc.stdout.split("\n", 1)
+    assert code == "2" and "--obstacles" in output and "at most 126 obstacles" in output, proc.stdout
 
 
 def test_evaluate_refuses_too_many_scenarios_and_too_many_episodes():
@@ -169,17 +179,30 @@ def test_evaluate_refuses_too_many_scenarios_and_too_many_episodes():
 
 
 def test_the_python_entry_point_checks_the_same_bounds():
-    from qlkb.experiments.evaluate import MAX_EPISODES, ControllerSpec, evaluate
-    from qlkb.params import DEFAULTS, SIM_DEFAULTS
+    """In a capped process: without the checks, these sizes would fill the memory before failing."""
+    from qlkb.experiments.evaluate import MAX_EPISODES
 
-    spec = [ControllerSpec("greedy")]
-    cases = [((spec, [3], 10**12), "scenarios per obstacle count must be an integer from 1 to"),
-             ((spec, [250], 1), "obstacle count 250: at most 126 obstacles fit"),
-             ((spec, range(0, 10**8), 1), "100,000,000 obstacle counts: at most 127"),
-             ((spec * 100, list(range(0, 100)), 10**6), f"at most {MAX_EPISODES:,} in one evaluation")]
-    for (specs, counts, n), message in cases:
-        with pytest.raises(ValueError, match=message):
-            evaluate(specs, counts, n, 1, DEFAULTS, SIM_DEFAULTS)
+    code = """
+from qlkb.experiments.evaluate import ControllerSpec, evaluate
+from qlkb.params import DEFAULTS, SIM_DEFAULTS
+spec = [ControllerSpec("greedy")]
+for specs, counts, n in [(spec, [3], 10**12), (spec, [250], 1), (spec, range(0, 10**8), 1),
+                         (spec * 100, list(range(0, 100)), 10**6)]:
+    try:
+        evaluate(specs, counts, n, 1, DEFAULTS, SIM_DEFAULTS)
+        print("ran")
+    except ValueError as err:
+        print(err)
+"""
+    proc = _run_with_memory_cap(code)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    lines = proc.stdout.splitlines()
+    assert len(lines) == 4, proc.stdout
+    for line, message in zip(lines, ["scenarios per obstacle count must be an integer from 1 to 1,000,000",
+                                     "obstacle count 250: at most 126 obstacles fit",
+                                     "100,000,000 obstacle counts: at most 127",
+                                     f"at most {MAX_EPISODES:,} in one evaluation"]):
+        assert message in line, (message, line)
 
 
 # -- found by trying every option of every command with hostile values --------------------------------
