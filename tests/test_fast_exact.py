@@ -1,0 +1,170 @@
+"""The compiled fast path against the reference simulator, scenario by scenario: outcome and ticks
+on scenarios with mixed radii, moving (bouncing) obstacles and walls; its input packing; and the
+decision table against the KB's own rules.
+
+Written to kill the mutants `make mutate` found alive (docs/testing.md). The reference is
+:func:`qlkb.reactive.simulator.run_episode` driven by a controller that looks the same decision
+table up from :func:`qlkb.reactive.sensing.sense`'s percept, so the two differ only in the code
+that the fast path re-implements (sensing, moving, bouncing, contact).
+"""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from qlkb.experiments.fast import OUTCOME_NAMES, STOP, SUCCESS, decision_table, scenario_arrays, simulate_batch
+from qlkb.knowledge.rules import policy_of
+from qlkb.learning.abstraction import ACTIONS, COLLISION, NOT_SAFE, SAFE, VICTORY
+from qlkb.params import Params, SimParams
+from qlkb.reactive.simulator import STOP as SIM_STOP, Command, run_episode
+from qlkb.reactive.world import Goal, Obstacle, Scenario, random_scenario
+
+from .conftest import ROOT
+
+P, SIM = Params(), SimParams()
+KB = ROOT / "kbs" / "goto_ball_500000.pl"
+
+
+class TableController:
+    """The instinctive level as a lookup of a decision table, for the reference simulator."""
+
+    name = "table"
+
+    def __init__(self, table):
+        self.table = table
+
+    def reset(self, scenario, params, sim):
+        pass
+
+    def act(self, view):
+        s = view.sensed
+        a = int(self.table[s.zone, s.target_region - 1, s.obstacle_region - 1, s.direction])
+        if a == SUCCESS:
+            return Command(SIM_STOP, advance=True)
+        return Command(SIM_STOP if a == STOP else a)
+
+
+@pytest.fixture(scope="module")
+def kb_table():
+    from qlkb.instinctive.engine import engine
+
+    kb = engine().load_kb(str(KB), name="fast_exact_kb")
+    return decision_table(kb.name), kb
+
+
+def _scenario(robot, goal, obstacles, name="s"):
+    return Scenario(P.field_length, P.field_width, robot, (Goal(*goal),), tuple(obstacles), name=name)
+
+
+def _mixed_scenarios():
+    out = []
+    radii = (0.09, 0.25, 0.4, 0.6, 0.15)
+    for seed in range(8):
+        s = random_scenario(5, 3, seed + 100, P, SIM.replace(clearance=0.6))
+        obs = tuple(dataclasses.replace(o, radius=radii[(j + seed) % 5], vx=3 * o.vx, vy=3 * o.vy)
+                    for j, o in enumerate(s.obstacles))
+        out.append(dataclasses.replace(s, obstacles=obs))
+    # hand-made: head-on into a 0.6 m obstacle; a bouncing 0.4 m obstacle at the wall; no obstacles;
+    # robot pinned against the north wall heading north-west towards a goal beyond a big obstacle
+    out.append(_scenario((1.0, 2.0), (5.0, 2.0), [Obstacle(2.5, 2.0, 0.6)], "head_on"))
+    out.append(_scenario((1.0, 1.0), (5.0, 1.0), [Obstacle(3.0, 0.5, 0.4, vx=0.4, vy=-0.6)], "wall_bounce"))
+    out.append(_scenario((1.0, 1.0), (1.5, 1.5), [], "empty"))
+    out.append(_scenario((3.0, 3.9), (0.5, 3.9), [Obstacle(2.0, 3.5, 0.5), Obstacle(1.0, 1.0, 0.09, vx=-0.5)],
+                         "wall"))
+    return out
+
+
+def _compare(table, scenarios, sim=SIM):
+    codes, ticks = simulate_batch(table, scenario_arrays(scenarios), P, sim, P.field_length, P.field_width)
+    fast = [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)]
+    ref = [(e.outcome, e.ticks) for e in (run_episode(s, TableController(table), P, sim) for s in scenarios)]
+    return fast, ref
+
+
+def test_fast_path_matches_the_simulator_per_scenario_with_mixed_radii_and_moving_obstacles(kb_table):
+    table, _ = kb_table
+    fast, ref = _compare(table, _mixed_scenarios())
+    assert fast == ref
+    assert {o for o, _ in ref} >= {"success", "collision"}  # the set exercises both endings
+
+
+def test_fast_path_collides_with_a_big_obstacle_at_the_tick_its_radius_gives():
+    # always east: contact below 0.09 + 0.6 = 0.69 m of the centre at x = 2.5, i.e. x > 1.81: tick 17
+    table = np.full((4, 4, 4, 8), 2, dtype=np.int8)
+    s = _scenario((1.0, 2.0), (5.0, 2.0), [Obstacle(2.5, 2.6, 0.09), Obstacle(2.5, 2.0, 0.6)])
+    fast, ref = _compare(table, [s])
+    assert fast == ref == [("collision", 17)]
+
+
+def test_fast_path_senses_the_nearest_surface_not_the_nearest_centre():
+    # STOP in the not-safe zone, east elsewhere. O1's surface (0.6 m radius) is nearer than O0's
+    # centre: the robot stops in O1's not-safe zone and times out; sensing by centre would
+    # report O0 (safe) and go on east into O1.
+    table = np.full((4, 4, 4, 8), 2, dtype=np.int8)
+    table[NOT_SAFE] = STOP
+    s = _scenario((1.0, 2.0), (5.0, 2.0), [Obstacle(1.0, 2.55, 0.09), Obstacle(2.5, 2.0, 0.6)])
+    sim = SIM.replace(max_time=3.0)
+    fast, ref = _compare(table, [s], sim)
+    assert fast == ref == [("timeout", 30)]
+
+
+def test_fast_path_success_timeout_and_hold_still():
+    table = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
+    table[VICTORY] = SUCCESS
+    table[SAFE, :, :, 2] = 2  # east when the goal is east
+    s = _scenario((1.0, 2.0), (1.5, 2.0), [Obstacle(4.0, 3.0, 0.3, vx=0.3, vy=0.2)])
+    # victory sensed at tick 8 (x = 1.4): success counts that tick
+    fast, ref = _compare(table, [s, _scenario((1.0, 2.0), (1.0, 3.0), [])], SIM.replace(max_time=2.0))
+    assert fast == ref == [("success", 9), ("timeout", 20)]
+
+
+def test_fast_path_walls_clip_the_robot():
+    # north-east into the corner, then the goal (in the corner) is reached along the walls
+    table = np.full((4, 4, 4, 8), 1, dtype=np.int8)
+    table[VICTORY] = SUCCESS
+    s = _scenario((5.5, 3.3), (5.95, 3.95), [])
+    fast, ref = _compare(table, [s])
+    assert fast == ref and fast[0][0] == "success"
+
+
+def test_scenario_arrays_pack_and_pad():
+    a = _scenario((1.0, 2.0), (3.0, 4.0), [])
+    b = _scenario((1.5, 2.5), (3.5, 0.5), [Obstacle(1, 2, 0.2, vx=0.1), Obstacle(3, 1, 0.4, vy=-0.2)])
+    robots, goals, pos, vel, radius, count = scenario_arrays([a, b])
+    np.testing.assert_array_equal(robots, [[1.0, 2.0], [1.5, 2.5]])
+    np.testing.assert_array_equal(goals, [[3.0, 4.0], [3.5, 0.5]])
+    assert pos.shape == vel.shape == (2, 2, 2) and radius.shape == (2, 2)
+    np.testing.assert_array_equal(pos[1], [[1, 2], [3, 1]])
+    np.testing.assert_array_equal(vel[1], [[0.1, 0], [0, -0.2]])
+    np.testing.assert_array_equal(radius, [[0, 0], [0.2, 0.4]])
+    assert count.tolist() == [0, 2]
+    _, _, pos0, _, radius0, count0 = scenario_arrays([a])
+    assert pos0.shape == (1, 1, 2) and radius0.shape == (1, 1) and count0.tolist() == [0]
+
+
+def test_scenario_arrays_reject_what_the_fast_path_cannot_run():
+    two = Scenario(6.05, 4.05, (1, 1), (Goal(2, 2), Goal(3, 3)), (), name="two")
+    rolling = Scenario(6.05, 4.05, (1, 1), (Goal(2, 2, vy=0.1),), (), name="rolling")
+    rolling_x = Scenario(6.05, 4.05, (1, 1), (Goal(2, 2, vx=0.1),), (), name="rolling_x")
+    path = _scenario((1, 1), (2, 2), [Obstacle(3, 3, waypoints=((4, 3),), speed=0.2)], "path")
+    for s in (two, rolling, rolling_x):
+        with pytest.raises(ValueError, match=f"^{s.name}: the fast path runs scenarios with one static goal$"):
+            scenario_arrays([s])
+    with pytest.raises(ValueError, match="^path: the fast path runs static or bouncing obstacles only$"):
+        scenario_arrays([path])
+
+
+def test_decision_table_holds_the_kbs_rules(kb_table):
+    table, kb = kb_table
+    assert table.dtype == np.int8 and table.shape == (4, 4, 4, 8)
+    assert (table[VICTORY] == SUCCESS).all()
+    assert (table[COLLISION] == STOP).all()
+    for d in range(8):  # rule 17: the target direction
+        assert (table[SAFE, :, :, d] == d).all()
+    policy = policy_of(kb.rules)
+    for t in range(4):
+        for o in range(4):
+            assert (table[NOT_SAFE, t, o] == policy[4 * t + o]).all(), (t, o)
+    assert (SUCCESS, STOP, len(ACTIONS)) == (8, 9, 8)
+    assert OUTCOME_NAMES == ("success", "collision", "timeout")

@@ -1,0 +1,195 @@
+"""Exact text and numbers of the knowledge layer: rules and CFs from a hand-made Q-table, the KB
+file's bytes, the Q-table JSON and the policy table.
+
+Written to kill the mutants `make mutate` found alive (docs/testing.md). The training result is
+built by hand, so every certainty factor, note and line can be worked out from it.
+"""
+
+import json
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from qlkb import __version__
+from qlkb.knowledge.kbfile import (
+    FORMAT_VERSION,
+    kb_text,
+    prolog_atom,
+    prolog_value,
+    reproduce_command,
+    rule_text,
+    write_kb,
+)
+from qlkb.knowledge.qtable import qtable_json, write_qtable
+from qlkb.knowledge.report import policy_table, rules_listing
+from qlkb.knowledge.rules import Rule, normalise_reward, policy_of, rules_from_training
+from qlkb.learning.qlearning import TrainingResult
+from qlkb.params import Params
+
+
+def _result(task="goto_ball", safe_moves=10, safe_reward_sum=2.0, **params):
+    """A training result: state 1 greedy east (tried 4 times, rewards summing to 6), state 2
+    greedy south never tried, state 3 never visited, the rest greedy north tried once (reward -4)."""
+    q = np.zeros((16, 8))
+    visits = np.zeros((16, 8), dtype=np.int64)
+    reward_sum = np.zeros((16, 8))
+    q[0, 2] = 1.5
+    visits[0, 2], reward_sum[0, 2] = 4, 6.0
+    visits[0, 0], reward_sum[0, 0] = 2, -8.0
+    q[1, 4] = 0.25
+    visits[1, 1] = 3
+    for s in range(3, 16):
+        q[s, 0] = -0.5
+        q[s, 1:] = -1.0
+        visits[s, 0], reward_sum[s, 0] = 1, -4.0
+    return TrainingResult(
+        params=Params(task=task, episodes=1234, seed=5, **params), episodes=1234, q=q, visits=visits,
+        reward_sum=reward_sum, safe_moves=safe_moves, safe_reward_sum=safe_reward_sum, victories=7,
+        collisions=3, timeouts=2, not_safe_moves=40, seconds=1.0,
+    )
+
+
+def test_normalise_reward_maps_minus_4_to_4_onto_0_to_1_and_clips():
+    assert [normalise_reward(r) for r in (-4.0, -2.0, 0.0, 1.0, 4.0)] == [0.0, 0.25, 0.5, 0.625, 1.0]
+    assert normalise_reward(-5.0) == 0.0 and normalise_reward(9.0) == 1.0
+    assert isinstance(normalise_reward(1), float)
+
+
+def test_rules_from_training_of_a_hand_made_q_table():
+    rules = rules_from_training(_result())
+    assert [r.id for r in rules] == [f"rule_{k}" for k in range(1, 20)]
+    r1, r2, r3, r4 = rules[:4]
+    assert (r1.zone, r1.target, r1.obstacle, r1.action, r1.cf) == ("not_safe", "r1", "r1", "east", 0.6875)
+    assert r1.note.startswith("state 1: visited 6 times, east 4 times with mean reward 1.5000\n  Q: north 0.000000, ")
+    assert "east 1.500000" in r1.note
+    assert (r2.action, r2.cf, r2.target, r2.obstacle) == ("south", 0.0, "r1", "r2")
+    assert r2.note.startswith("state 2: visited 3 times, but south was never tried there: CF 0")
+    assert (r3.action, r3.cf) == ("north", 0.0)
+    assert r3.note.startswith("state 3: never visited in training: the action is the tie-break default (north), CF 0")
+    assert (r4.action, r4.cf, r4.target, r4.obstacle) == ("north", 0.0, "r1", "r4")
+    assert rules[15].target == "r4" and rules[15].obstacle == "r4" and rules[4].target == "r2"
+    assert [r.state for r in rules] == list(range(1, 17)) + [None] * 3
+
+
+def test_rules_17_to_19():
+    rules = rules_from_training(_result())
+    r17, r18, r19 = rules[16:]
+    assert (r17.zone, r17.action, r17.cf) == ("safe", None, 0.525)  # mean 0.2 -> (0.2 + 4) / 8
+    assert r17.note == "safe zone: 10 moves towards the target, mean reward 0.2000"
+    assert (r18.zone, r18.action, r18.cf) == ("victory", "success", 1.0)
+    assert (r19.zone, r19.action, r19.cf) == ("collision", "stop", 1.0)
+    none = rules_from_training(_result(safe_moves=0, safe_reward_sum=0.0))[16]
+    assert (none.action, none.cf, none.note) == (None, 0.0, "safe zone: no safe-zone move in training, CF 0")
+    esc = rules_from_training(_result(task="escape"))[16]
+    assert (esc.zone, esc.action, esc.cf) == ("safe", "success", 1.0)
+
+
+def test_rule_state_and_policy_of():
+    rules = rules_from_training(_result())
+    assert policy_of(rules).tolist() == [2, 4, 0] + [0] * 13
+    assert Rule("x", "not_safe", "west", 0.5, target="r3", obstacle="r2").state == 10
+    assert Rule("x", "not_safe", "west", 0.5, target="r3").state is None
+    assert Rule("x", "not_safe", "west", 0.5, obstacle="r3").state is None
+    assert policy_of([Rule("x", "not_safe", "success", 1.0, target="r1", obstacle="r1")]).tolist() == [-1] * 16
+
+
+def test_rule_text_of_each_kind_of_rule():
+    assert rule_text(Rule("rule_10", "not_safe", "west", 0.5, target="r3", obstacle="r2")) == (
+        "rule(rule_10, [robot(zone, not_safe), target(quadrant, r3), obstacle(quadrant, r2)],\n"
+        "     robot(action, west), 0.5000).\n")
+    assert rule_text(Rule("rule_17", "safe", None, 0.52345)) == (
+        "rule(rule_17, [robot(zone, safe), target(direction, X)],\n     robot(action, X), 0.5234).\n")
+    assert rule_text(Rule("rule_18", "victory", "success", 1.0)) == (
+        "rule(rule_18, [robot(zone, victory)],\n     robot(action, success), 1.0000).\n")
+
+
+def test_prolog_atoms_and_values():
+    assert prolog_atom("goto_ball") == "goto_ball" and prolog_atom("aB9_") == "aB9_"
+    assert prolog_atom("1/n") == "'1/n'" and prolog_atom("Ab") == "'Ab'" and prolog_atom("a b") == "'a b'"
+    assert prolog_atom("it's\\\n") == "'it\\'s\\\\\\n'"
+    assert prolog_atom("ab\n") == "'ab\\n'"
+    assert [prolog_value(v) for v in (True, False, 3, 0.5, 1e20, 2.0, "carry")] == [
+        "true", "false", "3", "0.5", "1e+20", "2.0", "carry"]
+    assert prolog_value(float(10**16)) == "1e+16"
+
+
+def test_reproduce_command_names_only_what_differs_from_the_defaults():
+    assert reproduce_command(Params()) == "qlkb train --episodes 500000 --seed 1"
+    assert reproduce_command(Params(episodes=20, seed=3, gamma=0.5, exit_update="end")) == (
+        "qlkb train --episodes 20 --seed 3 --gamma 0.5 --exit-update end")
+
+
+def test_kb_text_header_meta_and_rules():
+    text = kb_text(_result(gamma=0.8))
+    lines = text.splitlines()
+    assert lines[0] == "% qlkb knowledge base: task goto_ball, 1234 episodes, seed 5"
+    assert lines[1] == f"% Written by qlkb {__version__}; made again, byte for byte, by:"
+    assert lines[2] == "%     qlkb train --episodes 1234 --seed 5 --gamma 0.8 --out FILE"
+    assert lines[3] == "%"
+    assert "%   gamma            0.8         discount factor of eq. 4, in [0, 1]" in lines
+    assert "% Training: 7 victories, 3 collisions, 2 timeouts;" in lines
+    assert "% 40 not-safe moves (learned), 10 safe moves." in lines
+    meta = [ln for ln in lines if ln.startswith("kb_meta(")]
+    assert meta[:3] == [f"kb_meta(format, {FORMAT_VERSION}).", "kb_meta(goal, goto_ball).", "kb_meta(field_length, 6.05)."]
+    assert "kb_meta(learning_rate, '1/n')." in meta and "kb_meta(gamma, 0.8)." in meta
+    assert meta[-4:] == [f"kb_meta(qlkb_version, {prolog_atom(__version__)}).", "kb_meta(training_victories, 7).",
+                         "kb_meta(training_collisions, 3).", "kb_meta(training_timeouts, 2)."]
+    assert text.count("\nrule(") == 19
+    assert "\n% state 1: visited 6 times, east 4 times with mean reward 1.5000\n" in text
+    assert "%   Q: north 0.000000" in text  # note lines are commented, trailing blanks stripped
+    assert all(ln == ln.rstrip() for ln in lines)
+    assert text.endswith("robot(action, stop), 1.0000).\n")
+
+
+def test_write_kb_and_qtable_write_exactly_their_text(tmp_path):
+    r = _result()
+    kb = write_kb(tmp_path / "sub" / "k.pl", r)
+    assert kb.read_text() == kb_text(r)
+    qt = write_qtable(tmp_path / "q.json", r)
+    assert qt.read_text() == qtable_json(r)
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["k.pl", "q.json", "sub"]
+
+
+def test_qtable_json_holds_every_count():
+    r = _result()
+    doc = json.loads(qtable_json(r))
+    assert doc["format"] == 1 and doc["episodes"] == 1234 and doc["actions"][2] == "east"
+    assert doc["q"][0][2] == 1.5 and doc["visits"][0][2] == 4 and doc["reward_sum"][0][0] == -8.0
+    assert (doc["safe_moves"], doc["safe_reward_sum"]) == (10, 2.0)
+    assert (doc["victories"], doc["collisions"], doc["timeouts"], doc["not_safe_moves"]) == (7, 3, 2, 40)
+    assert doc["params"]["seed"] == 5 and doc["params"]["task"] == "goto_ball"
+    assert qtable_json(r).endswith("}\n") and qtable_json(r) == qtable_json(r)
+
+
+def _kb(rules, **meta):
+    return SimpleNamespace(name="k", meta={"goal": "goto_ball", "episodes": 9, "seed": 2, **meta}, rules=rules)
+
+
+def test_policy_table_lists_states_then_zone_rules():
+    rules = rules_from_training(_result())
+    lines = policy_table(_kb(rules)).splitlines()
+    assert lines[0] == "k: goal goto_ball, 9 episodes, seed 2"
+    assert lines[1] == "state  target  obstacle  action          CF  rule"
+    assert lines[2] == "-" * 50 and lines[19] == "-" * 50
+    assert lines[3] == "    1  r1      r1        east        0.6875  rule_1"
+    assert lines[18] == "   16  r4      r4        north       0.0000  rule_16"
+    assert lines[20] == "zone safe                 target direction  0.5250  rule_17"
+    assert lines[22] == "zone collision            stop              1.0000  rule_19"
+    assert len(lines) == 23
+    missing = policy_table(_kb(rules[1:])).splitlines()
+    assert missing[3] == "    1  r1      r1        (no rule)"
+
+
+def test_rules_listing_is_the_rule_facts_in_order():
+    rules = rules_from_training(_result())
+    listing = rules_listing(_kb(rules))
+    assert listing == "".join(rule_text(r) for r in rules).rstrip("\n")
+    assert listing.startswith("rule(rule_1, ") and listing.endswith("robot(action, stop), 1.0000).")
+
+
+@pytest.mark.parametrize("mean,cf", [(1.5, 0.6875), (-4.0, 0.0), (4.0, 1.0)])
+def test_cf_is_the_normalised_mean_reward_rounded_to_4_places(mean, cf):
+    r = _result()
+    r.reward_sum[0, 2] = mean * 4
+    assert rules_from_training(r)[0].cf == cf

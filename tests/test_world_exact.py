@@ -1,0 +1,335 @@
+"""Exact values of the reactive level: sensing with mixed radii, the escape point, the obstacles'
+motion, the robot's moves and the tick loop's outcomes.
+
+Written to kill the mutants `make mutate` found alive (docs/testing.md). Every expected value
+is worked out by hand from the geometry in the comments, not taken from the code under test.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
+from qlkb.params import Params, SimParams
+from qlkb.reactive.sensing import Sensed, escape_point, sense
+from qlkb.reactive.simulator import STOP, Command, run_episode
+from qlkb.reactive.world import Goal, Obstacle, ObstacleField, Scenario, bounce_walls, move_robot, random_scenario
+
+P, SIM = Params(), SimParams()
+S = math.sqrt(0.5)
+
+
+def _sense(robot, goal, obstacles, params=P):
+    """sense() for obstacles given as (x, y, radius[, vx, vy[, moving]])."""
+    pos = np.array([o[:2] for o in obstacles], dtype=float).reshape(-1, 2)
+    rad = np.array([o[2] for o in obstacles], dtype=float)
+    vel = np.array([o[3:5] if len(o) > 3 else (0.0, 0.0) for o in obstacles], dtype=float).reshape(-1, 2)
+    mov = np.array([o[5] if len(o) > 5 else len(o) > 3 for o in obstacles], dtype=bool)
+    return sense(np.array(robot, float), np.array(goal, float), pos, rad, vel, mov, params)
+
+
+# -- sensing ----------------------------------------------------------------------------------------
+def test_sense_reports_the_obstacle_whose_surface_is_nearest_with_mixed_radii():
+    # robot (2, 2). Surface-corrected distances (centre - radius + 0.09):
+    #   O0 east  (2.7, 2) r 0.09: 0.7          (nearest-but-one centre, safe)
+    #   O1 south (2, 1)   r 0.6 : 1.0 - 0.51 = 0.49  (farthest centre, not safe)
+    #   O2 west  (1.6, 2) r 0.1 : 0.4 - 0.01 = 0.39  (the closest)
+    s = _sense((2, 2), (3, 2), [(2.7, 2, 0.09), (2, 1, 0.6), (1.6, 2, 0.1)])
+    assert s.closest == 2
+    assert s.d_ro == pytest.approx(0.39, abs=1e-12)
+    assert s.zone == NOT_SAFE
+    assert s.obstacle_region == 3 and s.obstacle_direction == 6  # west
+    assert s.danger_quadrants == 2  # O1 (R4) and O2 (R3) are within rad_nz; O0 is not
+    assert (s.target_region, s.direction, s.d_rg) == (1, 2, 1.0)
+
+
+def test_sense_second_closest_centre_is_closest_surface():
+    # the big obstacle is farther by centre (0.8 vs 0.6) but nearer by surface (0.49 vs 0.6)
+    s = _sense((2, 2), (2, 3), [(2.6, 2, 0.09), (2, 1.2, 0.4)])
+    assert s.closest == 1
+    assert s.d_ro == pytest.approx(0.49, abs=1e-12)
+    assert s.obstacle_region == 4 and s.obstacle_direction == 4  # south
+
+
+def test_sense_counts_an_obstacle_exactly_at_rad_nz_as_danger():
+    # radii that are exact binary fractions, so centre - r + r is exactly the centre distance
+    p = P.replace(obstacle_radius=0.125)
+    s = _sense((2, 2), (4, 2), [(2.5, 2, 0.125), (2, 1.5, 0.125), (1.375, 2, 0.125)], p)
+    # distances 0.5 (R1, == rad_nz), 0.5 (R4, == rad_nz), 0.625 (R3, outside)
+    assert s.danger_quadrants == 2
+    assert s.d_ro == 0.5 and s.zone == NOT_SAFE and s.closest == 0
+
+
+def test_sense_approaching_needs_a_moving_closest_obstacle_heading_towards_the_robot():
+    towards = _sense((2, 2), (3, 3), [(2.4, 2, 0.09, -0.2, 0.0)])
+    away = _sense((2, 2), (3, 3), [(2.4, 2, 0.09, 0.2, 0.0)])
+    sideways = _sense((2, 2), (3, 3), [(2.4, 2, 0.09, 0.0, 0.2)])
+    parked = _sense((2, 2), (3, 3), [(2.4, 2, 0.09, -0.2, 0.0, False)])
+    assert (towards.closest_moving, towards.closest_approaching) == (True, True)
+    assert (away.closest_moving, away.closest_approaching) == (True, False)
+    assert (sideways.closest_moving, sideways.closest_approaching) == (True, False)
+    assert (parked.closest_moving, parked.closest_approaching) == (False, False)
+
+
+def test_sense_without_obstacles_is_safe_with_the_obstacle_east():
+    s = _sense((1, 1), (3, 1), [])
+    assert s.closest == -1 and s.d_ro == math.inf and s.zone == SAFE
+    assert (s.obstacle_region, s.obstacle_direction, s.danger_quadrants) == (1, 2, 0)
+    assert (s.closest_moving, s.closest_approaching) == (False, False)
+
+
+def test_sense_zones_victory_and_collision():
+    assert _sense((1, 1), (1.05, 1), [(1.2, 1, 0.09)]).zone == VICTORY  # victory wins over collision
+    assert _sense((1, 1), (3, 1), [(1.2, 1, 0.09)]).zone == COLLISION
+    assert _sense((1, 1), (3, 1), [(1.6, 1, 0.09)]).zone == SAFE
+
+
+def test_sensed_state_and_facts():
+    s = Sensed(zone=NOT_SAFE, target_region=3, obstacle_region=2, direction=5, d_rg=1.0, d_ro=0.3,
+               closest=0, obstacle_direction=0, danger_quadrants=1, closest_moving=False,
+               closest_approaching=False)
+    assert s.state == 10
+    assert s.facts() == ("not_safe", "r3", "r2", "southwest")
+
+
+# -- the escape point -------------------------------------------------------------------------------
+def _escape(robot, obstacles, length=6.05, width=4.05, **kw):
+    pos = np.array([o[:2] for o in obstacles], float).reshape(-1, 2)
+    rad = np.array([o[2] for o in obstacles], float)
+    vel = np.array([o[3:5] if len(o) > 3 else (0, 0) for o in obstacles], float).reshape(-1, 2)
+    return escape_point(np.array(robot, float), pos, rad, vel, P, length, width, **kw)
+
+
+def test_escape_point_is_one_metre_straight_away_from_a_single_obstacle():
+    np.testing.assert_allclose(_escape((3, 2), [(3.4, 2, 0.09)]), (2, 2), atol=1e-12)
+    np.testing.assert_allclose(_escape((3, 2), [(3, 1.7, 0.09)]), (3, 3), atol=1e-12)
+    np.testing.assert_allclose(_escape((3, 2), [(3, 1.7, 0.09)], reach=0.5), (3, 2.5), atol=1e-12)
+
+
+def test_escape_point_flees_where_a_moving_obstacle_will_be():
+    # moving north at 1 m/s from (3, 0.7): in 1 s it is at (3, 1.7), south of the robot
+    np.testing.assert_allclose(_escape((3, 2), [(3, 0.7, 0.09, 0.0, 1.0)]), (3, 3), atol=1e-12)
+    # looking 2 s ahead it is at (3, 2.7), north of the robot
+    np.testing.assert_allclose(_escape((3, 2), [(3, 0.7, 0.09, 0.0, 1.0)], lookahead=2.0), (3, 1), atol=1e-12)
+
+
+def test_escape_point_weighs_obstacles_within_the_horizon_by_inverse_square_gap():
+    # east gap 0.5 - 0.09 = 0.41, north gap 0.8 - 0.09 = 0.71; push = -(1/0.41², 1/0.71²)
+    p = _escape((3, 2), [(3.5, 2, 0.09), (3, 2.8, 0.09)])
+    h = math.atan2(-1 / 0.71**2, -1 / 0.41**2)
+    np.testing.assert_allclose(p, (3 + math.cos(h), 2 + math.sin(h)), atol=1e-12)
+
+
+def test_escape_point_ignores_obstacles_beyond_the_horizon():
+    # north gap 1.5 - 0.09 > 1: ignored, so it flees due west of the east obstacle
+    np.testing.assert_allclose(_escape((3, 2), [(3.5, 2, 0.09), (3, 3.5, 0.09)]), (2, 2), atol=1e-12)
+    # with a 2 m horizon both count
+    p = _escape((3, 2), [(3.5, 2, 0.09), (3, 3.5, 0.09)], horizon=2.0)
+    h = math.atan2(-1 / 1.41**2, -1 / 0.41**2)
+    np.testing.assert_allclose(p, (3 + math.cos(h), 2 + math.sin(h)), atol=1e-12)
+
+
+def test_escape_point_uses_the_closest_when_none_is_within_the_horizon():
+    # gaps 1.91 (north) and 2.41 (east): only the north one counts, so it flees due south
+    np.testing.assert_allclose(_escape((3, 2), [(5.5, 2, 0.09), (3, 4.0, 0.09)]), (3, 1), atol=1e-12)
+
+
+def test_escape_point_turns_along_a_wall_north_first_then_south():
+    # pushed east into the wall at x = 5.96: east, north-east and south-east are outside; north is in
+    np.testing.assert_allclose(_escape((5.9, 2), [(5.5, 2, 0.09)]), (5.9, 3.0), atol=1e-12)
+    # in the north-east corner: north (turn +2) is outside too, south (turn -2) is in
+    np.testing.assert_allclose(_escape((5.9, 3.5), [(5.5, 3.5, 0.09)]), (5.9, 2.5), atol=1e-12)
+
+
+def test_escape_point_heads_for_the_middle_of_the_field_when_perfectly_balanced():
+    p = _escape((2, 2), [(1.6, 2, 0.09), (2.4, 2, 0.09)])
+    d = np.array([3.025 - 2, 2.025 - 2])
+    np.testing.assert_allclose(p, np.array([2, 2]) + d / np.hypot(*d), atol=1e-12)
+
+
+def test_escape_point_is_the_field_centre_when_no_direction_fits():
+    # a 1.5 m field: no point 1 m from its centre is inside [0.09, 1.41]²
+    np.testing.assert_allclose(_escape((0.75, 0.75), [(0.75, 0.4, 0.09)], 1.5, 1.5), (0.75, 0.75))
+
+
+def test_escape_point_of_an_obstacle_under_the_robot_uses_the_gap_floor():
+    # centre distance 0 (gap floored at 1 mm) and a balanced pair: no NaN, a point in the field
+    p = _escape((3, 2), [(3, 2, 0.09)])
+    assert np.isfinite(p).all()
+
+
+# -- obstacles ---------------------------------------------------------------------------------------
+def test_obstacle_moving_needs_a_velocity_or_waypoints_with_speed():
+    assert not Obstacle(1, 1).moving
+    assert Obstacle(1, 1, vx=0.1).moving and Obstacle(1, 1, vy=-0.1).moving
+    assert not Obstacle(1, 1, waypoints=((2, 2),), speed=0.0).moving
+    assert Obstacle(1, 1, waypoints=((2, 2),), speed=0.3).moving
+    assert not Obstacle(1, 1, speed=0.3).moving
+
+
+BALL = Goal(5.0, 2.0)
+
+
+def _scenario(obstacles, goals=(BALL,), robot=(1.0, 2.0), length=6.05, width=4.05):
+    return Scenario(length, width, robot, tuple(goals), tuple(obstacles), name="exact")
+
+
+def test_scenario_counts_its_moving_obstacles():
+    s = _scenario([Obstacle(1, 1), Obstacle(2, 2, vx=0.1), Obstacle(3, 3, waypoints=((1, 1),), speed=1.0)])
+    assert s.n_dynamic == 2
+
+
+def test_obstacle_field_starts_towards_the_first_waypoint_at_its_speed():
+    f = ObstacleField(_scenario([Obstacle(1, 1, 0.2, waypoints=((2, 1), (2, 2)), speed=0.5), Obstacle(4, 3, 0.3)]))
+    np.testing.assert_array_equal(f.pos, [[1, 1], [4, 3]])
+    np.testing.assert_array_equal(f.radius, [0.2, 0.3])
+    np.testing.assert_allclose(f.vel, [[0.5, 0], [0, 0]])
+    assert f.moving.tolist() == [True, False]
+
+
+def test_waypoint_obstacle_follows_its_closed_path():
+    f = ObstacleField(_scenario([Obstacle(1, 1, waypoints=((2, 1), (2, 2)), speed=0.5)]))
+    f.step(1.0)
+    np.testing.assert_allclose(f.pos[0], (1.5, 1))
+    f.step(1.0)  # exactly at the first waypoint: now heads for the second
+    np.testing.assert_allclose(f.pos[0], (2, 1))
+    np.testing.assert_allclose(f.vel[0], (0, 0.5))
+    f.step(3.0)  # 1.5 m: 1 m to (2, 2), then back towards (2, 1) for 0.5 m
+    np.testing.assert_allclose(f.pos[0], (2, 1.5))
+    np.testing.assert_allclose(f.vel[0], (0, -0.5))
+
+
+def test_single_waypoint_obstacle_parks_on_it():
+    f = ObstacleField(_scenario([Obstacle(0.5, 1, waypoints=((1, 1),), speed=1.0)]))
+    f.step(1.0)
+    np.testing.assert_allclose(f.pos[0], (1, 1))
+    np.testing.assert_allclose(f.vel[0], (0, 0))
+    f.step(1.0)
+    np.testing.assert_allclose(f.pos[0], (1, 1))
+
+
+def test_moving_obstacles_bounce_off_each_wall_by_their_own_radius():
+    f = ObstacleField(_scenario([
+        Obstacle(0.15, 2, 0.09, vx=-0.1),   # x 0.05 < 0.09: back to 0.13
+        Obstacle(5.9, 2, 0.09, vx=0.2),     # x 6.1 > 5.96: back to 5.82
+        Obstacle(3, 0.5, 0.4, vy=-0.2),     # y 0.3 < 0.4: back to 0.5
+        Obstacle(3, 3.5, 0.4, vy=0.2),      # y 3.7 > 3.65: back to 3.6
+        Obstacle(2, 2, 0.09),               # static
+    ]))
+    f.step(1.0)
+    np.testing.assert_allclose(f.pos, [[0.13, 2], [5.82, 2], [3, 0.5], [3, 3.6], [2, 2]], atol=1e-12)
+    np.testing.assert_allclose(f.vel, [[0.1, 0], [-0.2, 0], [0, 0.2], [0, -0.2], [0, 0]], atol=1e-12)
+
+
+def test_bounce_walls_leaves_masked_out_circles_alone():
+    pos = np.array([[0.05, 2.0], [0.05, 2.0]])
+    vel = np.array([[-0.1, 0.0], [-0.1, 0.0]])
+    bounce_walls(pos, vel, np.array([0.09, 0.09]), 6.05, 4.05, np.array([True, False]))
+    np.testing.assert_allclose(pos, [[0.13, 2.0], [0.05, 2.0]])
+    np.testing.assert_allclose(vel, [[0.1, 0.0], [-0.1, 0.0]])
+
+
+def test_move_robot_takes_one_step_and_stops_at_the_walls():
+    step = P.speed * P.dt  # 0.05
+    np.testing.assert_allclose(move_robot(np.array([1.0, 1.0]), 0, P, 6.05, 4.05), (1, 1 + step))
+    np.testing.assert_allclose(move_robot(np.array([1.0, 1.0]), 3, P, 6.05, 4.05), (1 + step * S, 1 - step * S))
+    np.testing.assert_allclose(move_robot(np.array([0.1, 0.1]), 5, P, 6.05, 4.05), (0.09, 0.09))
+    np.testing.assert_allclose(move_robot(np.array([5.95, 3.95]), 1, P, 6.05, 4.05), (5.96, 3.96))
+
+
+def test_random_scenario_names_kinds_and_dynamics():
+    s = random_scenario(4, 2, 7, P, SIM, n_goals=3)
+    assert s.name == "random_4obs_2dyn_seed7" and s.seed == 7
+    assert [(g.kind, g.name) for g in s.goals] == [("ball", "ball"), ("point", "point_1"), ("point", "point_2")]
+    assert [o.moving for o in s.obstacles] == [True, True, False, False]
+    assert all(o.radius == P.obstacle_radius for o in s.obstacles)
+    assert random_scenario(1, 0, (1, 2), P, SIM).name == "random_1obs_0dyn_seed1_2"
+    assert (s.field_length, s.field_width) == (P.field_length, P.field_width)
+
+
+def test_random_scenario_rejects_bad_counts_and_crowds():
+    with pytest.raises(ValueError, match=r"need 0 <= dynamic \(3\) <= obstacles \(2\)"):
+        random_scenario(2, 3, 1, P, SIM)
+    with pytest.raises(ValueError, match=r"need 0 <= dynamic \(-1\) <= obstacles \(2\)"):
+        random_scenario(2, -1, 1, P, SIM)
+    with pytest.raises(ValueError, match="cannot place the obstacle"):
+        random_scenario(200, 0, 1, P, SIM)
+
+
+# -- the tick loop ---------------------------------------------------------------------------------
+class Scripted:
+    """Moves ``action`` every tick; advances to the next goal in its victory zone."""
+
+    def __init__(self, action, rule="r"):
+        self.action, self.rule, self.name = action, rule, "scripted"
+
+    def reset(self, scenario, params, sim):
+        self.resets = getattr(self, "resets", 0) + 1
+
+    def act(self, view):
+        if view.sensed.zone == VICTORY:
+            return Command(STOP, advance=True, rule="won", events=(("m", f"goal {view.goal_index}"),))
+        return Command(self.action, rule=self.rule)
+
+
+def test_contact_uses_each_obstacles_own_radius():
+    # moving east at 0.05 m a tick from x = 1 towards a 0.4 m obstacle at x = 2: contact below
+    # 0.09 + 0.4 = 0.49 m, i.e. at x > 1.51: tick 11 (x = 1.55); a 0.09 m one only at tick 17
+    big = run_episode(_scenario([Obstacle(1.0, 2.6), Obstacle(2.0, 2.0, 0.4)]), Scripted(2), P, SIM)
+    assert (big.outcome, big.ticks, big.contact_obstacle) == ("collision", 11, 1)
+    small = run_episode(_scenario([Obstacle(1.0, 2.6), Obstacle(2.0, 2.0, 0.09)]), Scripted(2), P, SIM)
+    assert (small.outcome, small.ticks, small.contact_obstacle) == ("collision", 17, 1)
+
+
+def test_contact_is_with_the_obstacle_that_touches_not_the_nearest_centre():
+    # at tick 11 (x = 1.55) O0 at (1.55, 2.2) is 0.2 m away by centre but r 0.05 (gap 0.06);
+    # O1 at (2.0, 2.0) r 0.4 is 0.45 m away by centre (gap -0.04): O1 touches
+    e = run_episode(_scenario([Obstacle(1.55, 2.25, 0.05), Obstacle(2.0, 2.0, 0.4)]), Scripted(2), P, SIM)
+    assert (e.outcome, e.ticks, e.contact_obstacle) == ("collision", 11, 1)
+
+
+def test_success_after_every_goal_in_order():
+    # goal 1 0.5 m east: victory (d_rg <= 0.1) sensed at tick 8 at x = 1.4, where the robot holds
+    # still that tick; goal 2 at x = 2.0 is then 0.6 m away: victory at tick 19
+    e = run_episode(_scenario([], goals=(Goal(1.5, 2.0), Goal(2.0, 2.0, kind="point", name="p"))),
+                    Scripted(2), P, SIM)
+    assert (e.outcome, e.goals_reached, e.contact_obstacle) == ("success", 2, -1)
+    assert e.ticks == 20 and e.time == pytest.approx(2.0)
+    assert e.goal_index.tolist() == [0] * 9 + [1] * 11
+    assert e.robot.shape == (21, 2) and e.goal.shape == (21, 2) and e.obstacles.shape == (21, 0, 2)
+    np.testing.assert_allclose(e.goal[8], (1.5, 2.0))
+    np.testing.assert_allclose(e.goal[9], (2.0, 2.0))
+    np.testing.assert_allclose(e.goal[0], (1.5, 2.0))
+    np.testing.assert_allclose(e.goal[-1], (2.0, 2.0))
+    assert e.actions.tolist() == [2] * 8 + [STOP] + [2] * 10 + [STOP]
+    assert e.zones.tolist() == [SAFE] * 8 + [VICTORY] + [SAFE] * 10 + [VICTORY]
+    assert e.events == [(8, "m", "goal 0"), (19, "m", "goal 1")]
+    assert e.rule_counts() == {"r": 18, "won": 2}
+
+
+def test_timeout_after_max_time_and_the_summary():
+    e = run_episode(_scenario([Obstacle(3, 3)]), Scripted(STOP, rule=""), P, SIM.replace(max_time=1.0))
+    assert (e.outcome, e.ticks, e.goals_reached) == ("timeout", 10, 0)
+    assert e.time == pytest.approx(1.0)
+    np.testing.assert_allclose(e.robot[-1], (1, 2))
+    assert e.summary() == {
+        "scenario": "exact", "controller": "scripted", "body": "omni", "outcome": "timeout",
+        "ticks": 10, "time": 1.0, "goals_reached": 0, "rules_fired": {}, "switches": [],
+        "contact_obstacle": -1,
+    }
+
+
+def test_rule_counts_sort_by_count_then_name():
+    e = run_episode(_scenario([]), Scripted(STOP), P, SIM.replace(max_time=0.3))
+    e.rules = ["b", "a", "", "b", "c", "a", "b"]
+    assert list(e.rule_counts().items()) == [("b", 3), ("a", 2), ("c", 1)]
+
+
+def test_a_rolling_ball_moves_and_bounces_off_the_wall():
+    # 1 m/s east from x = 6.0: after 0.1 s at 6.1 > 6.05 - 0.0215, reflected to 5.957
+    ball = Goal(6.0, 2.0, vx=1.0)
+    e = run_episode(_scenario([], goals=(ball,)), Scripted(STOP), P, SIM.replace(max_time=0.2))
+    np.testing.assert_allclose(e.goal[1], (2 * (6.05 - 0.0215) - 6.1, 2.0), atol=1e-12)
+    np.testing.assert_allclose(e.goal[2], (2 * (6.05 - 0.0215) - 6.2, 2.0), atol=1e-12)
+    assert ball.x == 6.0  # the scenario itself is not changed
