@@ -13,7 +13,7 @@ KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
 
-.PHONY: all demo test lint kbs bench install clean
+.PHONY: all demo test lint kbs bench install clean mutate
 
 all: test
 
@@ -53,6 +53,14 @@ kbs: $(STAMP)
 bench: $(STAMP)
 	$(PY) bench/run.py
 	$(PY) bench/latency.py
+
+# Mutation testing (docs/testing.md; not part of `make test` nor of CI): cosmic-ray over the key
+# Python modules, each mutant tested by that module's own test files, then one flipped comparison
+# at a time in prolog/instinctive.pl and prolog/cognitive.pl against plunit. Prints the scores and
+# every surviving mutant; results in out/mutate/. Takes about 40 minutes on 2 cores.
+mutate: $(STAMP)
+	nice -n 15 $(PY) scripts/mutate.py
+	nice -n 15 $(PY) scripts/mutate_prolog.py
 
 clean:
 	rm -rf $(OUT) .pytest_cache .hypothesis

@@ -33,10 +33,13 @@ import time
 import tomllib
 from pathlib import Path
 
-from cosmic_ray.commands.init import _all_work_items
-from cosmic_ray.mutating import mutate_and_test
-from cosmic_ray.work_db import WorkDB, use_db
-from cosmic_ray.work_item import TestOutcome, WorkerOutcome
+try:
+    from cosmic_ray.commands.init import _all_work_items
+    from cosmic_ray.mutating import mutate_and_test
+    from cosmic_ray.work_db import WorkDB, use_db
+    from cosmic_ray.work_item import TestOutcome, WorkerOutcome
+except ImportError as exc:  # pragma: no cover - a broken install
+    sys.exit(f"mutate: cosmic-ray is not installed ({exc}); it is in the test extra: pip install -e '.[test]'")
 
 ROOT = Path(__file__).resolve().parent.parent
 os.chdir(ROOT)
@@ -114,7 +117,8 @@ def copy_tree(dest: Path) -> None:
 
 
 def work_items(target: dict, operators: re.Pattern) -> list:
-    """The mutants of one target: configured operators, configured functions, no pragma lines."""
+    """The mutants of one target: configured operators, configured functions; none on a line marked
+    ``pragma: no mutate`` or in a decorator (numba's ``cache=`` flag does not change what runs)."""
     path = Path(target["module"])
     lines = (ROOT / path).read_text().splitlines()
     functions = set(target.get("functions", []))
@@ -125,8 +129,11 @@ def work_items(target: dict, operators: re.Pattern) -> list:
             continue
         if functions and m.definition_name not in functions:
             continue
-        if "pragma: no mutate" in lines[m.start_pos[0] - 1]:
+        text = lines[m.start_pos[0] - 1]
+        if "pragma: no mutate" in text:
             continue
+        if text.lstrip().startswith("@"):
+            continue  # a decorator's arguments: @njit(cache=False) compiles the same function
         items.append(item)
     return items
 

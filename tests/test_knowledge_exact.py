@@ -6,6 +6,7 @@ built by hand, so every certainty factor, note and line can be worked out from i
 """
 
 import json
+import stat
 from types import SimpleNamespace
 
 import numpy as np
@@ -19,10 +20,11 @@ from qlkb.knowledge.kbfile import (
     prolog_value,
     reproduce_command,
     rule_text,
+    write_atomically,
     write_kb,
 )
 from qlkb.knowledge.qtable import qtable_json, write_qtable
-from qlkb.knowledge.report import policy_table, rules_listing
+from qlkb.knowledge.report import convergence_table, policy_table, rules_listing
 from qlkb.knowledge.rules import Rule, normalise_reward, policy_of, rules_from_training
 from qlkb.learning.qlearning import TrainingResult
 from qlkb.params import Params
@@ -131,7 +133,8 @@ def test_kb_text_header_meta_and_rules():
     assert "% Training: 7 victories, 3 collisions, 2 timeouts;" in lines
     assert "% 40 not-safe moves (learned), 10 safe moves." in lines
     meta = [ln for ln in lines if ln.startswith("kb_meta(")]
-    assert meta[:3] == [f"kb_meta(format, {FORMAT_VERSION}).", "kb_meta(goal, goto_ball).", "kb_meta(field_length, 6.05)."]
+    assert FORMAT_VERSION == 1
+    assert meta[:3] == ["kb_meta(format, 1).", "kb_meta(goal, goto_ball).", "kb_meta(field_length, 6.05)."]
     assert "kb_meta(learning_rate, '1/n')." in meta and "kb_meta(gamma, 0.8)." in meta
     assert meta[-4:] == [f"kb_meta(qlkb_version, {prolog_atom(__version__)}).", "kb_meta(training_victories, 7).",
                          "kb_meta(training_collisions, 3).", "kb_meta(training_timeouts, 2)."]
@@ -144,11 +147,22 @@ def test_kb_text_header_meta_and_rules():
 
 def test_write_kb_and_qtable_write_exactly_their_text(tmp_path):
     r = _result()
-    kb = write_kb(tmp_path / "sub" / "k.pl", r)
+    kb = write_kb(tmp_path / "sub" / "deeper" / "k.pl", r)
     assert kb.read_text() == kb_text(r)
     qt = write_qtable(tmp_path / "q.json", r)
     assert qt.read_text() == qtable_json(r)
-    assert sorted(p.name for p in tmp_path.rglob("*")) == ["k.pl", "q.json", "sub"]
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["deeper", "k.pl", "q.json", "sub"]
+    # readable by everyone like any other file (a temporary file starts as 0600)
+    assert stat.S_IMODE(kb.stat().st_mode) == 0o644 and stat.S_IMODE(qt.stat().st_mode) == 0o644
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path):
+    target = tmp_path / "k.pl"
+    target.write_text("old\n")
+    with pytest.raises(UnicodeEncodeError):
+        write_atomically(target, "rule(x).\ud800\n")  # a lone surrogate cannot be written as UTF-8
+    assert target.read_text() == "old\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["k.pl"]
 
 
 def test_qtable_json_holds_every_count():
@@ -160,6 +174,14 @@ def test_qtable_json_holds_every_count():
     assert (doc["victories"], doc["collisions"], doc["timeouts"], doc["not_safe_moves"]) == (7, 3, 2, 40)
     assert doc["params"]["seed"] == 5 and doc["params"]["task"] == "goto_ball"
     assert qtable_json(r).endswith("}\n") and qtable_json(r) == qtable_json(r)
+
+
+def test_qtable_json_layout_is_sorted_keys_indented_by_one():
+    text = qtable_json(_result())
+    assert text.startswith('{\n "actions": [\n  "north",\n  "northeast",\n')
+    keys = list(json.loads(text, object_pairs_hook=lambda pairs: pairs))
+    assert [k for k, _ in keys] == sorted(k for k, _ in keys)
+    assert '\n "safe_moves": 10,\n' in text
 
 
 def _kb(rules, **meta):
@@ -179,6 +201,8 @@ def test_policy_table_lists_states_then_zone_rules():
     assert len(lines) == 23
     missing = policy_table(_kb(rules[1:])).splitlines()
     assert missing[3] == "    1  r1      r1        (no rule)"
+    assert missing[4] == "    2  r1      r2        south       0.0000  rule_2"
+    assert len(missing) == 23
 
 
 def test_rules_listing_is_the_rule_facts_in_order():
@@ -188,8 +212,35 @@ def test_rules_listing_is_the_rule_facts_in_order():
     assert listing.startswith("rule(rule_1, ") and listing.endswith("robot(action, stop), 1.0000).")
 
 
+def test_cfs_are_rounded_to_4_places():
+    # mean reward 1/3: CF (1/3 + 4) / 8 = 0.541666...
+    r = _result(safe_moves=3, safe_reward_sum=1.0)
+    r.reward_sum[0, 2] = 4 / 3
+    rules = rules_from_training(r)
+    assert rules[0].cf == 0.5417 and rules[16].cf == 0.5417
+
+
 @pytest.mark.parametrize("mean,cf", [(1.5, 0.6875), (-4.0, 0.0), (4.0, 1.0)])
 def test_cf_is_the_normalised_mean_reward_rounded_to_4_places(mean, cf):
     r = _result()
     r.reward_sum[0, 2] = mean * 4
     assert rules_from_training(r)[0].cf == cf
+
+
+def test_convergence_table_rows():
+    from qlkb.learning.convergence import CheckpointRow
+
+    pol_a = (0, 1, 2, 3, 4, 5, 6, 7) * 2
+    pol_b = (1, 1, 2, 3, 4, 5, 6, 7) * 2
+    rows = [CheckpointRow("1/n", "carry", 1.0, 1, 100, pol_a, None, 0.5, 0.25, 0.25),
+            CheckpointRow("1/n", "carry", 1.0, 2, 100, pol_b, 3, 0.98765, 0.0124, 0.0),
+            CheckpointRow("1", "end", 0.5, 1, 200, pol_a, 0, 1.0, 0.0, 0.0)]
+    lines = convergence_table(rows).splitlines()
+    assert lines[0].startswith("| learning rate | exit update | ε | seed | episodes | changed states |")
+    assert lines[1] == "|---|---|---|---|---:|---:|---:|---:|---:|---:|---|"
+    assert len(lines) == 5
+    assert lines[2] == ("| 1/n | carry | 1 | 1 | 100 |  | 2 | 50.00% | 25.00% | 25.00% | "
+                        "N NE E SE S SW W NW N NE E SE S SW W NW |")
+    assert lines[3] == ("| 1/n | carry | 1 | 2 | 100 | 3 | 2 | 98.77% | 1.24% | 0.00% | "
+                        "NE NE E SE S SW W NW NE NE E SE S SW W NW |")
+    assert lines[4].startswith("| 1 | end | 0.5 | 1 | 200 | 0 |  | 100.00% | 0.00% | 0.00% | N NE ")

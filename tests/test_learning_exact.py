@@ -203,6 +203,13 @@ def test_q_update_with_alpha_0_keeps_the_running_average_of_the_targets():
         assert q[2, 6] == pytest.approx(sum(targets[:n]) / n, abs=1e-12)
 
 
+@pytest.mark.parametrize("best", range(8))
+def test_greedy_action_finds_a_unique_maximum_at_every_action(best):
+    q = np.full((16, 8), -1.0)
+    q[4, best] = 0.5
+    assert greedy_action(q, 4) == best
+
+
 def test_greedy_action_is_the_first_of_the_largest_values():
     q = np.zeros((16, 8))
     assert greedy_action(q, 0) == 0  # all tied: the first
