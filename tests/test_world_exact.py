@@ -61,6 +61,21 @@ def test_sense_counts_an_obstacle_exactly_at_rad_nz_as_danger():
     assert s.d_ro == 0.5 and s.zone == NOT_SAFE and s.closest == 0
 
 
+def test_sense_counts_danger_quadrants_by_both_coordinates():
+    # four obstacles within rad_nz, one in each quadrant; all have dy of the same size
+    s = _sense((2, 2), (3, 2), [(2.3, 2.1, 0.09), (1.7, 2.1, 0.09), (1.7, 1.9, 0.09), (2.3, 1.9, 0.09)])
+    assert s.danger_quadrants == 4
+    s = _sense((2, 2), (3, 2), [(2.3, 2.1, 0.09), (1.7, 2.1, 0.09)])
+    assert s.danger_quadrants == 2
+
+
+def test_sense_direction_points_from_the_robot_to_the_goal():
+    s = _sense((2, 2), (1, 2), [(2.7, 2, 0.09)])
+    assert (s.direction, s.target_region, s.d_rg) == (6, 3, 1.0)  # west
+    s = _sense((2, 2), (2, 1), [(2.7, 2, 0.09)])
+    assert (s.direction, s.target_region) == (4, 4)  # south
+
+
 def test_sense_approaching_needs_a_moving_closest_obstacle_heading_towards_the_robot():
     towards = _sense((2, 2), (3, 3), [(2.4, 2, 0.09, -0.2, 0.0)])
     away = _sense((2, 2), (3, 3), [(2.4, 2, 0.09, 0.2, 0.0)])
@@ -108,10 +123,11 @@ def test_escape_point_is_one_metre_straight_away_from_a_single_obstacle():
 
 
 def test_escape_point_flees_where_a_moving_obstacle_will_be():
-    # moving north at 1 m/s from (3, 0.7): in 1 s it is at (3, 1.7), south of the robot
-    np.testing.assert_allclose(_escape((3, 2), [(3, 0.7, 0.09, 0.0, 1.0)]), (3, 3), atol=1e-12)
-    # looking 2 s ahead it is at (3, 2.7), north of the robot
-    np.testing.assert_allclose(_escape((3, 2), [(3, 0.7, 0.09, 0.0, 1.0)], lookahead=2.0), (3, 1), atol=1e-12)
+    # moving north at 1 m/s from (3, 1.5), south of the robot: in 1 s (the default) it is at
+    # (3, 2.5), north of the robot, so the robot flees south
+    np.testing.assert_allclose(_escape((3, 2), [(3, 1.5, 0.09, 0.0, 1.0)]), (3, 1), atol=1e-12)
+    # looking 0.25 s ahead it is at (3, 1.75), still south: flee north
+    np.testing.assert_allclose(_escape((3, 2), [(3, 1.5, 0.09, 0.0, 1.0)], lookahead=0.25), (3, 3), atol=1e-12)
 
 
 def test_escape_point_weighs_obstacles_within_the_horizon_by_inverse_square_gap():
@@ -140,6 +156,54 @@ def test_escape_point_turns_along_a_wall_north_first_then_south():
     np.testing.assert_allclose(_escape((5.9, 2), [(5.5, 2, 0.09)]), (5.9, 3.0), atol=1e-12)
     # in the north-east corner: north (turn +2) is outside too, south (turn -2) is in
     np.testing.assert_allclose(_escape((5.9, 3.5), [(5.5, 3.5, 0.09)]), (5.9, 2.5), atol=1e-12)
+
+
+def test_escape_point_turns_45_degrees_first_one_way_then_the_other():
+    # east is outside (x 6.2 > 5.96); north-east is in: turn +1
+    np.testing.assert_allclose(_escape((5.2, 2), [(4.8, 2, 0.09)]), (5.2 + S, 2 + S), atol=1e-12)
+    # near the north wall too, north-east is outside (y 4.21): turn -1, south-east
+    np.testing.assert_allclose(_escape((5.2, 3.5), [(4.8, 3.5, 0.09)]), (5.2 + S, 3.5 - S), atol=1e-12)
+    # the east point (6.0, 2) lies within one robot radius beyond the wall's limit: still outside
+    np.testing.assert_allclose(_escape((5.0, 2), [(4.6, 2, 0.09)]), (5 + S, 2 + S), atol=1e-12)
+    # north, (3, 4.0), is beyond the north limit 3.96 by less than a radius: outside; +45° from
+    # north is north-west
+    np.testing.assert_allclose(_escape((3, 3.0), [(3, 2.6, 0.09)]), (3 - S, 3 + S), atol=1e-12)
+
+
+def test_escape_point_turns_three_and_four_times_in_a_narrow_field():
+    # a 1.5 m wide field (y in [0.09, 1.41]), pushed east near its east end: E, NE, SE, N, S are
+    # outside; north-west (turn +3) is in when the robot is low, south-west (-3) when it is high
+    np.testing.assert_allclose(_escape((5.5, 0.5), [(5.1, 0.5, 0.09)], 6.05, 1.5), (5.5 - S, 0.5 + S), atol=1e-12)
+    np.testing.assert_allclose(_escape((5.5, 1.0), [(5.1, 1.0, 0.09)], 6.05, 1.5), (5.5 - S, 1.0 - S), atol=1e-12)
+    # a 1 m wide field: only west (turn 4) is in
+    np.testing.assert_allclose(_escape((5.5, 0.5), [(5.1, 0.5, 0.09)], 6.05, 1.0), (4.5, 0.5), atol=1e-12)
+
+
+@pytest.mark.parametrize("robot,obstacle,point", [
+    ((5.375, 2.0), (4.975, 2.0), (5.875, 2.0)),   # east, exactly at length - r
+    ((0.625, 2.0), (1.025, 2.0), (0.125, 2.0)),   # west, exactly at r
+    ((3.0, 3.375), (3.0, 2.975), (3.0, 3.875)),   # north, exactly at width - r
+    ((3.0, 0.625), (3.0, 1.025), (3.0, 0.125)),   # south, exactly at r
+])
+def test_escape_point_on_the_field_limit_is_inside(robot, obstacle, point):
+    # robot radius 0.125 on a 6 x 4 field, reach 0.5: every number here is exact in binary
+    p = escape_point(np.array(robot), np.array([obstacle]), np.array([0.09]), np.zeros((1, 2)),
+                     P.replace(robot_radius=0.125), 6.0, 4.0, reach=0.5)
+    np.testing.assert_allclose(p, point, atol=1e-12)
+
+
+def test_escape_point_counts_an_obstacle_exactly_at_the_horizon():
+    # east gap exactly 1.0 (centre 1.125, r 0.125), north gap 0.5: both count
+    p = _escape((3, 2), [(4.125, 2, 0.125), (3, 2.625, 0.125)])
+    h = math.atan2(-1 / 0.5**2, -1 / 1.0**2)
+    np.testing.assert_allclose(p, (3 + math.cos(h), 2 + math.sin(h)), atol=1e-12)
+
+
+def test_escape_point_floors_the_gap_of_an_overlapping_obstacle_at_1_mm():
+    # O0 overlaps the robot (gap -0.04, floored at 0.001); O1 north, gap 0.41
+    p = _escape((3, 2), [(3.05, 2, 0.09), (3, 2.5, 0.09)])
+    h = math.atan2(-1 / 0.41**2, -1 / 0.001**2)
+    np.testing.assert_allclose(p, (3 + math.cos(h), 2 + math.sin(h)), atol=1e-12)
 
 
 def test_escape_point_heads_for_the_middle_of_the_field_when_perfectly_balanced():
