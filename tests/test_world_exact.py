@@ -13,7 +13,7 @@ import pytest
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, escape_point, sense
-from qlkb.reactive.simulator import STOP, Command, run_episode
+from qlkb.reactive.simulator import STOP, Command, Episode, run_episode
 from qlkb.reactive.world import Goal, Obstacle, ObstacleField, Scenario, bounce_walls, move_robot, random_scenario
 
 P, SIM = Params(), SimParams()
@@ -397,3 +397,94 @@ def test_a_rolling_ball_moves_and_bounces_off_the_wall():
     np.testing.assert_allclose(e.goal[1], (2 * (6.05 - 0.0215) - 6.1, 2.0), atol=1e-12)
     np.testing.assert_allclose(e.goal[2], (2 * (6.05 - 0.0215) - 6.2, 2.0), atol=1e-12)
     assert ball.x == 6.0  # the scenario itself is not changed
+
+
+# -- more exact cases (mutants of world.py and simulator.py) -----------------------------------------
+def test_waypoints_with_zero_speed_leave_the_obstacle_to_its_velocity():
+    f = ObstacleField(_scenario([Obstacle(1, 1, vx=0.2, waypoints=((2, 2),), speed=0.0)]))
+    f.step(1.0)
+    np.testing.assert_allclose(f.pos[0], (1.2, 1))
+
+
+def test_a_three_point_path_is_followed_in_order():
+    f = ObstacleField(_scenario([Obstacle(1, 1, waypoints=((2, 1), (2, 2), (1, 2)), speed=1.0)]))
+    # 1 m a second: each waypoint in turn, then back towards the first, (2, 1), √2 m away
+    for expected in [(2, 1), (2, 2), (1, 2), (1 + S, 2 - S)]:
+        f.step(1.0)
+        np.testing.assert_allclose(f.pos[0], expected, atol=1e-12)
+
+
+def test_an_obstacle_starting_on_its_first_waypoint_moves_on_at_once():
+    f = ObstacleField(_scenario([Obstacle(1, 1, waypoints=((1, 1), (2, 1)), speed=0.5)]))
+    f.step(1.0)
+    np.testing.assert_allclose(f.pos[0], (1.5, 1), atol=1e-12)
+
+
+def test_a_parked_obstacle_does_not_stop_the_others():
+    f = ObstacleField(_scenario([
+        Obstacle(1, 1, waypoints=((1, 1), (1, 1)), speed=1.0),  # a path of one point, twice
+        Obstacle(3, 1, waypoints=((4, 1),), speed=0.5),
+        Obstacle(3, 3, vx=0.1),
+    ]))
+    f.step(1.0)
+    np.testing.assert_allclose(f.pos, [[1, 1], [3.5, 1], [3.1, 3]], atol=1e-12)
+
+
+def test_a_circle_exactly_on_the_wall_limit_keeps_its_velocity():
+    # radius 0.25 on a 6 x 4 field: the limits 0.25 and 3.75 are exact in binary
+    pos = np.array([[0.25, 2.0], [5.75, 2.0], [3.0, 0.25], [3.0, 3.75]])
+    vel = np.array([[-0.5, 0.0], [0.5, 0.0], [0.0, -0.5], [0.0, 0.5]])
+    bounce_walls(pos, vel, np.full(4, 0.25), 6.0, 4.0)
+    np.testing.assert_array_equal(pos, [[0.25, 2.0], [5.75, 2.0], [3.0, 0.25], [3.0, 3.75]])
+    np.testing.assert_array_equal(vel, [[-0.5, 0.0], [0.5, 0.0], [0.0, -0.5], [0.0, 0.5]])
+
+
+def test_random_scenario_has_one_goal_by_default_and_names_what_cannot_be_placed():
+    assert len(random_scenario(2, 0, 1, P, SIM).goals) == 1
+    with pytest.raises(ValueError, match=r"^cannot place the goal 1 with clearance 10\.0 m on the field \(0 obstacles, 1 goals\)$"):
+        random_scenario(0, 0, 1, P, SIM.replace(clearance=10.0))
+    with pytest.raises(ValueError, match=r"^cannot place the obstacle 1 with clearance 10\.0 m"):
+        random_scenario(1, 0, 1, P, SIM.replace(clearance=10.0), n_goals=0)
+
+
+def test_random_obstacle_headings_are_uniform_over_the_circle():
+    quadrants = np.zeros(4)
+    sim = SIM.replace(clearance=0.0)
+    for seed in range(300):
+        for o in random_scenario(8, 8, seed, P, sim).obstacles:
+            quadrants[int((math.atan2(o.vy, o.vx) % (2 * math.pi)) // (math.pi / 2))] += 1
+    np.testing.assert_allclose(quadrants / quadrants.sum(), 0.25, atol=0.04)
+
+
+def test_command_and_episode_defaults():
+    c = Command(3)
+    assert (c.action, c.advance, c.rule, c.cf, c.kb, c.mode, c.events) == (3, False, "", 0.0, "", "", ())
+    e = Episode("timeout", 0, 0.0, 0, *(np.zeros((1, 2)),) * 2, np.zeros((1, 0, 2)), *(np.zeros(0),) * 3)
+    assert (e.contact_obstacle, e.controller, e.scenario, e.body, e.rules) == (-1, "", "", "omni", [])
+
+
+def test_rule_counts_break_ties_by_rule_name():
+    e = run_episode(_scenario([]), Scripted(STOP), P, SIM.replace(max_time=0.3))
+    e.rules = ["b", "a", "b", "a", "c", ""]
+    assert list(e.rule_counts().items()) == [("a", 2), ("b", 2), ("c", 1)]
+
+
+def test_summary_rounds_the_time_to_milliseconds():
+    p = P.replace(dt=0.0123)
+    e = run_episode(_scenario([]), Scripted(STOP), p, SIM.replace(max_time=3 * 0.0123))
+    assert e.ticks == 3 and e.summary()["time"] == 0.037
+
+
+def test_success_with_one_goal_records_it_last():
+    e = run_episode(_scenario([], goals=(Goal(1.5, 2.0),)), Scripted(2), P, SIM)
+    assert (e.outcome, e.ticks, e.goals_reached) == ("success", 9, 1)
+    np.testing.assert_allclose(e.goal[-1], (1.5, 2.0))
+    assert e.robot.shape == (10, 2)
+
+
+def test_touching_is_not_yet_a_collision():
+    # robot and obstacle radius 0.125 (contact 0.25), steps of 0.0625 m: every number exact.
+    # The gap is exactly 0 after 4 ticks (not a collision) and -0.0625 after 5.
+    p = P.replace(robot_radius=0.125, speed=0.5, dt=0.125, rad_col=0.3, rad_nz=0.6)
+    e = run_episode(_scenario([Obstacle(1.5, 2.0, 0.125)], robot=(1.0, 2.0)), Scripted(2), p, SIM)
+    assert (e.outcome, e.ticks, e.contact_obstacle) == ("collision", 5, 0)
