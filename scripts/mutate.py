@@ -13,7 +13,7 @@ For each target module of ``[tool.cosmic-ray]`` in pyproject.toml this
 3. prints the score per module and every surviving mutant as ``file:line operator: mutated line``,
    and writes the same to ``out/mutate/report.txt`` and ``out/mutate/summary.json``.
 
-Usage: ``python scripts/mutate.py [--module SUBSTRING ...] [--workers N] [--list]``.
+Usage: ``python scripts/mutate.py [--module SUBSTRING ...] [--workers N] [--list] [--rerun-survivors DIR]``.
 """
 
 from __future__ import annotations
@@ -143,8 +143,26 @@ def mutated_line(diff: str) -> str:
     return " / ".join(added) if added else "?"
 
 
-def run_targets(pool, targets: list, cfg: dict, operators: re.Pattern, out: Path, say, summary: dict) -> None:
-    """Run every target's mutants on the pool; record sessions in ``out``, results in ``summary``."""
+def _previous_results(db_path: Path) -> dict:
+    """(operator, occurrence) -> WorkResult of a finished session, for --rerun-survivors."""
+    if not db_path.exists():
+        return {}
+    with use_db(str(db_path), WorkDB.Mode.open) as db:
+        return {(w.mutations[0].operator_name, w.mutations[0].occurrence): r for w, r in db.completed_work_items}
+
+
+def _key(item) -> tuple:
+    (m,) = item.mutations
+    return m.operator_name, m.occurrence
+
+
+def run_targets(pool, targets: list, cfg: dict, operators: re.Pattern, out: Path, say, summary: dict,
+                rerun: Path | None = None) -> None:
+    """Run every target's mutants on the pool; record sessions in ``out``, results in ``summary``.
+
+    With ``rerun`` (the folder of an earlier run of the same sources), a mutant that run killed
+    keeps its verdict and only the others are run again.
+    """
     python = sys.executable
     for t in targets:
         module = t["module"]
@@ -160,17 +178,33 @@ def run_targets(pool, targets: list, cfg: dict, operators: re.Pattern, out: Path
             continue
         timeout = max(cfg["timeout-min"], cfg["timeout-factor"] * base_s)
         items = work_items(t, operators)
-        db_path = out / (module.replace("/", "_").removesuffix(".py") + ".sqlite")
+        db_name = module.replace("/", "_").removesuffix(".py") + ".sqlite"
+        db_path = out / db_name
+        previous = _previous_results(rerun / db_name) if rerun else {}
+        if rerun and not previous:
+            say(f"{module}: no earlier session in {rerun}, running every mutant")
         db_path.unlink(missing_ok=True)
         started = time.monotonic()
         with use_db(str(db_path), WorkDB.Mode.create) as db:
             db.clear()
             db.add_work_items(items)
-            futures = [pool.submit(_run_mutant, w.job_id, w.mutations, command, timeout, numba) for w in items]
+            kept = {}
+            for w in items:
+                old = previous.get(_key(w))
+                if old is not None and old.worker_outcome == WorkerOutcome.NORMAL and \
+                        old.test_outcome == TestOutcome.KILLED:
+                    kept[w.job_id] = old
+            todo = [w for w in items if w.job_id not in kept]
+            if rerun:
+                say(f"{module}: {len(kept)} mutants killed in {rerun} keep their verdict; running {len(todo)}")
+            futures = [pool.submit(_run_mutant, w.job_id, w.mutations, command, timeout, numba) for w in todo]
+            done_kept = [concurrent.futures.Future() for _ in kept]
+            for f, (job_id, result) in zip(done_kept, kept.items()):
+                f.set_result((job_id, result, 0.0))
             by_id = {w.job_id: w for w in items}
             counts = {"killed": 0, "survived": 0, "timeout": 0, "incompetent": 0}
             survivors = []
-            for done, fut in enumerate(concurrent.futures.as_completed(futures), 1):
+            for done, fut in enumerate(concurrent.futures.as_completed(futures + done_kept), 1):
                 job_id, result, _secs = fut.result()
                 db.set_result(job_id, result)
                 if result.worker_outcome != WorkerOutcome.NORMAL:
@@ -212,6 +246,8 @@ def main() -> int:
     ap.add_argument("--workers", type=int, default=cfg["workers"], help="parallel test runs (at most 2 here)")
     ap.add_argument("--list", action="store_true", help="only count the mutants per target")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutate")
+    ap.add_argument("--rerun-survivors", type=Path, metavar="DIR",
+                    help="keep the kills of the earlier run in DIR (same sources), run only the rest again")
     args = ap.parse_args()
     if not 1 <= args.workers <= 4:
         ap.error(f"--workers must be 1..4, not {args.workers}")
@@ -251,7 +287,7 @@ def main() -> int:
             max_workers=args.workers, mp_context=ctx, initializer=_claim_workdir, initargs=(queue,)
         ) as pool:
             try:
-                run_targets(pool, targets, cfg, operators, args.out, say, summary)
+                run_targets(pool, targets, cfg, operators, args.out, say, summary, args.rerun_survivors)
             except KeyboardInterrupt:
                 pool.shutdown(wait=True, cancel_futures=True)
                 raise
