@@ -139,8 +139,8 @@ def test_scenario_arrays_pack_and_pad():
     np.testing.assert_array_equal(vel[1], [[0.1, 0], [0, -0.2]])
     np.testing.assert_array_equal(radius, [[0, 0], [0.2, 0.4]])
     assert count.tolist() == [0, 2]
-    _, _, pos0, _, radius0, count0 = scenario_arrays([a])
-    assert pos0.shape == (1, 1, 2) and radius0.shape == (1, 1) and count0.tolist() == [0]
+    _, _, pos0, vel0, radius0, count0 = scenario_arrays([a])
+    assert pos0.shape == vel0.shape == (1, 1, 2) and radius0.shape == (1, 1) and count0.tolist() == [0]
 
 
 def test_scenario_arrays_reject_what_the_fast_path_cannot_run():
@@ -168,3 +168,66 @@ def test_decision_table_holds_the_kbs_rules(kb_table):
             assert (table[NOT_SAFE, t, o] == policy[4 * t + o]).all(), (t, o)
     assert (SUCCESS, STOP, len(ACTIONS)) == (8, 9, 8)
     assert OUTCOME_NAMES == ("success", "collision", "timeout")
+
+
+def test_fast_path_moves_obstacles_with_one_velocity_component_and_clips_at_the_north_wall():
+    north = np.zeros((4, 4, 4, 8), dtype=np.int8)  # always north: the robot ends pinned at y = 3.96
+    # O0 static (listed first), O1 moving west only along y = 3.85: it reaches the pinned robot
+    # (0.11 m below it, contact 0.18 m); a robot not held at the wall would be out of its reach
+    s = _scenario((3.0, 3.5), (3.0, 0.5), [Obstacle(5.0, 1.0, 0.09), Obstacle(4.5, 3.85, 0.09, vx=-0.3)])
+    fast, ref = _compare(north, [s])
+    assert fast == ref and ref[0][0] == "collision"
+    # O1 moving west only from x = 0.5: it bounces off the west wall first, then reaches the robot
+    s = _scenario((3.0, 3.5), (3.0, 0.5), [Obstacle(5.0, 1.0, 0.09), Obstacle(0.5, 3.85, 0.09, vx=-0.3)])
+    fast, ref = _compare(north, [s])
+    assert fast == ref and ref[0][0] == "collision" and ref[0][1] > 100
+    # always west, pinned at x = 0.09; an obstacle moving south only comes down onto the robot
+    west = np.full((4, 4, 4, 8), 6, dtype=np.int8)
+    s = _scenario((1.0, 1.0), (5.0, 1.0), [Obstacle(0.2, 3.0, 0.09, vy=-0.3)])
+    fast, ref = _compare(west, [s])
+    assert fast == ref and ref[0][0] == "collision"
+
+
+def test_fast_path_without_obstacles_senses_the_obstacle_in_r1():
+    # a table that moves only when the (absent) obstacle is reported in R1, like sense() does
+    table = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
+    table[SAFE, :, 0, :] = 2
+    table[VICTORY] = SUCCESS
+    fast, ref = _compare(table, [_scenario((1.0, 2.0), (1.5, 2.0), [])])
+    assert fast == ref == [("success", 9)]
+
+
+def test_fast_path_takes_the_first_of_two_equally_close_obstacles():
+    # O0 east (R1) and O1 west (R3), both 0.4 m: the first is reported, as sense()'s argmin does
+    table = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
+    table[NOT_SAFE, :, 2, :] = 0  # north only when the closest obstacle is in R3
+    s = _scenario((2.0, 2.0), (2.0, 3.5), [Obstacle(2.4, 2.0, 0.09), Obstacle(1.6, 2.0, 0.09)])
+    fast, ref = _compare(table, [s], SIM.replace(max_time=2.0))
+    assert fast == ref == [("timeout", 20)]
+
+
+def test_fast_path_touching_is_not_yet_a_collision():
+    p = P.replace(robot_radius=0.125, speed=0.5, dt=0.125, rad_col=0.3, rad_nz=0.6)
+    east = np.full((4, 4, 4, 8), 2, dtype=np.int8)
+    s = _scenario((1.0, 2.0), (5.0, 2.0), [Obstacle(1.5, 2.0, 0.125)])
+    codes, ticks = simulate_batch(east, scenario_arrays([s]), p, SIM, P.field_length, P.field_width)
+    assert (OUTCOME_NAMES[codes[0]], ticks[0]) == ("collision", 5)
+    e = run_episode(s, TableController(east), p, SIM)
+    assert (e.outcome, e.ticks) == ("collision", 5)
+
+
+def test_decision_table_of_a_kb_with_rules_for_some_directions_only(tmp_path):
+    # rule 17 replaced by a rule for one target direction: the others get no decision (STOP)
+    from qlkb.instinctive.engine import engine
+
+    text = KB.read_text()
+    start = text.index("rule(rule_17,")
+    end = text.index(").\n", start) + 3
+    kb_file = tmp_path / "east_only.pl"
+    kb_file.write_text(text[:start] + "rule(rule_17, [robot(zone, safe), target(direction, east)],\n"
+                       "     robot(action, east), 0.5000).\n" + text[end:])
+    kb = engine().load_kb(str(kb_file), name="fast_exact_east_only")
+    table = decision_table(kb.name)
+    assert (table[SAFE, :, :, 2] == 2).all()
+    assert (table[SAFE, :, :, [0, 1, 3, 4, 5, 6, 7]] == STOP).all()
+    assert (table[VICTORY] == SUCCESS).all()
