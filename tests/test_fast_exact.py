@@ -199,9 +199,11 @@ def test_fast_path_without_obstacles_senses_the_obstacle_in_r1():
 
 def test_fast_path_takes_the_first_of_two_equally_close_obstacles():
     # O0 east (R1) and O1 west (R3), both 0.4 m: the first is reported, as sense()'s argmin does
+    # north (to the goal 0.3 m away) only when the closest obstacle is in R3, else hold still
     table = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
-    table[NOT_SAFE, :, 2, :] = 0  # north only when the closest obstacle is in R3
-    s = _scenario((2.0, 2.0), (2.0, 3.5), [Obstacle(2.4, 2.0, 0.09), Obstacle(1.6, 2.0, 0.09)])
+    table[NOT_SAFE, :, 2, :] = 0
+    table[VICTORY] = SUCCESS
+    s = _scenario((2.0, 2.0), (2.0, 2.3), [Obstacle(2.4, 2.0, 0.09), Obstacle(1.6, 2.0, 0.09)])
     fast, ref = _compare(table, [s], SIM.replace(max_time=2.0))
     assert fast == ref == [("timeout", 20)]
 
