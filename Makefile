@@ -57,7 +57,7 @@ bench: $(STAMP)
 # Mutation testing (docs/testing.md; not part of `make test` nor of CI): cosmic-ray over the key
 # Python modules, each mutant tested by that module's own test files, then one flipped comparison
 # at a time in prolog/instinctive.pl and prolog/cognitive.pl against plunit. Prints the scores and
-# every surviving mutant; results in out/mutate/. Takes about 40 minutes on 2 cores.
+# every surviving mutant; results in out/mutate/. Takes about an hour on 2 cores.
 mutate: $(STAMP)
 	nice -n 15 $(PY) scripts/mutate.py
 	nice -n 15 $(PY) scripts/mutate_prolog.py
