@@ -217,10 +217,11 @@ def test_escape_point_is_the_field_centre_when_no_direction_fits():
     np.testing.assert_allclose(_escape((0.75, 0.75), [(0.75, 0.4, 0.09)], 1.5, 1.5), (0.75, 0.75))
 
 
-def test_escape_point_of_an_obstacle_under_the_robot_uses_the_gap_floor():
-    # centre distance 0 (gap floored at 1 mm) and a balanced pair: no NaN, a point in the field
+def test_escape_point_of_an_obstacle_centred_on_the_robot_heads_for_the_middle():
+    # centre distance 0: no direction away from it (and no NaN); the middle of the field,
+    # (3.025, 2.025), is due north-east of (3, 2)
     p = _escape((3, 2), [(3, 2, 0.09)])
-    assert np.isfinite(p).all()
+    np.testing.assert_allclose(p, (3 + S, 2 + S), atol=1e-12)
 
 
 # -- obstacles ---------------------------------------------------------------------------------------
