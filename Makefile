@@ -13,7 +13,7 @@ KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
 
-.PHONY: all demo test lint kbs bench install clean suites suite-files
+.PHONY: all demo test lint kbs bench install clean suites suite-files mutate
 
 all: test
 
@@ -80,6 +80,14 @@ suites: suite-files
 		--records $(OUT)/paper_grid.records.jsonl
 	$(PY) -m qlkb.experiments.suites docs/results.md docs/results/suite_hard.json docs/results/dense_grid.json \
 		docs/results/paper_grid.json $(OUT)/paper_grid.records.jsonl
+
+# Mutation testing (docs/testing.md; not part of `make test` nor of CI): cosmic-ray over the key
+# Python modules, each mutant tested by that module's own test files, then one flipped comparison
+# at a time in prolog/instinctive.pl and prolog/cognitive.pl against plunit. Prints the scores and
+# every surviving mutant; results in out/mutate/. Takes about an hour on 2 cores.
+mutate: $(STAMP)
+	nice -n 15 $(PY) scripts/mutate.py
+	nice -n 15 $(PY) scripts/mutate_prolog.py
 
 clean:
 	rm -rf $(OUT) .pytest_cache .hypothesis
