@@ -13,7 +13,7 @@ KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
 
-.PHONY: all demo test lint kbs bench install clean suites suite-files mutate
+.PHONY: all demo test lint kbs bench install clean suites suite-files mutate results
 
 all: test
 
@@ -80,6 +80,31 @@ suites: suite-files
 		--records $(OUT)/paper_grid.records.jsonl
 	$(PY) -m qlkb.experiments.suites docs/results.md docs/results/suite_hard.json docs/results/dense_grid.json \
 		docs/results/paper_grid.json $(OUT)/paper_grid.records.jsonl
+
+# Every other figure and results file of docs/results.md and docs/bodies.md, by the commands shown
+# there; each command's printed table goes to $(OUT)/results/NAME.txt to be pasted beside it.
+RESULTS_DIR := $(OUT)/results
+
+results: SHELL := /bin/bash
+results: .SHELLFLAGS := -o pipefail -c
+results: $(STAMP)
+	@mkdir -p $(RESULTS_DIR)
+	$(QLKB) evaluate --kbs 'kbs/goto_ball_*.pl' --scenarios 500 --obstacles 3-9 \
+		--out docs/results/evaluation.json --plot docs/results/figure6.png | tee $(RESULTS_DIR)/figure6.txt
+	$(QLKB) evaluate --kbs kbs/goto_ball_500000.pl kbs/paper_goto_ball_500000.pl --controllers agent,kb \
+		--baselines '' --scenarios 500 --obstacles 3-9 \
+		--out docs/results/before_after.json --plot docs/results/before_after.png | tee $(RESULTS_DIR)/before_after.txt
+	$(QLKB) simulate --kb kbs/goto_ball_500000.pl --controller kb --obstacles 5 --dynamic 2 --seed 1,5,98 \
+		--plot docs/results/oscillation_kb.png | tee $(RESULTS_DIR)/oscillation_kb.txt
+	$(QLKB) simulate --kb kbs/goto_ball_500000.pl --obstacles 5 --dynamic 2 --seed 1,5,98 \
+		--plot docs/results/oscillation_agent.png | tee $(RESULTS_DIR)/oscillation_agent.txt
+	$(QLKB) evaluate --kbs 'kbs/goto_ball_*.pl' kbs/paper_goto_ball_500000.pl --controllers kb \
+		--baselines greedy --scenarios 500 --obstacles 3-9 \
+		--out docs/results/kb_alone.json --plot docs/results/figure6_kb_alone.png | tee $(RESULTS_DIR)/kb_alone.txt
+	$(QLKB) simulate --kb kbs/goto_ball_500000.pl --obstacles 8 --dynamic 4 --seed 28 \
+		--plot docs/results/figure4.png --timeline docs/results/figure7.png | tee $(RESULTS_DIR)/figure4.txt
+	$(QLKB) evaluate --kbs kbs/goto_ball_500000.pl --body omni,humanoid --scenarios 200 --obstacles 3-9 \
+		--max-time 240 --baselines '' --out docs/results/bodies.json | tee $(RESULTS_DIR)/bodies.txt
 
 # Mutation testing (docs/testing.md; not part of `make test` nor of CI): cosmic-ray over the key
 # Python modules, each mutant tested by that module's own test files, then one flipped comparison
