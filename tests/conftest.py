@@ -9,6 +9,8 @@ from hypothesis import settings
 ROOT = Path(__file__).resolve().parent.parent
 KBS = sorted((ROOT / "kbs").glob("goto_ball_*.pl"))
 ALL_KBS = sorted((ROOT / "kbs").glob("*.pl"))
+KB = ROOT / "kbs" / "goto_ball_500000.pl"       # the shipped goal KB the agent tests drive with
+ESCAPE = ROOT / "kbs" / "escape_500000.pl"      # and its escape KB
 
 settings.register_profile("qlkb", deadline=None, print_blob=True)
 settings.load_profile("qlkb")
@@ -43,6 +45,12 @@ def engine():
     from qlkb.instinctive.engine import engine as get
 
     return get()
+
+
+@pytest.fixture(scope="session")
+def kbs(engine):
+    """The shipped goal KB and escape KB, loaded into the engine."""
+    return engine.load_kb(KB), engine.load_kb(ESCAPE)
 
 
 @pytest.fixture

@@ -13,16 +13,9 @@ from qlkb.params import Params, SimParams
 from qlkb.reactive.simulator import run_episode
 from qlkb.reactive.world import Goal, Obstacle, Scenario, random_scenario
 
-from .conftest import ROOT
+from .conftest import ESCAPE, KB, ROOT
 
-KB = ROOT / "kbs" / "goto_ball_500000.pl"
-ESCAPE = ROOT / "kbs" / "escape_500000.pl"
 P, SIM = Params(), SimParams()
-
-
-@pytest.fixture(scope="module")
-def kbs(engine):
-    return engine.load_kb(KB), engine.load_kb(ESCAPE)
 
 
 def surrounded_scenario():

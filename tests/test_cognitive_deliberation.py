@@ -16,16 +16,9 @@ from qlkb.reactive.sensing import sense
 from qlkb.reactive.simulator import View, run_episode
 from qlkb.reactive.world import Goal, Obstacle, ObstacleField, Scenario
 
-from .conftest import ROOT
+from .conftest import ESCAPE, KB
 
-KB = ROOT / "kbs" / "goto_ball_500000.pl"
-ESCAPE = ROOT / "kbs" / "escape_500000.pl"
 P, SIM = Params(), SimParams()
-
-
-@pytest.fixture(scope="module")
-def kbs(engine):
-    return engine.load_kb(KB), engine.load_kb(ESCAPE)
 
 
 def scenario(robot, goal, obstacles, name):

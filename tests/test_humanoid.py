@@ -14,8 +14,6 @@ from qlkb.reactive.humanoid import HumanoidBody, HumanoidParams, wrap_angle
 from qlkb.reactive.simulator import run_episode
 from qlkb.reactive.world import Goal, Scenario, random_scenario
 
-from .conftest import ROOT
-
 P = Params()
 EPS = 1e-9
 #: The humanoid walks at 0.2 m/s, 2.5 times slower than the 0.5 m/s omnidirectional robot, and
@@ -124,11 +122,6 @@ def test_walking_into_a_wall_stops_it_against_the_wall():
     for _ in range(20):
         body.execute(0, P.dt)
     assert body.position[1] == 4.05 - P.robot_radius and body.clipped and body.speed == 0.0
-
-
-@pytest.fixture(scope="module")
-def kbs(engine):
-    return engine.load_kb(ROOT / "kbs" / "goto_ball_500000.pl"), engine.load_kb(ROOT / "kbs" / "escape_500000.pl")
 
 
 #: The outcome and ticks of the agent walking as the humanoid in random scenarios 0..5 (deterministic).

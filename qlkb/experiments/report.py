@@ -94,7 +94,6 @@ class RecordWriter:
 
     def __init__(self, path: str | os.PathLike[str]):
         from qlkb.experiments.evaluate import RECORD_FIELDS
-
         from qlkb.knowledge.kbfile import output_target
 
         given = Path(path)
