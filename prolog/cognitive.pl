@@ -485,8 +485,50 @@ behaviour(Agent, Percept, Situation, subgoal, decision(A0, KB, R, CF), subgoal, 
     ->  Decision = decision(A0, KB, R, CF)
     ;   Decision = decision(D, KB, plan, CF)
     ).
+behaviour(Agent, Percept, Situation, go, decision(A0, KB, _, CF), go,
+          decision(D, KB, reaim, CF)) :-
+    reaim(Agent, Percept, Situation, A0, D),
+    !.
 behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) :-
     movement(A0, A).
+
+%   reaim(+Agent, +Percept, +Situation, +Move, -Direction)
+%
+%   With the geometry, in go: the KB's Move flees a moving obstacle (the
+%   closest obstacle moves, and Move is 90 degrees or more off the goal's
+%   direction) although the move straight at the goal, Direction, is
+%   safe by a wider margin than the shield's -- its predicted least gap
+%   over the shield's horizon is at least the collision band's surface
+%   gap (rad_col less the trained obstacle radius) -- and the straight
+%   way to the goal stays out of every static obstacle's not-safe zone.
+%   The robot then heads for the goal: the mover has passed, or will
+%   pass, without coming near, and a 16-state KB that steps back from
+%   every mover in its not-safe zone would be pushed along by it.
+
+reaim(Agent, Percept, Situation, A0, D) :-
+    memberchk(closest(moving), Situation),
+    A0 \== stop, A0 \== success,
+    memberchk(target(direction, D0), Percept),
+    compass_gap(A0, D0, Gap), Gap >= 2,
+    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, NZ)),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    setting(Agent, statics, Os),
+    Zone is NZ - OR,
+    line_clear(RX, RY, GX, GY, Os, Zone),
+    Wide is Col - OR,
+    compass_index(D0, I0),
+    I1 is (I0 + 1) mod 8, I7 is (I0 + 7) mod 8,
+    compass_index(D1, I1), compass_index(D7, I7),
+    findall(K-Mv,
+            ( member(Mv-K0, [D0-0, D1-1, D7-1]),
+              \+ walled(Agent, Situation, Mv),
+              shield_move(Agent, Situation, Mv, _, G),
+              G >= Wide,
+              K = k(K0, NG), NG is -G
+            ),
+            Safe),
+    keysort(Safe, [_-D|_]).
 
 %   walled(+Agent, +Situation, +Move): the robot touches a wall and Move
 %   heads into it, so that the reactive level's clipping leaves only its
