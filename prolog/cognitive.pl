@@ -506,7 +506,9 @@ behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) 
 %   every mover in its not-safe zone would be pushed along by it.
 
 reaim(Agent, Percept, Situation, A0, D) :-
-    memberchk(closest(moving), Situation),
+    memberchk(obstacles(Sensed), Situation),
+    memberchk(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
+    !,
     A0 \== stop, A0 \== success,
     memberchk(target(direction, D0), Percept),
     compass_gap(A0, D0, Gap), Gap >= 2,
@@ -514,15 +516,18 @@ reaim(Agent, Percept, Situation, A0, D) :-
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
     setting(Agent, statics, Os),
-    Zone is NZ - OR,
-    line_clear(RX, RY, GX, GY, Os, Zone),
     Wide is Col - OR,
-    compass_index(D0, I0),
-    I1 is (I0 + 1) mod 8, I7 is (I0 + 7) mod 8,
-    compass_index(D1, I1), compass_index(D7, I7),
+    line_clear(RX, RY, GX, GY, Os, Wide),
+    Zone is NZ - OR,
+    exclude(holds_robot(RX, RY, Zone), Os, Far),
+    line_clear(RX, RY, GX, GY, Far, Zone),
     findall(K-Mv,
-            ( member(Mv-K0, [D0-0, D1-1, D7-1]),
-              \+ walled(Agent, Situation, Mv),
+            ( move_vector(Mv, _, _),
+              (   Mv == stop
+              ->  K0 = 1.5
+              ;   compass_gap(Mv, D0, K0), K0 < Gap, K0 =< 2,
+                  \+ walled(Agent, Situation, Mv)
+              ),
               shield_move(Agent, Situation, Mv, _, G),
               G >= Wide,
               K = k(K0, NG), NG is -G
@@ -632,10 +637,9 @@ meta_rule(subgoal_reached, Agent, _, Situation, Mode, _, NewMode, pop_subgoal) :
     ;   target_point(Next, Situation, NX, NY),
         setting(Agent, world, world(_, _, _, OR, _, _, _, _, NZ)),
         Clear is NZ - OR,
-        plan_obstacles(Agent, Situation, Os0),
-        movers_as_obstacles(Situation, Movers),
-        append(Movers, Os0, Os),
-        line_clear(RX, RY, NX, NY, Os, Clear)
+        plan_obstacles(Agent, Situation, Os),
+        line_clear(RX, RY, NX, NY, Os, Clear),
+        movers_leave_way(Agent, Situation, RX, RY, NX, NY)
     ),
     (   memberchk(Mode, [go, subgoal])
     ->  (   Next = subgoal(_, _) -> NewMode = subgoal ; NewMode = go )
@@ -735,6 +739,24 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
         assertz(counter(Agent, failed_side, Side))
     ),
     pursue_mode(Agent, Mode).
+
+%   movers_leave_way(+Agent, +Situation, +RX, +RY, +NX, +NY)
+%
+%   The sensed movers leave the way from the robot to the point (NX, NY)
+%   free: the compass move towards it keeps at least the collision
+%   band's surface gap (rad_col less the trained obstacle radius) from
+%   every sensed obstacle over the shield's horizon.  Movers are the
+%   shield's business; a route is not kept round where a mover was.
+
+movers_leave_way(Agent, Situation, RX, RY, NX, NY) :-
+    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, _)),
+    DX is NX - RX, DY is NY - RY,
+    compass(DX, DY, D),
+    (   memberchk(obstacles(Os), Situation), Os \== []
+    ->  shield_move(Agent, Situation, D, _, G),
+        G >= Col - OR
+    ;   true
+    ).
 
 %   shielded(+Agent, +Situation): the shield watches the moving obstacles
 %   (the geometry is known and the sensed obstacles are given).

@@ -14,7 +14,7 @@ from qlkb.cognitive.agent import KBAgent
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import sense
 from qlkb.reactive.simulator import View, run_episode
-from qlkb.reactive.world import Goal, Obstacle, ObstacleField, Scenario
+from qlkb.reactive.world import Goal, Obstacle, ObstacleField, Scenario, random_scenario
 
 from .conftest import ROOT
 
@@ -175,3 +175,18 @@ def test_an_agent_started_without_the_obstacles_takes_them_from_its_first_view(k
     assert (seen.outcome, seen.ticks) == (told.outcome, told.ticks)
     assert np.array_equal(seen.robot, told.robot)
     assert seen.events == told.events
+
+
+def test_a_mover_crossing_near_the_goal_no_longer_doubles_the_path(kbs):
+    """Paper grid K = 9, seed (1, 9, 226): a mover passes between the robot and the goal (1.23 m away).
+
+    Before the ``reaim`` behaviour the goal KB's not-safe rules stepped back from the mover tick after
+    tick, north and south, until ``slow_progress`` planned: 2.41 times the straight line. Now the robot
+    heads for the goal as soon as a move within 45 degrees of it keeps the collision band's gap.
+    """
+    kb, escape = kbs
+    sc = random_scenario(9, 4, (1, 9, 226), P, SIM)
+    ep = run_episode(sc, KBAgent(kb, escape), P, SIM)
+    assert ep.outcome == "success", ep.reason
+    assert path_ratio(ep, sc) <= 2.0
+    assert "reaim" in ep.rules

@@ -1827,6 +1827,71 @@ test(movers_never_make_a_goal_unreachable, [cleanup(end_mission(t1))]) :-
     step(t1, safe(east), 4, [progress(false)|At], C4),
     assertion(C4 = command(_, false, goto_ball_500000, _, _, subgoal, [event(slow_progress, _)|_])).
 
+test(reaim_when_the_mover_leaves_the_way_free, [cleanup(end_mission(t1))]) :-
+    % the KB's not-safe rule steps east, away from the goal (west), from
+    % a mover south-east of the robot that moves away east: the move
+    % west keeps far more than the collision band's gap, and no static
+    % obstacle is near the way, so the robot heads for the goal
+    start_world(t1, [], []),
+    Mover = o(1.25, 1.75, 0.09, 0.3, 0.0),
+    at(1.0, 2.0, 0.3, 2.0, [Mover], At),
+    step(t1, not_safe(r1, r3, west), 0, [closest(moving)|At], C0),
+    assertion(C0 = command(west, false, goto_ball_500000, reaim, _, go, [])).
+
+test(reaim_sidesteps_to_a_move_within_90_degrees, [cleanup(end_mission(t1))]) :-
+    % the goal west, a mover coming east along the way: west, northwest
+    % and southwest bring it close, so the KB's east is replaced by the
+    % safe move nearest the goal's direction, north or south
+    start_world(t1, [], []),
+    Mover = o(0.6, 2.0, 0.09, 0.3, 0.0),
+    at(1.0, 2.0, 0.3, 2.0, [Mover], At),
+    situation(0, At, S),
+    shield_move(t1, S, west, _, GW),
+    assertion(GW < 0.07),
+    step(t1, not_safe(r1, r3, west), 0, [closest(moving)|At], C0),
+    C0 = command(Action, false, goto_ball_500000, Rule, _, go, _),
+    assertion(Rule == reaim),
+    assertion(memberchk(Action, [north, south])),
+    assertion((shield_move(t1, S, Action, _, G), G >= 0.07)).
+
+test(no_reaim_by_a_static_obstacle, [cleanup(end_mission(t1))]) :-
+    % the closest obstacle is static: the KB's not-safe rule keeps its move
+    start_world(t1, [o(1.3, 1.7, 0.09)], []),
+    at(1.0, 2.0, 0.3, 2.0, [o(1.3, 1.7, 0.09, 0.0, 0.0)], At),
+    step(t1, not_safe(r1, r3, west), 0, [closest(static)|At], C0),
+    assertion(C0 = command(east, false, goto_ball_500000, rule_3, _, go, [])).
+
+test(no_reaim_when_the_way_passes_a_static_not_safe_zone, [cleanup(end_mission(t1))]) :-
+    % a static obstacle on the straight way to the goal: the KB decides
+    start_world(t1, [o(0.6, 2.0, 0.09)], []),
+    Mover = o(1.25, 1.75, 0.09, 0.3, 0.0),
+    at(1.0, 2.0, 0.3, 2.0, [Mover], At),
+    step(t1, not_safe(r1, r3, west), 0, [closest(moving)|At], C0),
+    assertion(C0 = command(east, false, goto_ball_500000, rule_3, _, go, [])).
+
+test(subgoal_popped_once_movers_leave_the_way, [cleanup(end_mission(t1))]) :-
+    % a route planned round a mover: once the mover has moved off (far
+    % north, going north) and no static obstacle is near, the subgoal
+    % is popped and the robot pursues the goal with its KB
+    start_world(t1, [], []),
+    cognitive:retract(agenda(t1, Goals)),
+    cognitive:assertz(agenda(t1, [subgoal(1.5, 2.6)|Goals])),
+    cognitive:set_mode(t1, subgoal),
+    at(1.0, 2.0, 3.0, 2.0, [o(1.6, 3.2, 0.09, 0.0, 0.3)], At),
+    step(t1, safe(east), 0, At, C0),
+    assertion(C0 = command(east, false, goto_ball_500000, rule_17, _, go, [event(subgoal_reached, _)])).
+
+test(subgoal_kept_while_a_mover_bars_the_way, [cleanup(end_mission(t1))]) :-
+    % the mover crosses the straight way right ahead: the subgoal stays
+    start_world(t1, [], []),
+    cognitive:retract(agenda(t1, Goals)),
+    cognitive:assertz(agenda(t1, [subgoal(1.5, 2.6)|Goals])),
+    cognitive:set_mode(t1, subgoal),
+    at(1.0, 2.0, 3.0, 2.0, [o(1.3, 1.8, 0.09, 0.0, 0.2)], At),
+    step(t1, safe(east), 0, At, C0),
+    C0 = command(_, false, goto_ball_500000, _, _, subgoal, Events),
+    assertion(\+ memberchk(event(subgoal_reached, _), Events)).
+
 test(bad_world_option, [error(domain_error(positive_number, -1))]) :-
     start_mission(t1, [goal(ball, goto_ball_500000)],
                   [world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, -1)]).
