@@ -819,7 +819,11 @@ stall_response(Agent, Percept, Situation, KB, Mode, Response) :-
     ).
 stall_response(Agent, _, Situation, _, Mode, Response) :-
     setting(Agent, plan, plan(_, PM, _, _)),
-    plan_with_fallback(Agent, Situation, PM, Result),
+    (   counter(Agent, plans, 0),
+        straight_way_clear(Agent, Situation)
+    ->  Result = route([])
+    ;   plan_with_fallback(Agent, Situation, PM, Result)
+    ),
     (   Result = route(WPs0)
     ->  memberchk(goal(GX, GY), Situation),       % the route ends on the goal itself, as a subgoal
         append(WPs0, [p(GX, GY)], WPs),
@@ -827,6 +831,22 @@ stall_response(Agent, _, Situation, _, Mode, Response) :-
     ;   Result = no_route(Reason),
         Mode = unreachable, Response = outcome(unreachable, Reason)
     ).
+
+%   straight_way_clear(+Agent, +Situation): the straight way from the
+%   robot to the goal keeps out of every static obstacle's collision
+%   band, and out of the not-safe zone of those that do not hold the
+%   robot already: only movers stand in it, and they move on.
+
+straight_way_clear(Agent, Situation) :-
+    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, NZ)),
+    setting(Agent, statics, Os),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    Band is Col - OR,
+    line_clear(RX, RY, GX, GY, Os, Band),
+    Zone is NZ - OR,
+    exclude(holds_robot(RX, RY, Zone), Os, Far),
+    line_clear(RX, RY, GX, GY, Far, Zone).
 
 %   plan_with_fallback(+Agent, +Situation, +Margin, -Result)
 %
