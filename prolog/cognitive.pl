@@ -525,7 +525,7 @@ reaim(Agent, Percept, Situation, A0, D) :-
             ( move_vector(Mv, _, _),
               (   Mv == stop
               ->  K0 = 1.5
-              ;   compass_gap(Mv, D0, K0), K0 < Gap, K0 =< 2,
+              ;   compass_gap(Mv, D0, K0), K0 =< Gap, K0 =< 2,
                   \+ walled(Agent, Situation, Mv)
               ),
               shield_move(Agent, Situation, Mv, _, G),
@@ -533,7 +533,8 @@ reaim(Agent, Percept, Situation, A0, D) :-
               K = k(K0, NG), NG is -G
             ),
             Safe),
-    keysort(Safe, [_-D|_]).
+    keysort(Safe, [_-D|_]),
+    D \== A0.
 
 %   walled(+Agent, +Situation, +Move): the robot touches a wall and Move
 %   heads into it, so that the reactive level's clipping leaves only its
