@@ -83,14 +83,14 @@ def test_raw_q_table_takes_the_kb_decision_at_every_tick(engine, kb_name):
 
 def test_evaluation_is_reproducible_and_pinned():
     """Seeded, so deterministic: the outcome counts and mean times of every row are pinned (the
-    agent times out once with 3 obstacles; greedy collides 4 times in 12 with 8)."""
+    agent succeeds in all 24; greedy collides 4 times in 12 with 8)."""
     specs = [ControllerSpec("agent", str(KB), str(ESCAPE)), ControllerSpec("greedy")]
     a = evaluate(specs, [3, 8], 12, 3, P, SIM)
     assert a == evaluate(specs, [3, 8], 12, 3, P, SIM)
     got = [(r["controller"], r["obstacles"], r["dynamic"], r["scenarios"],
             *(round(r[o] * 12) for o in ("success", "collision", "timeout")), round(r["mean_time"], 6)) for r in a]
-    assert got == [("agent", 3, 1, 12, 11, 0, 1, 5.909091), ("agent", 8, 4, 12, 12, 0, 0, 6.891667),
-                   ("greedy", 3, 1, 12, 12, 0, 0, 5.616667), ("greedy", 8, 4, 12, 8, 4, 0, 5.7375)]
+    assert got == [("agent", 3, 1, 12, 12, 0, 0, 5.666667), ("agent", 8, 4, 12, 12, 0, 0, 6.1),
+                   ("greedy", 3, 1, 12, 12, 0, 0, 5.516667), ("greedy", 8, 4, 12, 8, 4, 0, 5.6375)]
     for row in a:
         for outcome in ("success", "collision", "timeout"):
             k = round(row[outcome] * 12)
