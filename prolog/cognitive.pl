@@ -293,8 +293,10 @@ strip_subgoals(Gs, Gs).
 %       tick (a claim: the world decides), else `false`;
 %     - KB, RuleId, CF: the instinctive decision behind Action (RuleId is
 %       `detour` for a detour move, `plan` for a move towards a subgoal
-%       the KB would not make, `approach` for the final approach and
-%       `shield` for a move the shield chose instead of a vetoed one);
+%       the KB would not make, `reaim` for a move towards the goal (or
+%       holding still) in place of the KB's flight from a mover (see
+%       reaim/5), `approach` for the final approach and `shield` for a
+%       move the shield chose instead of a vetoed one);
 %     - Mode: the mode after this tick.  `unreachable` and `gave_up` end
 %       the mission with that outcome (the reason is the text of the
 %       event that set it);

@@ -133,10 +133,10 @@ def kbs(engine):
 
 #: The outcome and ticks of the agent walking as the humanoid in random scenarios 0..5 (deterministic).
 HUMANOID_EPISODES = {
-    (3, 1): [("success", 341), ("success", 111), ("success", 368), ("success", 283), ("collision", 185),
-             ("success", 144)],
-    (5, 2): [("success", 341), ("success", 111), ("success", 216), ("success", 283), ("success", 118),
-             ("success", 144)],
+    (3, 1): [("success", 340), ("success", 110), ("success", 263), ("success", 357), ("success", 117),
+             ("success", 149)],
+    (5, 2): [("success", 340), ("success", 110), ("success", 235), ("success", 282), ("success", 117),
+             ("success", 143)],
 }
 
 
