@@ -561,7 +561,9 @@ movement(A, A).
 %   the shield, which checks the move chosen, and the world's report).
 
 meta_rule_doc(goal_reached,
-              'the KB concludes success: the goal is reached, pursue the next one').
+              'the KB concludes success in the victory zone: the goal is reached, pursue the next one').
+meta_rule_doc(false_claim,
+              'the KB concludes success outside the victory zone: a false claim, logged; the goal stays and the robot holds').
 meta_rule_doc(unreachable_goal,
               'the goal''s victory zone is inside the obstacles'' contact band, or no route reaches it: unreachable').
 meta_rule_doc(give_up,
@@ -607,14 +609,21 @@ meta_rule_doc(world_goal_reached,
 %   detour, which starts the watch for oscillation afresh), escalate(E)
 %   (a response to a stall: E is detour(KB, Side), push(Waypoints) or
 %   outcome(O, Reason)), outcome(O, Reason) (the mission ends),
-%   pop_subgoal, replace(Waypoints) or approach.
+%   pop_subgoal, replace(Waypoints), approach or false_claim(KB, Rule, Zone)
+%   (the KB claimed success where the percept is not the victory zone).
 
-meta_rule(goal_reached, Agent, _, _, Mode, decision(success, KB, _, _), NewMode, advance(KB)) :-
+meta_rule(goal_reached, Agent, Percept, _, Mode, decision(success, KB, _, _), NewMode, advance(KB)) :-
     Mode \== escape,
+    memberchk(robot(zone, victory), Percept),
     (   agenda(Agent, Gs), strip_subgoals(Gs, [_, _|_])
     ->  NewMode = go
     ;   NewMode = done
     ).
+meta_rule(false_claim, _, Percept, _, Mode, decision(success, KB, Rule, _), Mode,
+          false_claim(KB, Rule, Zone)) :-
+    Mode \== escape,
+    memberchk(robot(zone, Zone), Percept),
+    Zone \== victory.
 meta_rule(unreachable_goal, Agent, _, _, _, _, unreachable,
           outcome(unreachable, Reason)) :-
     counter(Agent, verdict, unreachable(Reason)).
@@ -963,6 +972,9 @@ apply_effect(advance(KB), Agent, What, true) :-
     ->  format(atom(What), 'reached ~w with ~w; next goal ~w with ~w', [Name, KB, Next, NextKB])
     ;   format(atom(What), 'reached ~w with ~w; mission complete', [Name, KB])
     ).
+apply_effect(false_claim(KB, Rule, Zone), _Agent, What, false) :-
+    format(atom(What), '~w/~w concluded success in the ~w zone: not the goal (the world decides)',
+           [KB, Rule, Zone]).
 apply_effect(switch(From, To), _Agent, What, false) :-
     format(atom(What), '~w -> ~w', [From, To]).
 apply_effect(detour_end(Side, KB), Agent, What, false) :-

@@ -114,11 +114,18 @@ def test_a_kb_that_claims_success_scores_nothing_in_evaluate(tmp_path, everywher
     res = run("evaluate", "--kbs", liar_kb(tmp_path, everywhere), "--controllers", "kb,agent", "--baselines", "",
               "--scenarios", 3, "--obstacles", 3, "--decisions", decisions, "--max-time", 5, "--out", out)
     assert res.exit_code == 0, res.output
-    rows = json.loads(out.read_text())["rows"]
-    assert len(rows) == 2 and all(r["success"] == 0.0 for r in rows)
+    rows = {r["controller"]: r for r in json.loads(out.read_text())["rows"]}
+    assert set(rows) == {"kb", "agent"} and rows["kb"]["success"] == 0.0
     records = [json.loads(line) for line in (tmp_path / "r.records.jsonl").read_text().splitlines()]
-    assert all(r["outcome"] != "success" for r in records)
     assert all(r["false_claims"] > 0 for r in records)
+    assert all(r["outcome"] != "success" for r in records if r["controller"] == "kb")
+    # The agent's cognitive level does not take the claim for the goal (false_claim holds the robot,
+    # the goal stays), and may still get there by its own planned subgoals: then the world saw the
+    # robot walk the whole way to the ball, never a success at the claim.
+    for r in records:
+        if r["controller"] == "agent" and r["outcome"] == "success":
+            assert r["path_length"] >= r["straight_line"] - P.rad_vz - 1e-9
+            assert r["time_to_goal"] >= (r["straight_line"] - P.rad_vz) / P.speed - P.dt
 
 
 @pytest.mark.parametrize("controller", ["agent", "kb"])

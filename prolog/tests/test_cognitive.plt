@@ -344,7 +344,7 @@ test(end_mission_forgets) :-
 test(end_mission_unknown_agent) :-
     end_mission(nobody).
 
-test(meta_rule_docs, true(Names == [goal_reached, unreachable_goal, give_up, escape_done,
+test(meta_rule_docs, true(Names == [goal_reached, false_claim, unreachable_goal, give_up, escape_done,
                                     subgoal_reached, subgoal_blocked, final_approach,
                                     surrounded, evade, give_up_waiting, wait_for_mover,
                                     cleared, plan_ahead, oscillation, stuck, slow_progress,
@@ -546,6 +546,24 @@ test(goal_reached_while_waiting, [setup(start(t1, [])), cleanup(end_mission(t1))
     assertion(advance(C2, true)),
     assertion(event_names(C2, [goal_reached])),
     assertion(mode(C2, done)).
+
+test(false_claim_holds_and_keeps_the_goal,
+     [setup(start_mission(t1, [goal(ball, escape_500000)], [])), cleanup(end_mission(t1))]) :-
+    % the escape KB concludes success in the safe zone: for a ball, a claim the percept refutes
+    step(t1, safe(east), 1, [], C),
+    C = command(Action, Advance, _, _, _, Mode, Events),
+    assertion(Action-Advance-Mode == stop-false-go),
+    assertion(Events = [event(false_claim, _)]),
+    Events = [event(_, What)],
+    assertion(sub_atom(What, _, _, _, 'success in the safe zone')),
+    mission_state(t1, state(go, Goals)),
+    assertion(Goals == [goal(ball, escape_500000)]).
+
+test(success_in_the_victory_zone_is_no_false_claim, [setup(start(t1, [])), cleanup(end_mission(t1))]) :-
+    step(t1, victory, 1, [], C),
+    C = command(_, Advance, _, _, _, _, Events),
+    assertion(Advance == true),
+    assertion(\+ memberchk(event(false_claim, _), Events)).
 
 :- end_tests(cognitive_goal_reached).
 
