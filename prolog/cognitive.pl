@@ -994,11 +994,7 @@ apply_effect(pop_subgoal, Agent, What, false) :-
     retractall(counter(Agent, best_wp, _)),
     format(atom(What), 'subgoal (~2f, ~2f) reached', [X, Y]).
 apply_effect(replace(WPs), Agent, What, false) :-
-    retract(agenda(Agent, Goals)),
-    strip_subgoals(Goals, Rest),
-    subgoals(WPs, Rest, Agenda),
-    assertz(agenda(Agent, Agenda)),
-    retractall(counter(Agent, best_wp, _)),
+    set_route(Agent, WPs),
     length(WPs, N),
     format(atom(What), 'subgoal blocked: re-planned, ~w waypoints ~w', [N, WPs]).
 
@@ -1006,14 +1002,22 @@ respond(detour(KB, Side), _Agent, What) :-
     format(atom(What), '~w -> ~w', [KB, detour(Side)]).
 respond(push(WPs), Agent, What) :-
     bump(Agent, plans),
+    set_route(Agent, WPs),
+    length(WPs, N),
+    format(atom(What), 'planned a route: ~w waypoints ~w', [N, WPs]).
+respond(outcome(_, Reason), _Agent, Reason).
+
+%   set_route(+Agent, +Waypoints)
+%
+%   The agenda's subgoals become Waypoints (then the goals), and the
+%   watch of progress towards a waypoint starts afresh.
+
+set_route(Agent, WPs) :-
     retract(agenda(Agent, Goals)),
     strip_subgoals(Goals, Rest),
     subgoals(WPs, Rest, Agenda),
     assertz(agenda(Agent, Agenda)),
-    retractall(counter(Agent, best_wp, _)),
-    length(WPs, N),
-    format(atom(What), 'planned a route: ~w waypoints ~w', [N, WPs]).
-respond(outcome(_, Reason), _Agent, Reason).
+    retractall(counter(Agent, best_wp, _)).
 
 subgoals(WPs, Rest, Agenda) :-
     reverse(WPs, Rev),
