@@ -293,8 +293,10 @@ strip_subgoals(Gs, Gs).
 %       tick (a claim: the world decides), else `false`;
 %     - KB, RuleId, CF: the instinctive decision behind Action (RuleId is
 %       `detour` for a detour move, `plan` for a move towards a subgoal
-%       the KB would not make, `approach` for the final approach and
-%       `shield` for a move the shield chose instead of a vetoed one);
+%       the KB would not make, `reaim` for a move towards the goal (or
+%       holding still) in place of the KB's flight from a mover (see
+%       reaim/5), `approach` for the final approach and `shield` for a
+%       move the shield chose instead of a vetoed one);
 %     - Mode: the mode after this tick.  `unreachable` and `gave_up` end
 %       the mission with that outcome (the reason is the text of the
 %       event that set it);
@@ -485,8 +487,56 @@ behaviour(Agent, Percept, Situation, subgoal, decision(A0, KB, R, CF), subgoal, 
     ->  Decision = decision(A0, KB, R, CF)
     ;   Decision = decision(D, KB, plan, CF)
     ).
+behaviour(Agent, Percept, Situation, go, decision(A0, KB, _, CF), go,
+          decision(D, KB, reaim, CF)) :-
+    reaim(Agent, Percept, Situation, A0, D),
+    !.
 behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) :-
     movement(A0, A).
+
+%   reaim(+Agent, +Percept, +Situation, +Move, -Direction)
+%
+%   With the geometry, in go: the KB's Move flees a moving obstacle (the
+%   closest obstacle moves, and Move is 90 degrees or more off the goal's
+%   direction) although the move straight at the goal, Direction, is
+%   safe by a wider margin than the shield's -- its predicted least gap
+%   over the shield's horizon is at least the collision band's surface
+%   gap (rad_col less the trained obstacle radius) -- and the straight
+%   way to the goal stays out of every static obstacle's not-safe zone.
+%   The robot then heads for the goal: the mover has passed, or will
+%   pass, without coming near, and a 16-state KB that steps back from
+%   every mover in its not-safe zone would be pushed along by it.
+
+reaim(Agent, Percept, Situation, A0, D) :-
+    memberchk(obstacles(Sensed), Situation),
+    memberchk(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
+    !,
+    A0 \== stop, A0 \== success,
+    memberchk(target(direction, D0), Percept),
+    compass_gap(A0, D0, Gap), Gap >= 2,
+    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, NZ)),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    setting(Agent, statics, Os),
+    Wide is Col - OR,
+    line_clear(RX, RY, GX, GY, Os, Wide),
+    Zone is NZ - OR,
+    exclude(holds_robot(RX, RY, Zone), Os, Far),
+    line_clear(RX, RY, GX, GY, Far, Zone),
+    findall(K-Mv,
+            ( move_vector(Mv, _, _),
+              (   Mv == stop
+              ->  K0 = 1.5
+              ;   compass_gap(Mv, D0, K0), K0 =< Gap, K0 =< 2,
+                  \+ walled(Agent, Situation, Mv)
+              ),
+              shield_move(Agent, Situation, Mv, _, G),
+              G >= Wide,
+              K = k(K0, NG), NG is -G
+            ),
+            Safe),
+    keysort(Safe, [_-D|_]),
+    D \== A0.
 
 %   walled(+Agent, +Situation, +Move): the robot touches a wall and Move
 %   heads into it, so that the reactive level's clipping leaves only its
@@ -511,7 +561,9 @@ movement(A, A).
 %   the shield, which checks the move chosen, and the world's report).
 
 meta_rule_doc(goal_reached,
-              'the KB concludes success: the goal is reached, pursue the next one').
+              'the KB concludes success in the victory zone: the goal is reached, pursue the next one').
+meta_rule_doc(false_claim,
+              'the KB concludes success outside the victory zone: a false claim, logged; the goal stays and the robot holds').
 meta_rule_doc(unreachable_goal,
               'the goal''s victory zone is inside the obstacles'' contact band, or no route reaches it: unreachable').
 meta_rule_doc(give_up,
@@ -557,14 +609,21 @@ meta_rule_doc(world_goal_reached,
 %   detour, which starts the watch for oscillation afresh), escalate(E)
 %   (a response to a stall: E is detour(KB, Side), push(Waypoints) or
 %   outcome(O, Reason)), outcome(O, Reason) (the mission ends),
-%   pop_subgoal, replace(Waypoints) or approach.
+%   pop_subgoal, replace(Waypoints), approach or false_claim(KB, Rule, Zone)
+%   (the KB claimed success where the percept is not the victory zone).
 
-meta_rule(goal_reached, Agent, _, _, Mode, decision(success, KB, _, _), NewMode, advance(KB)) :-
+meta_rule(goal_reached, Agent, Percept, _, Mode, decision(success, KB, _, _), NewMode, advance(KB)) :-
     Mode \== escape,
+    memberchk(robot(zone, victory), Percept),
     (   agenda(Agent, Gs), strip_subgoals(Gs, [_, _|_])
     ->  NewMode = go
     ;   NewMode = done
     ).
+meta_rule(false_claim, _, Percept, _, Mode, decision(success, KB, Rule, _), Mode,
+          false_claim(KB, Rule, Zone)) :-
+    Mode \== escape,
+    memberchk(robot(zone, Zone), Percept),
+    Zone \== victory.
 meta_rule(unreachable_goal, Agent, _, _, _, _, unreachable,
           outcome(unreachable, Reason)) :-
     counter(Agent, verdict, unreachable(Reason)).
@@ -590,10 +649,9 @@ meta_rule(subgoal_reached, Agent, _, Situation, Mode, _, NewMode, pop_subgoal) :
     ;   target_point(Next, Situation, NX, NY),
         setting(Agent, world, world(_, _, _, OR, _, _, _, _, NZ)),
         Clear is NZ - OR,
-        plan_obstacles(Agent, Situation, Os0),
-        movers_as_obstacles(Situation, Movers),
-        append(Movers, Os0, Os),
-        line_clear(RX, RY, NX, NY, Os, Clear)
+        plan_obstacles(Agent, Situation, Os),
+        line_clear(RX, RY, NX, NY, Os, Clear),
+        movers_leave_way(Agent, Situation, RX, RY, NX, NY)
     ),
     (   memberchk(Mode, [go, subgoal])
     ->  (   Next = subgoal(_, _) -> NewMode = subgoal ; NewMode = go )
@@ -694,6 +752,24 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
     ),
     pursue_mode(Agent, Mode).
 
+%   movers_leave_way(+Agent, +Situation, +RX, +RY, +NX, +NY)
+%
+%   The sensed movers leave the way from the robot to the point (NX, NY)
+%   free: the compass move towards it keeps at least the collision
+%   band's surface gap (rad_col less the trained obstacle radius) from
+%   every sensed obstacle over the shield's horizon.  Movers are the
+%   shield's business; a route is not kept round where a mover was.
+
+movers_leave_way(Agent, Situation, RX, RY, NX, NY) :-
+    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, _)),
+    DX is NX - RX, DY is NY - RY,
+    compass(DX, DY, D),
+    (   memberchk(obstacles(Os), Situation), Os \== []
+    ->  shield_move(Agent, Situation, D, _, G),
+        G >= Col - OR
+    ;   true
+    ).
+
 %   shielded(+Agent, +Situation): the shield watches the moving obstacles
 %   (the geometry is known and the sensed obstacles are given).
 
@@ -755,7 +831,11 @@ stall_response(Agent, Percept, Situation, KB, Mode, Response) :-
     ).
 stall_response(Agent, _, Situation, _, Mode, Response) :-
     setting(Agent, plan, plan(_, PM, _, _)),
-    plan_with_fallback(Agent, Situation, PM, Result),
+    (   counter(Agent, plans, 0),
+        straight_way_clear(Agent, Situation)
+    ->  Result = route([])
+    ;   plan_with_fallback(Agent, Situation, PM, Result)
+    ),
     (   Result = route(WPs0)
     ->  memberchk(goal(GX, GY), Situation),       % the route ends on the goal itself, as a subgoal
         append(WPs0, [p(GX, GY)], WPs),
@@ -763,6 +843,22 @@ stall_response(Agent, _, Situation, _, Mode, Response) :-
     ;   Result = no_route(Reason),
         Mode = unreachable, Response = outcome(unreachable, Reason)
     ).
+
+%   straight_way_clear(+Agent, +Situation): the straight way from the
+%   robot to the goal keeps out of every static obstacle's collision
+%   band, and out of the not-safe zone of those that do not hold the
+%   robot already: only movers stand in it, and they move on.
+
+straight_way_clear(Agent, Situation) :-
+    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, NZ)),
+    setting(Agent, statics, Os),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    Band is Col - OR,
+    line_clear(RX, RY, GX, GY, Os, Band),
+    Zone is NZ - OR,
+    exclude(holds_robot(RX, RY, Zone), Os, Far),
+    line_clear(RX, RY, GX, GY, Far, Zone).
 
 %   plan_with_fallback(+Agent, +Situation, +Margin, -Result)
 %
@@ -876,6 +972,9 @@ apply_effect(advance(KB), Agent, What, true) :-
     ->  format(atom(What), 'reached ~w with ~w; next goal ~w with ~w', [Name, KB, Next, NextKB])
     ;   format(atom(What), 'reached ~w with ~w; mission complete', [Name, KB])
     ).
+apply_effect(false_claim(KB, Rule, Zone), _Agent, What, false) :-
+    format(atom(What), '~w/~w concluded success in the ~w zone: not the goal (the world decides)',
+           [KB, Rule, Zone]).
 apply_effect(switch(From, To), _Agent, What, false) :-
     format(atom(What), '~w -> ~w', [From, To]).
 apply_effect(detour_end(Side, KB), Agent, What, false) :-
@@ -895,11 +994,7 @@ apply_effect(pop_subgoal, Agent, What, false) :-
     retractall(counter(Agent, best_wp, _)),
     format(atom(What), 'subgoal (~2f, ~2f) reached', [X, Y]).
 apply_effect(replace(WPs), Agent, What, false) :-
-    retract(agenda(Agent, Goals)),
-    strip_subgoals(Goals, Rest),
-    subgoals(WPs, Rest, Agenda),
-    assertz(agenda(Agent, Agenda)),
-    retractall(counter(Agent, best_wp, _)),
+    set_route(Agent, WPs),
     length(WPs, N),
     format(atom(What), 'subgoal blocked: re-planned, ~w waypoints ~w', [N, WPs]).
 
@@ -907,14 +1002,22 @@ respond(detour(KB, Side), _Agent, What) :-
     format(atom(What), '~w -> ~w', [KB, detour(Side)]).
 respond(push(WPs), Agent, What) :-
     bump(Agent, plans),
+    set_route(Agent, WPs),
+    length(WPs, N),
+    format(atom(What), 'planned a route: ~w waypoints ~w', [N, WPs]).
+respond(outcome(_, Reason), _Agent, Reason).
+
+%   set_route(+Agent, +Waypoints)
+%
+%   The agenda's subgoals become Waypoints (then the goals), and the
+%   watch of progress towards a waypoint starts afresh.
+
+set_route(Agent, WPs) :-
     retract(agenda(Agent, Goals)),
     strip_subgoals(Goals, Rest),
     subgoals(WPs, Rest, Agenda),
     assertz(agenda(Agent, Agenda)),
-    retractall(counter(Agent, best_wp, _)),
-    length(WPs, N),
-    format(atom(What), 'planned a route: ~w waypoints ~w', [N, WPs]).
-respond(outcome(_, Reason), _Agent, Reason).
+    retractall(counter(Agent, best_wp, _)).
 
 subgoals(WPs, Rest, Agenda) :-
     reverse(WPs, Rev),

@@ -14,8 +14,6 @@ from qlkb.reactive.humanoid import HumanoidBody, HumanoidParams, wrap_angle
 from qlkb.reactive.simulator import run_episode
 from qlkb.reactive.world import Goal, Scenario, random_scenario
 
-from .conftest import ROOT
-
 P = Params()
 EPS = 1e-9
 #: The humanoid walks at 0.2 m/s, 2.5 times slower than the 0.5 m/s omnidirectional robot, and
@@ -126,17 +124,12 @@ def test_walking_into_a_wall_stops_it_against_the_wall():
     assert body.position[1] == 4.05 - P.robot_radius and body.clipped and body.speed == 0.0
 
 
-@pytest.fixture(scope="module")
-def kbs(engine):
-    return engine.load_kb(ROOT / "kbs" / "goto_ball_500000.pl"), engine.load_kb(ROOT / "kbs" / "escape_500000.pl")
-
-
 #: The outcome and ticks of the agent walking as the humanoid in random scenarios 0..5 (deterministic).
 HUMANOID_EPISODES = {
-    (3, 1): [("success", 341), ("success", 111), ("success", 368), ("success", 283), ("collision", 185),
-             ("success", 144)],
-    (5, 2): [("success", 341), ("success", 111), ("success", 216), ("success", 283), ("success", 118),
-             ("success", 144)],
+    (3, 1): [("success", 340), ("success", 110), ("success", 263), ("success", 357), ("success", 117),
+             ("success", 149)],
+    (5, 2): [("success", 340), ("success", 110), ("success", 235), ("success", 282), ("success", 117),
+             ("success", 143)],
 }
 
 

@@ -87,16 +87,19 @@ class RecordWriter:
     """Per-scenario records written as they come: JSON lines at ``path`` and CSV beside it.
 
     Both are written under ``.partial`` names and renamed when :meth:`close` is called, so a
-    finished file is always whole; after an interrupted run (:meth:`abort`) the ``.partial``
+    finished file is always whole (a target that is not a regular file is refused, as
+    :func:`qlkb.knowledge.kbfile.output_target` refuses it); after an interrupted run (:meth:`abort`) the ``.partial``
     files keep the records of the episodes that finished.
     """
 
     def __init__(self, path: str | os.PathLike[str]):
         from qlkb.experiments.evaluate import RECORD_FIELDS
+        from qlkb.knowledge.kbfile import output_target
 
-        self.path = Path(path)
-        stem = self.path.name[:-len(".jsonl")] if self.path.name.endswith(".jsonl") else self.path.stem
-        self.csv_path = self.path.with_name(stem + ".csv")
+        given = Path(path)
+        stem = given.name[:-len(".jsonl")] if given.name.endswith(".jsonl") else given.stem
+        # as every output: links followed, anything but a regular file refused (docs/cli.md)
+        self.path, self.csv_path = output_target(given), output_target(given.with_name(stem + ".csv"))
         self.fields = RECORD_FIELDS
         self.count = 0
         self.path.parent.mkdir(parents=True, exist_ok=True)
