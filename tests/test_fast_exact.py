@@ -75,10 +75,20 @@ def _mixed_scenarios():
     return out
 
 
+def _path(e):
+    return float(np.hypot(*np.diff(e.robot, axis=0).T).sum())
+
+
 def _compare(table, scenarios, sim=SIM):
-    codes, ticks = simulate_batch(table, scenario_arrays(scenarios), P, sim, P.field_length, P.field_width)
+    """(outcome, ticks) of the fast path and of the simulator, scenario by scenario; the false
+    claims and path lengths must agree too (asserted here)."""
+    codes, ticks, path_m, _gaps, claims = simulate_batch(table, scenario_arrays(scenarios), P, sim,
+                                                         P.field_length, P.field_width)
     fast = [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)]
-    ref = [(e.outcome, e.ticks) for e in (run_episode(s, TableController(table), P, sim) for s in scenarios)]
+    episodes = [run_episode(s, TableController(table), P, sim) for s in scenarios]
+    ref = [(e.outcome, e.ticks) for e in episodes]
+    assert claims.tolist() == [e.false_claims for e in episodes]
+    np.testing.assert_allclose(path_m, [_path(e) for e in episodes], rtol=1e-12, atol=1e-12)
     return fast, ref
 
 
@@ -114,9 +124,10 @@ def test_fast_path_success_timeout_and_hold_still():
     table[VICTORY] = SUCCESS
     table[SAFE, :, :, 2] = 2  # east when the goal is east
     s = _scenario((1.0, 2.0), (1.5, 2.0), [Obstacle(4.0, 3.0, 0.3, vx=0.3, vy=0.2)])
-    # victory sensed at tick 8 (x = 1.4): success counts that tick
+    # the world sees the goal reached after the 8th move (x = 1.4, d_rg = 0.1), before the KB
+    # could sense its victory zone and claim it: success at tick 8
     fast, ref = _compare(table, [s, _scenario((1.0, 2.0), (1.0, 3.0), [])], SIM.replace(max_time=2.0))
-    assert fast == ref == [("success", 9), ("timeout", 20)]
+    assert fast == ref == [("success", 8), ("timeout", 20)]
 
 
 def test_fast_path_walls_clip_the_robot():
@@ -131,28 +142,58 @@ def test_fast_path_walls_clip_the_robot():
 def test_scenario_arrays_pack_and_pad():
     a = _scenario((1.0, 2.0), (3.0, 4.0), [])
     b = _scenario((1.5, 2.5), (3.5, 0.5), [Obstacle(1, 2, 0.2, vx=0.1), Obstacle(3, 1, 0.4, vy=-0.2)])
-    robots, goals, pos, vel, radius, count = scenario_arrays([a, b])
-    np.testing.assert_array_equal(robots, [[1.0, 2.0], [1.5, 2.5]])
-    np.testing.assert_array_equal(goals, [[3.0, 4.0], [3.5, 0.5]])
-    assert pos.shape == vel.shape == (2, 2, 2) and radius.shape == (2, 2)
+    # a closed path of two waypoints at 0.2 m/s; waypoints without a speed are no path (as ObstacleField)
+    c = _scenario((1.0, 1.0), (2.0, 2.0), [Obstacle(4, 3, waypoints=((5, 3), (5, 2)), speed=0.2),
+                                           Obstacle(2, 3, vx=0.1, waypoints=((1, 1),), speed=0.0)])
+    robots, goals, pos, vel, radius, count, paths, path_len, speed = scenario_arrays([a, b, c])
+    np.testing.assert_array_equal(robots, [[1.0, 2.0], [1.5, 2.5], [1.0, 1.0]])
+    np.testing.assert_array_equal(goals, [[3.0, 4.0], [3.5, 0.5], [2.0, 2.0]])
+    assert pos.shape == vel.shape == (3, 2, 2) and radius.shape == (3, 2)
     np.testing.assert_array_equal(pos[1], [[1, 2], [3, 1]])
     np.testing.assert_array_equal(vel[1], [[0.1, 0], [0, -0.2]])
-    np.testing.assert_array_equal(radius, [[0, 0], [0.2, 0.4]])
-    assert count.tolist() == [0, 2]
-    _, _, pos0, vel0, radius0, count0 = scenario_arrays([a])
+    np.testing.assert_array_equal(vel[2], [[0, 0], [0.1, 0]])
+    np.testing.assert_array_equal(radius, [[0, 0], [0.2, 0.4], [0.09, 0.09]])
+    assert count.tolist() == [0, 2, 2]
+    assert paths.shape == (3, 2, 2, 2) and path_len.dtype == np.int64
+    np.testing.assert_array_equal(paths[2, 0], [[5, 3], [5, 2]])
+    np.testing.assert_array_equal(paths[2, 1], 0)  # no speed: not packed
+    np.testing.assert_array_equal(paths[:2], 0)
+    assert path_len.tolist() == [[0, 0], [0, 0], [2, 0]]
+    np.testing.assert_array_equal(speed, [[0, 0], [0, 0], [0.2, 0]])
+    _, _, pos0, vel0, radius0, count0, paths0, len0, speed0 = scenario_arrays([a])
     assert pos0.shape == vel0.shape == (1, 1, 2) and radius0.shape == (1, 1) and count0.tolist() == [0]
+    assert paths0.shape == (1, 1, 1, 2) and len0.tolist() == [[0]] and speed0.tolist() == [[0.0]]
 
 
 def test_scenario_arrays_reject_what_the_fast_path_cannot_run():
     two = Scenario(6.05, 4.05, (1, 1), (Goal(2, 2), Goal(3, 3)), (), name="two")
     rolling = Scenario(6.05, 4.05, (1, 1), (Goal(2, 2, vy=0.1),), (), name="rolling")
     rolling_x = Scenario(6.05, 4.05, (1, 1), (Goal(2, 2, vx=0.1),), (), name="rolling_x")
-    path = _scenario((1, 1), (2, 2), [Obstacle(3, 3, waypoints=((4, 3),), speed=0.2)], "path")
     for s in (two, rolling, rolling_x):
         with pytest.raises(ValueError, match=f"^{s.name}: the fast path runs scenarios with one static goal$"):
             scenario_arrays([s])
-    with pytest.raises(ValueError, match="^path: the fast path runs static or bouncing obstacles only$"):
-        scenario_arrays([path])
+
+
+def test_fast_path_runs_waypoint_obstacles_as_the_simulator_does(kb_table):
+    kb, _ = kb_table
+    east = np.full((4, 4, 4, 8), 2, dtype=np.int8)
+    # a 0.3 m obstacle patrolling north-south across the robot's straight way east (1 m/s, so it
+    # crosses several times); a parked one (a path of one point, twice) beside it; one with a
+    # single waypoint that it reaches and stays on; one with waypoints but no speed, which bounces
+    patrol = [Obstacle(3.0, 3.5, 0.3, waypoints=((3.0, 0.5), (3.0, 3.5)), speed=1.0),
+              Obstacle(2.0, 3.0, 0.2, waypoints=((2.0, 3.0), (2.0, 3.0)), speed=1.0),
+              Obstacle(5.0, 3.5, 0.15, waypoints=((4.5, 3.0),), speed=0.4),
+              Obstacle(1.0, 0.5, 0.09, vx=0.3, vy=0.4, waypoints=((5, 1),), speed=0.0)]
+    scenarios = [_scenario((1.0, 2.0), (5.0, 2.0), patrol, "patrol"),
+                 _scenario((1.0, 2.0), (5.0, 2.0), patrol[1:], "no_patrol"),
+                 _scenario((0.5, 1.0), (5.5, 3.0), patrol, "kb_patrol")]
+    fast, ref = _compare(east, scenarios[:2])
+    assert fast == ref
+    # without the patrol nothing is in the way: 3.9 m at 0.05 m a tick is 78 moves exactly, but
+    # the sum of 78 steps of 0.05 leaves d_rg = 0.1 + 9e-15 > rad_vz: reached after the 79th
+    assert fast[0][0] == "collision" and fast[1] == ("success", 79)
+    fast, ref = _compare(kb, scenarios)
+    assert fast == ref
 
 
 def test_decision_table_holds_the_kbs_rules(kb_table):
@@ -166,7 +207,7 @@ def test_decision_table_holds_the_kbs_rules(kb_table):
     for t in range(4):
         for o in range(4):
             assert (table[NOT_SAFE, t, o] == policy[4 * t + o]).all(), (t, o)
-    assert (SUCCESS, STOP, len(ACTIONS)) == (8, 9, 8)
+    assert (SUCCESS, STOP, len(ACTIONS)) == (8, -1, 8) and STOP == SIM_STOP
     assert OUTCOME_NAMES == ("success", "collision", "timeout")
 
 
@@ -194,7 +235,7 @@ def test_fast_path_without_obstacles_senses_the_obstacle_in_r1():
     table[SAFE, :, 0, :] = 2
     table[VICTORY] = SUCCESS
     fast, ref = _compare(table, [_scenario((1.0, 2.0), (1.5, 2.0), [])])
-    assert fast == ref == [("success", 9)]
+    assert fast == ref == [("success", 8)]  # 8 moves east, reached by the world at x = 1.4
 
 
 def test_fast_path_takes_the_first_of_two_equally_close_obstacles():
@@ -212,7 +253,7 @@ def test_fast_path_touching_is_not_yet_a_collision():
     p = P.replace(robot_radius=0.125, speed=0.5, dt=0.125, rad_col=0.3, rad_nz=0.6)
     east = np.full((4, 4, 4, 8), 2, dtype=np.int8)
     s = _scenario((1.0, 2.0), (5.0, 2.0), [Obstacle(1.5, 2.0, 0.125)])
-    codes, ticks = simulate_batch(east, scenario_arrays([s]), p, SIM, P.field_length, P.field_width)
+    codes, ticks, *_ = simulate_batch(east, scenario_arrays([s]), p, SIM, P.field_length, P.field_width)
     assert (OUTCOME_NAMES[codes[0]], ticks[0]) == ("collision", 5)
     e = run_episode(s, TableController(east), p, SIM)
     assert (e.outcome, e.ticks) == ("collision", 5)

@@ -355,22 +355,41 @@ def test_contact_is_with_the_obstacle_that_touches_not_the_nearest_centre():
 
 
 def test_success_after_every_goal_in_order():
-    # goal 1 0.5 m east: victory (d_rg <= 0.1) sensed at tick 8 at x = 1.4, where the robot holds
-    # still that tick; goal 2 at x = 2.0 is then 0.6 m away: victory at tick 19
+    # the world decides: goal 1 is 0.5 m east, reached (d_rg <= 0.1) after the 8th move, at
+    # x = 1.4, and the world moves on to goal 2 before the controller is asked again (so it never
+    # senses the victory zone nor claims it); goal 2 at x = 2.0 is then 0.6 m away: reached
+    # 10 moves later, at tick 18, x = 1.9. No tick is spent holding still in a victory zone.
     e = run_episode(_scenario([], goals=(Goal(1.5, 2.0), Goal(2.0, 2.0, kind="point", name="p"))),
                     Scripted(2), P, SIM)
     assert (e.outcome, e.goals_reached, e.contact_obstacle) == ("success", 2, -1)
-    assert e.ticks == 20 and e.time == pytest.approx(2.0)
-    assert e.goal_index.tolist() == [0] * 9 + [1] * 11
-    assert e.robot.shape == (21, 2) and e.goal.shape == (21, 2) and e.obstacles.shape == (21, 0, 2)
-    np.testing.assert_allclose(e.goal[8], (1.5, 2.0))
-    np.testing.assert_allclose(e.goal[9], (2.0, 2.0))
+    assert e.ticks == 18 and e.time == pytest.approx(1.8)
+    assert e.goal_index.tolist() == [0] * 8 + [1] * 10
+    assert e.robot.shape == (19, 2) and e.goal.shape == (19, 2) and e.obstacles.shape == (19, 0, 2)
+    np.testing.assert_allclose(e.robot[8], (1.4, 2.0))
+    np.testing.assert_allclose(e.robot[-1], (1.9, 2.0))
+    np.testing.assert_allclose(e.goal[7], (1.5, 2.0))
+    np.testing.assert_allclose(e.goal[8], (2.0, 2.0))  # recorded after the world moved on
     np.testing.assert_allclose(e.goal[0], (1.5, 2.0))
     np.testing.assert_allclose(e.goal[-1], (2.0, 2.0))
-    assert e.actions.tolist() == [2] * 8 + [STOP] + [2] * 10 + [STOP]
-    assert e.zones.tolist() == [SAFE] * 8 + [VICTORY] + [SAFE] * 10 + [VICTORY]
-    assert e.events == [(8, "m", "goal 0"), (19, "m", "goal 1")]
-    assert e.rule_counts() == {"r": 18, "won": 2}
+    assert e.actions.tolist() == [2] * 18
+    assert e.zones.tolist() == [SAFE] * 18
+    assert e.events == [(8, "goal_reached", "ball reached (world: d_rg=0.100 m)"),
+                        (18, "goal_reached", "p reached (world: d_rg=0.100 m)")]
+    assert e.rule_counts() == {"r": 18} and e.false_claims == 0
+
+
+def test_a_claim_of_success_outside_the_victory_zone_is_logged_and_changes_nothing():
+    class Claimer(Scripted):
+        def act(self, view):
+            return Command(2 if view.tick % 2 else STOP, advance=view.tick % 2 == 0, rule="claim")
+
+    # east on odd ticks only, claiming success on the even ones: 16 ticks to the 8 moves that
+    # reach goal 1 (x = 1.4 after tick 15); the 8 claims at ticks 0, 2, ..., 14 are false
+    e = run_episode(_scenario([], goals=(Goal(1.5, 2.0),)), Claimer(2), P, SIM)
+    assert (e.outcome, e.ticks, e.goals_reached, e.false_claims) == ("success", 16, 1, 8)
+    assert [t for t, m, _ in e.events if m == "false_claim"] == list(range(0, 16, 2))
+    assert e.events[0] == (0, "false_claim", "scripted/claim claimed success at d_rg=0.500 m")
+    assert e.events[-1] == (16, "goal_reached", "ball reached (world: d_rg=0.100 m)")
 
 
 def test_timeout_after_max_time_and_the_summary():
@@ -381,7 +400,7 @@ def test_timeout_after_max_time_and_the_summary():
     assert e.summary() == {
         "scenario": "exact", "controller": "scripted", "body": "omni", "outcome": "timeout",
         "ticks": 10, "time": 1.0, "goals_reached": 0, "rules_fired": {}, "switches": [],
-        "contact_obstacle": -1,
+        "contact_obstacle": -1, "kbs_used": {}, "reason": "",
     }
 
 
@@ -477,10 +496,11 @@ def test_summary_rounds_the_time_to_milliseconds():
 
 
 def test_success_with_one_goal_records_it_last():
+    # reached by the world after the 8th move (x = 1.4, d_rg = 0.1): 8 ticks, 9 positions
     e = run_episode(_scenario([], goals=(Goal(1.5, 2.0),)), Scripted(2), P, SIM)
-    assert (e.outcome, e.ticks, e.goals_reached) == ("success", 9, 1)
+    assert (e.outcome, e.ticks, e.goals_reached) == ("success", 8, 1)
     np.testing.assert_allclose(e.goal[-1], (1.5, 2.0))
-    assert e.robot.shape == (10, 2)
+    assert e.robot.shape == (9, 2)
 
 
 def test_touching_is_not_yet_a_collision():
