@@ -14,7 +14,16 @@ from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, escape_point, sense
 from qlkb.reactive.simulator import STOP, Command, Episode, run_episode
-from qlkb.reactive.world import Goal, Obstacle, ObstacleField, Scenario, bounce_walls, move_robot, random_scenario
+from qlkb.reactive.world import (
+    Goal,
+    Obstacle,
+    ObstacleField,
+    Scenario,
+    bounce_walls,
+    move_robot,
+    move_robot_velocity,
+    random_scenario,
+)
 
 P, SIM = Params(), SimParams()
 S = math.sqrt(0.5)
@@ -509,3 +518,89 @@ def test_touching_is_not_yet_a_collision():
     p = P.replace(robot_radius=0.125, speed=0.5, dt=0.125, rad_col=0.3, rad_nz=0.6)
     e = run_episode(_scenario([Obstacle(1.5, 2.0, 0.125)], robot=(1.0, 2.0)), Scripted(2), p, SIM)
     assert (e.outcome, e.ticks, e.contact_obstacle) == ("collision", 5, 0)
+
+
+def test_move_robot_velocity_clips_the_speed_then_the_walls():
+    # speed 0.5 m/s, dt 0.1 s, robot radius 0.09 on a 6.05 x 4.05 field
+    robot = np.array([1.0, 2.0])
+    # slower than the speed limit: taken as it is (0.3, -0.4) * 0.1
+    np.testing.assert_allclose(move_robot_velocity(robot, (0.3, -0.4), P, 6.05, 4.05), (1.03, 1.96), atol=1e-15)
+    # exactly at the limit (norm 0.5): unchanged; twice the limit: halved to (0.3, 0.4) m/s
+    np.testing.assert_allclose(move_robot_velocity(robot, (-0.3, 0.4), P, 6.05, 4.05), (0.97, 2.04), atol=1e-15)
+    np.testing.assert_allclose(move_robot_velocity(robot, (0.6, 0.8), P, 6.05, 4.05), (1.03, 2.04), atol=1e-15)
+    # at the walls: the centre stays radius 0.09 inside, on every side
+    np.testing.assert_allclose(move_robot_velocity(np.array([0.1, 0.1]), (-0.3, -0.4), P, 6.05, 4.05), (0.09, 0.09))
+    np.testing.assert_allclose(move_robot_velocity(np.array([5.95, 3.95]), (0.3, 0.4), P, 6.05, 4.05),
+                               (5.96, 3.96))
+    np.testing.assert_array_equal(move_robot_velocity(robot, (0.0, 0.0), P, 6.05, 4.05), robot)
+
+
+@pytest.mark.parametrize("bad", [(1.0,), (1.0, 2.0, 3.0), (math.nan, 0.0), (0.0, math.inf)])
+def test_move_robot_velocity_refuses_what_is_not_two_finite_numbers(bad):
+    with pytest.raises(ValueError, match=r"^a velocity is two finite numbers \(vx, vy\), not "):
+        move_robot_velocity(np.array([1.0, 2.0]), bad, P, 6.05, 4.05)
+
+
+# -- the world decides (simulator.goal_reached, advance_reached, claim_events, abandon_reason) --------
+class Scripted2(Scripted):
+    """As Scripted, with a KB name and an optional honest ending at tick ``end``."""
+
+    def __init__(self, action, kb="", end=None, claim=False):
+        super().__init__(action)
+        self.kb, self.end, self.claim = kb, end, claim
+
+    def act(self, view):
+        if view.tick == self.end:
+            return Command(STOP, advance=self.claim, outcome="gave_up", kb=self.kb,
+                           events=(("a", "first reason"), ("b", "last reason")))
+        return Command(self.action, advance=self.claim, rule=self.rule, kb=self.kb)
+
+
+def test_a_goal_exactly_rad_vz_away_is_reached():
+    # every number exact in binary: steps of 0.0625 m, rad_vz 0.125; after 6 moves from x = 1.0
+    # the robot is at 1.375, exactly 0.125 m from the goal at 1.5: reached at tick 6, not 7
+    p = P.replace(speed=0.5, dt=0.125, rad_vz=0.125)
+    e = run_episode(_scenario([], goals=(Goal(1.5, 2.0),)), Scripted(2), p, SIM)
+    assert (e.outcome, e.ticks) == ("success", 6)
+    assert e.events == [(6, "goal_reached", "ball reached (world: d_rg=0.125 m)")]
+
+
+def test_goals_already_reached_at_the_start_and_on_one_spot_are_all_counted_at_once():
+    # the robot starts on goal 0; goals 1 and 2 are on one spot 0.5 m east (reached together)
+    goals = (Goal(1.0, 2.0, name="here"), Goal(1.5, 2.0, kind="point", name=""), Goal(1.5, 2.0, kind="point"))
+    e = run_episode(_scenario([], goals=goals), Scripted(2), P, SIM)
+    assert (e.outcome, e.ticks, e.goals_reached) == ("success", 8, 3)
+    assert e.events == [(0, "goal_reached", "here reached (world: d_rg=0.000 m)"),
+                        (8, "goal_reached", "goal_1 reached (world: d_rg=0.100 m)"),
+                        (8, "goal_reached", "ball reached (world: d_rg=0.100 m)")]
+    assert e.goal_index.tolist() == [1] * 8
+    e = run_episode(_scenario([], goals=(Goal(1.05, 2.0),)), Scripted(2), P, SIM)
+    assert (e.outcome, e.ticks, e.goals_reached, e.robot.shape) == ("success", 0, 1, (1, 2))
+
+
+def test_a_false_claim_names_the_kb_and_the_rule():
+    e = run_episode(_scenario([]), Scripted2(STOP, kb="goto", claim=True), P, SIM.replace(max_time=0.2))
+    assert e.events == [(0, "false_claim", "goto/r claimed success at d_rg=4.000 m"),
+                        (1, "false_claim", "goto/r claimed success at d_rg=4.000 m")]
+    assert e.false_claims == 2 and e.outcome == "timeout"
+
+
+def test_an_honest_ending_counts_its_tick_and_gives_the_last_reason():
+    e = run_episode(_scenario([]), Scripted2(2, end=3, claim=True), P, SIM)
+    assert (e.outcome, e.ticks, e.goals_reached, e.reason) == ("gave_up", 4, 0, "last reason")
+    assert e.robot.shape == (5, 2)
+    np.testing.assert_allclose(e.robot[-1], (1.15, 2.0))  # three moves, then held still
+    assert [m for _, m, _ in e.events] == ["false_claim"] * 3 + ["a", "b", "false_claim"]
+    assert e.summary()["reason"] == "last reason" and e.summary()["outcome"] == "gave_up"
+
+
+def test_a_velocity_command_moves_the_omni_robot_at_that_velocity():
+    class Drift(Scripted):
+        def act(self, view):
+            return Command(2, velocity=(0.3, 0.4))
+
+    # 0.5 m/s north-east-ish: 0.03 m east and 0.04 m north a tick; the goal (1.3, 2.4) is 0.5 m
+    # away, within 0.1 after 8 ticks (0.1 m left)
+    e = run_episode(_scenario([], goals=(Goal(1.3, 2.4),)), Drift(2), P, SIM)
+    assert (e.outcome, e.ticks) == ("success", 8)
+    np.testing.assert_allclose(e.robot[1], (1.03, 2.04), atol=1e-12)
