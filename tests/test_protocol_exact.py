@@ -239,3 +239,11 @@ def test_only_a_non_empty_json_object_is_signed_and_the_mac_covers_every_byte_be
     assert signed == b'{"a":1,"mac":"' + mac.encode() + b'"}'
     assert pr.verify(signed, key) and not pr.verify(signed + b" ", key)
     assert not pr.verify(b'{"a":2' + signed[6:], key)
+
+
+def test_a_signed_reply_is_read_and_a_mac_that_is_no_string_refused():
+    key = b"k" * 32
+    d = parse_reply(encode(json.loads(_decision()), key))
+    assert (d.seq, d.action, d.rule) == (3, "east", "rule_3")
+    assert str(_error(parse_reply, _decision(mac=5))) == "mac: must be a string"
+    assert str(_error(parse_request, _percept(mac=None))) == "mac: must be a string"
