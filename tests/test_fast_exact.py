@@ -9,6 +9,7 @@ that the fast path re-implements (sensing, moving, bouncing, contact).
 """
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -79,16 +80,26 @@ def _path(e):
     return float(np.hypot(*np.diff(e.robot, axis=0).T).sum())
 
 
+def _min_gap(scenario, e):
+    """The smallest surface gap between the robot and an obstacle over the recorded positions."""
+    if not scenario.obstacles:
+        return math.inf
+    radius = np.array([o.radius for o in scenario.obstacles])
+    d = np.hypot(*(e.obstacles - e.robot[:, None, :]).transpose(2, 0, 1))
+    return float((d - (P.robot_radius + radius)).min())
+
+
 def _compare(table, scenarios, sim=SIM):
     """(outcome, ticks) of the fast path and of the simulator, scenario by scenario; the false
     claims and path lengths must agree too (asserted here)."""
-    codes, ticks, path_m, _gaps, claims = simulate_batch(table, scenario_arrays(scenarios), P, sim,
-                                                         P.field_length, P.field_width)
+    codes, ticks, path_m, gaps, claims = simulate_batch(table, scenario_arrays(scenarios), P, sim,
+                                                        P.field_length, P.field_width)
     fast = [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)]
     episodes = [run_episode(s, TableController(table), P, sim) for s in scenarios]
     ref = [(e.outcome, e.ticks) for e in episodes]
     assert claims.tolist() == [e.false_claims for e in episodes]
     np.testing.assert_allclose(path_m, [_path(e) for e in episodes], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(gaps, [_min_gap(s, e) for s, e in zip(scenarios, episodes)], rtol=1e-12, atol=1e-12)
     return fast, ref
 
 
@@ -274,3 +285,28 @@ def test_decision_table_of_a_kb_with_rules_for_some_directions_only(tmp_path):
     assert (table[SAFE, :, :, 2] == 2).all()
     assert (table[SAFE, :, :, [0, 1, 3, 4, 5, 6, 7]] == STOP).all()
     assert (table[VICTORY] == SUCCESS).all()
+
+
+def test_fast_path_starting_in_the_victory_zone_succeeds_at_tick_0():
+    # the robot 0.0999 m from the goal (just inside rad_vz = 0.1), or 0.05 m: the world has
+    # reached it before any decision; the gap is that of the start (centres √5 m apart, radii 0.29)
+    table = np.full((4, 4, 4, 8), 2, dtype=np.int8)
+    s = [_scenario((1.0, 2.0), (1.0, 2.0999), [Obstacle(3.0, 3.0, 0.2)]), _scenario((1.0, 2.0), (1.05, 2.0), [])]
+    fast, ref = _compare(table, s)
+    assert fast == ref == [("success", 0), ("success", 0)]
+    _, _, path_m, gaps, claims = simulate_batch(table, scenario_arrays(s), P, SIM, P.field_length, P.field_width)
+    assert path_m.tolist() == [0.0, 0.0] and claims.tolist() == [0, 0]
+    assert gaps[0] == pytest.approx(math.hypot(2.0, 1.0) - 0.29, abs=1e-12) and gaps[1] == math.inf
+
+
+def test_fast_path_counts_false_claims_and_holds_the_robot_still_on_them():
+    # SUCCESS everywhere but the safe zone's east: the KB claims success on every tick it is
+    # not safe; the robot goes east until an obstacle's not-safe zone, then claims and stands
+    table = np.full((4, 4, 4, 8), SUCCESS, dtype=np.int8)
+    table[SAFE, :, :, 2] = 2
+    s = _scenario((1.0, 2.0), (5.0, 2.0), [Obstacle(2.5, 2.0, 0.2)])
+    fast, ref = _compare(table, [s], SIM.replace(max_time=3.0))
+    codes, ticks, path_m, gaps, claims = simulate_batch(table, scenario_arrays([s]), P, SIM.replace(max_time=3.0),
+                                                        P.field_length, P.field_width)
+    assert fast == ref and fast[0][0] == "timeout" and ticks[0] == 30
+    assert claims[0] > 0 and claims[0] + round(path_m[0] / 0.05) == 30  # every tick a move or a claim
