@@ -247,3 +247,9 @@ def test_a_signed_reply_is_read_and_a_mac_that_is_no_string_refused():
     assert (d.seq, d.action, d.rule) == (3, "east", "rule_3")
     assert str(_error(parse_reply, _decision(mac=5))) == "mac: must be a string"
     assert str(_error(parse_request, _percept(mac=None))) == "mac: must be a string"
+
+
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), -float("inf")])
+def test_encode_never_writes_nan_or_infinity(value):
+    with pytest.raises(ValueError, match="not JSON compliant"):
+        encode({"t": value})
