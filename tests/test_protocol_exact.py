@@ -121,10 +121,11 @@ def test_a_key_of_exactly_min_key_bytes_is_taken_and_one_less_refused(tmp_path):
 def test_a_key_file_of_exactly_max_key_file_bytes_is_read_whole_and_one_more_refused(tmp_path):
     f = tmp_path / "key"
     key = bytes(range(33, 127)) * 44  # 4136 printable bytes, no whitespace
-    f.write_bytes(key[:MAX_KEY_FILE])
-    assert read_key_file(str(f)) == key[:MAX_KEY_FILE]  # every byte, the last one too
-    f.write_bytes(key[:MAX_KEY_FILE + 1])
-    with pytest.raises(ValueError, match=f"key: the key file is over {MAX_KEY_FILE} bytes$"):
+    assert MAX_KEY_FILE == 4096  # docs/protocol.md's limit
+    f.write_bytes(key[:4096])
+    assert read_key_file(str(f)) == key[:4096]  # every byte, the last one too
+    f.write_bytes(key[:4097])
+    with pytest.raises(ValueError, match="key: the key file is over 4096 bytes$"):
         read_key_file(str(f))
 
 
@@ -253,3 +254,24 @@ def test_a_signed_reply_is_read_and_a_mac_that_is_no_string_refused():
 def test_encode_never_writes_nan_or_infinity(value):
     with pytest.raises(ValueError, match="not JSON compliant"):
         encode({"t": value})
+
+
+def test_percept_and_decision_times_are_taken_up_to_their_limits_exactly():
+    # t within 1e9 s, sent and received within 1e12 s; half a second more is refused
+    # (1e9 + 0.5 and 1e12 + 0.5 are exact doubles)
+    req = parse_request(_percept(t=1e9, sent=1e12))
+    assert (req.t, req.sent) == (1e9, 1e12)
+    assert str(_error(parse_request, _percept(t=1e9 + 0.5))) == "t: 1000000000.5 is beyond the limit of 1e+09"
+    assert str(_error(parse_request, _percept(sent=1e12 + 0.5))).startswith("sent: 1000000000000.5 is beyond")
+    d = parse_reply(_decision(t=-1e9, received=1e12, sent=1e12))
+    assert (d.t, d.received, d.sent) == (-1e9, 1e12, 1e12)
+    for field, value in (("t", 1e9 + 0.5), ("received", 1e12 + 0.5), ("sent", -1e12 - 0.5)):
+        assert str(_error(parse_reply, _decision(**{field: value}))).startswith(f"{field}: {value} is beyond")
+
+
+def test_a_reply_with_a_negative_seq_or_client_count_is_refused():
+    assert str(_error(parse_reply, _decision(seq=-1))) == f"seq: must be in [0, {MAX_SEQ}], got -1"
+    doc = {"v": 1, "type": "stats_reply", "seq": 1, "stats": {}, "clients": -1}
+    assert str(_error(parse_reply, json.dumps(doc).encode())) == "clients: must be in [0, 2147483648], got -1"
+    doc = {"v": 1, "type": "stats_reply", "seq": 1, "stats": [0], "clients": 0}
+    assert str(_error(parse_reply, json.dumps(doc).encode())) == "stats: must be an object of counts"
