@@ -1832,3 +1832,21 @@ test(bad_world_option, [error(domain_error(positive_number, -1))]) :-
                   [world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, -1)]).
 
 :- end_tests(cognitive_deliberation).
+
+%   The deliberation's own quadrant and compass (cognitive:region/3,
+%   cognitive:compass/3) on every axis and diagonal: the same answers as
+%   qlkb.learning.abstraction (half-open quadrants: +x is r1, +y r2, -x
+%   r3, -y r4, the origin r1; the origin's compass move is east).
+
+:- begin_tests(cognitive_geometry).
+
+test(region_on_axes_and_diagonals, Rs == [r1, r1, r2, r2, r3, r3, r4, r4, r1]) :-
+    findall(R, ( member(DX-DY, [1-0, 1-1, 0-1, (-1)-1, (-1)-0, (-1)-(-1), 0-(-1), 1-(-1), 0-0]),
+                 cognitive:region(DX, DY, R) ), Rs).
+
+test(compass_on_axes_and_diagonals,
+     Ds == [east, northeast, north, northwest, west, southwest, south, southeast, east]) :-
+    findall(D, ( member(DX-DY, [1-0, 1-1, 0-1, (-1)-1, (-1)-0, (-1)-(-1), 0-(-1), 1-(-1), 0-0]),
+                 cognitive:compass(DX, DY, D) ), Ds).
+
+:- end_tests(cognitive_geometry).
