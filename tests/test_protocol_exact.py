@@ -57,6 +57,15 @@ def test_a_bad_request_echoes_its_seq_at_both_ends_of_the_range(seq):
     assert (str(err), err.seq, err.token) == ("goal: must be in [0, 1000], got -1", seq, TOKEN)
 
 
+@pytest.mark.parametrize("seq", [0, MAX_SEQ])
+def test_a_request_of_another_version_still_echoes_its_seq_at_both_ends_of_the_range(seq):
+    # the version is checked before the seq is read as a field: the echo comes from the first look
+    err = _error(parse_request, _percept(seq=seq, v=2))
+    assert (err.seq, err.token) == (seq, TOKEN) and str(err).startswith("v: unknown protocol version 2")
+    err = _error(parse_request, _percept(seq=-1, v=2))
+    assert err.seq is None
+
+
 @pytest.mark.parametrize("seq", [-1, MAX_SEQ + 1, 2.0, True])
 def test_a_bad_request_with_a_seq_out_of_range_echoes_none(seq):
     err = _error(parse_request, _percept(seq=seq))
@@ -270,7 +279,8 @@ def test_percept_and_decision_times_are_taken_up_to_their_limits_exactly():
 
 
 def test_a_reply_with_a_negative_seq_or_client_count_is_refused():
-    assert str(_error(parse_reply, _decision(seq=-1))) == f"seq: must be in [0, {MAX_SEQ}], got -1"
+    err = _error(parse_reply, _decision(seq=-1))
+    assert (str(err), err.seq, err.token) == (f"seq: must be in [0, {MAX_SEQ}], got -1", None, TOKEN)
     doc = {"v": 1, "type": "stats_reply", "seq": 1, "stats": {}, "clients": -1}
     assert str(_error(parse_reply, json.dumps(doc).encode())) == "clients: must be in [0, 2147483648], got -1"
     doc = {"v": 1, "type": "stats_reply", "seq": 1, "stats": [0], "clients": 0}
