@@ -310,3 +310,26 @@ def test_fast_path_counts_false_claims_and_holds_the_robot_still_on_them():
                                                         P.field_length, P.field_width)
     assert fast == ref and fast[0][0] == "timeout" and ticks[0] == 30
     assert claims[0] > 0 and claims[0] + round(path_m[0] / 0.05) == 30  # every tick a move or a claim
+
+
+def test_fast_path_moves_parked_and_path_obstacles_onto_a_still_robot():
+    # the robot holds still at (3, 2); each obstacle (1.5 m/s, 0.15 m a tick) comes towards it
+    # for the 10 ticks of the run, so its last position sets the smallest gap:
+    #  - a parked path (one point, twice) approached along x, then along y: it must travel there
+    #    (fast path only: the simulator's ObstacleField.step loops forever on such a path when the
+    #    obstacle arrives with time left in the tick, a bug reported to world.py's owner);
+    #  - a two-point path starting on its first point: it moves on in the first tick (compared
+    #    with the simulator).
+    still = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
+    parked = [Obstacle(1.0, 2.0, 0.09, waypoints=((2.5, 2.0), (2.5, 2.0)), speed=1.5),
+              Obstacle(3.0, 0.5, 0.09, waypoints=((3.0, 1.5), (3.0, 1.5)), speed=1.5)]
+    path = Obstacle(4.5, 2.6, 0.09, waypoints=((4.5, 2.6), (3.0, 2.6)), speed=1.5)
+    scenarios = [_scenario((3.0, 2.0), (5.5, 0.5), [o], f"o{j}") for j, o in enumerate([*parked, path])]
+    sim = SIM.replace(max_time=1.0)
+    fast, ref = _compare(still, scenarios[2:], sim)
+    assert fast == ref == [("timeout", 10)]
+    codes, ticks, _, gaps, _ = simulate_batch(still, scenario_arrays(scenarios), P, sim, P.field_length,
+                                              P.field_width)
+    assert codes.tolist() == [2, 2, 2] and ticks.tolist() == [10, 10, 10]
+    # parked at (2.5, 2) and (3, 1.5): 0.5 m from the robot's centre; the third at (3.0, 2.6): 0.6 m
+    np.testing.assert_allclose(gaps, [0.5 - 0.18, 0.5 - 0.18, 0.6 - 0.18], atol=1e-9)
