@@ -333,3 +333,25 @@ def test_fast_path_moves_parked_and_path_obstacles_onto_a_still_robot():
     assert codes.tolist() == [2, 2, 2] and ticks.tolist() == [10, 10, 10]
     # parked at (2.5, 2) and (3, 1.5): 0.5 m from the robot's centre; the third at (3.0, 2.6): 0.6 m
     np.testing.assert_allclose(gaps, [0.5 - 0.18, 0.5 - 0.18, 0.6 - 0.18], atol=1e-9)
+
+
+def test_fast_path_moves_the_obstacles_listed_after_a_parked_one():
+    still = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
+    s = _scenario((3.0, 2.0), (5.5, 0.5), [Obstacle(1.0, 1.0, 0.09, waypoints=((1.0, 1.0), (1.0, 1.0)), speed=1.0),
+                                           Obstacle(4.5, 2.6, 0.09, waypoints=((4.5, 2.6), (3.0, 2.6)), speed=1.5)])
+    fast, ref = _compare(still, [s], SIM.replace(max_time=1.0))
+    assert fast == ref == [("timeout", 10)]
+    gaps = simulate_batch(still, scenario_arrays([s]), P, SIM.replace(max_time=1.0), P.field_length, P.field_width)[3]
+    assert gaps[0] == pytest.approx(0.6 - 0.18, abs=1e-9)  # the second reached (3.0, 2.6)
+
+
+def test_fast_path_reaches_a_goal_exactly_rad_vz_away():
+    # exact binary numbers: steps of 0.0625 m, rad_vz 0.125: after 6 moves from x = 1.0 the robot
+    # is exactly 0.125 m from the goal at 1.5 (tick 6, not 7); starting there, tick 0
+    p = P.replace(speed=0.5, dt=0.125, rad_vz=0.125)
+    east = np.full((4, 4, 4, 8), 2, dtype=np.int8)
+    s = [_scenario((1.0, 2.0), (1.5, 2.0), []), _scenario((1.375, 2.0), (1.5, 2.0), [])]
+    codes, ticks, *_ = simulate_batch(east, scenario_arrays(s), p, SIM, P.field_length, P.field_width)
+    assert codes.tolist() == [0, 0] and ticks.tolist() == [6, 0]
+    assert [(e.outcome, e.ticks) for e in (run_episode(x, TableController(east), p, SIM) for x in s)] == \
+        [("success", 6), ("success", 0)]
