@@ -14,7 +14,16 @@ from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
 from qlkb.params import Params, SimParams
 from qlkb.reactive.sensing import Sensed, escape_point, sense
 from qlkb.reactive.simulator import STOP, Command, Episode, run_episode
-from qlkb.reactive.world import Goal, Obstacle, ObstacleField, Scenario, bounce_walls, move_robot, random_scenario
+from qlkb.reactive.world import (
+    Goal,
+    Obstacle,
+    ObstacleField,
+    Scenario,
+    bounce_walls,
+    move_robot,
+    move_robot_velocity,
+    random_scenario,
+)
 
 P, SIM = Params(), SimParams()
 S = math.sqrt(0.5)
@@ -355,22 +364,41 @@ def test_contact_is_with_the_obstacle_that_touches_not_the_nearest_centre():
 
 
 def test_success_after_every_goal_in_order():
-    # goal 1 0.5 m east: victory (d_rg <= 0.1) sensed at tick 8 at x = 1.4, where the robot holds
-    # still that tick; goal 2 at x = 2.0 is then 0.6 m away: victory at tick 19
+    # the world decides: goal 1 is 0.5 m east, reached (d_rg <= 0.1) after the 8th move, at
+    # x = 1.4, and the world moves on to goal 2 before the controller is asked again (so it never
+    # senses the victory zone nor claims it); goal 2 at x = 2.0 is then 0.6 m away: reached
+    # 10 moves later, at tick 18, x = 1.9. No tick is spent holding still in a victory zone.
     e = run_episode(_scenario([], goals=(Goal(1.5, 2.0), Goal(2.0, 2.0, kind="point", name="p"))),
                     Scripted(2), P, SIM)
     assert (e.outcome, e.goals_reached, e.contact_obstacle) == ("success", 2, -1)
-    assert e.ticks == 20 and e.time == pytest.approx(2.0)
-    assert e.goal_index.tolist() == [0] * 9 + [1] * 11
-    assert e.robot.shape == (21, 2) and e.goal.shape == (21, 2) and e.obstacles.shape == (21, 0, 2)
-    np.testing.assert_allclose(e.goal[8], (1.5, 2.0))
-    np.testing.assert_allclose(e.goal[9], (2.0, 2.0))
+    assert e.ticks == 18 and e.time == pytest.approx(1.8)
+    assert e.goal_index.tolist() == [0] * 8 + [1] * 10
+    assert e.robot.shape == (19, 2) and e.goal.shape == (19, 2) and e.obstacles.shape == (19, 0, 2)
+    np.testing.assert_allclose(e.robot[8], (1.4, 2.0))
+    np.testing.assert_allclose(e.robot[-1], (1.9, 2.0))
+    np.testing.assert_allclose(e.goal[7], (1.5, 2.0))
+    np.testing.assert_allclose(e.goal[8], (2.0, 2.0))  # recorded after the world moved on
     np.testing.assert_allclose(e.goal[0], (1.5, 2.0))
     np.testing.assert_allclose(e.goal[-1], (2.0, 2.0))
-    assert e.actions.tolist() == [2] * 8 + [STOP] + [2] * 10 + [STOP]
-    assert e.zones.tolist() == [SAFE] * 8 + [VICTORY] + [SAFE] * 10 + [VICTORY]
-    assert e.events == [(8, "m", "goal 0"), (19, "m", "goal 1")]
-    assert e.rule_counts() == {"r": 18, "won": 2}
+    assert e.actions.tolist() == [2] * 18
+    assert e.zones.tolist() == [SAFE] * 18
+    assert e.events == [(8, "goal_reached", "ball reached (world: d_rg=0.100 m)"),
+                        (18, "goal_reached", "p reached (world: d_rg=0.100 m)")]
+    assert e.rule_counts() == {"r": 18} and e.false_claims == 0
+
+
+def test_a_claim_of_success_outside_the_victory_zone_is_logged_and_changes_nothing():
+    class Claimer(Scripted):
+        def act(self, view):
+            return Command(2 if view.tick % 2 else STOP, advance=view.tick % 2 == 0, rule="claim")
+
+    # east on odd ticks only, claiming success on the even ones: 16 ticks to the 8 moves that
+    # reach goal 1 (x = 1.4 after tick 15); the 8 claims at ticks 0, 2, ..., 14 are false
+    e = run_episode(_scenario([], goals=(Goal(1.5, 2.0),)), Claimer(2), P, SIM)
+    assert (e.outcome, e.ticks, e.goals_reached, e.false_claims) == ("success", 16, 1, 8)
+    assert [t for t, m, _ in e.events if m == "false_claim"] == list(range(0, 16, 2))
+    assert e.events[0] == (0, "false_claim", "scripted/claim claimed success at d_rg=0.500 m")
+    assert e.events[-1] == (16, "goal_reached", "ball reached (world: d_rg=0.100 m)")
 
 
 def test_timeout_after_max_time_and_the_summary():
@@ -381,7 +409,7 @@ def test_timeout_after_max_time_and_the_summary():
     assert e.summary() == {
         "scenario": "exact", "controller": "scripted", "body": "omni", "outcome": "timeout",
         "ticks": 10, "time": 1.0, "goals_reached": 0, "rules_fired": {}, "switches": [],
-        "contact_obstacle": -1,
+        "contact_obstacle": -1, "kbs_used": {}, "reason": "",
     }
 
 
@@ -477,10 +505,11 @@ def test_summary_rounds_the_time_to_milliseconds():
 
 
 def test_success_with_one_goal_records_it_last():
+    # reached by the world after the 8th move (x = 1.4, d_rg = 0.1): 8 ticks, 9 positions
     e = run_episode(_scenario([], goals=(Goal(1.5, 2.0),)), Scripted(2), P, SIM)
-    assert (e.outcome, e.ticks, e.goals_reached) == ("success", 9, 1)
+    assert (e.outcome, e.ticks, e.goals_reached) == ("success", 8, 1)
     np.testing.assert_allclose(e.goal[-1], (1.5, 2.0))
-    assert e.robot.shape == (10, 2)
+    assert e.robot.shape == (9, 2)
 
 
 def test_touching_is_not_yet_a_collision():
@@ -489,3 +518,89 @@ def test_touching_is_not_yet_a_collision():
     p = P.replace(robot_radius=0.125, speed=0.5, dt=0.125, rad_col=0.3, rad_nz=0.6)
     e = run_episode(_scenario([Obstacle(1.5, 2.0, 0.125)], robot=(1.0, 2.0)), Scripted(2), p, SIM)
     assert (e.outcome, e.ticks, e.contact_obstacle) == ("collision", 5, 0)
+
+
+def test_move_robot_velocity_clips_the_speed_then_the_walls():
+    # speed 0.5 m/s, dt 0.1 s, robot radius 0.09 on a 6.05 x 4.05 field
+    robot = np.array([1.0, 2.0])
+    # slower than the speed limit: taken as it is (0.3, -0.4) * 0.1
+    np.testing.assert_allclose(move_robot_velocity(robot, (0.3, -0.4), P, 6.05, 4.05), (1.03, 1.96), atol=1e-15)
+    # exactly at the limit (norm 0.5): unchanged; twice the limit: halved to (0.3, 0.4) m/s
+    np.testing.assert_allclose(move_robot_velocity(robot, (-0.3, 0.4), P, 6.05, 4.05), (0.97, 2.04), atol=1e-15)
+    np.testing.assert_allclose(move_robot_velocity(robot, (0.6, 0.8), P, 6.05, 4.05), (1.03, 2.04), atol=1e-15)
+    # at the walls: the centre stays radius 0.09 inside, on every side
+    np.testing.assert_allclose(move_robot_velocity(np.array([0.1, 0.1]), (-0.3, -0.4), P, 6.05, 4.05), (0.09, 0.09))
+    np.testing.assert_allclose(move_robot_velocity(np.array([5.95, 3.95]), (0.3, 0.4), P, 6.05, 4.05),
+                               (5.96, 3.96))
+    np.testing.assert_array_equal(move_robot_velocity(robot, (0.0, 0.0), P, 6.05, 4.05), robot)
+
+
+@pytest.mark.parametrize("bad", [(1.0,), (1.0, 2.0, 3.0), (math.nan, 0.0), (0.0, math.inf)])
+def test_move_robot_velocity_refuses_what_is_not_two_finite_numbers(bad):
+    with pytest.raises(ValueError, match=r"^a velocity is two finite numbers \(vx, vy\), not "):
+        move_robot_velocity(np.array([1.0, 2.0]), bad, P, 6.05, 4.05)
+
+
+# -- the world decides (simulator.goal_reached, advance_reached, claim_events, abandon_reason) --------
+class Scripted2(Scripted):
+    """As Scripted, with a KB name and an optional honest ending at tick ``end``."""
+
+    def __init__(self, action, kb="", end=None, claim=False):
+        super().__init__(action)
+        self.kb, self.end, self.claim = kb, end, claim
+
+    def act(self, view):
+        if view.tick == self.end:
+            return Command(STOP, advance=self.claim, outcome="gave_up", kb=self.kb,
+                           events=(("a", "first reason"), ("b", "last reason")))
+        return Command(self.action, advance=self.claim, rule=self.rule, kb=self.kb)
+
+
+def test_a_goal_exactly_rad_vz_away_is_reached():
+    # every number exact in binary: steps of 0.0625 m, rad_vz 0.125; after 6 moves from x = 1.0
+    # the robot is at 1.375, exactly 0.125 m from the goal at 1.5: reached at tick 6, not 7
+    p = P.replace(speed=0.5, dt=0.125, rad_vz=0.125)
+    e = run_episode(_scenario([], goals=(Goal(1.5, 2.0),)), Scripted(2), p, SIM)
+    assert (e.outcome, e.ticks) == ("success", 6)
+    assert e.events == [(6, "goal_reached", "ball reached (world: d_rg=0.125 m)")]
+
+
+def test_goals_already_reached_at_the_start_and_on_one_spot_are_all_counted_at_once():
+    # the robot starts on goal 0; goals 1 and 2 are on one spot 0.5 m east (reached together)
+    goals = (Goal(1.0, 2.0, name="here"), Goal(1.5, 2.0, kind="point", name=""), Goal(1.5, 2.0, kind="point"))
+    e = run_episode(_scenario([], goals=goals), Scripted(2), P, SIM)
+    assert (e.outcome, e.ticks, e.goals_reached) == ("success", 8, 3)
+    assert e.events == [(0, "goal_reached", "here reached (world: d_rg=0.000 m)"),
+                        (8, "goal_reached", "goal_1 reached (world: d_rg=0.100 m)"),
+                        (8, "goal_reached", "ball reached (world: d_rg=0.100 m)")]
+    assert e.goal_index.tolist() == [1] * 8
+    e = run_episode(_scenario([], goals=(Goal(1.05, 2.0),)), Scripted(2), P, SIM)
+    assert (e.outcome, e.ticks, e.goals_reached, e.robot.shape) == ("success", 0, 1, (1, 2))
+
+
+def test_a_false_claim_names_the_kb_and_the_rule():
+    e = run_episode(_scenario([]), Scripted2(STOP, kb="goto", claim=True), P, SIM.replace(max_time=0.2))
+    assert e.events == [(0, "false_claim", "goto/r claimed success at d_rg=4.000 m"),
+                        (1, "false_claim", "goto/r claimed success at d_rg=4.000 m")]
+    assert e.false_claims == 2 and e.outcome == "timeout"
+
+
+def test_an_honest_ending_counts_its_tick_and_gives_the_last_reason():
+    e = run_episode(_scenario([]), Scripted2(2, end=3, claim=True), P, SIM)
+    assert (e.outcome, e.ticks, e.goals_reached, e.reason) == ("gave_up", 4, 0, "last reason")
+    assert e.robot.shape == (5, 2)
+    np.testing.assert_allclose(e.robot[-1], (1.15, 2.0))  # three moves, then held still
+    assert [m for _, m, _ in e.events] == ["false_claim"] * 3 + ["a", "b", "false_claim"]
+    assert e.summary()["reason"] == "last reason" and e.summary()["outcome"] == "gave_up"
+
+
+def test_a_velocity_command_moves_the_omni_robot_at_that_velocity():
+    class Drift(Scripted):
+        def act(self, view):
+            return Command(2, velocity=(0.3, 0.4))
+
+    # 0.5 m/s north-east-ish: 0.03 m east and 0.04 m north a tick; the goal (1.3, 2.4) is 0.5 m
+    # away, within 0.1 after 8 ticks (0.1 m left)
+    e = run_episode(_scenario([], goals=(Goal(1.3, 2.4),)), Drift(2), P, SIM)
+    assert (e.outcome, e.ticks) == ("success", 8)
+    np.testing.assert_allclose(e.robot[1], (1.03, 2.04), atol=1e-12)
