@@ -604,3 +604,14 @@ def test_a_velocity_command_moves_the_omni_robot_at_that_velocity():
     e = run_episode(_scenario([], goals=(Goal(1.3, 2.4),)), Drift(2), P, SIM)
     assert (e.outcome, e.ticks) == ("success", 8)
     np.testing.assert_allclose(e.robot[1], (1.03, 2.04), atol=1e-12)
+
+
+def test_an_obstacle_reaching_a_path_of_one_repeated_point_parks_there_instead_of_looping():
+    """A path [(1, 1), (1, 1)] reached with time left in the tick looped forever in ObstacleField.step."""
+    s = Scenario(6.05, 4.05, (5.0, 3.0), (Goal(5.5, 3.5),),
+                 (Obstacle(1.0, 1.02, waypoints=((1.0, 1.0), (1.0, 1.0)), speed=0.3),))
+    field = ObstacleField(s)
+    field.step(0.1)  # 0.02 m to go, 0.03 m of travel: arrives with 0.01 m left over
+    assert tuple(field.pos[0]) == (1.0, 1.0)
+    field.step(0.1)
+    assert tuple(field.pos[0]) == (1.0, 1.0) and tuple(field.vel[0]) == (0.0, 0.0)

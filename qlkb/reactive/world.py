@@ -97,8 +97,9 @@ class ObstacleField:
             if not path:
                 continue
             remaining = self.speeds[i] * dt
-            if all(tuple(w) == tuple(path[0]) for w in path) and tuple(self.pos[i]) == tuple(path[0]):
-                continue  # a path that is a single point: parked on it
+            parked = all(tuple(w) == tuple(path[0]) for w in path)  # a path that is one point, repeated
+            if parked and tuple(self.pos[i]) == tuple(path[0]):
+                continue  # parked on it
             while remaining > 1e-12:
                 wp = np.array(path[self.next_wp[i]])
                 d = wp - self.pos[i]
@@ -107,7 +108,7 @@ class ObstacleField:
                     self.pos[i] = wp
                     remaining -= dist
                     self.next_wp[i] = (self.next_wp[i] + 1) % len(path)
-                    if len(path) == 1 and dist == 0:
+                    if parked and dist == 0:  # arrived at a one-point path: it parks (no endless loop)
                         break
                 else:
                     self.pos[i] += d / dist * remaining
