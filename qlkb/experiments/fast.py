@@ -94,6 +94,32 @@ def scenario_arrays(scenarios: Sequence[Scenario]) -> tuple[np.ndarray, ...]:
 
 
 @njit(cache=True)
+def step_bouncing(pos, vel, radius, bouncing, length, width, dt):
+    """ObstacleField.step for obstacles without paths, compiled, in place: the bouncing ones move
+    by ``vel * dt`` and are reflected off the walls (the same operations, in the same order, as
+    ObstacleField.step); used by :func:`_episode` and by the lockstep batches of
+    qlkb.experiments.batch."""
+    n = pos.shape[0]
+    for j in range(n):
+        if bouncing[j]:
+            pos[j, 0] += vel[j, 0] * dt
+            pos[j, 1] += vel[j, 1] * dt
+    for axis in range(2):
+        size = length if axis == 0 else width
+        for j in range(n):
+            if not bouncing[j]:
+                continue
+            lo = radius[j]
+            hi = size - radius[j]
+            if pos[j, axis] < lo:
+                pos[j, axis] = 2 * lo - pos[j, axis]
+                vel[j, axis] = abs(vel[j, axis])
+            elif pos[j, axis] > hi:
+                pos[j, axis] = 2 * hi - pos[j, axis]
+                vel[j, axis] = -abs(vel[j, axis])
+
+
+@njit(cache=True)
 def _gap(pos, radius, n, rx, ry, robot_r, gap):
     """The smallest surface gap between the robot and an obstacle, or ``gap`` if that is smaller."""
     for j in range(n):
@@ -171,23 +197,7 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, paths, path_len, speed,
                     pos[j, 0] += dx / dist * remaining
                     pos[j, 1] += dy / dist * remaining
                     remaining = 0.0
-        for j in range(n):
-            if bouncing[j]:
-                pos[j, 0] += vel[j, 0] * dt
-                pos[j, 1] += vel[j, 1] * dt
-        for axis in range(2):
-            size = length if axis == 0 else width
-            for j in range(n):
-                if not bouncing[j]:
-                    continue
-                lo = radius[j]
-                hi = size - radius[j]
-                if pos[j, axis] < lo:
-                    pos[j, axis] = 2 * lo - pos[j, axis]
-                    vel[j, axis] = abs(vel[j, axis])
-                elif pos[j, axis] > hi:
-                    pos[j, axis] = 2 * hi - pos[j, axis]
-                    vel[j, axis] = -abs(vel[j, axis])
+        step_bouncing(pos, vel, radius, bouncing, length, width, dt)
         tick += 1
         gap = _gap(pos, radius, n, rx, ry, robot_r, gap)
         if gap < 0.0:
@@ -222,28 +232,3 @@ def simulate_batch(table: np.ndarray, arrays: tuple[np.ndarray, ...], params: Pa
            params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz, params.dt,
            int(round(sim.max_time / params.dt)), outcomes, ticks, path_m, gaps, claims)
     return outcomes, ticks, path_m, gaps, claims
-
-
-@njit(cache=True)
-def step_bouncing(pos, vel, radius, bouncing, length, width, dt):
-    """ObstacleField.step for obstacles without paths, compiled, in place: the bouncing ones move
-    by ``vel * dt`` and are reflected off the walls (the same operations, in the same order, as
-    ObstacleField.step and _episode; used by the lockstep batches of qlkb.experiments.batch)."""
-    n = pos.shape[0]
-    for j in range(n):
-        if bouncing[j]:
-            pos[j, 0] += vel[j, 0] * dt
-            pos[j, 1] += vel[j, 1] * dt
-    for axis in range(2):
-        size = length if axis == 0 else width
-        for j in range(n):
-            if not bouncing[j]:
-                continue
-            lo = radius[j]
-            hi = size - radius[j]
-            if pos[j, axis] < lo:
-                pos[j, axis] = 2 * lo - pos[j, axis]
-                vel[j, axis] = abs(vel[j, axis])
-            elif pos[j, axis] > hi:
-                pos[j, axis] = 2 * hi - pos[j, axis]
-                vel[j, axis] = -abs(vel[j, axis])
