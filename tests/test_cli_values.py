@@ -121,9 +121,22 @@ def test_printable_escapes_control_format_and_surrogate_characters():
     assert _printable("a\x1b]0;T\x07b\u202ec\ud800d\n\té") == "a\\x1b]0;T\\x07b\\u202ec\\ud800d\n\té"
 
 
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of process ``pid`` so far (/proc/PID/stat)."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def _interrupt(args, delay):
     proc = subprocess.Popen([sys.executable, "-m", "qlkb.cli", *args], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    # Python's own start-up, before any qlkb code runs, takes about 20 ms of CPU; on a loaded
+    # machine that can outlast the shortest delay in wall time, so the delays count from the
+    # moment the child has had 40 ms of CPU (qlkb.cli's handler is installed by then).
+    deadline = time.monotonic() + 30
+    while proc.poll() is None and _cpu_seconds(proc.pid) < 0.04 and time.monotonic() < deadline:
+        time.sleep(0.005)
     time.sleep(delay)
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=120)
