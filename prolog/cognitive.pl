@@ -1093,17 +1093,11 @@ update_counters(Agent, Percept, Situation) :-
 %   KB's not-safe rules deal with that one).
 
 way_blocked(Agent, Situation) :-
-    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, NZ)),
-    setting(Agent, statics, Os),
-    memberchk(robot(RX, RY), Situation),
-    memberchk(goal(GX, GY), Situation),
-    Band is Col - OR,
-    (   \+ line_clear(RX, RY, GX, GY, Os, Band)
-    ->  true
-    ;   Zone is NZ - OR,
-        exclude(holds_robot(RX, RY, Zone), Os, Far),
-        \+ line_clear(RX, RY, GX, GY, Far, Zone)
-    ).
+    setting(Agent, world, _),
+    setting(Agent, statics, _),
+    memberchk(robot(_, _), Situation),
+    memberchk(goal(_, _), Situation),
+    \+ straight_way_clear(Agent, Situation).
 
 holds_robot(RX, RY, Zone, o(X, Y, R)) :-
     distance(RX, RY, X, Y, D),
