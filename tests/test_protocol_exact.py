@@ -25,23 +25,17 @@ from qlkb.remote.protocol import (
     read_key_file,
 )
 
-TOKEN = "0123456789abcdef" * 2
+from .test_protocol import TOKEN, decision, percept, raw
 
 
 def _percept(**over):
-    doc = {"v": 1, "type": "percept", "seq": 3, "token": TOKEN, "t": 0.3, "goal": 0,
-           "robot": {"x": 1.0, "y": 2.0}, "target": {"x": 5.0, "y": 2.0},
-           "obstacles": [{"x": 1.4, "y": 2.1, "r": 0.09}]}
-    doc.update(over)
-    return json.dumps(doc).encode()
+    """test_protocol's valid percept with ``over`` applied, as datagram bytes."""
+    return raw(percept(**over))
 
 
 def _decision(**over):
-    doc = {"v": 1, "type": "decision", "seq": 3, "token": TOKEN, "t": 0.3, "goal": 0, "action": "east",
-           "advance": False, "cf": 0.7, "rule": "rule_3", "kb": "goto", "mode": "go", "events": [],
-           "received": 1.0, "sent": 1.5}
-    doc.update(over)
-    return json.dumps(doc).encode()
+    """test_protocol's valid decision with ``over`` applied, as datagram bytes."""
+    return raw(decision(**over))
 
 
 def _error(parse, data):
