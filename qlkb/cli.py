@@ -25,14 +25,43 @@ def _interrupted(*_: Any) -> None:
         os.write(2, b"\nqlkb: interrupted\n")
     except OSError:
         pass
+    _end_children()
+    os._exit(INTERRUPTED_STATUS)
+
+
+def _end_children() -> None:
+    """SIGKILL every child process of this one, so that none outlives it and writes after the line.
+
+    Not only ``evaluate --workers``: importing pyswip runs ``swipl --dump-runtime-variables`` with
+    its output piped to this process; left running, it found the pipe closed and printed
+    "ERROR: ... Broken pipe" after "qlkb: interrupted" (CI, once). Children are found in /proc
+    (Linux); elsewhere only the multiprocessing workers are known.
+    """
+    me = os.getpid()
+    pids: set[int] = set()
+    try:
+        for entry in os.listdir("/proc"):
+            if entry.isdigit():
+                try:
+                    with open(f"/proc/{entry}/stat", "rb") as f:
+                        ppid = int(f.read().rsplit(b")", 1)[1].split()[1])
+                except (OSError, ValueError, IndexError):
+                    continue
+                if ppid == me:
+                    pids.add(int(entry))
+    except OSError:
+        pass
     try:
         import multiprocessing
 
-        for child in multiprocessing.active_children():  # evaluate --workers
-            child.terminate()
+        pids.update(c.pid for c in multiprocessing.active_children() if c.pid)  # evaluate --workers
     except Exception:  # noqa: BLE001 - nothing may stop the exit
         pass
-    os._exit(INTERRUPTED_STATUS)
+    for pid in pids:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
 
 
 def _set_sigint(handler: Any) -> Any:

@@ -150,12 +150,26 @@ def test_sigint_at_any_point_of_start_up_and_work_exits_130_with_one_line():
     The first ~50 ms of a Python process (its own start-up, before any qlkb code) are not ours.
     """
     args = ["evaluate", "--kbs", str(KBS[0]), "--controllers", "agent", "--baselines", "", "--scenarios", "500",
-            "--obstacles", "8", "--decisions", "prolog"]
+            "--obstacles", "8", "--decisions", "prolog", "--quiet"]
     for delay in (0.4, 0.7, 1.0, 1.5, 2.5):
         code, err = _interrupt(args, delay)
         assert code == 130, (delay, code, err)
         assert err.strip() == "qlkb: interrupted", (delay, err)
 
+
+
+def test_an_interrupt_ends_child_processes_so_none_writes_after_the_line():
+    """CI once printed "ERROR: ... Broken pipe" after the line: pyswip's ``swipl --dump-runtime-variables``,
+    its output piped to qlkb, outlived it and wrote to the closed pipe. Here a child does the same."""
+    child = ("trap '' PIPE; sleep 0.5; echo to-the-closed-pipe; echo outlived-qlkb >&2")
+    code = ("import subprocess, time\n"
+            "from qlkb import cli\n"
+            f"subprocess.Popen(['sh', '-c', {child!r}], stdout=subprocess.PIPE)\n"
+            "time.sleep(0.1)\n"
+            "cli._interrupted()\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert proc.returncode == 130
+    assert proc.stderr.strip() == "qlkb: interrupted", proc.stderr
 
 # -- item 15 ------------------------------------------------------------------------------------------
 
