@@ -9,8 +9,11 @@ import multiprocessing
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
+import numpy as np
 import pytest
+from hypothesis import given, settings, strategies as st
 
+from qlkb.cognitive.agent import TickInputs
 from qlkb.experiments.batch import agent_pool, run_lockstep
 from qlkb.experiments.evaluate import ControllerSpec, evaluate, file_sets
 from qlkb.instinctive.engine import EngineError, engine
@@ -120,3 +123,41 @@ def test_evaluate_decisions_batch_writes_the_per_tick_table_and_records(tmp_path
         out[mode] = (table, records.read_text())
     assert out["batch"] == out["prolog"] == out["memo"]
     assert out["batch"][1].count("\n") == 2 * 2 * 5
+
+
+_ATOMS = st.sampled_from(["safe", "not_safe", "collision", "q1", "q4", "north", "south_west", "true", "moving"])
+_FLOATS = st.floats(allow_nan=False, allow_infinity=False, width=64)
+
+
+@st.composite
+def _tick_inputs(draw):
+    where = None
+    if draw(st.booleans()):
+        near = np.array(draw(st.lists(st.tuples(*[_FLOATS] * 5), max_size=5)), dtype=np.float64).reshape(-1, 5)
+        where = (*draw(st.tuples(*[_FLOATS] * 4)), near)
+    escape = tuple(draw(st.lists(_ATOMS, min_size=4, max_size=4))) if draw(st.booleans()) else None
+    return TickInputs(tuple(draw(st.lists(_ATOMS, min_size=4, max_size=4))), draw(st.integers(0, 2**62)),
+                      draw(st.integers(0, 4)), draw(_ATOMS), draw(_ATOMS), draw(_ATOMS), draw(_ATOMS), where, escape)
+
+
+@settings(max_examples=60)
+@given(st.lists(_tick_inputs(), max_size=6))
+def test_compiled_batch_terms_are_the_terms_of_the_inputs(batch):
+    """The compiled builder (qlkb.instinctive.batchcall) makes, value for value, the lists that
+    TickInputs.terms() gives the per-tick call: every float bit for bit, the obstacles in order."""
+    from qlkb.instinctive import fastcall as fc
+    from qlkb.instinctive.batchcall import BatchBuilder
+
+    pl = engine()._pl
+    ids = [f"robot_t{i}" for i in range(len(batch))]
+    put = BatchBuilder(pl).fill(ids, batch)
+    fid = fc.PL_open_foreign_frame()
+    try:
+        t = fc.PL_new_term_refs(3)
+        put(t)
+        got = [pl.get(t), pl.get(t + 1), pl.get(t + 2)]
+    finally:
+        fc.PL_discard_foreign_frame(fid)
+    terms = [x.terms() for x in batch]
+    assert got == [ids, [p for p, _ in terms], [s for _, s in terms]]
+    assert repr(got[2]) == repr([s for _, s in terms])  # -0.0 == 0.0: the text tells them apart

@@ -19,17 +19,59 @@ from __future__ import annotations
 
 import itertools
 import math
+from typing import NamedTuple
 
 import numpy as np
 
 from qlkb.instinctive.engine import CognitiveCommand, KnowledgeBase, engine
 from qlkb.learning.abstraction import ACTIONS, SAFE
 from qlkb.params import Params, SimParams
-from qlkb.reactive.sensing import Sensed, escape_point, sense
+from qlkb.reactive.sensing import escape_point, sense
 from qlkb.reactive.simulator import STOP, Command, View
 from qlkb.reactive.world import ObstacleField, Scenario
 
 _agent_ids = itertools.count(1)
+
+
+_NO_OBSTACLES = np.zeros((0, 5))
+
+
+def _percept_terms(facts: tuple[str, str, str, str]) -> list:
+    zone, target, obstacle, direction = facts
+    return [("robot", "zone", zone), ("target", "quadrant", target),
+            ("obstacle", "quadrant", obstacle), ("target", "direction", direction)]
+
+
+class TickInputs(NamedTuple):
+    """One tick's percept and situation for ``cognitive:tick/4`` (prolog/cognitive.pl documents
+    each), as values: the percept's four atoms (zone, target quadrant, obstacle quadrant, target
+    direction); the situation's tick, danger quadrants and atoms; with the geometry, ``where`` =
+    (robot x, y, goal x, y, the sensed obstacles as rows x, y, r, vx, vy); the escape percept's
+    four atoms where it is sent. :meth:`terms` gives the lists :meth:`KBAgent.prepare` sends."""
+
+    percept: tuple[str, str, str, str]
+    tick: int
+    danger_quadrants: int
+    closest: str
+    approaching: str
+    progress: str
+    obstacle_direction: str
+    where: tuple[float, float, float, float, np.ndarray] | None
+    escape: tuple[str, str, str, str] | None
+
+    def terms(self) -> tuple[list, list]:
+        situation = [
+            ("tick", self.tick), ("danger_quadrants", self.danger_quadrants), ("closest", self.closest),
+            ("approaching", self.approaching), ("progress", self.progress),
+            ("obstacle", "direction", self.obstacle_direction),
+        ]
+        if self.where is not None:
+            rx, ry, gx, gy, near = self.where
+            situation += [("robot", rx, ry), ("goal", gx, gy),
+                          ("obstacles", [("o", *(float(v) for v in row)) for row in near])]
+        if self.escape is not None:
+            situation.append(("escape", _percept_terms(self.escape)))
+        return _percept_terms(self.percept), situation
 
 
 class KBAgent:
@@ -82,22 +124,16 @@ class KBAgent:
         self.goal_index = 0
         self.mode = "go"
 
-    @staticmethod
-    def _facts(s: Sensed) -> list:
-        zone, target, obstacle, direction = s.facts()
-        return [("robot", "zone", zone), ("target", "quadrant", target),
-                ("obstacle", "quadrant", obstacle), ("target", "direction", direction)]
-
-    def _sensed_obstacles(self, robot: np.ndarray, obs: ObstacleField) -> list:
-        """The obstacles the shield must see: o(X, Y, R, VX, VY) for each that could come close."""
+    def _sensed_obstacles(self, robot: np.ndarray, obs: ObstacleField) -> np.ndarray:
+        """The obstacles the shield must see, one row (x, y, r, vx, vy) each, for each that could come close."""
         if not len(obs.pos):
-            return []
+            return _NO_OBSTACLES
         rel = obs.pos - robot
         gap = np.hypot(rel[:, 0], rel[:, 1]) - obs.radius - self.params.robot_radius
         speed = np.hypot(obs.vel[:, 0], obs.vel[:, 1])
         reach = np.where(speed > 0, self._reach_moving + self._horizon * speed, self._reach_static)
-        return [("o", float(obs.pos[i, 0]), float(obs.pos[i, 1]), float(obs.radius[i]),
-                 float(obs.vel[i, 0]), float(obs.vel[i, 1])) for i in np.nonzero(gap <= reach)[0]]
+        near = np.nonzero(gap <= reach)[0]
+        return np.column_stack((obs.pos[near], obs.radius[near], obs.vel[near])).astype(np.float64, copy=False)
 
     def _world_from_view(self, obs: ObstacleField) -> None:
         """On the first tick, take the obstacles from what is sensed when the scenario did not give them.
@@ -122,8 +158,13 @@ class KBAgent:
         return self.finish(self.engine.cognitive_tick(self.agent_id, percept, situation))
 
     def prepare(self, view: View) -> tuple[list, list]:
-        """The percept and the situation of this tick for ``cognitive:tick/4`` (what :meth:`act`
-        sends; the lockstep batches of qlkb.experiments.batch send the same)."""
+        """The percept and the situation of this tick for ``cognitive:tick/4``, as lists of terms
+        (what :meth:`act` sends; :meth:`inputs` gives the same as values)."""
+        return self.inputs(view).terms()
+
+    def inputs(self, view: View) -> TickInputs:
+        """What this tick's percept and situation hold (the lockstep batches of
+        qlkb.experiments.batch build their terms from it in compiled code; :meth:`prepare` as lists)."""
         tick, sensed, robot, goal_index, obs = view.tick, view.sensed, view.robot, view.goal_index, view.obstacles
         if self.deliberate and self._first:
             self._world_from_view(obs)
@@ -133,27 +174,23 @@ class KBAgent:
             self.goal_index, self.best = goal_index, math.inf
         progress = sensed.d_rg < self.best - 1e-9
         self.best = min(self.best, sensed.d_rg)
-        situation = [
-            ("tick", tick), ("danger_quadrants", sensed.danger_quadrants),
-            ("closest", "moving" if sensed.closest_moving else "static"),
-            ("approaching", "true" if sensed.closest_approaching else "false"),
-            ("progress", "true" if progress else "false"),
-            ("obstacle", "direction", ACTIONS[sensed.obstacle_direction]),
-        ]
+        where = None
         if self.deliberate:
-            situation += [("robot", float(robot[0]), float(robot[1])),
-                          ("goal", float(view.goal[0]), float(view.goal[1])),
-                          ("obstacles", self._sensed_obstacles(robot, obs)
-                           if sensed.d_ro - self.params.obstacle_radius - self.params.robot_radius
-                           <= self._reach_any else [])]
+            near = (self._sensed_obstacles(robot, obs)
+                    if sensed.d_ro - self.params.obstacle_radius - self.params.robot_radius <= self._reach_any
+                    else _NO_OBSTACLES)
+            where = (float(robot[0]), float(robot[1]), float(view.goal[0]), float(view.goal[1]), near)
         # The escape percept is only needed where a meta-rule can hand over to the escape KB
         # (the not-safe or collision zone) or while it is in charge; elsewhere it is not computed.
+        escape = None
         if self.escape_kb is not None and len(obs.pos) and (sensed.zone != SAFE or self.mode == "escape"):
             point = escape_point(robot, obs.pos, obs.radius, obs.vel, self.params, self.scenario.field_length,
                                  self.scenario.field_width)
-            escape = sense(robot, point, obs.pos, obs.radius, obs.vel, obs.moving, self.params)
-            situation.append(("escape", self._facts(escape)))
-        return self._facts(sensed), situation
+            escape = sense(robot, point, obs.pos, obs.radius, obs.vel, obs.moving, self.params).facts()
+        return TickInputs(sensed.facts(), tick, sensed.danger_quadrants,
+                          "moving" if sensed.closest_moving else "static",
+                          "true" if sensed.closest_approaching else "false", "true" if progress else "false",
+                          ACTIONS[sensed.obstacle_direction], where, escape)
 
     def finish(self, c: CognitiveCommand) -> Command:
         """The command to execute for the cognitive level's answer ``c`` to :meth:`prepare`'s tick."""

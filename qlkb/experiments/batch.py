@@ -28,7 +28,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from qlkb.cognitive.agent import KBAgent
+from qlkb.cognitive.agent import KBAgent, TickInputs
 from qlkb.experiments.fast import step_bouncing
 from qlkb.instinctive.engine import CognitiveCommand, engine
 from qlkb.params import Params, SimParams
@@ -71,11 +71,11 @@ class EpisodeRun:
     def finished(self) -> bool:
         return self.outcome != "timeout" or self.tick >= self.max_ticks
 
-    def prepare(self) -> tuple[list, list]:
+    def prepare(self) -> TickInputs:
         obstacles, goal = self.obstacles, self.goals[self.goal_index]
         self.sensed = sense(self.robot, goal, obstacles.pos, obstacles.radius, obstacles.vel, obstacles.moving,
                             self.params)
-        return self.agent.prepare(View(self.tick, self.sensed, self.robot, goal, self.goal_index, obstacles))
+        return self.agent.inputs(View(self.tick, self.sensed, self.robot, goal, self.goal_index, obstacles))
 
     def apply(self, c: CognitiveCommand) -> None:
         params, obstacles = self.params, self.obstacles
@@ -160,13 +160,10 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
             continue
         t1 = clock() if clock else 0.0
         inputs = [run.prepare() for _, run in active]
-        agent_ids, percepts, situations = [run.agent.agent_id for _, run in active], [p for p, _ in inputs], \
-            [s for _, s in inputs]
+        agent_ids = [run.agent.agent_id for _, run in active]
         t2 = clock() if clock else 0.0
-        if timing is None:
-            commands = e.cognitive_tick_all(agent_ids, percepts, situations)
-        else:
-            commands, inside = e.cognitive_tick_all_timed(agent_ids, percepts, situations)
+        commands, inside = e.cognitive_tick_batch(agent_ids, inputs, timed=timing is not None)
+        if timing is not None:
             timing["prolog"] = timing.get("prolog", 0.0) + inside
             timing["agent_ticks"] = timing.get("agent_ticks", 0) + len(active)
         t3 = clock() if clock else 0.0

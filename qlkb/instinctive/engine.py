@@ -115,6 +115,7 @@ class Engine:
         Prolog()  # starts the one embedded SWI-Prolog of this process
         self._pl = FastProlog()
         self._call_error = PrologCallError
+        self._batch: Any = None  # the compiled builder of lockstep batches' terms, made on first use
         for path, (module, predicates) in _REQUIRED.items():
             if not path.is_file():
                 raise EngineError(f"the Prolog file {path} is missing")
@@ -224,6 +225,28 @@ class Engine:
         if out is None:
             raise EngineError(f"batch tick_all_timed/5 failed for a batch of {len(agents)} agents")
         return [_command(c) for c in out[0]], float(out[1])
+
+    def cognitive_tick_batch(self, agents: list[str], inputs: list[Any],
+                             timed: bool = False) -> tuple[list[CognitiveCommand], float]:
+        """:meth:`cognitive_tick_all` for a batch given as :class:`~qlkb.cognitive.agent.TickInputs`,
+        its terms built by compiled code (qlkb.instinctive.batchcall): the same terms, the same
+        answers. Also the CPU seconds of the ticks inside Prolog when ``timed`` (else 0.0)."""
+        if self._batch is None:
+            from qlkb.instinctive.batchcall import BatchBuilder
+
+            self._batch = BatchBuilder(self._pl)
+        put = self._batch.fill(agents, inputs)
+        name, n_out = ("tick_all_timed", 2) if timed else ("tick_all", 1)
+        with self._lock:
+            if threading.get_ident() != self._thread:
+                raise EngineError("the Prolog engine may only be used from the thread that started it")
+            try:
+                out = self._pl.call_built("batch", name, 3, put, n_out)
+            except self._call_error as err:
+                raise EngineError(f"Prolog raised {err} in batch:{name}") from None
+        if out is None:
+            raise EngineError(f"batch {name} failed for a batch of {len(agents)} agents")
+        return [_command(c) for c in out[0]], (float(out[1]) if timed else 0.0)
 
     def goal_reached(self, agent: str, goal_index: int, tick: int) -> None:
         """Tell the cognitive level the world says ``agent`` now pursues goal ``goal_index``."""

@@ -19,6 +19,7 @@ It is used under the engine's lock, from the thread that started Prolog.
 from __future__ import annotations
 
 import ctypes
+from collections.abc import Callable
 from ctypes import POINTER, byref, c_char_p, c_double, c_int, c_int64, c_size_t, c_void_p
 from typing import Any
 
@@ -227,7 +228,18 @@ class FastProlog:
     # -- calls ---------------------------------------------------------------------------
     def call(self, module: str, name: str, inputs: list[Any], n_outputs: int) -> list[Any] | None:
         """Call module:name(inputs..., Outputs...) once; the outputs' values, or None if it fails."""
-        arity = len(inputs) + n_outputs
+
+        def put(args: int) -> None:
+            for i, value in enumerate(inputs):
+                self.put(args + i, value)
+
+        return self.call_built(module, name, len(inputs), put, n_outputs)
+
+    def call_built(self, module: str, name: str, n_inputs: int, put: Callable[[int], None],
+                   n_outputs: int) -> list[Any] | None:
+        """As :meth:`call`, with the inputs made by ``put(t)`` in term refs t .. t + n_inputs - 1
+        (for terms built by compiled code: qlkb.instinctive.batchcall)."""
+        arity = n_inputs + n_outputs
         key = (module, name, arity)
         pred = self._predicates.get(key)
         if pred is None:
@@ -235,12 +247,11 @@ class FastProlog:
         fid = PL_open_foreign_frame()
         try:
             args = PL_new_term_refs(arity)
-            for i, value in enumerate(inputs):
-                self.put(args + i, value)
+            put(args)
             qid = PL_open_query(None, _FLAGS, pred, args)
             try:
                 if PL_next_solution(qid):
-                    return [self.get(args + len(inputs) + k) for k in range(n_outputs)]
+                    return [self.get(args + n_inputs + k) for k in range(n_outputs)]
                 exc = PL_exception(qid)
                 if exc:
                     raise PrologCallError(self._message(exc))

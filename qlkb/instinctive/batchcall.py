@@ -1,0 +1,189 @@
+"""A lockstep batch's call of ``batch:tick_all/4`` with its terms built by compiled code.
+
+Building the percepts and situations of a batch one Python value at a time
+(:meth:`qlkb.instinctive.fastcall.FastProlog.put`) costs about 50 µs an agent: a hundred ctypes
+calls, each behind a Python dispatch. Here the values are first laid out in numpy arrays (atoms
+as their handles, numbers as they are), and one compiled function (numba, in nopython mode)
+makes the three lists of the batch, Agents, Percepts and Situations, through the same C
+functions of ``libswipl`` (``PL_put_float``, ``PL_cons_functor_v``, ``PL_cons_list`` ...), for
+every agent in one go. The terms are exactly those of
+:meth:`qlkb.cognitive.agent.TickInputs.terms` (``tests/test_batch.py`` checks it term by term).
+
+The compiled function holds the addresses of this process's ``libswipl`` functions, so it is
+compiled in each process (once, about half a second) and never cached on disk: a cache would
+carry one process's addresses into another. It runs under the engine's lock, from the thread that
+started Prolog, as every call does.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numba
+import numpy as np
+
+from qlkb.instinctive import fastcall as fc
+
+_new_refs = fc.PL_new_term_refs
+_new_ref = fc.PL_new_term_ref
+_put_atom = fc.PL_put_atom
+_put_int = fc.PL_put_int64
+_put_float = fc.PL_put_float
+_put_nil = fc.PL_put_nil
+_cons_list = fc.PL_cons_list
+_cons = fc.PL_cons_functor_v
+
+# The functors and atoms the terms are made of, in the order of the handle array F.
+_NAMES: tuple[tuple[str, int], ...] = (
+    ("tick", 1), ("danger_quadrants", 1), ("closest", 1), ("approaching", 1), ("progress", 1),
+    ("obstacle", 2), ("robot", 2), ("goal", 2), ("obstacles", 1), ("o", 5), ("escape", 1), ("target", 2),
+    ("zone", 0), ("quadrant", 0), ("direction", 0),
+)
+(F_TICK, F_DANGER, F_CLOSEST, F_APPROACHING, F_PROGRESS, F_OBSTACLE, F_ROBOT, F_GOAL, F_OBSTACLES, F_O,
+ F_ESCAPE, F_TARGET, A_ZONE, A_QUADRANT, A_DIRECTION) = range(len(_NAMES))
+
+
+@numba.njit(cache=False)
+def _fact(h: int, functor: int, a1: int, a2: int) -> None:
+    """h = functor(a1, a2), two atoms."""
+    a = _new_refs(2)
+    _put_atom(a, a1)
+    _put_atom(a + 1, a2)
+    _cons(h, functor, a)
+
+
+@numba.njit(cache=False)
+def _one(h: int, functor: int, atom: int) -> None:
+    """h = functor(atom)."""
+    a = _new_refs(1)
+    _put_atom(a, atom)
+    _cons(h, functor, a)
+
+
+@numba.njit(cache=False)
+def _percept(t: int, h: int, F: np.ndarray, atoms: np.ndarray) -> None:
+    """t = [robot(zone, Z), target(quadrant, T), obstacle(quadrant, O), target(direction, D)]."""
+    _put_nil(t)
+    _fact(h, F[F_TARGET], F[A_DIRECTION], atoms[3])
+    _cons_list(t, h, t)
+    _fact(h, F[F_OBSTACLE], F[A_QUADRANT], atoms[2])
+    _cons_list(t, h, t)
+    _fact(h, F[F_TARGET], F[A_QUADRANT], atoms[1])
+    _cons_list(t, h, t)
+    _fact(h, F[F_ROBOT], F[A_ZONE], atoms[0])
+    _cons_list(t, h, t)
+
+
+@numba.njit(cache=False)
+def _build(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, ints: np.ndarray,
+           atoms: np.ndarray, where: np.ndarray, has_where: np.ndarray, offsets: np.ndarray,
+           near: np.ndarray, escapes: np.ndarray, has_escape: np.ndarray) -> None:
+    """Term refs t, t + 1, t + 2 = the lists Agents, Percepts, Situations of the batch."""
+    n = agents.shape[0]
+    h = _new_ref()
+    item = _new_ref()
+    inner = _new_ref()
+    _put_nil(t)
+    _put_nil(t + 1)
+    _put_nil(t + 2)
+    for i in range(n - 1, -1, -1):
+        _put_atom(h, agents[i])
+        _cons_list(t, h, t)
+        _percept(item, h, F, percepts[i])
+        _cons_list(t + 1, item, t + 1)
+        # the situation, built from its end: [tick, danger, closest, approaching, progress,
+        # obstacle(direction, D), robot, goal, obstacles, escape]
+        _put_nil(item)
+        if has_escape[i]:
+            _percept(inner, h, F, escapes[i])
+            _cons(h, F[F_ESCAPE], inner)
+            _cons_list(item, h, item)
+        if has_where[i]:
+            _put_nil(inner)
+            for k in range(offsets[i + 1] - 1, offsets[i] - 1, -1):
+                a = _new_refs(5)
+                for j in range(5):
+                    _put_float(a + j, near[k, j])
+                _cons(h, F[F_O], a)
+                _cons_list(inner, h, inner)
+            _cons(h, F[F_OBSTACLES], inner)
+            _cons_list(item, h, item)
+            a = _new_refs(2)
+            _put_float(a, where[i, 2])
+            _put_float(a + 1, where[i, 3])
+            _cons(h, F[F_GOAL], a)
+            _cons_list(item, h, item)
+            a = _new_refs(2)
+            _put_float(a, where[i, 0])
+            _put_float(a + 1, where[i, 1])
+            _cons(h, F[F_ROBOT], a)
+            _cons_list(item, h, item)
+        _fact(h, F[F_OBSTACLE], F[A_DIRECTION], atoms[i, 3])
+        _cons_list(item, h, item)
+        _one(h, F[F_PROGRESS], atoms[i, 2])
+        _cons_list(item, h, item)
+        _one(h, F[F_APPROACHING], atoms[i, 1])
+        _cons_list(item, h, item)
+        _one(h, F[F_CLOSEST], atoms[i, 0])
+        _cons_list(item, h, item)
+        a = _new_refs(1)
+        _put_int(a, ints[i, 1])
+        _cons(h, F[F_DANGER], a)
+        _cons_list(item, h, item)
+        a = _new_refs(1)
+        _put_int(a, ints[i, 0])
+        _cons(h, F[F_TICK], a)
+        _cons_list(item, h, item)
+        _cons_list(t + 2, item, t + 2)
+
+
+class BatchBuilder:
+    """Lays out a batch's :class:`~qlkb.cognitive.agent.TickInputs` in arrays and builds its terms."""
+
+    def __init__(self, pl: fc.FastProlog):
+        self._pl = pl
+        self._handles = np.array([pl._functor(name, arity) if arity else pl.atom(name) for name, arity in _NAMES],
+                                 dtype=np.uint64)
+        self._atom = pl.atom
+
+    def fill(self, agent_ids: Sequence[str], inputs: Sequence[Any]) -> Any:
+        """A function that puts the batch's three lists into term refs t, t + 1, t + 2."""
+        n = len(inputs)
+        atom = self._atom
+        agents = np.fromiter((atom(a) for a in agent_ids), dtype=np.uint64, count=n)
+        percepts = np.empty((n, 4), dtype=np.uint64)
+        escapes = np.zeros((n, 4), dtype=np.uint64)
+        ints = np.empty((n, 2), dtype=np.int64)
+        atoms = np.empty((n, 4), dtype=np.uint64)
+        where = np.zeros((n, 4), dtype=np.float64)
+        has_where = np.zeros(n, dtype=np.bool_)
+        has_escape = np.zeros(n, dtype=np.bool_)
+        offsets = np.zeros(n + 1, dtype=np.int64)
+        blocks = []
+        for i, x in enumerate(inputs):
+            p = x.percept
+            percepts[i] = (atom(p[0]), atom(p[1]), atom(p[2]), atom(p[3]))
+            ints[i] = (x.tick, x.danger_quadrants)
+            atoms[i] = (atom(x.closest), atom(x.approaching), atom(x.progress), atom(x.obstacle_direction))
+            count = 0
+            if x.where is not None:
+                rx, ry, gx, gy, near = x.where
+                where[i] = (rx, ry, gx, gy)
+                has_where[i] = True
+                count = len(near)
+                if count:
+                    blocks.append(near)
+            offsets[i + 1] = offsets[i] + count
+            if x.escape is not None:
+                e = x.escape
+                escapes[i] = (atom(e[0]), atom(e[1]), atom(e[2]), atom(e[3]))
+                has_escape[i] = True
+        near_all = np.ascontiguousarray(np.concatenate(blocks), dtype=np.float64) if blocks else np.zeros((0, 5))
+        handles = self._handles
+
+        def put(t: int) -> None:
+            _build(t, handles, agents, percepts, ints, atoms, where, has_where, offsets, near_all, escapes,
+                   has_escape)
+
+        return put
