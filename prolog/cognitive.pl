@@ -3,6 +3,7 @@
             tick/4,                     % +Agent, +Percept, +Situation, -Command
             mission_state/2,            % +Agent, -State
             mission_log/2,              % +Agent, -Events
+            mission_counters/2,         % +Agent, -Counters
             end_mission/1,              % +Agent
             goal_reached/3,             % +Agent, +GoalIndex, +Tick
             plan_route/5,               % +Agent, +Situation, +Extra, +Margin, -Result
@@ -78,8 +79,7 @@ situation is a list of:
     agenda/2,             % Agent, [goal(Name, KB)|...]
     mode/2,               % Agent, Mode
     setting/3,            % Agent, Key, Value
-    counter/3,            % Agent, Name, Value
-    last_zone/2,          % Agent, Zone
+    mission_store/2,      % Agent, Key of the global variable holding its counters
     log_entry/4.          % Agent, Tick, MetaRule, What
 
 %!  start_mission(+Agent, +Goals, +Options) is det.
@@ -178,7 +178,7 @@ start_mission(Agent, Goals, Options) :-
                         plan-plan(PR, PM, WR, PB), give_up_ticks-GU,
                         first_response-FR, efficiency-PE, plan_ahead-PA]),
            assertz(setting(Agent, K, V))),
-    assertz(counter(Agent, goal_index, 0)),
+    new_counters(Agent),
     reset_counters(Agent).
 
 must_be_goal(goal(Name, KB)) :-
@@ -215,16 +215,108 @@ end_mission(Agent) :-
     retractall(agenda(Agent, _)),
     retractall(mode(Agent, _)),
     retractall(setting(Agent, _, _)),
-    retractall(counter(Agent, _, _)),
-    retractall(last_zone(Agent, _)),
+    forall(retract(mission_store(Agent, Key)), nb_delete(Key)),
     retractall(log_entry(Agent, _, _, _)).
 
+%   The mission's counters
+%
+%   The counters and flags the meta-rules keep (counter_slot/2) are one
+%   term per agent, held in a global variable and changed in place with
+%   nb_setarg/3: an update is O(1), and nothing is asserted or retracted
+%   on a tick (the agenda and the mode change only on switches, the log
+%   only on events).  Like every global variable, the store belongs to
+%   the thread that started the mission; the engine of qlkb calls Prolog
+%   from one thread only.  mission_counters/2 shows them.  A counter
+%   that is not set holds '$unset'; failed_side holds the list of the
+%   sides of the detours that failed.
+
+counter_slot(goal_index, 1).
+counter_slot(stop_ticks, 2).
+counter_slot(flat_ticks, 3).
+counter_slot(flips, 4).
+counter_slot(stale, 5).
+counter_slot(level, 6).
+counter_slot(plans, 7).
+counter_slot(best_wp, 8).
+counter_slot(verdict, 9).
+counter_slot(slow, 10).
+counter_slot(window, 11).
+counter_slot(ahead, 12).
+counter_slot(failed_side, 13).
+counter_slot(last_zone, 14).
+
+new_counters(Agent) :-
+    atom_concat('$qlkb_cognitive_counters:', Agent, Key),
+    nb_setval(Key, counters(0, 0, 0, 0, 0, 0, 0, '$unset', '$unset', '$unset', '$unset', '$unset',
+                            [], '$unset')),
+    assertz(mission_store(Agent, Key)).
+
+counters(Agent, Counters) :-
+    mission_store(Agent, Key),
+    !,
+    nb_getval(Key, Counters).
+
+%   counter(+Agent, +Name, ?Value): the counter Name is set, to Value.
+
+counter(Agent, Name, Value) :-
+    counters(Agent, Counters),
+    counter_slot(Name, I),
+    arg(I, Counters, V),
+    V \== '$unset',
+    Value = V.
+
+set_counter(Agent, Name, Value) :-
+    counters(Agent, Counters),
+    counter_slot(Name, I),
+    nb_setarg(I, Counters, Value).
+
+clear_counter(Agent, Name) :-
+    set_counter(Agent, Name, '$unset').
+
+bump(Agent, Name) :-
+    counters(Agent, Counters),
+    counter_slot(Name, I),
+    arg(I, Counters, V0),
+    (   V0 == '$unset'
+    ->  V = 1
+    ;   V is V0 + 1
+    ),
+    nb_setarg(I, Counters, V).
+
+%   failed_side(+Agent, ?Side): a detour on Side failed for this goal.
+
+failed_side(Agent, Side) :-
+    counters(Agent, Counters),
+    counter_slot(failed_side, I),
+    arg(I, Counters, Sides),
+    member(Side, Sides).
+
+add_failed_side(Agent, Side) :-
+    counters(Agent, Counters),
+    counter_slot(failed_side, I),
+    arg(I, Counters, Sides),
+    nb_setarg(I, Counters, [Side|Sides]).
+
 reset_counters(Agent) :-
-    forall(member(C, [failed_side, stop_ticks, flat_ticks, flips, stale, level, plans,
-                      best_wp, verdict, slow, window, ahead]),
-           retractall(counter(Agent, C, _))),
     forall(member(C, [stop_ticks, flat_ticks, flips, stale, level, plans]),
-           assertz(counter(Agent, C, 0))).
+           set_counter(Agent, C, 0)),
+    forall(member(C, [best_wp, verdict, slow, window, ahead]),
+           clear_counter(Agent, C)),
+    set_counter(Agent, failed_side, []).
+
+%!  mission_counters(+Agent, -Counters) is det.
+%
+%   Counters is the list of Name-Value of the counters and flags the
+%   meta-rules keep for Agent's mission that are set (goal_index,
+%   stop_ticks, flat_ticks, flips, stale, level, plans, best_wp, verdict,
+%   slow, window, ahead, failed_side, last_zone).  Raises
+%   existence_error(mission, Agent) for an agent with no mission.
+
+mission_counters(Agent, Pairs) :-
+    (   counters(Agent, Counters)
+    ->  findall(Name-V, ( counter_slot(Name, I), arg(I, Counters, V), V \== '$unset' ), Pairs)
+    ;   existence_error(mission, Agent)
+    ).
 
 %!  mission_state(+Agent, -State) is det.
 %
@@ -748,7 +840,7 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
     (   path_clear(Percept, Situation)
     ->  true
     ;   Left =< 0,
-        assertz(counter(Agent, failed_side, Side))
+        add_failed_side(Agent, Side)
     ),
     pursue_mode(Agent, Mode).
 
@@ -935,7 +1027,7 @@ detour_side(Agent, OD, GD, Side) :-
     ->  Preferred = left
     ;   Preferred = right
     ),
-    (   counter(Agent, failed_side, Preferred)
+    (   failed_side(Agent, Preferred)
     ->  other_side(Preferred, Side)
     ;   Side = Preferred
     ).
@@ -991,7 +1083,7 @@ apply_effect(pop_subgoal, Agent, What, false) :-
     retract(agenda(Agent, [subgoal(X, Y)|Rest])),
     assertz(agenda(Agent, Rest)),
     restart_watch(Agent),
-    retractall(counter(Agent, best_wp, _)),
+    clear_counter(Agent, best_wp),
     format(atom(What), 'subgoal (~2f, ~2f) reached', [X, Y]).
 apply_effect(replace(WPs), Agent, What, false) :-
     set_route(Agent, WPs),
@@ -1017,7 +1109,7 @@ set_route(Agent, WPs) :-
     strip_subgoals(Goals, Rest),
     subgoals(WPs, Rest, Agenda),
     assertz(agenda(Agent, Agenda)),
-    retractall(counter(Agent, best_wp, _)).
+    clear_counter(Agent, best_wp).
 
 subgoals(WPs, Rest, Agenda) :-
     reverse(WPs, Rev),
@@ -1028,8 +1120,8 @@ push_subgoal(p(X, Y), A0, [subgoal(X, Y)|A0]).
 restart_watch(Agent) :-
     set_counter(Agent, flat_ticks, 0),
     set_counter(Agent, flips, 0),
-    retractall(counter(Agent, slow, _)),
-    retractall(counter(Agent, window, _)).
+    clear_counter(Agent, slow),
+    clear_counter(Agent, window).
 
 %   update_counters(+Agent, +Percept, +Situation)
 %
@@ -1062,22 +1154,18 @@ update_counters(Agent, Percept, Situation) :-
         set_counter(Agent, flips, 0)
     ;   bump(Agent, flat_ticks)
     ),
-    (   last_zone(Agent, Z0), Z0 \== Z,
+    (   counter(Agent, last_zone, Z0), Z0 \== Z,
         memberchk(Z0, [safe, not_safe, collision]),
         memberchk(Z, [safe, not_safe, collision])
     ->  bump(Agent, flips)
     ;   true
     ),
-    (   last_zone(Agent, Z)
-    ->  true
-    ;   retractall(last_zone(Agent, _)),
-        assertz(last_zone(Agent, Z))
-    ),
+    set_counter(Agent, last_zone, Z),
     watch_efficiency(Agent, Situation),
     (   counter(Agent, verdict, _)
     ->  true
     ;   goal_verdict(Agent, Situation, V)
-    ->  assertz(counter(Agent, verdict, V)),
+    ->  set_counter(Agent, verdict, V),
         (   V \= unreachable(_),
             setting(Agent, plan_ahead, true),
             way_blocked(Agent, Situation)
@@ -1123,7 +1211,7 @@ watch_efficiency(Agent, Situation) :-
     ;   GX = GX0, GY = GY0
     ),
     distance(RX, RY, GX, GY, D),
-    (   retract(counter(Agent, window, window(N0, B0, Best0)))
+    (   counter(Agent, window, window(N0, B0, Best0))
     ->  true
     ;   N0 = 0, B0 = D, Best0 = D
     ),
@@ -1133,10 +1221,10 @@ watch_efficiency(Agent, Situation) :-
     (   N >= W
     ->  (   B0 - Best < E * W * Step
         ->  set_counter(Agent, slow, true)
-        ;   retractall(counter(Agent, slow, _))
+        ;   clear_counter(Agent, slow)
         ),
-        assertz(counter(Agent, window, window(0, Best, Best)))
-    ;   assertz(counter(Agent, window, window(N, B0, Best)))
+        set_counter(Agent, window, window(0, Best, Best))
+    ;   set_counter(Agent, window, window(N, B0, Best))
     ).
 watch_efficiency(_, _).
 
@@ -1153,30 +1241,12 @@ target_progress(Agent, Situation, GoalProgress) :-
         ->  true
         ;   B = 1.0e10
         ),
-        retractall(counter(Agent, best_wp, _)),
         (   D < B - 1.0e-9
-        ->  assertz(counter(Agent, best_wp, D))
-        ;   assertz(counter(Agent, best_wp, B)),
+        ->  set_counter(Agent, best_wp, D)
+        ;   set_counter(Agent, best_wp, B),
             fail
         )
     ;   GoalProgress == true
-    ).
-
-bump(Agent, Name) :-
-    (   retract(counter(Agent, Name, V0))
-    ->  V is V0 + 1
-    ;   V = 1
-    ),
-    assertz(counter(Agent, Name, V)).
-
-set_counter(Agent, Name, V) :-
-    (   counter(Agent, Name, V0)
-    ->  (   V0 == V
-        ->  true
-        ;   once(retract(counter(Agent, Name, V0))),
-            assertz(counter(Agent, Name, V))
-        )
-    ;   assertz(counter(Agent, Name, V))
     ).
 
 %   tangent(+ObstacleDirection, +Side, -Direction)

@@ -341,6 +341,40 @@ test(end_mission_forgets) :-
     assertion(\+ mission_state(t1, _)),
     assertion(mission_log(t1, [])).
 
+test(counters_inspectable, [cleanup(end_mission(t1))]) :-
+    start(t1, []),
+    mission_counters(t1, C0),
+    assertion(C0 == [goal_index-0, stop_ticks-0, flat_ticks-0, flips-0, stale-0, level-0, plans-0,
+                     failed_side-[]]),
+    step(t1, safe(east), 1, [progress(false)], _),
+    step(t1, not_safe(r1, r3, east), 2, [progress(false)], _),
+    mission_counters(t1, C),
+    assertion(memberchk(stale-2, C)),
+    assertion(memberchk(flat_ticks-2, C)),
+    assertion(memberchk(flips-1, C)),
+    assertion(memberchk(last_zone-not_safe, C)).
+
+test(counters_of_no_mission, error(existence_error(mission, nobody))) :-
+    mission_counters(nobody, _).
+
+test(ticks_change_no_clause, [cleanup(end_mission(t1))]) :-
+    % the counters are kept in place: ticks without a switch assert and retract nothing
+    % (no dynamic predicate of the module is modified: its last_modified_generation stays)
+    start(t1, []),
+    step(t1, safe(east), 1, [], _),
+    clause_counts(N0),
+    forall(between(2, 20, T), step(t1, safe(east), T, [progress(false)], _)),  % stale, flat_ticks count
+    clause_counts(N),
+    assertion(N == N0).
+
+clause_counts(Generations) :-
+    findall(Name/Arity-G,
+            ( predicate_property(cognitive:Head, dynamic),
+              functor(Head, Name, Arity),
+              predicate_property(cognitive:Head, last_modified_generation(G))
+            ),
+            Generations).
+
 test(end_mission_unknown_agent) :-
     end_mission(nobody).
 
