@@ -161,3 +161,50 @@ def test_compiled_batch_terms_are_the_terms_of_the_inputs(batch):
     terms = [x.terms() for x in batch]
     assert got == [ids, [p for p, _ in terms], [s for _, s in terms]]
     assert repr(got[2]) == repr([s for _, s in terms])  # -0.0 == 0.0: the text tells them apart
+
+
+_COMMANDS = st.tuples(
+    st.just("command"), st.sampled_from(["east", "stop", "north_west"]), st.sampled_from(["true", "false"]),
+    st.sampled_from(["goto_ball_500000", "none", "a kb name longer than forty characters, read afresh"]),
+    st.one_of(st.sampled_from(["rule_7", "shield", "plan"]), st.integers(0, 30)),
+    st.one_of(_FLOATS, st.integers(0, 1)),
+    st.one_of(st.sampled_from(["go", "escape", "unreachable", "gave_up"]),
+              st.tuples(st.just("detour"), st.sampled_from(["left", "right"]), st.integers(0, 40))),
+    st.lists(st.tuples(st.just("event"), st.sampled_from(["shield", "evade"]), st.sampled_from(["x", "vetoed"])),
+             max_size=2))
+
+
+@settings(max_examples=60)
+@given(st.lists(_COMMANDS, max_size=8))
+def test_compiled_command_reader_reads_what_the_generic_one_does(commands):
+    """The batch's answers read by compiled code (atoms and CF into arrays, the rest by
+    FastProlog.get) are the CognitiveCommands that _command(get(...)) gives, field for field."""
+    from qlkb.instinctive import fastcall as fc
+    from qlkb.instinctive.batchcall import command_reader
+    from qlkb.instinctive.engine import _command
+
+    pl = engine()._pl
+    fid = fc.PL_open_foreign_frame()
+    try:
+        t = fc.PL_new_term_ref()
+        pl.put(t, list(commands))
+        want = [_command(c) for c in pl.get(t)]
+        got = command_reader(pl, len(commands))(t)
+    finally:
+        fc.PL_discard_foreign_frame(fid)
+    assert repr(got) == repr(want)
+
+
+def test_compiled_command_reader_refuses_a_list_of_another_length():
+    from qlkb.instinctive import fastcall as fc
+    from qlkb.instinctive.batchcall import command_reader
+
+    pl = engine()._pl
+    fid = fc.PL_open_foreign_frame()
+    try:
+        t = fc.PL_new_term_ref()
+        pl.put(t, [("command", "east", "false", "kb", "rule_1", 0.5, "go", [])] * 2)
+        with pytest.raises(ValueError, match="answered 2 commands for 3 agents"):
+            command_reader(pl, 3)(t)
+    finally:
+        fc.PL_discard_foreign_frame(fid)

@@ -1,4 +1,4 @@
-"""A lockstep batch's call of ``batch:tick_all/4`` with its terms built by compiled code.
+"""A lockstep batch's call of ``batch:tick_all/4`` with its terms built and read by compiled code.
 
 Building the percepts and situations of a batch one Python value at a time
 (:meth:`qlkb.instinctive.fastcall.FastProlog.put`) costs about 50 µs an agent: a hundred ctypes
@@ -8,6 +8,9 @@ makes the three lists of the batch, Agents, Percepts and Situations, through the
 functions of ``libswipl`` (``PL_put_float``, ``PL_cons_functor_v``, ``PL_cons_list`` ...), for
 every agent in one go. The terms are exactly those of
 :meth:`qlkb.cognitive.agent.TickInputs.terms` (``tests/test_batch.py`` checks it term by term).
+The answers, a list of ``command/7``, are read back the same way: the atoms' handles and the CF
+of each command into arrays, in one compiled call; a command whose mode is a compound or that
+carries events (a switch: a few in a hundred) is read by :meth:`FastProlog.get` as before.
 
 The compiled function holds the addresses of this process's ``libswipl`` functions, so it is
 compiled in each process (once, about half a second) and never cached on disk: a cache would
@@ -17,11 +20,13 @@ started Prolog, as every call does.
 
 from __future__ import annotations
 
+import ctypes
 from collections.abc import Sequence
 from typing import Any
 
 import numba
 import numpy as np
+from pyswip import core as _core
 
 from qlkb.instinctive import fastcall as fc
 
@@ -33,6 +38,21 @@ _put_float = fc.PL_put_float
 _put_nil = fc.PL_put_nil
 _cons_list = fc.PL_cons_list
 _cons = fc.PL_cons_functor_v
+_put_term = fc._fn("PL_put_term", ctypes.c_int, fc._term, fc._term)
+_term_type = fc.PL_term_type
+_get_arg = fc.PL_get_arg
+_get_list = fc.PL_get_list
+
+
+def _with_pointer(name: str) -> Any:
+    """libswipl's ``name(term_t, void *)``, typed so that compiled code can pass an array's buffer."""
+    address = ctypes.cast(getattr(fc._lib, name), ctypes.c_void_p).value
+    return ctypes.CFUNCTYPE(ctypes.c_int, fc._term, ctypes.c_void_p)(address)
+
+
+_get_atom = _with_pointer("PL_get_atom")
+_get_float = _with_pointer("PL_get_float")
+_ATOM, _FLOAT, _NIL = int(_core.PL_ATOM), int(_core.PL_FLOAT), int(_core.PL_NIL)
 
 # The functors and atoms the terms are made of, in the order of the handle array F.
 _NAMES: tuple[tuple[str, int], ...] = (
@@ -187,3 +207,66 @@ class BatchBuilder:
                    has_escape)
 
         return put
+
+
+# command(Action, Advance, KB, Rule, CF, Mode, Events): the atoms read into the columns of ``atoms``
+_COMMAND_ATOMS = np.array([1, 2, 3, 4, 6], dtype=np.int64)
+
+
+@numba.njit(cache=False)
+def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, simple: np.ndarray,
+          handle: np.ndarray, value: np.ndarray) -> int:
+    """Walk the list ``commands``: the i-th element into term ref refs + i; where it is a
+    command/7 of atoms, a float CF and no events, its atoms and CF into row i (simple[i] True).
+    Returns how many elements the list had (at most n)."""
+    rest = _new_ref()
+    arg = _new_ref()
+    _put_term(rest, commands)
+    for i in range(n):
+        c = refs + i
+        if not _get_list(rest, c, rest):
+            return i
+        ok = True
+        for k in range(5):
+            if not _get_arg(_COMMAND_ATOMS[k], c, arg) or _term_type(arg) != _ATOM:
+                ok = False
+                break
+            _get_atom(arg, handle.ctypes)
+            atoms[i, k] = handle[0]
+        if ok:
+            if _get_arg(5, c, arg) and _term_type(arg) == _FLOAT:
+                _get_float(arg, value.ctypes)
+                cfs[i] = value[0]
+            else:
+                ok = False
+        if ok:
+            ok = _get_arg(7, c, arg) != 0 and _term_type(arg) == _NIL
+        simple[i] = ok
+    return n
+
+
+def command_reader(pl: fc.FastProlog, n: int) -> Any:
+    """A function that reads term ref t, the list of the batch's n command/7 answers, as
+    :class:`~qlkb.instinctive.engine.CognitiveCommand` (what ``_command(pl.get(...))`` gives)."""
+    from qlkb.instinctive.engine import ENDING_MODES, CognitiveCommand, _command
+
+    def read(t: int) -> list:
+        refs = fc.PL_new_term_refs(max(n, 1))
+        atoms = np.zeros((n, 5), dtype=np.uint64)
+        cfs = np.zeros(n, dtype=np.float64)
+        simple = np.zeros(n, dtype=np.bool_)
+        count = _read(t, refs, n, atoms, cfs, simple, np.zeros(1, dtype=np.uint64), np.zeros(1))
+        if count != n:
+            raise ValueError(f"batch tick_all/4 answered {count} commands for {n} agents")
+        name = pl._name
+        out = []
+        for i in range(n):
+            if simple[i]:
+                action, advance, kb, rule, mode = (name(int(a)) for a in atoms[i])
+                out.append(CognitiveCommand(action, advance == "true", kb, rule, float(cfs[i]), mode, [],
+                                            mode if mode in ENDING_MODES else ""))
+            else:
+                out.append(_command(pl.get(refs + i)))
+        return out
+
+    return read

@@ -235,18 +235,22 @@ class Engine:
             from qlkb.instinctive.batchcall import BatchBuilder
 
             self._batch = BatchBuilder(self._pl)
+        from qlkb.instinctive.batchcall import command_reader
+
         put = self._batch.fill(agents, inputs)
         name, n_out = ("tick_all_timed", 2) if timed else ("tick_all", 1)
         with self._lock:
             if threading.get_ident() != self._thread:
                 raise EngineError("the Prolog engine may only be used from the thread that started it")
             try:
-                out = self._pl.call_built("batch", name, 3, put, n_out)
+                out = self._pl.call_built("batch", name, 3, put, n_out, read=command_reader(self._pl, len(agents)))
             except self._call_error as err:
                 raise EngineError(f"Prolog raised {err} in batch:{name}") from None
+            except ValueError as err:
+                raise EngineError(str(err)) from None
         if out is None:
             raise EngineError(f"batch {name} failed for a batch of {len(agents)} agents")
-        return [_command(c) for c in out[0]], (float(out[1]) if timed else 0.0)
+        return out[0], (float(out[1]) if timed else 0.0)
 
     def goal_reached(self, agent: str, goal_index: int, tick: int) -> None:
         """Tell the cognitive level the world says ``agent`` now pursues goal ``goal_index``."""

@@ -236,9 +236,10 @@ class FastProlog:
         return self.call_built(module, name, len(inputs), put, n_outputs)
 
     def call_built(self, module: str, name: str, n_inputs: int, put: Callable[[int], None],
-                   n_outputs: int) -> list[Any] | None:
+                   n_outputs: int, read: Callable[[int], Any] | None = None) -> list[Any] | None:
         """As :meth:`call`, with the inputs made by ``put(t)`` in term refs t .. t + n_inputs - 1
-        (for terms built by compiled code: qlkb.instinctive.batchcall)."""
+        (for terms built by compiled code: qlkb.instinctive.batchcall), and the first output read
+        by ``read(t)`` instead of :meth:`get` if given."""
         arity = n_inputs + n_outputs
         key = (module, name, arity)
         pred = self._predicates.get(key)
@@ -251,7 +252,9 @@ class FastProlog:
             qid = PL_open_query(None, _FLAGS, pred, args)
             try:
                 if PL_next_solution(qid):
-                    return [self.get(args + n_inputs + k) for k in range(n_outputs)]
+                    first = read if read is not None else self.get
+                    return [first(args + n_inputs + k) if k == 0 else self.get(args + n_inputs + k)
+                            for k in range(n_outputs)]
                 exc = PL_exception(qid)
                 if exc:
                     raise PrologCallError(self._message(exc))
