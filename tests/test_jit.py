@@ -31,10 +31,14 @@ def _copy_package(dest: Path) -> Path:
     return dest / "qlkb"
 
 
-def test_the_compiled_modules_are_the_learner_and_the_fast_path():
+#: Compiled but never cached on disk: its functions hold this process's libswipl addresses.
+UNCACHED = {"instinctive/batchcall.py"}
+
+
+def test_the_compiled_modules_are_the_learner_the_senses_the_fast_path_and_the_batch_terms():
     names = {p.relative_to(PACKAGE).as_posix() for p in COMPILED}
     assert names == {"learning/abstraction.py", "learning/qlearning.py", "learning/reward.py", "learning/rng.py",
-                     "experiments/fast.py"}
+                     "reactive/sensing.py", "experiments/fast.py", "instinctive/batchcall.py"}
 
 
 def test_the_cache_key_changes_when_a_callee_in_another_file_changes(tmp_path):
@@ -77,7 +81,10 @@ def test_every_compiled_module_takes_njit_from_qlkb_jit_and_caches_in_its_folder
         dispatchers = [v for v in vars(module).values() if isinstance(v, CPUDispatcher) and v.__module__ == module.__name__]
         assert dispatchers, p
         for d in dispatchers:
-            assert d._cache._cache_path.startswith(str(_jit.CACHE_FOLDER) + os.sep), (p, d)
+            if p.relative_to(PACKAGE).as_posix() in UNCACHED:
+                assert not d._can_compile or type(d._cache).__name__ == "NullCache", (p, d)
+            else:
+                assert d._cache._cache_path.startswith(str(_jit.CACHE_FOLDER) + os.sep), (p, d)
 
 
 def _names(code: types.CodeType) -> set[str]:

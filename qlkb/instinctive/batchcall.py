@@ -24,10 +24,10 @@ import ctypes
 from collections.abc import Sequence
 from typing import Any
 
-import numba
 import numpy as np
 from pyswip import core as _core
 
+from qlkb._jit import njit
 from qlkb.instinctive import fastcall as fc
 
 _new_refs = fc.PL_new_term_refs
@@ -64,7 +64,7 @@ _NAMES: tuple[tuple[str, int], ...] = (
  F_ESCAPE, F_TARGET, A_ZONE, A_QUADRANT, A_DIRECTION) = range(len(_NAMES))
 
 
-@numba.njit(cache=False)
+@njit(cache=False)
 def _fact(h: int, functor: int, a1: int, a2: int) -> None:
     """h = functor(a1, a2), two atoms."""
     a = _new_refs(2)
@@ -73,7 +73,7 @@ def _fact(h: int, functor: int, a1: int, a2: int) -> None:
     _cons(h, functor, a)
 
 
-@numba.njit(cache=False)
+@njit(cache=False)
 def _one(h: int, functor: int, atom: int) -> None:
     """h = functor(atom)."""
     a = _new_refs(1)
@@ -81,7 +81,7 @@ def _one(h: int, functor: int, atom: int) -> None:
     _cons(h, functor, a)
 
 
-@numba.njit(cache=False)
+@njit(cache=False)
 def _percept(t: int, h: int, F: np.ndarray, atoms: np.ndarray) -> None:
     """t = [robot(zone, Z), target(quadrant, T), obstacle(quadrant, O), target(direction, D)]."""
     _put_nil(t)
@@ -95,7 +95,7 @@ def _percept(t: int, h: int, F: np.ndarray, atoms: np.ndarray) -> None:
     _cons_list(t, h, t)
 
 
-@numba.njit(cache=False)
+@njit(cache=False)
 def _build(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, ints: np.ndarray,
            atoms: np.ndarray, where: np.ndarray, has_where: np.ndarray, offsets: np.ndarray,
            near: np.ndarray, escapes: np.ndarray, has_escape: np.ndarray) -> None:
@@ -213,7 +213,7 @@ class BatchBuilder:
 _COMMAND_ATOMS = np.array([1, 2, 3, 4, 6], dtype=np.int64)
 
 
-@numba.njit(cache=False)
+@njit(cache=False)
 def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, simple: np.ndarray,
           handle: np.ndarray, value: np.ndarray) -> int:
     """Walk the list ``commands``: the i-th element into term ref refs + i; where it is a

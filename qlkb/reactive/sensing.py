@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from qlkb._jit import njit
 from qlkb.learning.abstraction import ACTIONS, REGION_NAMES, ZONE_NAMES, compass, region, zone
 from qlkb.params import Params
 
@@ -54,16 +55,8 @@ def sense(robot: np.ndarray, goal: np.ndarray, obs_pos: np.ndarray, obs_radius: 
     gx, gy = float(goal[0]), float(goal[1])
     d_rg = math.hypot(gx - rx, gy - ry)
     if len(obs_pos):
-        rel = obs_pos - robot
-        centre = np.hypot(rel[:, 0], rel[:, 1])
-        effective = centre - obs_radius + params.obstacle_radius
-        k = int(np.argmin(effective))
-        d_ro = float(effective[k])
-        ox, oy = float(rel[k, 0]), float(rel[k, 1])
-        near = np.nonzero(effective <= params.rad_nz)[0]
-        danger = len({region(float(rel[i, 0]), float(rel[i, 1])) for i in near})
-        moving = bool(obs_moving[k])
-        approaching = moving and float(np.dot(obs_vel[k], -rel[k])) > 0.0
+        k, d_ro, ox, oy, danger, moving, approaching = _closest(
+            rx, ry, obs_pos, obs_radius, obs_vel, obs_moving, params.obstacle_radius, params.rad_nz)
     else:
         k, d_ro, ox, oy, danger, moving, approaching = -1, math.inf, 1.0, 0.0, 0, False, False
     z = zone(d_rg, d_ro, params.rad_vz, params.rad_col, params.rad_nz)
@@ -74,6 +67,30 @@ def sense(robot: np.ndarray, goal: np.ndarray, obs_pos: np.ndarray, obs_radius: 
         closest_approaching=approaching,
     )
 
+
+@njit(cache=True)
+def _closest(rx: float, ry: float, pos: np.ndarray, radius: np.ndarray, vel: np.ndarray, moving: np.ndarray,
+             obstacle_radius: float, rad_nz: float) -> tuple[int, float, float, float, int, bool, bool]:
+    """The closest obstacle (at least one): its index, its distance as one of the trained radius
+    at the same surface gap, the vector to it, how many quadrants hold an obstacle within rad_nz
+    (that distance), whether it moves, and whether it moves towards the robot."""
+    k, d_ro = 0, math.inf
+    quadrants = 0
+    for j in range(pos.shape[0]):
+        dx, dy = pos[j, 0] - rx, pos[j, 1] - ry
+        effective = np.hypot(dx, dy) - radius[j] + obstacle_radius
+        if effective < d_ro or j == 0:  # the first of equals, as argmin
+            k, d_ro = j, effective
+        if effective <= rad_nz:
+            quadrants |= 1 << region(dx, dy)
+    danger = 0
+    for q in range(1, 5):
+        if quadrants & (1 << q):
+            danger += 1
+    ox, oy = pos[k, 0] - rx, pos[k, 1] - ry
+    is_moving = bool(moving[k])
+    approaching = is_moving and vel[k, 0] * -ox + vel[k, 1] * -oy > 0.0
+    return k, d_ro, ox, oy, danger, is_moving, approaching
 
 
 def escape_point(robot: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray, obs_vel: np.ndarray,
@@ -88,24 +105,47 @@ def escape_point(robot: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray,
     direction is turned, 45° at a time alternately to either side, until it is inside (so that
     a robot against a wall flees along it, not into it).
     """
-    ahead = obs_pos + lookahead * obs_vel
-    rel = robot - ahead
-    centre = np.hypot(rel[:, 0], rel[:, 1])
-    gap = np.maximum(centre - obs_radius, 1e-3)
-    near = gap <= horizon
-    if not near.any():
-        near = gap == gap.min()
-    unit = rel[near] / np.maximum(centre[near], 1e-9)[:, None]
-    push = (unit / gap[near, None] ** 2).sum(axis=0)
-    norm = float(np.hypot(*push))
-    if norm < 1e-9:  # perfectly balanced: head for the middle of the field
-        push = np.array([length / 2, width / 2]) - robot
-        norm = float(np.hypot(*push)) or 1.0
-    heading = math.atan2(push[1], push[0])
-    r = params.robot_radius
+    x, y = _escape_point(float(robot[0]), float(robot[1]), obs_pos, obs_radius, obs_vel, params.robot_radius,
+                         length, width, reach, horizon, lookahead)
+    return np.array([x, y])
+
+
+@njit(cache=True)
+def _escape_point(rx: float, ry: float, pos: np.ndarray, radius: np.ndarray, vel: np.ndarray, r: float,
+                  length: float, width: float, reach: float, horizon: float,
+                  lookahead: float) -> tuple[float, float]:
+    """:func:`escape_point`, compiled; the sums run over the obstacles in order."""
+    n = pos.shape[0]
+    gaps = np.empty(n)
+    least = math.inf
+    for j in range(n):
+        dx = rx - (pos[j, 0] + lookahead * vel[j, 0])
+        dy = ry - (pos[j, 1] + lookahead * vel[j, 1])
+        gaps[j] = max(np.hypot(dx, dy) - radius[j], 1e-3)
+        least = min(least, gaps[j])
+    any_near = False
+    for j in range(n):
+        if gaps[j] <= horizon:
+            any_near = True
+    px, py = 0.0, 0.0
+    first = True
+    for j in range(n):
+        if (gaps[j] <= horizon) if any_near else (gaps[j] == least):
+            dx = rx - (pos[j, 0] + lookahead * vel[j, 0])
+            dy = ry - (pos[j, 1] + lookahead * vel[j, 1])
+            centre = max(np.hypot(dx, dy), 1e-9)
+            g2 = gaps[j] ** 2
+            ux, uy = (dx / centre) / g2, (dy / centre) / g2
+            if first:  # a sum starts from its first term, as numpy's does (0.0 + -0.0 would be 0.0)
+                px, py, first = ux, uy, False
+            else:
+                px, py = px + ux, py + uy
+    if np.hypot(px, py) < 1e-9:  # perfectly balanced: head for the middle of the field
+        px, py = length / 2 - rx, width / 2 - ry
+    heading = math.atan2(py, px)
     for turn in (0, 1, -1, 2, -2, 3, -3, 4):
         angle = heading + turn * math.pi / 4
-        point = robot + reach * np.array([math.cos(angle), math.sin(angle)])
-        if r <= point[0] <= length - r and r <= point[1] <= width - r:
-            return point
-    return np.array([length / 2, width / 2])
+        x, y = rx + reach * math.cos(angle), ry + reach * math.sin(angle)
+        if r <= x <= length - r and r <= y <= width - r:
+            return x, y
+    return length / 2, width / 2
