@@ -29,7 +29,7 @@ from dataclasses import replace
 import numpy as np
 
 from qlkb.cognitive.agent import KBAgent, TickInputs
-from qlkb.experiments.fast import step_bouncing
+from qlkb.experiments.fast import step_bouncing_touch
 from qlkb.instinctive.engine import CognitiveCommand, engine
 from qlkb.params import Params, SimParams
 from qlkb.reactive.bodies import OmniBody
@@ -52,6 +52,7 @@ class EpisodeRun:
         self.obstacles = ObstacleField(scenario)
         self.goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
         self.goal_vel = [np.array([g.vx, g.vy], dtype=np.float64) for g in scenario.goals]
+        self.moving_goals = [(g, v) for g, v in zip(self.goals, self.goal_vel) if v.any()]
         self.robot = self.body.reset(scenario, params).copy()
         self.contact = params.robot_radius + self.obstacles.radius
         self.max_ticks = int(round(sim.max_time / params.dt))
@@ -80,33 +81,33 @@ class EpisodeRun:
     def apply(self, c: CognitiveCommand) -> None:
         params, obstacles = self.params, self.obstacles
         cmd = self.agent.finish(c)
-        claims = claim_events(cmd, self.sensed.d_rg, self.agent.name)
-        if claims:
-            cmd = replace(cmd, events=cmd.events + claims)
-        self.events.extend((self.tick, m, w) for m, w in cmd.events)
+        if cmd.advance:
+            cmd = replace(cmd, events=cmd.events + claim_events(cmd, self.sensed.d_rg, self.agent.name))
+        if cmd.events:
+            self.events.extend((self.tick, m, w) for m, w in cmd.events)
         if cmd.outcome:
             self.outcome, self.reason = cmd.outcome, abandon_reason(cmd)
             self.tick += 1
             self._positions()
             return
         self.robot = self.body.execute(cmd.action, params.dt).copy()
-        if self.compiled:
-            step_bouncing(obstacles.pos, obstacles.vel, obstacles.radius, self.bouncing, obstacles.length,
-                           obstacles.width, params.dt)
+        if self.compiled:  # the obstacles' step and the collision test in one compiled call
+            touch = step_bouncing_touch(obstacles.pos, obstacles.vel, obstacles.radius, self.bouncing,
+                                        obstacles.length, obstacles.width, params.dt, self.robot[0], self.robot[1],
+                                        self.contact)
         else:
             obstacles.step(params.dt)
-        for g, v in zip(self.goals, self.goal_vel):
-            if v.any():
-                g += v * params.dt
-                bounce_walls(g[None, :], v[None, :], self.ball_radius, self.scenario.field_length,
-                             self.scenario.field_width)
+            touch = bool(len(self.contact)) and bool((np.hypot(*(obstacles.pos - self.robot).T)
+                                                       - self.contact < 0).any())
+        for g, v in self.moving_goals:
+            g += v * params.dt
+            bounce_walls(g[None, :], v[None, :], self.ball_radius, self.scenario.field_length,
+                         self.scenario.field_width)
         self.tick += 1
-        if len(self.contact):
-            gaps = np.hypot(*(obstacles.pos - self.robot).T) - self.contact
-            if (gaps < 0).any():
-                self.outcome = "collision"
-                self._positions()
-                return
+        if touch:
+            self.outcome = "collision"
+            self._positions()
+            return
         self.goal_index = advance_reached(self.scenario, self.goals, self.goal_index, self.robot, params,
                                           self.tick, self.events)
         self._positions()

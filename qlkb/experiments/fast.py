@@ -120,6 +120,18 @@ def step_bouncing(pos, vel, radius, bouncing, length, width, dt):
 
 
 @njit(cache=True)
+def step_bouncing_touch(pos, vel, radius, bouncing, length, width, dt, rx, ry, contact):
+    """:func:`step_bouncing`, then whether an obstacle now touches the robot at (rx, ry): its
+    centre closer than ``contact`` (the robot's radius plus its own), as the simulator's
+    collision test computes it (``np.hypot(*(pos - robot).T) - contact < 0``)."""
+    step_bouncing(pos, vel, radius, bouncing, length, width, dt)
+    for j in range(pos.shape[0]):
+        if np.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - contact[j] < 0.0:
+            return True
+    return False
+
+
+@njit(cache=True)
 def _gap(pos, radius, n, rx, ry, robot_r, gap):
     """The smallest surface gap between the robot and an obstacle, or ``gap`` if that is smaller."""
     for j in range(n):
