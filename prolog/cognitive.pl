@@ -1625,65 +1625,87 @@ free_cell_near(Grid, X, Y, Radius, c(I, J)) :-
 %   8-connected path from Start to Goal, both included.
 
 astar(Grid, c(SI, SJ), c(GI, GJ), Cells) :-
-    Grid = grid(NX, Res, _, _, _, _, Blocked),
+    Grid = grid(NX, Res, I0, I1, J0, J1, Blocked),
     functor(Blocked, _, N),
     functor(Gs, g, N), functor(Parents, p, N), functor(Closed, c, N),
     SK is SJ * NX + SI + 1,
     GK is GJ * NX + GI + 1,
     nb_setarg(SK, Gs, 0.0),
-    Ctx = ctx(Grid, Gs, Parents, Closed, GI, GJ, Res),
-    heuristic(Ctx, SI, SJ, H0),
+    Ctx = ctx(NX, I0, I1, J0, J1, Blocked, Gs, Parents, Closed, GI, GJ, Res),
+    heuristic(GI, GJ, Res, SI, SJ, H0),
     singleton_heap(Heap, H0, SK),
     astar_loop(Heap, Ctx, GK),
     path_cells(GK, SK, Parents, NX, [], Cells).
+
+%   The search, written out for speed (it is most of a plan's time): the
+%   eight neighbours are relaxed in the same order as ever (east, west,
+%   north, south, then the diagonals), each test inline; the arithmetic
+%   is the same, so the heap sees the same entries in the same order.
 
 astar_loop(Heap0, Ctx, GK) :-
     get_from_heap(Heap0, _, K, Heap1),
     (   K =:= GK
     ->  true
-    ;   Ctx = ctx(_, _, _, Closed, _, _, _),
+    ;   arg(9, Ctx, Closed),
         arg(K, Closed, C), nonvar(C)
     ->  astar_loop(Heap1, Ctx, GK)
-    ;   Ctx = ctx(grid(NX, _, _, _, _, _, _), Gs, _, Closed, _, _, _),
+    ;   arg(9, Ctx, Closed),
         nb_setarg(K, Closed, 1),
+        arg(7, Ctx, Gs),
         arg(K, Gs, G),
+        arg(1, Ctx, NX),
         I is (K - 1) mod NX, J is (K - 1) // NX,
-        foldl(relax(Ctx, K, I, J, G),
-              [1-0, -1-0, 0-1, 0-(-1), 1-1, 1-(-1), -1-1, -1-(-1)], Heap1, Heap2),
+        relax_straight(Ctx, K, I, J, G, 1, 0, Heap1, H1),
+        relax_straight(Ctx, K, I, J, G, -1, 0, H1, H2),
+        relax_straight(Ctx, K, I, J, G, 0, 1, H2, H3),
+        relax_straight(Ctx, K, I, J, G, 0, -1, H3, H4),
+        relax_diagonal(Ctx, K, I, J, G, 1, 1, H4, H5),
+        relax_diagonal(Ctx, K, I, J, G, 1, -1, H5, H6),
+        relax_diagonal(Ctx, K, I, J, G, -1, 1, H6, H7),
+        relax_diagonal(Ctx, K, I, J, G, -1, -1, H7, Heap2),
         astar_loop(Heap2, Ctx, GK)
     ).
 
-relax(Ctx, K, I, J, G, DI-DJ, H0, H) :-
-    Ctx = ctx(Grid, Gs, Parents, Closed, _, _, Res),
-    Grid = grid(NX, _, _, _, _, _, _),
+relax_straight(Ctx, K, I, J, G, DI, DJ, H0, H) :-
+    Ctx = ctx(NX, I0, I1, J0, J1, B, Gs, Parents, Closed, GI, GJ, Res),
     NI is I + DI, NJ is J + DJ,
-    (   cell_free(Grid, NI, NJ),
+    (   NI >= I0, NI =< I1, NJ >= J0, NJ =< J1,
         NK is NJ * NX + NI + 1,
-        arg(NK, Closed, C), var(C),
-        (   DI =:= 0
-        ->  Step = 1.0
-        ;   DJ =:= 0
-        ->  Step = 1.0
-        ;   cell_free(Grid, NI, J), cell_free(Grid, I, NJ),
-            Step = 1.4142135623730951
-        )
-    ->  relax_cell(Ctx, K, NK, NI, NJ, G, Step, Res, Gs, Parents, H0, H)
+        arg(NK, B, V), var(V),
+        arg(NK, Closed, C), var(C)
+    ->  NG is G + 1.0 * Res,
+        relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H)
     ;   H = H0
     ).
 
-relax_cell(Ctx, K, NK, NI, NJ, G, Step, Res, Gs, Parents, H0, H) :-
-    NG is G + Step * Res,
+relax_diagonal(Ctx, K, I, J, G, DI, DJ, H0, H) :-
+    Ctx = ctx(NX, I0, I1, J0, J1, B, Gs, Parents, Closed, GI, GJ, Res),
+    NI is I + DI, NJ is J + DJ,
+    (   NI >= I0, NI =< I1, NJ >= J0, NJ =< J1,
+        NK is NJ * NX + NI + 1,
+        arg(NK, B, V), var(V),
+        arg(NK, Closed, C), var(C),
+        KA is J * NX + NI + 1,          % (NI, J): I and J are inside the grid already
+        arg(KA, B, VA), var(VA),
+        KB is NJ * NX + I + 1,          % (I, NJ)
+        arg(KB, B, VB), var(VB)
+    ->  NG is G + 1.4142135623730951 * Res,
+        relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H)
+    ;   H = H0
+    ).
+
+relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H) :-
     arg(NK, Gs, Old),
     (   ( var(Old) ; NG < Old )
     ->  nb_setarg(NK, Gs, NG),
         nb_setarg(NK, Parents, K),
-        heuristic(Ctx, NI, NJ, HN),
+        heuristic(GI, GJ, Res, NI, NJ, HN),
         F is NG + HN,
         add_to_heap(H0, F, NK, H)
     ;   H = H0
     ).
 
-heuristic(ctx(_, _, _, _, GI, GJ, Res), I, J, H) :-
+heuristic(GI, GJ, Res, I, J, H) :-
     DX is abs(I - GI), DY is abs(J - GJ),
     H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)).
 
