@@ -11,6 +11,8 @@
             meta_rule_doc/2             % ?Name, ?Text
           ]).
 :- use_module(instinctive, [decide/5]).
+% Arithmetic compiled inline (no is/2 calls): the planner and the geometry are most of a tick.
+:- set_prolog_flag(optimise, true).
 :- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2]).
 :- use_module(library(heaps), [singleton_heap/3, add_to_heap/4, get_from_heap/4]).
 :- use_module(library(apply), [foldl/4, exclude/3]).
