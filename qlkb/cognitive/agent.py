@@ -26,7 +26,7 @@ import numpy as np
 from qlkb.instinctive.engine import CognitiveCommand, KnowledgeBase, engine
 from qlkb.learning.abstraction import ACTIONS, SAFE
 from qlkb.params import Params, SimParams
-from qlkb.reactive.sensing import escape_point, sense
+from qlkb.reactive.sensing import escape_point, near_obstacles, sense
 from qlkb.reactive.simulator import STOP, Command, View
 from qlkb.reactive.world import ObstacleField, Scenario
 
@@ -128,12 +128,8 @@ class KBAgent:
         """The obstacles the shield must see, one row (x, y, r, vx, vy) each, for each that could come close."""
         if not len(obs.pos):
             return _NO_OBSTACLES
-        rel = obs.pos - robot
-        gap = np.hypot(rel[:, 0], rel[:, 1]) - obs.radius - self.params.robot_radius
-        speed = np.hypot(obs.vel[:, 0], obs.vel[:, 1])
-        reach = np.where(speed > 0, self._reach_moving + self._horizon * speed, self._reach_static)
-        near = np.nonzero(gap <= reach)[0]
-        return np.column_stack((obs.pos[near], obs.radius[near], obs.vel[near])).astype(np.float64, copy=False)
+        return near_obstacles(float(robot[0]), float(robot[1]), obs.pos, obs.radius, obs.vel,
+                              self.params.robot_radius, self._reach_static, self._reach_moving, self._horizon)
 
     def _world_from_view(self, obs: ObstacleField) -> None:
         """On the first tick, take the obstacles from what is sensed when the scenario did not give them.

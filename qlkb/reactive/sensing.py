@@ -149,3 +149,28 @@ def _escape_point(rx: float, ry: float, pos: np.ndarray, radius: np.ndarray, vel
         if r <= x <= length - r and r <= y <= width - r:
             return x, y
     return length / 2, width / 2
+
+
+@njit(cache=True)
+def near_obstacles(rx: float, ry: float, pos: np.ndarray, radius: np.ndarray, vel: np.ndarray, robot_radius: float,
+                   reach_static: float, reach_moving: float, horizon: float) -> np.ndarray:
+    """The obstacles whose surface gap to the robot at (rx, ry) is at most their reach, one row
+    (x, y, r, vx, vy) each, in order: a static one's reach is ``reach_static``, a moving one's
+    ``reach_moving + horizon * speed`` (what the cognitive level's shield must see)."""
+    n = pos.shape[0]
+    keep = np.zeros(n, dtype=np.bool_)
+    count = 0
+    for j in range(n):
+        gap = np.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - radius[j] - robot_radius
+        speed = np.hypot(vel[j, 0], vel[j, 1])
+        reach = reach_moving + horizon * speed if speed > 0 else reach_static
+        if gap <= reach:
+            keep[j] = True
+            count += 1
+    out = np.empty((count, 5))
+    i = 0
+    for j in range(n):
+        if keep[j]:
+            out[i, 0], out[i, 1], out[i, 2], out[i, 3], out[i, 4] = pos[j, 0], pos[j, 1], radius[j], vel[j, 0], vel[j, 1]
+            i += 1
+    return out
