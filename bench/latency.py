@@ -80,14 +80,17 @@ def main() -> None:
 
     print(f"latency: the cognitive tick in process, {args.decisions} ticks ...", file=sys.stderr, flush=True)
     agent = KBAgent(kb, escape)
-    times = []
+    times, cpu = [], []
     for i in range(args.decisions):
         if i % len(views) == 0:
             agent.reset(scenario, p, sim)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         agent.act(views[i % len(views)])
+        cpu.append(time.thread_time() - c0)
         times.append(time.perf_counter() - t0)
     lines.append(row("cognitive tick in process", times))
+    # The same ticks' CPU time (this thread, Prolog included): what a loaded machine does not inflate.
+    lines.append(row("  the same, CPU time (thread_time)", cpu))
 
     print(f"latency: {args.decisions} round trips to qlkb serve over loopback UDP ...", file=sys.stderr, flush=True)
     server = subprocess.Popen([sys.executable, "-m", "qlkb.cli", "serve", "--kb", str(KB), "--escape-kb",

@@ -150,8 +150,10 @@ class KBAgent:
             self.engine.start_mission(self.agent_id, self._goals, self._options)
 
     def act(self, view: View) -> Command:
-        percept, situation = self.prepare(view)
-        return self.finish(self.engine.cognitive_tick(self.agent_id, percept, situation))
+        # a batch of one: its terms built by compiled code (qlkb.instinctive.batchcall), which
+        # makes the terms prepare() lists, value for value, at a fraction of the cost
+        (command,), _ = self.engine.cognitive_tick_batch([self.agent_id], [self.inputs(view)])
+        return self.finish(command)
 
     def prepare(self, view: View) -> tuple[list, list]:
         """The percept and the situation of this tick for ``cognitive:tick/4``, as lists of terms
