@@ -334,9 +334,12 @@ tick(Agent, Percept0, Situation, Command) :-
         update_counters(Agent, Percept, Situation),
         cycle(Agent, Percept0, Situation, Mode0, 0, [], Fired0, Decision0, Mode, Advance),
         (   Advance == false, \+ ended(Mode)
-        ->  shield(Agent, Situation, Decision0, Decision, Fired0, Fired)
+        ->  shield(Agent, Situation, Decision0, Decision1, Fired0, Fired),
+            steady(Agent, Situation, Mode, Decision1, Decision)
         ;   Decision = Decision0, Fired = Fired0
         ),
+        Decision = decision(Moved, _, _, _),
+        set_counter(Agent, last_move, Moved),
         set_mode(Agent, Mode),
         memberchk(tick(T), Situation),
         reverse(Fired, Events),
@@ -514,11 +517,12 @@ reaim(Agent, Percept, Situation, A0, D) :-
     A0 \== stop, A0 \== success,
     memberchk(target(direction, D0), Percept),
     compass_gap(A0, D0, Gap), Gap >= 2,
-    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, NZ)),
+    setting(Agent, world, world(_, _, R, OR, _, _, _, Col, NZ)),
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
     setting(Agent, statics, Os),
     Wide is Col - OR,
+    Band is Wide - R,
     line_clear(RX, RY, GX, GY, Os, Wide),
     Zone is NZ - OR,
     exclude(holds_robot(RX, RY, Zone), Os, Far),
@@ -531,12 +535,39 @@ reaim(Agent, Percept, Situation, A0, D) :-
                   \+ walled(Agent, Situation, Mv)
               ),
               shield_move(Agent, Situation, Mv, _, G),
-              G >= Wide,
+              G >= Band,
               K = k(K0, NG), NG is -G
             ),
             Safe),
     keysort(Safe, [_-D|_]),
     D \== A0.
+
+%   steady(+Agent, +Situation, +Mode, +Decision0, -Decision)
+
+steady(Agent, Situation, Mode, decision(A, KB, R, CF), Decision) :-
+    memberchk(Mode, [go, subgoal]),
+    A \== stop,
+    counter(Agent, last_move, A0), A0 \== stop,
+    compass_gap(A, A0, Turn), Turn >= 3,
+    memberchk(obstacles(Sensed), Situation),
+    memberchk(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
+    setting(Agent, world, world(_, _, Rr, OR, _, _, _, Col, _)),
+    setting(Agent, shield, shield(_, M)),
+    Band is Col - OR - Rr,
+    (   steady_order(First, Second),
+        member(Mv-Need, [First, Second]),
+        ( Mv == last -> Mv1 = A0, Need1 = Band ; Mv1 = stop, Need1 = M ),
+        Need = Need1,
+        \+ walled(Agent, Situation, Mv1),
+        shield_move(Agent, Situation, Mv1, _, G),
+        G >= Need
+    ->  Decision = decision(Mv1, KB, steady, CF)
+    ;   Decision = decision(A, KB, R, CF)
+    ),
+    !.
+steady(_, _, _, Decision, Decision).
+
+steady_order(stop-_, last-_).
 
 %   walled(+Agent, +Situation, +Move): the robot touches a wall and Move
 %   heads into it, so that the reactive level's clipping leaves only its
@@ -761,12 +792,12 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
 %   shield's business; a route is not kept round where a mover was.
 
 movers_leave_way(Agent, Situation, RX, RY, NX, NY) :-
-    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, _)),
+    setting(Agent, world, world(_, _, R, OR, _, _, _, Col, _)),
     DX is NX - RX, DY is NY - RY,
     compass(DX, DY, D),
     (   memberchk(obstacles(Os), Situation), Os \== []
     ->  shield_move(Agent, Situation, D, _, G),
-        G >= Col - OR
+        G >= Col - OR - R
     ;   true
     ).
 
