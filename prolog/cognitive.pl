@@ -334,8 +334,8 @@ tick(Agent, Percept0, Situation, Command) :-
         update_counters(Agent, Percept, Situation),
         cycle(Agent, Percept0, Situation, Mode0, 0, [], Fired0, Decision0, Mode, Advance),
         (   Advance == false, \+ ended(Mode)
-        ->  shield(Agent, Situation, Decision0, Decision1, Fired0, Fired),
-            steady(Agent, Situation, Mode, Decision1, Decision)
+        ->  shield(Agent, Situation, Decision0, Decision1, Fired0, Fired1),
+            steady(Agent, Situation, Mode, Decision1, Decision, Fired1, Fired)
         ;   Decision = Decision0, Fired = Fired0
         ),
         Decision = decision(Moved, _, _, _),
@@ -542,32 +542,56 @@ reaim(Agent, Percept, Situation, A0, D) :-
     keysort(Safe, [_-D|_]),
     D \== A0.
 
-%   steady(+Agent, +Situation, +Mode, +Decision0, -Decision)
+%   steady(+Agent, +Situation, +Mode, +Decision0, -Decision, +Fired0, -Fired)
+%
+%   No about-turn in front of a mover.  With the geometry, in go or
+%   subgoal, while a moving obstacle is sensed: a move that turns 135
+%   degrees or more from the move made last tick (south after north,
+%   southwest after northeast, ...) is replaced by holding still, if the
+%   shield finds holding still safe, else by last tick's move again, if
+%   that keeps the collision band's surface gap (rad_col less the two
+%   radii) from every sensed obstacle over the shield's horizon and does
+%   not run into a wall.  The rule becomes `steady`; when the move was
+%   the shield's replacement, its veto's text says so.  A KB torn
+%   between stepping back from a mover and heading for the goal (or a
+%   shield vetoing one way, then the other) would go back and forth in
+%   front of the mover: two steps for nothing each time, until a stall
+%   watch answers.  A mover moves on; a robot that keeps out of its way,
+%   without turning about, lets it clear the way.  After holding still
+%   the next move is free (no about-turn from `stop`), so the robot never
+%   holds for long on this rule.
 
-steady(Agent, Situation, Mode, decision(A, KB, R, CF), Decision) :-
+steady(Agent, Situation, Mode, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
     memberchk(Mode, [go, subgoal]),
     A \== stop,
     counter(Agent, last_move, A0), A0 \== stop,
     compass_gap(A, A0, Turn), Turn >= 3,
-    memberchk(obstacles(Sensed), Situation),
-    memberchk(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
-    setting(Agent, world, world(_, _, Rr, OR, _, _, _, Col, _)),
-    setting(Agent, shield, shield(_, M)),
-    Band is Col - OR - Rr,
-    (   steady_order(First, Second),
-        member(Mv-Need, [First, Second]),
-        ( Mv == last -> Mv1 = A0, Need1 = Band ; Mv1 = stop, Need1 = M ),
-        Need = Need1,
-        \+ walled(Agent, Situation, Mv1),
-        shield_move(Agent, Situation, Mv1, _, G),
-        G >= Need
-    ->  Decision = decision(Mv1, KB, steady, CF)
-    ;   Decision = decision(A, KB, R, CF)
-    ),
-    !.
-steady(_, _, _, Decision, Decision).
+    mover_sensed(Situation),
+    steady_move(Agent, Situation, A0, Move),
+    !,
+    Decision = decision(Move, KB, steady, CF),
+    (   Rule == shield, Fired0 = [event(shield, What0)|Rest]
+    ->  format(atom(What), '~w; then ~w (steady: no about-turn from ~w)', [What0, Move, A0]),
+        Fired = [event(shield, What)|Rest]
+    ;   Fired = Fired0
+    ).
+steady(_, _, _, Decision, Decision, Fired, Fired).
 
-steady_order(stop-_, last-_).
+steady_move(Agent, Situation, _, stop) :-
+    shield_move(Agent, Situation, stop, true, _),
+    !.
+steady_move(Agent, Situation, A0, A0) :-
+    \+ walled(Agent, Situation, A0),
+    setting(Agent, world, world(_, _, R, OR, _, _, _, Col, _)),
+    shield_move(Agent, Situation, A0, _, G),
+    G >= Col - OR - R.
+
+%   mover_sensed(+Situation): a moving obstacle is among the sensed ones.
+
+mover_sensed(Situation) :-
+    memberchk(obstacles(Sensed), Situation),
+    member(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
+    !.
 
 %   walled(+Agent, +Situation, +Move): the robot touches a wall and Move
 %   heads into it, so that the reactive level's clipping leaves only its
