@@ -467,6 +467,10 @@ current_goal(Agent, Goal) :-
 %   torn between two obstacles of the route (east, west, east, ...)
 %   would not follow it.
 
+behaviour(Agent, _, Situation, Mode, decision(A0, KB, _, CF), Mode, decision(D, KB, final_step, CF)) :-
+    memberchk(Mode, [go, subgoal, wait]),
+    final_step(Agent, Situation, A0, D),
+    !.
 behaviour(_Agent, Percept, Situation, detour(Side, Left), Decision0, Mode, Decision) :-
     memberchk(robot(zone, Z), Percept),
     Z \== collision,
@@ -496,6 +500,49 @@ behaviour(Agent, Percept, Situation, go, decision(A0, KB, _, CF), go,
     !.
 behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) :-
     movement(A0, A).
+
+%   final_step(+Agent, +Situation, +Move, -Step)
+%
+%   With the geometry, when the goal is within one move of the victory
+%   zone: Move, the KB's, does not bring the robot's centre within the
+%   victory zone (rad_vz, with 5 mm to spare for a rolling ball), but
+%   Step does, and the shield finds it safe (the largest predicted gap
+%   of those that do).  The robot then takes the last step instead of
+%   holding still or stepping round a mover next to the goal: only the
+%   world says the goal is reached, and it does so on the robot's
+%   position after the move.
+
+final_step(Agent, Situation, A0, D) :-
+    setting(Agent, world, world(_, _, _, _, Step, _, VZ, _, _)),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    distance(RX, RY, GX, GY, DG),
+    DG =< VZ + Step,
+    Reach is VZ - 0.005,
+    \+ steps_into(Agent, Situation, A0, RX, RY, GX, GY, Step, Reach),
+    findall(NG-Mv,
+            ( move_vector(Mv, _, _), Mv \== stop,
+              steps_into(Agent, Situation, Mv, RX, RY, GX, GY, Step, Reach),
+              (   memberchk(obstacles(Os), Situation), Os \== []
+              ->  shield_move(Agent, Situation, Mv, true, G)
+              ;   G = 1.0e9
+              ),
+              NG is -G
+            ),
+            Moves),
+    keysort(Moves, [_-D|_]).
+
+%   steps_into(+Agent, +Situation, +Move, +RX, +RY, +GX, +GY, +Step, +Reach):
+%   Move (a compass move, not into a wall the robot touches) ends within
+%   Reach of the goal.
+
+steps_into(Agent, Situation, Move, RX, RY, GX, GY, Step, Reach) :-
+    move_vector(Move, UX, UY),
+    Move \== stop,
+    \+ walled(Agent, Situation, Move),
+    PX is RX + UX * Step, PY is RY + UY * Step,
+    distance(PX, PY, GX, GY, D),
+    D =< Reach.
 
 %   reaim(+Agent, +Percept, +Situation, +Move, -Direction)
 %
