@@ -82,7 +82,7 @@ def test_evaluation_is_reproducible_and_pinned():
     assert a == evaluate(specs, [3, 8], 12, 3, P, SIM)
     got = [(r["controller"], r["obstacles"], r["dynamic"], r["scenarios"],
             *(round(r[o] * 12) for o in ("success", "collision", "timeout")), round(r["mean_time"], 6)) for r in a]
-    assert got == [("agent", 3, 1, 12, 12, 0, 0, 5.666667), ("agent", 8, 4, 12, 12, 0, 0, 6.1),
+    assert got == [("agent", 3, 1, 12, 12, 0, 0, 5.641667), ("agent", 8, 4, 12, 12, 0, 0, 6.066667),
                    ("greedy", 3, 1, 12, 12, 0, 0, 5.516667), ("greedy", 8, 4, 12, 8, 4, 0, 5.6375)]
     for row in a:
         for outcome in ("success", "collision", "timeout"):

@@ -183,3 +183,19 @@ def test_a_mover_crossing_near_the_goal_no_longer_doubles_the_path(kbs):
     assert ep.outcome == "success", ep.reason
     assert path_ratio(ep, sc) <= 2.0
     assert "reaim" in ep.rules
+
+
+@pytest.mark.parametrize("seed, rule", [((1, 8, 393), "final_step"), ((1, 8, 484), "steady"),
+                                        ((1, 4, 217), "steady")])
+def test_a_mover_at_the_goal_no_longer_doubles_the_path(kbs, seed, rule):
+    """Paper grid scenarios (seed, K, i) that travelled more than twice the straight line before
+    ``final_step`` and ``steady`` (2.58, 2.06 and 2.10 times): a mover crosses at or near the goal as
+    the robot arrives, and the robot stepped past the goal ((1, 8, 393): 0.02 m short of the victory
+    zone) or went back and forth in front of the mover until ``slow_progress`` planned. Now it takes
+    the safe last step into the victory zone, and does not turn about in front of a mover."""
+    kb, escape = kbs
+    sc = random_scenario(seed[1], seed[1] // 2, seed, P, SIM)
+    ep = run_episode(sc, KBAgent(kb, escape), P, SIM)
+    assert ep.outcome == "success", ep.reason
+    assert path_ratio(ep, sc) < 2.0
+    assert rule in ep.rules

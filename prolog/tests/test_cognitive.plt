@@ -1910,6 +1910,108 @@ test(subgoal_kept_while_a_mover_bars_the_way, [cleanup(end_mission(t1))]) :-
     C0 = command(_, false, goto_ball_500000, _, _, subgoal, Events),
     assertion(\+ memberchk(event(subgoal_reached, _), Events)).
 
+test(reaim_takes_a_move_that_keeps_the_band_surface_gap, [cleanup(end_mission(t1))]) :-
+    % the goal west, the KB's not-safe rule east; a mover south-west,
+    % going south: the move west keeps 0.11 m of surface gap over the
+    % shield's horizon, more than the collision band's surface gap
+    % (rad_col less both radii, 0.07 m) though less than rad_col less
+    % one radius (0.16 m): it is the move taken, not a detour north-west
+    start_world(t1, [], []),
+    Mover = o(0.72, 1.78, 0.09, 0.0, -0.15),
+    at(1.0, 2.0, 0.3, 2.0, [Mover], At),
+    situation(0, At, S),
+    shield_move(t1, S, west, true, GW),
+    assertion((GW >= 0.07, GW < 0.16)),
+    step(t1, not_safe(r1, r3, west), 0, [closest(moving)|At], C0),
+    assertion(C0 = command(west, false, goto_ball_500000, reaim, _, go, [])).
+
+test(final_step_into_the_victory_zone, [cleanup(end_mission(t1))]) :-
+    % the goal 0.126 m away, north-east: the KB's not-safe rule 1 steps
+    % south-east, which ends 0.113 m from it; north-east and east end
+    % inside the victory zone (0.1 m), and the mover sensed leaves them
+    % safe: the robot takes the step with the larger predicted gap
+    start_world(t1, [], []),
+    Mover = o(1.4, 1.8, 0.09, 0.2, -0.1),
+    at(1.0, 2.0, 1.12, 2.04, [Mover], At),
+    step(t1, not_safe(r1, r1, northeast), 0, At, C0),
+    assertion(C0 = command(northeast, false, goto_ball_500000, final_step, _, go, [])),
+    cognitive:move_vector(northeast, UX, UY),
+    X is 1.0 + 0.05 * UX, Y is 2.0 + 0.05 * UY,
+    assertion(sqrt((X - 1.12)**2 + (Y - 2.04)**2) =< 0.1).
+
+test(no_final_step_when_the_kb_gets_there, [cleanup(end_mission(t1))]) :-
+    % in the safe zone the KB heads east, into the victory zone itself
+    start_world(t1, [], []),
+    at(1.0, 2.0, 1.12, 2.04, [], At),
+    step(t1, safe(east), 0, At, C0),
+    assertion(C0 = command(east, false, goto_ball_500000, rule_17, _, go, [])).
+
+test(no_final_step_into_a_mover, [cleanup(end_mission(t1))]) :-
+    % a mover comes west along the way: the steps that end in the
+    % victory zone (north-east, east) are unsafe; no final step
+    start_world(t1, [], []),
+    Mover = o(1.3, 2.05, 0.09, -0.3, 0.0),
+    at(1.0, 2.0, 1.12, 2.04, [Mover], At),
+    situation(0, At, S),
+    assertion(\+ shield_move(t1, S, northeast, true, _)),
+    assertion(\+ shield_move(t1, S, east, true, _)),
+    step(t1, not_safe(r1, r1, northeast), 0, At, C0),
+    C0 = command(Action, false, goto_ball_500000, Rule, _, go, _),
+    assertion(Rule \== final_step),
+    assertion(\+ memberchk(Action, [northeast, east])).
+
+test(steady_holds_still_rather_than_turn_about, [cleanup(end_mission(t1))]) :-
+    % east last tick; now the KB says west (towards the goal), with a
+    % mover sensed that leaves holding still safe: the robot holds
+    start_world(t1, [], []),
+    at(1.0, 2.0, 0.3, 2.0, [], At0),
+    step(t1, safe(east), 0, At0, C0),
+    assertion(C0 = command(east, false, goto_ball_500000, rule_17, _, go, [])),
+    Mover = o(1.3, 2.3, 0.09, 0.3, 0.0),
+    at(1.05, 2.0, 0.3, 2.0, [Mover], At1),
+    step(t1, not_safe(r2, r1, west), 1, At1, C1),
+    assertion(C1 = command(stop, false, goto_ball_500000, steady, _, go, [])),
+    % the tick after holding still, the move is free
+    step(t1, not_safe(r2, r1, west), 2, At1, C2),
+    assertion(C2 = command(west, false, goto_ball_500000, rule_5, _, go, [])).
+
+test(steady_keeps_its_move_when_holding_still_is_unsafe, [cleanup(end_mission(t1))]) :-
+    % east last tick; a mover comes at the robot from the south-west:
+    % the shield vetoes the KB's west for north-west, an about-turn;
+    % holding still is unsafe, east keeps the band's surface gap, so
+    % the robot goes on east, and the veto's text says so
+    start_world(t1, [], []),
+    at(1.0, 2.0, 0.3, 2.0, [], At0),
+    step(t1, safe(east), 0, At0, _),
+    Mover = o(0.85, 1.8, 0.09, 0.3, 0.3),
+    at(1.05, 2.0, 0.3, 2.0, [Mover], At1),
+    situation(1, At1, S1),
+    assertion(\+ shield_move(t1, S1, stop, true, _)),
+    step(t1, not_safe(r2, r1, west), 1, At1, C1),
+    assertion(C1 = command(east, false, goto_ball_500000, steady, _, go, [event(shield, _)])),
+    C1 = command(_, _, _, _, _, _, [event(shield, What)]),
+    assertion(sub_atom(What, 0, _, _, 'vetoed west')),
+    assertion(sub_atom(What, _, _, _, 'then east (steady')).
+
+test(no_steady_among_static_obstacles, [cleanup(end_mission(t1))]) :-
+    % the same about-turn with a static obstacle sensed: the KB's move
+    start_world(t1, [o(1.3, 2.3, 0.09)], []),
+    at(1.0, 2.0, 0.3, 2.0, [], At0),
+    step(t1, safe(east), 0, At0, _),
+    at(1.05, 2.0, 0.3, 2.0, [o(1.3, 2.3, 0.09, 0.0, 0.0)], At1),
+    step(t1, not_safe(r2, r1, west), 1, [closest(static)|At1], C1),
+    assertion(C1 = command(west, false, goto_ball_500000, rule_5, _, go, [])).
+
+test(no_steady_for_a_right_angle, [cleanup(end_mission(t1))]) :-
+    % east last tick, north now (90 degrees): not an about-turn
+    start_world(t1, [], []),
+    at(1.0, 2.0, 0.9, 3.0, [], At0),
+    step(t1, safe(east), 0, At0, _),
+    Mover = o(1.3, 2.3, 0.09, 0.3, 0.0),
+    at(1.05, 2.0, 0.9, 3.0, [Mover], At1),
+    step(t1, not_safe(r2, r3, north), 1, At1, C1),
+    assertion(C1 = command(north, false, goto_ball_500000, rule_7, _, go, [])).
+
 test(bad_world_option, [error(domain_error(positive_number, -1))]) :-
     start_mission(t1, [goal(ball, goto_ball_500000)],
                   [world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, -1)]).
