@@ -295,8 +295,12 @@ strip_subgoals(Gs, Gs).
 %       `detour` for a detour move, `plan` for a move towards a subgoal
 %       the KB would not make, `reaim` for a move towards the goal (or
 %       holding still) in place of the KB's flight from a mover (see
-%       reaim/5), `approach` for the final approach and `shield` for a
-%       move the shield chose instead of a vetoed one);
+%       reaim/5), `final_step` for the move into the victory zone when
+%       the goal is one move away (final_step/4), `approach` for the
+%       final approach, `shield` for a move the shield chose instead of
+%       a vetoed one, and `steady` for holding still (or keeping last
+%       tick's move) instead of an about-turn in front of a mover
+%       (steady/7);
 %     - Mode: the mode after this tick.  `unreachable` and `gave_up` end
 %       the mission with that outcome (the reason is the text of the
 %       event that set it);
@@ -457,8 +461,10 @@ current_goal(Agent, Goal) :-
 %   behaviour(+Agent, +Percept, +Situation, +Mode0, +Decision0, -Mode, -Decision)
 %
 %   The behaviour to execute when no meta-rule switched: the instinctive
-%   decision, except in a detour, where the robot follows the closest
-%   obstacle's boundary; in the final approach, where it moves straight
+%   decision, except one move from the victory zone, where the robot
+%   takes the safe step into it (final_step/4); in a detour, where the
+%   robot follows the closest obstacle's boundary; in the final
+%   approach, where it moves straight
 %   towards the goal (the shield keeps its clearance); and towards a
 %   subgoal, where a KB move more than 45 degrees off the subgoal's
 %   direction, or into a wall the robot touches, or a stop, is replaced
@@ -551,7 +557,8 @@ steps_into(Agent, Situation, Move, RX, RY, GX, GY, Step, Reach) :-
 %   direction) although the move straight at the goal, Direction, is
 %   safe by a wider margin than the shield's -- its predicted least gap
 %   over the shield's horizon is at least the collision band's surface
-%   gap (rad_col less the trained obstacle radius) -- and the straight
+%   gap (rad_col less the trained obstacle radius and the robot's,
+%   0.07 m; the shield's gaps are between surfaces) -- and the straight
 %   way to the goal stays out of every static obstacle's not-safe zone.
 %   The robot then heads for the goal: the mover has passed, or will
 %   pass, without coming near, and a 16-state KB that steps back from
@@ -858,9 +865,10 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
 %
 %   The sensed movers leave the way from the robot to the point (NX, NY)
 %   free: the compass move towards it keeps at least the collision
-%   band's surface gap (rad_col less the trained obstacle radius) from
-%   every sensed obstacle over the shield's horizon.  Movers are the
-%   shield's business; a route is not kept round where a mover was.
+%   band's surface gap (rad_col less the trained obstacle radius and the
+%   robot's, 0.07 m) from every sensed obstacle over the shield's
+%   horizon.  Movers are the shield's business; a route is not kept
+%   round where a mover was.
 
 movers_leave_way(Agent, Situation, RX, RY, NX, NY) :-
     setting(Agent, world, world(_, _, R, OR, _, _, _, Col, _)),
