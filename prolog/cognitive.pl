@@ -389,8 +389,12 @@ strip_subgoals(Gs, Gs).
 %       `detour` for a detour move, `plan` for a move towards a subgoal
 %       the KB would not make, `reaim` for a move towards the goal (or
 %       holding still) in place of the KB's flight from a mover (see
-%       reaim/5), `approach` for the final approach and `shield` for a
-%       move the shield chose instead of a vetoed one);
+%       reaim/5), `final_step` for the move into the victory zone when
+%       the goal is one move away (final_step/4), `approach` for the
+%       final approach, `shield` for a move the shield chose instead of
+%       a vetoed one, and `steady` for holding still (or keeping last
+%       tick's move) instead of an about-turn in front of a mover
+%       (steady/7);
 %     - Mode: the mode after this tick.  `unreachable` and `gave_up` end
 %       the mission with that outcome (the reason is the text of the
 %       event that set it);
@@ -428,9 +432,12 @@ tick(Agent, Percept0, Situation, Command) :-
         update_counters(Agent, Percept, Situation),
         cycle(Agent, Percept0, Situation, Mode0, 0, [], Fired0, Decision0, Mode, Advance),
         (   Advance == false, \+ ended(Mode)
-        ->  shield(Agent, Situation, Decision0, Decision, Fired0, Fired)
+        ->  shield(Agent, Situation, Decision0, Decision1, Fired0, Fired1),
+            steady(Agent, Situation, Mode, Decision1, Decision, Fired1, Fired)
         ;   Decision = Decision0, Fired = Fired0
         ),
+        Decision = decision(Moved, _, _, _),
+        set_counter(Agent, last_move, Moved),
         set_mode(Agent, Mode),
         memberchk(tick(T), Situation),
         reverse(Fired, Events),
@@ -548,8 +555,10 @@ current_goal(Agent, Goal) :-
 %   behaviour(+Agent, +Percept, +Situation, +Mode0, +Decision0, -Mode, -Decision)
 %
 %   The behaviour to execute when no meta-rule switched: the instinctive
-%   decision, except in a detour, where the robot follows the closest
-%   obstacle's boundary; in the final approach, where it moves straight
+%   decision, except one move from the victory zone, where the robot
+%   takes the safe step into it (final_step/4); in a detour, where the
+%   robot follows the closest obstacle's boundary; in the final
+%   approach, where it moves straight
 %   towards the goal (the shield keeps its clearance); and towards a
 %   subgoal, where a KB move more than 45 degrees off the subgoal's
 %   direction, or into a wall the robot touches, or a stop, is replaced
@@ -558,6 +567,10 @@ current_goal(Agent, Goal) :-
 %   torn between two obstacles of the route (east, west, east, ...)
 %   would not follow it.
 
+behaviour(Agent, _, Situation, Mode, decision(A0, KB, _, CF), Mode, decision(D, KB, final_step, CF)) :-
+    memberchk(Mode, [go, subgoal, wait]),
+    final_step(Agent, Situation, A0, D),
+    !.
 behaviour(_Agent, Percept, Situation, detour(Side, Left), Decision0, Mode, Decision) :-
     memberchk(robot(zone, Z), Percept),
     Z \== collision,
@@ -588,6 +601,49 @@ behaviour(Agent, Percept, Situation, go, decision(A0, KB, _, CF), go,
 behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) :-
     movement(A0, A).
 
+%   final_step(+Agent, +Situation, +Move, -Step)
+%
+%   With the geometry, when the goal is within one move of the victory
+%   zone: Move, the KB's, does not bring the robot's centre within the
+%   victory zone (rad_vz, with 5 mm to spare for a rolling ball), but
+%   Step does, and the shield finds it safe (the largest predicted gap
+%   of those that do).  The robot then takes the last step instead of
+%   holding still or stepping round a mover next to the goal: only the
+%   world says the goal is reached, and it does so on the robot's
+%   position after the move.
+
+final_step(Agent, Situation, A0, D) :-
+    setting(Agent, world, world(_, _, _, _, Step, _, VZ, _, _)),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
+    distance(RX, RY, GX, GY, DG),
+    DG =< VZ + Step,
+    Reach is VZ - 0.005,
+    \+ steps_into(Agent, Situation, A0, RX, RY, GX, GY, Step, Reach),
+    findall(NG-Mv,
+            ( move_vector(Mv, _, _), Mv \== stop,
+              steps_into(Agent, Situation, Mv, RX, RY, GX, GY, Step, Reach),
+              (   memberchk(obstacles(Os), Situation), Os \== []
+              ->  shield_move(Agent, Situation, Mv, true, G)
+              ;   G = 1.0e9
+              ),
+              NG is -G
+            ),
+            Moves),
+    keysort(Moves, [_-D|_]).
+
+%   steps_into(+Agent, +Situation, +Move, +RX, +RY, +GX, +GY, +Step, +Reach):
+%   Move (a compass move, not into a wall the robot touches) ends within
+%   Reach of the goal.
+
+steps_into(Agent, Situation, Move, RX, RY, GX, GY, Step, Reach) :-
+    move_vector(Move, UX, UY),
+    Move \== stop,
+    \+ walled(Agent, Situation, Move),
+    PX is RX + UX * Step, PY is RY + UY * Step,
+    distance(PX, PY, GX, GY, D),
+    D =< Reach.
+
 %   reaim(+Agent, +Percept, +Situation, +Move, -Direction)
 %
 %   With the geometry, in go: the KB's Move flees a moving obstacle (the
@@ -595,7 +651,8 @@ behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) 
 %   direction) although the move straight at the goal, Direction, is
 %   safe by a wider margin than the shield's -- its predicted least gap
 %   over the shield's horizon is at least the collision band's surface
-%   gap (rad_col less the trained obstacle radius) -- and the straight
+%   gap (rad_col less the trained obstacle radius and the robot's,
+%   0.07 m; the shield's gaps are between surfaces) -- and the straight
 %   way to the goal stays out of every static obstacle's not-safe zone.
 %   The robot then heads for the goal: the mover has passed, or will
 %   pass, without coming near, and a 16-state KB that steps back from
@@ -608,11 +665,12 @@ reaim(Agent, Percept, Situation, A0, D) :-
     A0 \== stop, A0 \== success,
     memberchk(target(direction, D0), Percept),
     compass_gap(A0, D0, Gap), Gap >= 2,
-    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, NZ)),
+    setting(Agent, world, world(_, _, R, OR, _, _, _, Col, NZ)),
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
     setting(Agent, statics, Os),
     Wide is Col - OR,
+    Band is Wide - R,
     line_clear(RX, RY, GX, GY, Os, Wide),
     Zone is NZ - OR,
     exclude(holds_robot(RX, RY, Zone), Os, Far),
@@ -625,12 +683,63 @@ reaim(Agent, Percept, Situation, A0, D) :-
                   \+ walled(Agent, Situation, Mv)
               ),
               shield_move(Agent, Situation, Mv, _, G),
-              G >= Wide,
+              G >= Band,
               K = k(K0, NG), NG is -G
             ),
             Safe),
     keysort(Safe, [_-D|_]),
     D \== A0.
+
+%   steady(+Agent, +Situation, +Mode, +Decision0, -Decision, +Fired0, -Fired)
+%
+%   No about-turn in front of a mover.  With the geometry, in go or
+%   subgoal, while a moving obstacle is sensed: a move that turns 135
+%   degrees or more from the move made last tick (south after north,
+%   southwest after northeast, ...) is replaced by holding still, if the
+%   shield finds holding still safe, else by last tick's move again, if
+%   that keeps the collision band's surface gap (rad_col less the two
+%   radii) from every sensed obstacle over the shield's horizon and does
+%   not run into a wall.  The rule becomes `steady`; when the move was
+%   the shield's replacement, its veto's text says so.  A KB torn
+%   between stepping back from a mover and heading for the goal (or a
+%   shield vetoing one way, then the other) would go back and forth in
+%   front of the mover: two steps for nothing each time, until a stall
+%   watch answers.  A mover moves on; a robot that keeps out of its way,
+%   without turning about, lets it clear the way.  After holding still
+%   the next move is free (no about-turn from `stop`), so the robot never
+%   holds for long on this rule.
+
+steady(Agent, Situation, Mode, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
+    memberchk(Mode, [go, subgoal]),
+    A \== stop,
+    counter(Agent, last_move, A0), A0 \== stop,
+    compass_gap(A, A0, Turn), Turn >= 3,
+    mover_sensed(Situation),
+    steady_move(Agent, Situation, A0, Move),
+    !,
+    Decision = decision(Move, KB, steady, CF),
+    (   Rule == shield, Fired0 = [event(shield, What0)|Rest]
+    ->  format(atom(What), '~w; then ~w (steady: no about-turn from ~w)', [What0, Move, A0]),
+        Fired = [event(shield, What)|Rest]
+    ;   Fired = Fired0
+    ).
+steady(_, _, _, Decision, Decision, Fired, Fired).
+
+steady_move(Agent, Situation, _, stop) :-
+    shield_move(Agent, Situation, stop, true, _),
+    !.
+steady_move(Agent, Situation, A0, A0) :-
+    \+ walled(Agent, Situation, A0),
+    setting(Agent, world, world(_, _, R, OR, _, _, _, Col, _)),
+    shield_move(Agent, Situation, A0, _, G),
+    G >= Col - OR - R.
+
+%   mover_sensed(+Situation): a moving obstacle is among the sensed ones.
+
+mover_sensed(Situation) :-
+    memberchk(obstacles(Sensed), Situation),
+    member(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
+    !.
 
 %   walled(+Agent, +Situation, +Move): the robot touches a wall and Move
 %   heads into it, so that the reactive level's clipping leaves only its
@@ -850,17 +959,18 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
 %
 %   The sensed movers leave the way from the robot to the point (NX, NY)
 %   free: the compass move towards it keeps at least the collision
-%   band's surface gap (rad_col less the trained obstacle radius) from
-%   every sensed obstacle over the shield's horizon.  Movers are the
-%   shield's business; a route is not kept round where a mover was.
+%   band's surface gap (rad_col less the trained obstacle radius and the
+%   robot's, 0.07 m) from every sensed obstacle over the shield's
+%   horizon.  Movers are the shield's business; a route is not kept
+%   round where a mover was.
 
 movers_leave_way(Agent, Situation, RX, RY, NX, NY) :-
-    setting(Agent, world, world(_, _, _, OR, _, _, _, Col, _)),
+    setting(Agent, world, world(_, _, R, OR, _, _, _, Col, _)),
     DX is NX - RX, DY is NY - RY,
     compass(DX, DY, D),
     (   memberchk(obstacles(Os), Situation), Os \== []
     ->  shield_move(Agent, Situation, D, _, G),
-        G >= Col - OR
+        G >= Col - OR - R
     ;   true
     ).
 
