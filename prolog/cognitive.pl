@@ -246,11 +246,12 @@ counter_slot(window, 11).
 counter_slot(ahead, 12).
 counter_slot(failed_side, 13).
 counter_slot(last_zone, 14).
+counter_slot(last_move, 15).
 
 new_counters(Agent) :-
     atom_concat('$qlkb_cognitive_counters:', Agent, Key),
     nb_setval(Key, counters(0, 0, 0, 0, 0, 0, 0, '$unset', '$unset', '$unset', '$unset', '$unset',
-                            [], '$unset')),
+                            [], '$unset', '$unset')),
     assertz(mission_store(Agent, Key)).
 
 counters(Agent, Counters) :-
@@ -311,7 +312,7 @@ reset_counters(Agent) :-
 %   Counters is the list of Name-Value of the counters and flags the
 %   meta-rules keep for Agent's mission that are set (goal_index,
 %   stop_ticks, flat_ticks, flips, stale, level, plans, best_wp, verdict,
-%   slow, window, ahead, failed_side, last_zone).  Raises
+%   slow, window, ahead, failed_side, last_zone, last_move).  Raises
 %   existence_error(mission, Agent) for an agent with no mission.
 
 mission_counters(Agent, Pairs) :-
