@@ -18,12 +18,12 @@
             why_not/3,                  % +Facts, +RuleId, -Unmet
             why_not/4                   % +KB, +Facts, +RuleId, -Unmet
           ]).
-:- reexport(kb_reader, [check_kb/2, check_kb/3]).
+:- reexport(kb_reader, [check_kb/2, check_kb/3, lint_kb/5]).
 :- use_module(kb_reader, [check_kb/5, exact_file/2, zone/1, quadrant/1, message_string/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(apply), [exclude/3, include/3, maplist/3, maplist/4]).
 :- use_module(library(error), [must_be/2, existence_error/2]).
-:- use_module(library(lists), [append/2, append/3, member/2]).
+:- use_module(library(lists), [append/2, append/3, member/2, nth1/3]).
 :- use_module(library(pairs), [pairs_values/2]).
 
 % Libraries are imported with use_module/2 rather than autoload/2: the
@@ -215,24 +215,31 @@ remove_kb(Name) :-
 
 %   kb_index(+Rules, -Ranked, -Table) is det.
 %
-%   Ranked holds the rules in decision order: highest CF first, ties
-%   in KB order, as ranked(Zone, TQ, OQ, r(Id, Conds, Action, CF)),
-%   where TQ and OQ are variables for rules that do not test them.
-%   Table holds, for every zone and every target and obstacle quadrant
-%   key (a quadrant or `none` for a percept without one), the ranked
-%   rules that can possibly match such a percept.  CFs are stored as
-%   floats.
+%   Ranked holds the rules in decision order, as
+%   ranked(Zone, TQ, OQ, r(Id, Conds, Action, CF)), where TQ and OQ are
+%   variables for rules that do not test them: highest CF first; among
+%   equal CFs, the more specific rule (more conditions) first; among
+%   those, KB (file) order.  Table holds, for every zone and every
+%   target and obstacle quadrant key (a quadrant or `none` for a
+%   percept without one), the ranked rules that can possibly match such
+%   a percept, so that the first of them whose conditions hold is the
+%   decision: the order is computed here, once, at load time, and a
+%   decision is one indexed lookup and a short scan (one rule for a KB
+%   with one rule per state).  CFs are stored as floats.
 
 kb_index(Rules, Ranked, Table) :-
-    findall(CF-ranked(Zone, TQ, OQ, r(Id, Conds, Action, CF)),
-            ( member(rule(_, Id, Conds, robot(action, Action), CF0,
-                          key(Zone, TQ0, OQ0)), Rules),
+    findall(k(NegCF, NegSpec, N)-ranked(Zone, TQ, OQ, r(Id, Conds, Action, CF)),
+            ( nth1(N, Rules, rule(_, Id, Conds, robot(action, Action), CF0,
+                                  key(Zone, TQ0, OQ0))),
               CF is float(CF0),
+              NegCF is -CF,
+              length(Conds, Spec),
+              NegSpec is -Spec,
               index_value(TQ0, TQ),
               index_value(OQ0, OQ)
             ),
             Keyed),
-    sort(1, @>=, Keyed, Sorted),                % stable: ties keep KB order
+    keysort(Keyed, Sorted),                     % keys are unique: N is the file position
     pairs_values(Sorted, Ranked),
     findall(candidates(Zone, TQ, OQ, Candidates),
             ( zone(Zone),
@@ -385,7 +392,9 @@ decide(Facts, Action, CF, RuleId) :-
 %   A rule matches if each of its conditions unifies with a member of
 %   Facts (so X in `target(direction, X)` is bound to the target
 %   direction).  Of the matching rules, the one with the highest CF
-%   wins; ties go to the rule that comes first in the KB.  Action is
+%   wins; among rules of equal CF the more specific one (the one with
+%   more conditions) wins, and among those the one that comes first in
+%   the KB file.  Action is
 %   the action of its conclusion, CF its certainty factor (a float) and
 %   RuleId its id.  Fails if no rule matches.  Leaves no choicepoint.
 %
@@ -475,7 +484,9 @@ unifiable_fact(Pattern, Fact) :-
 %
 %   Print, for the current KB, which rule decide/4 fires for Facts and
 %   why: each condition with the percept fact that satisfied it, the
-%   CF, the other rules that also matched and lost, and the KB used.
+%   CF, the other rules that also matched and why each lost (a lower
+%   CF; the same CF and fewer conditions; or the same CF and conditions
+%   and later in the file), and the KB used.
 %
 %   @error error(no_current_kb, _) if no KB is current.
 
@@ -498,7 +509,9 @@ explain(Facts) :-
 %
 %   for the rule that decide/4 fires, and Losers is a list of match/4
 %   terms for the other matching rules, in decision order (highest CF
-%   first, ties in KB order).  Support is a list of
+%   first, then more conditions, then KB order; explain/1 prints why
+%   each lost: lower CF, less specific, or later in the file).
+%   Support is a list of
 %   met(Condition, Fact), one per condition of the rule in rule order:
 %   Condition as written in the KB (it may hold a variable, as
 %   `target(direction, _)`) and Fact the member of Facts that
@@ -707,12 +720,11 @@ explanation_lines(explanation(KB, none, _)) -->
 explanation_lines(explanation(KB, Winner, Losers)) -->
     kb_line(KB),
     [ nl ],
-    { Winner = match(_, _, WinnerCF, _) },
     match_lines(Winner, 'fired'),
     (   { Losers == [] }
     ->  [ nl, 'No other rule matched.' ]
-    ;   [ nl, 'Also matched, and lost:' ],
-        loser_lines(Losers, WinnerCF)
+    ;   [ nl, 'Also matched, and lost (highest CF wins, then more conditions, then file order):' ],
+        loser_lines(Losers, Winner)
     ).
 
 kb_line(KB) -->
@@ -739,11 +751,26 @@ support_lines([met(Condition, Fact)|Support]) -->
 
 loser_lines([], _) -->
     [].
-loser_lines([match(Id, Action, CF, _)|Losers], WinnerCF) -->
-    { (   CF < WinnerCF
-      ->  Why = 'lower CF'
-      ;   Why = 'same CF, later in the KB'
-      )
+loser_lines([Loser|Losers], Winner) -->
+    { Loser = match(Id, Action, CF, _),
+      loss_reason(Loser, Winner, Why)
     },
     [ nl, '  ~w: robot(action, ~q) with CF ~4f (~w)'-[Id, Action, CF, Why] ],
-    loser_lines(Losers, WinnerCF).
+    loser_lines(Losers, Winner).
+
+%!  loss_reason(+Loser, +Winner, -Why) is det.
+%
+%   Why (an atom) says why the matching rule Loser lost to Winner, both
+%   match/4 terms of explain/2: a lower CF, the same CF and fewer
+%   conditions (less specific), or the same CF and conditions and a
+%   later place in the KB file.
+
+loss_reason(match(_, _, CF, Support), match(_, _, WCF, WSupport), Why) :-
+    length(Support, N),
+    length(WSupport, WN),
+    (   CF < WCF
+    ->  format(atom(Why), 'lower CF than ~4f', [WCF])
+    ;   N < WN
+    ->  format(atom(Why), 'same CF, less specific: ~d conditions against ~d', [N, WN])
+    ;   Why = 'same CF and conditions, later in the KB file'
+    ).

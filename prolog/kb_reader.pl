@@ -2,12 +2,14 @@
           [ check_kb/2,                 % +File, -Problems
             check_kb/3,                 % +File, -Problems, -Meta
             check_kb/5,                 % +File, -Abs, -Problems, -Rules, -Metas
+            lint_kb/5,                  % +File, +Options, -Problems, -Notes, -Meta
+            kb_terms/2,                 % +File, -Terms
             exact_file/2,               % +File, -Abs
             zone/1,                     % ?Zone
             quadrant/1,                 % ?Quadrant
             message_string/2            % +Message, -String
           ]).
-:- use_module(library(apply), [exclude/3, maplist/2, maplist/3]).
+:- use_module(library(apply), [exclude/3, foldl/4, maplist/2, maplist/3]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [append/2, append/3, member/2]).
 
@@ -50,13 +52,20 @@ also occurs in a condition, as X in
          robot(action, X), 0.9000).
     ==
 
-Structure of a valid KB: every rule has exactly one zone condition; a
-`not_safe` rule tests exactly one target quadrant and one obstacle
-quadrant, and each of the 16 not-safe states (target quadrant x
-obstacle quadrant) has exactly one rule; rules of the other zones test
-no quadrant, and each of the zones `safe`, `victory` and `collision` has
-exactly one rule.  `kb_meta(format, 1)` and `kb_meta(goal, G)` (G an
-atom) must be present.  Files are limited to 1 MB and 10000 terms.
+Structure of a valid KB: every rule has exactly one zone condition and
+at most one condition of each other kind; a `not_safe` rule may test a
+target quadrant, an obstacle quadrant, both or neither; rules of the
+other zones test no quadrant.  Every state -- each of the 16 not-safe
+states (target quadrant x obstacle quadrant) and each of the zones
+`safe`, `victory` and `collision` -- must be matched by at least one
+rule that does not fix the target direction (a gap is a problem).  A
+state matched by several rules is allowed: instinctive.pl decides by the
+highest CF, then the most conditions, then file order; lint_kb/5 reports
+such overlaps as notes.  The strict check (lint_kb/5 with strict(true),
+`qlkb lint --strict`, which every learned KB passes) demands the shape
+the learner writes: a `not_safe` rule tests both quadrants and every
+state has exactly one rule.  `kb_meta(format, 1)` and `kb_meta(goal, G)`
+(G an atom) must be present.  Files are limited to 1 MB and 10000 terms.
 
 Also refused: a path that is not a regular file (checked before it is
 opened), invalid UTF-8 (strictly: overlong forms, surrogates, code points
@@ -159,6 +168,31 @@ check_kb(File, Problems, Meta) :-
 %   They are only meaningful if Problems is [].
 
 check_kb(File, Abs, Problems, Rules, Metas) :-
+    check_kb_(File, false, Abs, Problems, _Notes, Rules, Metas).
+
+%!  lint_kb(+File, +Options, -Problems, -Notes, -Meta) is det.
+%
+%   As check_kb/3, and Notes is a list of problem(Line, Message) that
+%   are information, not problems: each state matched by more than one
+%   rule, with those rules in decision order, on the line of the
+%   second of them.  Options:
+%
+%     - strict(Bool): if `true`, demand the shape the learner writes
+%       (every not_safe rule tests both quadrants, every state has
+%       exactly one rule): an overlap is then a problem, and Notes is
+%       `[]`.  Default `false`.
+
+lint_kb(File, Options, Problems, Notes, Meta) :-
+    must_be(list, Options),
+    (   memberchk(strict(Strict0), Options)
+    ->  must_be(boolean, Strict0),
+        Strict = Strict0
+    ;   Strict = false
+    ),
+    check_kb_(File, Strict, _Abs, Problems, Notes, _Rules, Metas),
+    findall(meta(Key, Value, Line), member(meta(Line, Key, Value), Metas), Meta).
+
+check_kb_(File, Strict, Abs, Problems, Notes, Rules, Metas) :-
     must_be(nonvar, File),
     kb_file_text(File, Abs, Text, FileProblems),
     (   var(Text)
@@ -168,11 +202,29 @@ check_kb(File, Abs, Problems, Rules, Metas) :-
     ),
     items_entries(Items, Rules, Metas, TermProblems),
     (   Complete == true
-    ->  kb_structure_problems(Rules, Metas, StructureProblems)
-    ;   StructureProblems = []          % coverage of a partial read is moot
+    ->  kb_structure_problems(Strict, Rules, Metas, StructureProblems, Notes0)
+    ;   StructureProblems = [],         % coverage of a partial read is moot
+        Notes0 = []
     ),
     append([FileProblems, TermProblems, StructureProblems], Problems0),
-    sort(1, @=<, Problems0, Problems).
+    sort(1, @=<, Problems0, Problems),
+    sort(1, @=<, Notes0, Notes).
+
+%!  kb_terms(+File, -Terms) is det.
+%
+%   Terms is the list of term(Line, Term) of the terms File holds, read
+%   as data exactly as check_kb/2 reads them (nothing is run); empty if
+%   the file cannot be read.  For a caller that only needs to know what
+%   kind of file it is (the REPL's consult/1 of a KB).
+
+kb_terms(File, Terms) :-
+    must_be(nonvar, File),
+    kb_file_text(File, _Abs, Text, _),
+    (   var(Text)
+    ->  Terms = []
+    ;   text_items(Text, Items, _),
+        findall(term(Line, Term), member(term(Line, Term, _, _), Items), Terms)
+    ).
 
 
 %   kb_file_text(+File, -Abs, -Text, -Problems) is det.
@@ -849,13 +901,11 @@ at_most_one([], _) --> !.
 at_most_one([_], _) --> !.
 at_most_one(_, What) --> problem("more than one ~w condition", [What]).
 
-zone_structure(not_safe, TQs, OQs, Key) -->
+zone_structure(not_safe, TQs, OQs, key(not_safe, TQ, OQ)) -->
     !,
-    (   { TQs = [TQ|_], OQs = [OQ|_] }
-    ->  { Key = key(not_safe, TQ, OQ) }
-    ;   { Key = none },
-        problem("a not_safe rule must test target(quadrant, Q) and obstacle(quadrant, Q)", [])
-    ).
+    { first_or_any(TQs, TQ),
+      first_or_any(OQs, OQ)
+    }.
 zone_structure(Zone, TQs, OQs, Key) -->
     (   { TQs == [], OQs == [] }
     ->  { Key = key(Zone, any, any) }
@@ -863,6 +913,9 @@ zone_structure(Zone, TQs, OQs, Key) -->
         problem("a ~w rule must not test quadrants; only not_safe rules are per state",
                 [Zone])
     ).
+
+first_or_any([X|_], X) :- !.
+first_or_any([], any).
 
 conclusion_problems(Concl, Conds, VarNames) -->
     (   { condition_form(Concl, Form, A),
@@ -891,16 +944,18 @@ conclusion_problems(Concl, Conds, VarNames) -->
                  *       WHOLE-FILE CHECKS      *
                  *******************************/
 
-%   kb_structure_problems(+Rules, +Metas, -Problems) is det.
+%   kb_structure_problems(+Strict, +Rules, +Metas, -Problems, -Notes) is det.
 
-kb_structure_problems(Rules, Metas, Problems) :-
+kb_structure_problems(Strict, Rules, Metas, Problems, Notes) :-
     phrase(( duplicate_rule_ids(Rules),
              duplicate_meta_keys(Metas),
              required_meta(Metas),
-             not_safe_coverage(Rules),
-             zone_coverage(Rules)
+             strict_shape(Strict, Rules)
            ),
-           Problems).
+           Problems0),
+    findall(State, kb_state(State, _), States),
+    foldl(state_coverage(Strict, Rules), States, Problems1-Notes, []-[]),
+    append(Problems0, Problems1, Problems).
 
 line_problem(Line, Format, Args) -->
     { format(string(Msg), Format, Args) },
@@ -949,47 +1004,137 @@ required_meta(Metas) -->
     ;   line_problem(0, "missing kb_meta(goal, G)", [])
     ).
 
-not_safe_coverage(Rules) -->
-    { findall(TQ-OQ, ( quadrant(TQ), quadrant(OQ) ), States) },
-    states_coverage(States, Rules).
-
-states_coverage([], _) --> [].
-states_coverage([TQ-OQ|States], Rules) -->
-    { findall(Line-Id,
-              member(rule(Line, Id, _, _, _, key(not_safe, TQ, OQ)), Rules),
-              Covering),
-      format(string(State), "not-safe state target ~w, obstacle ~w", [TQ, OQ])
-    },
-    coverage(Covering, State),
-    states_coverage(States, Rules).
-
-zone_coverage(Rules) -->
-    { findall(Zone, single_rule_zone(Zone), Zones) },
-    zones_coverage(Zones, Rules).
-
-zones_coverage([], _) --> [].
-zones_coverage([Zone|Zones], Rules) -->
-    { findall(Line-Id,
-              member(rule(Line, Id, _, _, _, key(Zone, _, _)), Rules),
-              Covering),
-      format(string(What), "zone ~w", [Zone])
-    },
-    coverage(Covering, What),
-    zones_coverage(Zones, Rules).
-
-%   coverage(+LineIds, +What)//
+%   strict_shape(+Strict, +Rules)//
 %
-%   What must be covered by exactly one rule.
+%   In strict mode, a not_safe rule must test both quadrants, as the
+%   learner writes them.
 
-coverage([], What) -->
-    line_problem(0, "no rule for ~w", [What]).
-coverage([_], _) -->
+strict_shape(false, _) -->
+    [].
+strict_shape(true, Rules) -->
+    { findall(Line,
+              ( member(rule(Line, _, _, _, _, key(not_safe, TQ, OQ)), Rules),
+                \+ ( TQ \== any, OQ \== any )
+              ),
+              Lines)
+    },
+    strict_shape_lines(Lines).
+
+strict_shape_lines([]) --> [].
+strict_shape_lines([Line|Lines]) -->
+    line_problem(Line, "a not_safe rule must test target(quadrant, Q) and obstacle(quadrant, Q)", []),
+    strict_shape_lines(Lines).
+
+%   kb_state(?State, -What) is nondet.
+%
+%   The states every KB must cover, in order: the 16 not-safe states as
+%   key(not_safe, TQ, OQ), then the zones safe, victory and collision as
+%   key(Zone, any, any); What names the state in messages.
+
+kb_state(key(not_safe, TQ, OQ), What) :-
+    quadrant(TQ),
+    quadrant(OQ),
+    format(string(What), "not-safe state target ~w, obstacle ~w", [TQ, OQ]).
+kb_state(key(Zone, any, any), What) :-
+    single_rule_zone(Zone),
+    format(string(What), "zone ~w", [Zone]).
+
+%   state_coverage(+Strict, +Rules, +State, +Acc0, -Acc)
+%
+%   Acc is Problems-Notes, difference lists.  A state no rule covers is
+%   a problem (a rule that fixes the target direction covers a state
+%   only for that direction).  A state matched by more than one rule is
+%   a problem in strict mode and a note otherwise.
+
+state_coverage(Strict, Rules, State, Ps0-Ns0, Ps-Ns) :-
+    kb_state(State, What),
+    !,
+    findall(rule(Line, Id, Conds, CF),
+            ( member(rule(Line, Id, Conds, _, CF, Key), Rules),
+              key_covers(Key, State)
+            ),
+            Matching),
+    phrase(gap_problems(Matching, What), Ps0, Ps1),
+    (   Matching = [_, _|_]
+    ->  (   Strict == true
+        ->  Matching = [rule(Line0, Id0, _, _)|More],
+            phrase(extra_rules(More, Line0-Id0, What), Ps1, Ps),
+            Ns = Ns0
+        ;   Ps = Ps1,
+            phrase(overlap_note(Matching, What), Ns0, Ns)
+        )
+    ;   Ps = Ps1,
+        Ns = Ns0
+    ).
+
+key_covers(key(Zone, TQ, OQ), key(Zone, STQ, SOQ)) :-
+    quadrant_covers(TQ, STQ),
+    quadrant_covers(OQ, SOQ).
+
+quadrant_covers(any, _) :- !.
+quadrant_covers(Q, Q).
+
+gap_problems(Matching, What) -->
+    (   { member(rule(_, _, Conds, _), Matching),
+          \+ fixed_direction(Conds, _)
+        }
+    ->  []
+    ;   { Matching = [rule(Line, Id, Conds, _)|_] }
+    ->  { fixed_direction(Conds, D) },
+        line_problem(0, "no rule for ~w in every target direction: ~q (line ~d) applies only when the target direction is ~w",
+                     [What, Id, Line, D])
+    ;   line_problem(0, "no rule for ~w", [What])
+    ).
+
+fixed_direction(Conds, D) :-
+    member(C, Conds),
+    compound(C),
+    C = target(direction, D),
+    atom(D),
     !.
-coverage([Line0-Id0|More], What) -->
-    extra_rules(More, Line0-Id0, What).
+
+%   overlap_note(+Matching, +What)//
+%
+%   One note, on the line of the second matching rule in file order,
+%   listing the rules in decision order (as instinctive.pl ranks them).
+
+overlap_note(Matching, What) -->
+    { Matching = [_, rule(Line, _, _, _)|_],
+      length(Matching, N),
+      findall(k(NegCF, NegSpec, L)-R,
+              ( member(R, Matching),
+                R = rule(L, _, Conds, CF),
+                (   number(CF)
+                ->  NegCF is -float(CF)
+                ;   NegCF = 0.0                 % a problem already
+                ),
+                length(Conds, Spec),
+                NegSpec is -Spec
+              ),
+              Keyed),
+      keysort(Keyed, Sorted),
+      findall(Text,
+              ( member(_-rule(L, Id, Conds, CF), Sorted),
+                length(Conds, Spec),
+                (   Spec =:= 1
+                ->  Noun = condition
+                ;   Noun = conditions
+                ),
+                format(string(Text), "~q (line ~d, CF ~w, ~d ~w)", [Id, L, CF, Spec, Noun])
+              ),
+              Texts),
+      atomic_list_concat(Texts, ', ', List),
+      Sorted = [_-rule(_, Winner, WConds, _)|_],
+      (   fixed_direction(WConds, D)
+      ->  format(string(Decides), "~q decides when the target direction is ~w", [Winner, D])
+      ;   format(string(Decides), "~q decides", [Winner])
+      )
+    },
+    line_problem(Line, "~w is matched by ~d rules, in decision order (highest CF, then more conditions, then file order): ~w; ~w",
+                 [What, N, List, Decides]).
 
 extra_rules([], _, _) --> [].
-extra_rules([Line-Id|More], Line0-Id0, What) -->
+extra_rules([rule(Line, Id, _, _)|More], Line0-Id0, What) -->
     line_problem(Line, "~w has more than one rule: ~q (line ~d) and ~q (line ~d)",
                  [What, Id0, Line0, Id, Line]),
     extra_rules(More, Line0-Id0, What).

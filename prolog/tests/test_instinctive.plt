@@ -153,16 +153,18 @@ compass(D) :-
 %   reference_decide(+KB, +Facts, -Action, -CF, -Id)
 %
 %   The specification of decide/5, without any indexing: scan all
-%   rules in KB order and keep the first with the highest CF.
+%   rules in KB order and keep the first with the highest CF and, among
+%   those, the most conditions.
 
 reference_decide(KB, Facts, Action, CF, Id) :-
-    findall(CF0-(Id0-Action0),
+    findall(CF0/N-(Id0-Action0),
             ( kb_rule(KB, Id0, Conds, robot(action, Action0), CF0),
-              once(all_hold(Conds, Facts))
+              once(all_hold(Conds, Facts)),
+              length(Conds, N)
             ),
             Matches),
     Matches = [_|_],
-    max_first(Matches, CF-(Id-Action)).
+    max_first(Matches, CF/_-(Id-Action)).
 
 all_hold([], _).
 all_hold([C|Cs], Facts) :-
@@ -172,10 +174,12 @@ all_hold([C|Cs], Facts) :-
 max_first([M|Ms], Best) :-
     foldl(better, Ms, M, Best).
 
-better(CF-X, CF0-X0, Best) :-
-    (   CF > CF0
-    ->  Best = CF-X
-    ;   Best = CF0-X0
+better(CF/N-X, CF0/N0-X0, Best) :-
+    (   (   CF > CF0
+        ;   CF =:= CF0, N > N0
+        )
+    ->  Best = CF/N-X
+    ;   Best = CF0/N0-X0
     ).
 
 %   odd_percept(-Facts): many percepts, including ones that no real
@@ -422,6 +426,124 @@ test(index_agrees_with_reference,
 
 
                  /*******************************
+                 *       OVERLAPPING RULES      *
+                 *******************************/
+
+% fixtures/overlap.pl: the valid KB without rule_7, with a not-safe
+% fallback (CF 0.1), a rule more specific than rule_1 with a higher CF,
+% a less specific rule of rule_16's CF before it and a rule of rule_12's
+% CF and specificity after it.
+
+not_safe(TQ, OQ, D, [robot(zone, not_safe), target(quadrant, TQ),
+                     obstacle(quadrant, OQ), target(direction, D)]).
+
+:- begin_tests(overlap, [setup(load_fixture(overlap)), cleanup(unload_all_kbs)]).
+
+test(overlapping_kb_loads_without_problems, Problems == []) :-
+    fixture(overlap, Path),
+    check_kb(Path, Problems).
+
+test(fallback_fills_the_gap, true(A-R == north-fallback)) :-
+    not_safe(r2, r3, west, Facts),
+    decide(Facts, A, CF, R),
+    assertion(approx(CF, 0.1)).
+
+test(fallback_loses_where_a_state_has_its_rule,
+     [forall((valid_state_action(TQ, OQ, A0, R0, _), \+ member(R0, [rule_7, rule_1]))),
+      true(A-R == A0-R0)]) :-
+    not_safe(TQ, OQ, south, Facts),
+    decide(Facts, A, _, R).
+
+test(higher_cf_more_specific_wins, true(A-R == southeast-specific_high)) :-
+    not_safe(r1, r1, east, Facts),
+    decide(Facts, A, _, R).
+
+test(specific_rule_only_where_it_matches, true(A-R == east-rule_1)) :-
+    not_safe(r1, r1, north, Facts),
+    decide(Facts, A, _, R).
+
+test(same_cf_more_conditions_wins_over_earlier_rule, true(A-R == north-rule_16)) :-
+    % tie_general (2 conditions) comes first in the file; rule_16 has 3
+    not_safe(r4, r4, east, Facts),
+    decide(Facts, A, _, R).
+
+test(same_cf_and_conditions_first_in_file_wins, true(A-R == west-rule_12)) :-
+    not_safe(r3, r4, east, Facts),
+    decide(Facts, A, _, R).
+
+test(less_specific_rule_decides_alone, true(A-R == west-tie_general)) :-
+    % target r4 with no obstacle fact: only tie_general and fallback match
+    decide([robot(zone, not_safe), target(quadrant, r4), target(direction, east)], A, _, R).
+
+test(index_agrees_with_reference_on_overlaps) :-
+    forall(( member(Zone, [not_safe, safe, victory]),
+             member(TQ, [r1, r2, r3, r4, none]),
+             member(OQ, [r1, r3, r4, none]),
+             member(D, [east, north, none])
+           ),
+           ( exclude(==(none), [Zone, TQ, OQ, D], _),
+             findall(F, ( member(F0, [robot(zone, Zone), target(quadrant, TQ),
+                                      obstacle(quadrant, OQ), target(direction, D)]),
+                          arg(2, F0, V), V \== none, F = F0 ),
+                     Facts),
+             (   reference_decide(overlap, Facts, A, CF, Id)
+             ->  assertion(decide(overlap, Facts, A, CF, Id))
+             ;   assertion(\+ decide(overlap, Facts, _, _, _))
+             )
+           )).
+
+test(explain_says_why_each_rule_lost) :-
+    not_safe(r4, r4, east, Facts),
+    explain(Facts, explanation(overlap, Winner, Losers)),
+    assertion(Winner = match(rule_16, north, _, _)),
+    findall(Id, member(match(Id, _, _, _), Losers), Ids),
+    assertion(Ids == [tie_general, fallback]),
+    with_output_to(string(S), explain(Facts)),
+    assertion(sub_string(S, _, _, _, "tie_general: robot(action, west) with CF 0.6800 (same CF, less specific: 2 conditions against 3)")),
+    assertion(sub_string(S, _, _, _, "fallback: robot(action, north) with CF 0.1000 (lower CF than 0.6800)")).
+
+test(explain_file_order_reason) :-
+    not_safe(r3, r4, east, Facts),
+    with_output_to(string(S), explain(Facts)),
+    assertion(sub_string(S, _, _, _, "Rule rule_12 fired")),
+    assertion(sub_string(S, _, _, _, "tie_same: robot(action, east) with CF 0.7000 (same CF and conditions, later in the KB file)")).
+
+test(lint_notes_the_overlaps, true(Lines == [50, 53, 56, 59, 62, 71, 71, 71, 71, 71, 71, 71, 71, 71, 71])) :-
+    fixture(overlap, Path),
+    lint_kb(Path, [], Problems, Notes, _),
+    assertion(Problems == []),
+    findall(L, member(problem(L, _), Notes), Lines),
+    assertion(has_problem(Notes, 71, "not-safe state target r1, obstacle r1 is matched by 3 rules, in decision order (highest CF, then more conditions, then file order): specific_high (line 74, CF 0.95, 4 conditions), rule_1 (line 17, CF 0.84, 3 conditions), fallback (line 71, CF 0.1, 1 condition); specific_high decides when the target direction is east")).
+
+test(strict_refuses_the_overlaps) :-
+    fixture(overlap, Path),
+    lint_kb(Path, [strict(true)], Problems, Notes, _),
+    assertion(Notes == []),
+    assertion(has_problem(Problems, 71, "a not_safe rule must test target(quadrant, Q) and obstacle(quadrant, Q)")),
+    assertion(has_problem(Problems, 62, "not-safe state target r4, obstacle r4 has more than one rule: tie_general (line 14) and rule_16 (line 62)")),
+    assertion(has_problem(Problems, 74, "not-safe state target r1, obstacle r1 has more than one rule: rule_1 (line 17) and specific_high (line 74)")).
+
+test(gap_where_only_a_direction_rule_matches) :-
+    valid_lines(Valid),
+    exclude([L]>>sub_string(L, _, _, _, "robot(zone, victory)"), Valid, Lines0),
+    append(Lines0, ["rule(v, [robot(zone, victory), target(direction, east)], robot(action, success), 1.0)."],
+           Lines),
+    with_tmp_kb(Lines, File, lint_kb(File, [], Problems, _, _)),
+    Problems = [problem(0, Msg)],
+    assertion(sub_string(Msg, 0, _, _, "no rule for zone victory in every target direction: v (line")).
+
+test(strict_accepts_the_valid_kb, Problems-Notes == []-[]) :-
+    fixture(valid, Path),
+    lint_kb(Path, [strict(true)], Problems, Notes, _).
+
+test(lint_bad_option, error(type_error(boolean, maybe))) :-
+    fixture(valid, Path),
+    lint_kb(Path, [strict(maybe)], _, _, _).
+
+:- end_tests(overlap).
+
+
+                 /*******************************
                  *          EXPLAINING          *
                  *******************************/
 
@@ -542,7 +664,6 @@ expected_problem(bad_rules, 52, "rule id must be an atom, got 14").
 expected_problem(bad_rules, 55, "certainty factor must be a number in [0, 1]").
 expected_problem(bad_rules, 61, "unknown direction in condition target(direction, up)").
 expected_problem(bad_rules, 64, "more than one robot(zone, Z) condition").
-expected_problem(bad_rules, 65, "a not_safe rule must test target(quadrant, Q) and obstacle(quadrant, Q)").
 expected_problem(bad_rules, 66, "a victory rule must not test quadrants").
 expected_problem(bad_rules, 67, "conditions must be a list, got [robot(zone, collision)|_]").
 expected_problem(bad_rules, 68, "more than one target(direction, D) condition").
@@ -561,12 +682,22 @@ expected_problem(bad_coverage, 0, "missing kb_meta(format, 1)").
 expected_problem(bad_coverage, 0, "no rule for not-safe state target r2, obstacle r3").
 expected_problem(bad_coverage, 0, "no rule for not-safe state target r3, obstacle r4").
 expected_problem(bad_coverage, 0, "no rule for zone victory").
-expected_problem(bad_coverage, 42, "not-safe state target r1, obstacle r1 has more than one rule: rule_1 (line 12) and rule_12 (line 42)").
-expected_problem(bad_coverage, 59, "zone safe has more than one rule: rule_17 (line 57) and rule_20 (line 59)").
 expected_problem(quasi_quotation, 10, "quasi-quotation refused").
 expected_problem(end_of_file, 64, "a clause of another shape: end_of_file").
 expected_problem(end_of_file, 65, "directive refused, not run: :- shell('touch /tmp/qlkb_pwned_eof')").
 expected_problem(invalid_utf8, 10, "invalid UTF-8").
+
+%   expected_strict_problem(?Fixture, ?Line, ?Substring)
+%
+%   The problems that only the strict check (lint_kb/5 with
+%   strict(true), `qlkb lint --strict`) finds: the shape the learner
+%   writes and exactly one rule per state.  Without strict(true) an
+%   overlap is a note (see the overlap tests).
+
+expected_strict_problem(bad_rules, 65, "a not_safe rule must test target(quadrant, Q) and obstacle(quadrant, Q)").
+expected_strict_problem(bad_rules, 65, "not-safe state target r1, obstacle r1 has more than one rule: rule_1 (line 13) and rule_21 (line 65)").
+expected_strict_problem(bad_coverage, 42, "not-safe state target r1, obstacle r1 has more than one rule: rule_1 (line 12) and rule_12 (line 42)").
+expected_strict_problem(bad_coverage, 59, "zone safe has more than one rule: rule_17 (line 57) and rule_20 (line 59)").
 
 %   The number of problems of each fixture, so that no unexpected
 %   problem goes unnoticed.
@@ -575,9 +706,9 @@ expected_problem_count(hostile_shell, 1).
 expected_problem_count(hostile_directives, 5).
 expected_problem_count(hostile_clauses, 7).
 expected_problem_count(syntax_error, 5).
-expected_problem_count(bad_rules, 24).
+expected_problem_count(bad_rules, 23).
 expected_problem_count(bad_meta, 9).
-expected_problem_count(bad_coverage, 6).
+expected_problem_count(bad_coverage, 4).
 expected_problem_count(quasi_quotation, 1).
 expected_problem_count(end_of_file, 2).
 expected_problem_count(invalid_utf8, 1).
@@ -593,6 +724,27 @@ test(problem_count, [forall(expected_problem_count(Fixture, Count)), true(N == C
     fixture(Fixture, Path),
     check_kb(Path, Problems),
     assertion(well_formed_problems(Problems)),
+    length(Problems, N).
+
+test(strict_problem, [forall(expected_strict_problem(Fixture, Line, Sub))]) :-
+    fixture(Fixture, Path),
+    lint_kb(Path, [strict(true)], Problems, Notes, _),
+    assertion(Notes == []),
+    assertion(has_problem(Problems, Line, Sub)),
+    check_kb(Path, Default),
+    assertion(\+ has_problem(Default, Line, Sub)).
+
+test(strict_finds_every_default_problem, [forall(expected_problem(Fixture, Line, Sub))]) :-
+    fixture(Fixture, Path),
+    lint_kb(Path, [strict(true)], Problems, _, _),
+    assertion(has_problem(Problems, Line, Sub)).
+
+test(strict_problem_count, [forall(member(Fixture-Count, [bad_rules-28, bad_coverage-6])),
+                            true(N == Count)]) :-
+    % bad_rules: rule_21 (not_safe, target r1 only) is one shape problem
+    % and overlaps rule_1 to rule_4 (four problems)
+    fixture(Fixture, Path),
+    lint_kb(Path, [strict(true)], Problems, _, _),
     length(Problems, N).
 
 test(load_throws, [forall(expected_problem_count(Fixture, _))]) :-
