@@ -8,7 +8,8 @@ OUT   := out
 
 # The shipped KBs: one goto_ball training run of 500,000 episodes, written at each checkpoint
 # (with its Q-tables, for the raw Q-table baseline), the escape KB of the cognitive level, and
-# the paper's learner (learning rate 1, exit valued by its reward alone) for comparison.
+# the paper's learner (learning rate 1, exit valued by its reward alone) for comparison. A learned
+# KB has exactly one rule per state: `lint --strict` checks that shape (overlaps are errors).
 KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
@@ -48,6 +49,7 @@ kbs: $(STAMP)
 	$(QLKB) train --quiet --task goto_ball --episodes $(KB_EPISODES) --seed $(KB_SEED) \
 		--learning-rate 1 --exit-update end \
 		--out 'kbs/paper_goto_ball_{episodes}.pl' --qtable 'kbs/paper_goto_ball_{episodes}.qtable.json'
+	$(QLKB) lint --strict kbs/*.pl
 
 # Speed: every figure against its target and against the pure-Python reference (docs/performance.md);
 # then the soak: `qlkb serve` under mixed good and hostile traffic (docs/protocol.md).

@@ -41,9 +41,12 @@ percept.  It also exports kb_reader's check_kb/2 and check_kb/3.
 A KB file is *data*: kb_reader.pl reads it term by term with
 read_term/3 and checks it before anything is stored; nothing in it is
 ever called, consulted or compiled.  A KB holds only kb_meta/2 and
-rule/4 facts; kb_reader.pl describes them and what is refused.  The
-rule that fires for a percept is found by clause indexing on the zone
-and the quadrants, highest certainty factor first.
+rule/4 facts; kb_reader.pl describes them and what is refused.  Rules
+may overlap: of the rules that match a percept, the one with the
+highest certainty factor fires; among equal CFs the more specific one
+(more conditions); among those the first in the file.  That order is
+computed once, at load time, into a table indexed on the zone and the
+quadrants, so a decision is one indexed lookup and a short scan.
 
 A session at the toplevel:
 
@@ -344,18 +347,26 @@ the_current_kb(Name) :-
 %   The loaded KB as flat data, for programs: Meta is the list of
 %   meta(Key, Value, Line) in file order, Line the line of the fact in
 %   the file; Rules the list of
-%   rule(Id, Zone, TargetQuadrant, ObstacleQuadrant, Action, CF) in file
-%   order, with `none` for a quadrant the rule does not test and
-%   `target_direction` for an action taken from target(direction, X).
+%   rule(Id, Zone, TargetQuadrant, ObstacleQuadrant, Action, CF,
+%   Direction, Conditions) in file order, with `none` for a quadrant the
+%   rule does not test, `target_direction` for an action taken from
+%   target(direction, X), Direction the fixed target direction the rule
+%   tests (`none` if it tests none, or tests it with a variable) and
+%   Conditions the number of its conditions (its specificity).
 
 kb_summary(KB, Meta, Rules) :-
     known_kb(KB),
     findall(meta(K, V, Line), ( kb_meta(KB, K, V), kb_meta_line_(KB, K, Line) ), Meta),
-    findall(rule(Id, Zone, TQ, OQ, Action, CF),
+    findall(rule(Id, Zone, TQ, OQ, Action, CF, Dir, N),
             ( kb_rule(KB, Id, Conds, robot(action, A), CF),
               summary_condition(Conds, robot(zone, Zone), none),
               summary_condition(Conds, target(quadrant, TQ), none),
               summary_condition(Conds, obstacle(quadrant, OQ), none),
+              (   member(target(direction, D), Conds), atom(D)
+              ->  Dir = D
+              ;   Dir = none
+              ),
+              length(Conds, N),
               (   var(A)
               ->  Action = target_direction
               ;   Action = A

@@ -1093,25 +1093,45 @@ def _load(kb: str) -> Any:
 
 
 @main.command()
-@click.argument("kb", type=click.Path(dir_okay=False))
-def lint(kb: str) -> None:
-    """Check a KB: every state covered by exactly one rule, the special rules, CFs in range."""
+@click.argument("kb", type=click.Path(dir_okay=False), nargs=-1, required=True)
+@click.option("--strict", is_flag=True,
+              help="demand the learner's shape: every state covered by exactly one rule (overlaps are errors)")
+def lint(kb: tuple[str, ...], strict: bool) -> None:
+    """Check KBs: every state covered by a rule, CFs in range, nothing but rule/4 and kb_meta/2.
+
+    A state matched by several rules is printed as information ("note:"); the engine then
+    fires the one with the highest CF, then the most conditions, then the first in the file.
+    With --strict (learned KBs, `make kbs`) each state must have exactly one rule. Exit status
+    1 if any KB has a problem.
+    """
+    failed = False
+    for path in kb:
+        failed |= not _lint_one(path, strict)
+    if failed:
+        raise SystemExit(1)
+
+
+def _lint_one(kb: str, strict: bool) -> bool:
+    """Lint one KB file, printing its problems or its summary and notes; whether it passed."""
     from qlkb.instinctive.engine import engine
 
-    problems = engine().check_kb(kb)
+    problems, notes = engine().lint_kb(kb, strict=strict)
     if problems:
         for p in problems:
             click.echo(str(p), err=True)
-        raise SystemExit(1)
+        return False
     handle = _load(kb)
     click.echo(f"{kb}: ok ({len(handle.rules)} rules, goal {handle.meta.get('goal')}, "
                f"{handle.meta.get('episodes')} episodes)")
+    for note in notes:
+        click.echo(f"{note.file}:{note.line}: note: {note.message}")
     from qlkb.knowledge.qtable import pair_problem
 
     beside = Path(kb).with_suffix(".qtable.json")
     problem = pair_problem(kb, beside) if beside.is_file() else None
     if problem:
         _echo(f"warning: {problem}", err=True)
+    return True
 
 
 @main.command()

@@ -76,6 +76,7 @@ def test_a_refused_kb_leaves_the_loaded_one_intact(engine, tmp_path):
 @pytest.mark.parametrize("path", ALL_KBS, ids=lambda p: p.name)
 def test_every_shipped_kb_passes_lint_and_covers_every_state(engine, path):
     assert engine.check_kb(path) == []
+    assert engine.lint_kb(path, strict=True) == ([], [])  # one rule per state, as learned
     kb = engine.load_kb(path)
     assert sorted(r.state for r in kb.rules if r.state) == list(range(1, 17))
     zones = sorted(r.zone for r in kb.rules if r.state is None)

@@ -68,11 +68,16 @@ def test_a_missing_state_is_named(engine, tmp_path):
     assert [p.message for p in problems] == ["no rule for not-safe state target r2, obstacle r3"]
 
 
-def test_a_state_covered_twice_is_named(engine, tmp_path):
+def test_a_state_covered_twice_is_a_problem_for_strict_lint_and_a_note_otherwise(engine, tmp_path):
     extra = "rule(rule_20, [robot(zone, not_safe), target(quadrant, r1), obstacle(quadrant, r1)],\n" \
             "     robot(action, west), 0.5).\n"
-    problems = engine.check_kb(variant(tmp_path, "twice.pl", GOOD + extra))
+    path = variant(tmp_path, "twice.pl", GOOD + extra)
+    problems, notes = engine.lint_kb(path, strict=True)
     assert len(problems) == 1 and "rule_1" in problems[0].message and "rule_20" in problems[0].message
+    assert notes == [] and engine.check_kb(path) == []
+    problems, notes = engine.lint_kb(path)
+    assert problems == [] and len(notes) == 1 and notes[0].line == lines_of(GOOD + extra, "rule(rule_20")[0]
+    assert "rule_1 (line 60, CF 0.3989" in notes[0].message and notes[0].message.endswith("rule_20 decides")
 
 
 def test_missing_and_empty_files(engine, tmp_path):

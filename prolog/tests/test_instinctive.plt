@@ -388,8 +388,9 @@ test(no_current_kb, [setup(unload_all_kbs), error(no_current_kb)]) :-
                  *     CONFLICT RESOLUTION      *
                  *******************************/
 
-% In a valid KB every rule tests exactly one zone, so rules only compete
-% for percepts with several zone facts.
+% In a KB with one rule per state (fixtures/valid.pl, tie_order.pl) rules
+% only compete for percepts with several zone facts; overlapping rules
+% of one state are tested in the overlap tests below.
 
 :- begin_tests(conflict, [ setup((load_fixture(tie_order), load_fixture(valid))),
                            cleanup(unload_all_kbs)

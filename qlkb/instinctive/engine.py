@@ -153,6 +153,21 @@ class Engine:
         raw, meta = self._call("instinctive", "check_kb", [path], 2)
         return self._problems(raw, path) or meta_problems(path, [(k, v, line) for _, k, v, line in meta])
 
+    def lint_kb(self, path: str | os.PathLike[str], strict: bool = False) -> tuple[list[Problem], list[Problem]]:
+        """What :meth:`check_kb` finds, and the notes: (problems, notes). Runs nothing in the file.
+
+        A note is information, not a problem: a state matched by more than one rule, with the
+        rules in decision order (``lint_kb/5``). With ``strict`` the KB must have the shape the
+        learner writes, one rule per state: an overlap is then a problem, and there are no notes.
+        """
+        path = os.fspath(path)
+        problem = file_problem(path)
+        if problem:
+            return [problem], []
+        raw, notes, meta = self._call("instinctive", "lint_kb", [path, [("strict", bool(strict))]], 3)
+        problems = self._problems(raw, path) or meta_problems(path, [(k, v, line) for _, k, v, line in meta])
+        return problems, self._problems(notes, path)
+
     def load_kb(self, path: str | os.PathLike[str], name: str | None = None) -> KnowledgeBase:
         """Load a KB file as data; raise KBError with everything :meth:`check_kb` finds.
 
@@ -334,11 +349,13 @@ def _command(term: tuple) -> CognitiveCommand:
 
 
 def _rule(row: tuple) -> Rule:
-    """A Rule from instinctive:kb_summary/3's rule(Id, Zone, Target, Obstacle, Action, CF)."""
-    _, rule_id, zone, target, obstacle, action, cf = row
+    """A Rule from instinctive:kb_summary/3's
+    rule(Id, Zone, Target, Obstacle, Action, CF, Direction, Conditions)."""
+    _, rule_id, zone, target, obstacle, action, cf, direction, conditions = row
     return Rule(id=rule_id, zone=zone, action=None if action == "target_direction" else action,
                 cf=float(cf), target=None if target == "none" else target,
-                obstacle=None if obstacle == "none" else obstacle)
+                obstacle=None if obstacle == "none" else obstacle,
+                direction=None if direction == "none" else direction, conditions=int(conditions))
 
 
 def _term_text(value: Any) -> str:

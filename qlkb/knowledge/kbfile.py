@@ -62,16 +62,18 @@ def _comment(text: str) -> str:
 
 
 def rule_text(rule: Rule) -> str:
-    """A rule as the Prolog fact that a KB file holds."""
-    if rule.zone == "not_safe":
-        conditions = (f"[robot(zone, not_safe), target(quadrant, {rule.target}), "
-                      f"obstacle(quadrant, {rule.obstacle})]")
-    elif rule.action is None:
-        conditions = f"[robot(zone, {rule.zone}), target(direction, X)]"
-    else:
-        conditions = f"[robot(zone, {rule.zone})]"
+    """A rule as the Prolog fact that a KB file holds (its conditions in the learner's order)."""
+    conditions = [f"robot(zone, {rule.zone})"]
+    if rule.target is not None:
+        conditions.append(f"target(quadrant, {rule.target})")
+    if rule.obstacle is not None:
+        conditions.append(f"obstacle(quadrant, {rule.obstacle})")
+    if rule.direction is not None:
+        conditions.append(f"target(direction, {rule.direction})")
+    elif rule.action is None or (rule.conditions or 0) > len(conditions):
+        conditions.append(f"target(direction, {'X' if rule.action is None else '_'})")
     action = "X" if rule.action is None else rule.action
-    return f"rule({rule.id}, {conditions},\n     robot(action, {action}), {rule.cf:.4f}).\n"
+    return f"rule({prolog_atom(rule.id)}, [{', '.join(conditions)}],\n     robot(action, {action}), {rule.cf:.4f}).\n"
 
 
 def kb_text(result: TrainingResult) -> str:

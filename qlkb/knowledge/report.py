@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from qlkb.knowledge.kbfile import rule_text
-from qlkb.knowledge.rules import Rule
-from qlkb.learning.abstraction import N_STATES, REGION_NAMES, state_regions
+from qlkb.knowledge.rules import Rule, winning_rule
+from qlkb.learning.abstraction import ACTIONS, N_STATES, REGION_NAMES, state_regions
 
 
 def _action(rule: Rule) -> str:
@@ -12,8 +12,24 @@ def _action(rule: Rule) -> str:
 
 
 def policy_table(kb) -> str:
-    """The 16 not-safe states with the action and CF of their rule, then rules 17–19."""
-    by_state = {r.state: r for r in kb.rules if r.state is not None}
+    """The 16 not-safe states with the action and CF of the rule that decides each, then the
+    rules that test no quadrants (17–19 of a learned KB).
+
+    With overlapping rules the rule shown for a state is the one the engine fires there
+    (:func:`qlkb.knowledge.rules.winning_rule`); a state where a rule for a fixed target
+    direction beats it for some directions is marked so.
+    """
+    by_state: dict[int, Rule] = {}
+    by_direction: set[int] = set()
+    general = [r for r in kb.rules if r.direction is None]
+    for s in range(1, N_STATES + 1):
+        g, o = state_regions(s)
+        tq, oq = REGION_NAMES[g - 1], REGION_NAMES[o - 1]
+        rule = winning_rule(general, "not_safe", tq, oq, "north")
+        if rule is not None:
+            by_state[s] = rule
+            if any(winning_rule(kb.rules, "not_safe", tq, oq, d) is not rule for d in ACTIONS):
+                by_direction.add(s)
     lines = [f"{kb.name}: goal {kb.meta.get('goal')}, {kb.meta.get('episodes')} episodes, "
              f"seed {kb.meta.get('seed')}",
              f"{'state':>5}  {'target':<6}  {'obstacle':<8}  {'action':<10}  {'CF':>6}  rule",
@@ -24,12 +40,17 @@ def policy_table(kb) -> str:
         if rule is None:
             lines.append(f"{s:>5}  {REGION_NAMES[g - 1]:<6}  {REGION_NAMES[o - 1]:<8}  (no rule)")
             continue
-        lines.append(f"{s:>5}  {rule.target:<6}  {rule.obstacle:<8}  {_action(rule):<10}  "
-                     f"{rule.cf:>6.4f}  {rule.id}")
+        lines.append(f"{s:>5}  {REGION_NAMES[g - 1]:<6}  {REGION_NAMES[o - 1]:<8}  {_action(rule):<10}  "
+                     f"{rule.cf:>6.4f}  {rule.id}"
+                     + ("  (another rule decides for some target directions)" if s in by_direction else ""))
     lines.append("-" * 50)
     for rule in kb.rules:
-        if rule.state is None:
-            lines.append(f"{'zone ' + rule.zone:<24}  {_action(rule):<16}  {rule.cf:>6.4f}  {rule.id}")
+        if rule.state is None or rule.direction is not None:
+            label = " ".join([f"zone {rule.zone}"]
+                             + [f"{name} {value}" for name, value in
+                                (("target", rule.target), ("obstacle", rule.obstacle), ("direction", rule.direction))
+                                if value is not None])
+            lines.append(f"{label:<24}  {_action(rule):<16}  {rule.cf:>6.4f}  {rule.id}")
     return "\n".join(lines)
 
 

@@ -36,8 +36,10 @@ class Rule:
     """One rule(Id, Conditions, robot(action, Action), CF) of a KB.
 
     ``zone`` is the robot-zone condition; ``target``/``obstacle`` the quadrant conditions of a
-    not-safe rule (None otherwise); ``action`` is an action name, or None for rule 17's "the
-    target direction" variable. ``note`` becomes the comment above the rule.
+    not-safe rule (None where the rule does not test one); ``action`` is an action name, or None
+    for rule 17's "the target direction" variable. ``direction`` is a fixed target direction the
+    rule tests (None if it tests none, or tests it with a variable), ``conditions`` the number of
+    its conditions (None: those the other fields show). ``note`` becomes the comment above the rule.
     """
 
     id: str
@@ -47,6 +49,21 @@ class Rule:
     target: str | None = None
     obstacle: str | None = None
     note: str = ""
+    direction: str | None = None
+    conditions: int | None = None
+
+    @property
+    def specificity(self) -> int:
+        """The number of conditions: the second key of the engine's choice (after the CF)."""
+        if self.conditions is not None:
+            return self.conditions
+        return (1 + (self.target is not None) + (self.obstacle is not None)
+                + (self.direction is not None or self.action is None))
+
+    def matches(self, zone: str, target: str, obstacle: str, direction: str) -> bool:
+        """Whether the rule's conditions hold in the full percept (zone, quadrants, direction)."""
+        return (self.zone == zone and self.target in (None, target) and self.obstacle in (None, obstacle)
+                and self.direction in (None, direction))
 
     @property
     def state(self) -> int | None:
@@ -114,3 +131,21 @@ def policy_of(rules: list[Rule]) -> np.ndarray:
         if r.state is not None and r.action in ACTIONS:
             out[r.state - 1] = ACTIONS.index(r.action)
     return out
+
+
+def winning_rule(rules: list[Rule], zone: str, target: str, obstacle: str, direction: str) -> Rule | None:
+    """The rule the instinctive level fires for a full percept, by its documented choice.
+
+    Of the rules (in file order) whose conditions hold, the one with the highest CF; among equal
+    CFs the one with more conditions; among those the first in the file. None if none matches.
+    This is the reference that ``decide/5`` (prolog/instinctive.pl) is tested against, and what
+    ``qlkb show`` prints for each state.
+    """
+    best: tuple[float, int, int] | None = None
+    winner = None
+    for i, r in enumerate(rules):
+        if r.matches(zone, target, obstacle, direction):
+            key = (r.cf, r.specificity, -i)
+            if best is None or key > best:
+                best, winner = key, r
+    return winner
