@@ -5,8 +5,7 @@ import itertools
 from pathlib import Path
 
 from click.testing import CliRunner
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from qlkb.cli import main
 from qlkb.instinctive.engine import Percept
