@@ -82,6 +82,38 @@ situation is a list of:
     last_zone/2,          % Agent, Zone
     log_entry/4.          % Agent, Tick, MetaRule, What
 
+%!  user_meta_rule(?Priority, ?Name, +Agent, +Percept, +Situation, +Mode,
+%!                 +Decision, -NewMode, -Effect) is nondet.
+%
+%   The extension point of the cognitive level: meta-rules of the user,
+%   tried with the built-in meta-rules (meta_rule/8) each round of a
+%   tick.  Priority is `first` (tried before every built-in meta-rule)
+%   or `last` (after all of them); within a priority, in clause order.
+%   The arguments are those of the built-in meta-rules: Percept the
+%   facts of the instinctive level (towards the current target),
+%   Situation the list documented above, Mode the current mode and
+%   Decision = decision(Action, KB, RuleId, CF) the instinctive level's
+%   decision.  Effect is one of
+%
+%     - hold(What): hold the robot still this tick (the shield still
+%       watches); NewMode is the mode after the tick (usually Mode);
+%     - switch(From, To): a change of mode to NewMode, logged as
+%       `From -> To`; the instinctive level is asked again in NewMode;
+%     - push_ahead(Waypoints): pursue the subgoals Waypoints, a list of
+%       p(X, Y), before the goal (NewMode `subgoal`);
+%     - outcome(Outcome, Reason): end the mission (NewMode `unreachable`
+%       or `gave_up`, Reason an atom).
+%
+%   A meta-rule fires at most once a tick, and each firing is logged
+%   (mission_log/2) under Name, which must differ from the built-in
+%   names (meta_rule_doc/2).  The hook is multifile and dynamic: a file
+%   of clauses `cognitive:user_meta_rule(...) :- ...` (`qlkb simulate
+%   --meta-rules FILE`, which consults it: it is the user's code, unlike
+%   a KB) or assertz/1 add rules.  See docs/agent.md.
+
+:- multifile user_meta_rule/9.
+:- dynamic user_meta_rule/9.
+
 %!  start_mission(+Agent, +Goals, +Options) is det.
 %
 %   Start (or restart) the mission of Agent, an atom naming the robot.
@@ -370,7 +402,7 @@ cycle(Agent, Percept0, Situation, Mode0, Round, Fired0, Fired, Decision, Mode, A
     target_percept(Agent, Percept0, Situation, Percept),
     instinct(Agent, Mode0, Percept, Situation, Decision0),
     (   Round < 3,
-        meta_rule(Name, Agent, Percept, Situation, Mode0, Decision0, Mode1, Effect),
+        any_meta_rule(Name, Agent, Percept, Situation, Mode0, Decision0, Mode1, Effect),
         \+ memberchk(event(Name, _), Fired0)
     ->  apply_effect(Effect, Agent, What, Advance1),
         Fired1 = [event(Name, What)|Fired0],
@@ -382,6 +414,10 @@ cycle(Agent, Percept0, Situation, Mode0, Round, Fired0, Fired, Decision, Mode, A
         ->  Fired = Fired1, Mode = Mode1, Advance = false,
             Decision = decision(stop, KB0, Mode1, 0.0),
             Decision0 = decision(_, KB0, _, _)
+        ;   Effect = hold(_)                    % a user meta-rule holds the robot
+        ->  Fired = Fired1, Mode = Mode1, Advance = false,
+            Decision = decision(stop, KB0, Name, CF0),
+            Decision0 = decision(_, KB0, _, CF0)
         ;   Round1 is Round + 1,
             cycle(Agent, Percept0, Situation, Mode1, Round1, Fired1, Fired, Decision, Mode, Advance)
         )
@@ -389,6 +425,44 @@ cycle(Agent, Percept0, Situation, Mode0, Round, Fired0, Fired, Decision, Mode, A
         Fired = Fired0,
         Advance = false
     ).
+
+%   any_meta_rule(?Name, +Agent, +Percept, +Situation, +Mode, +Decision,
+%                 -NewMode, -Effect)
+%
+%   The meta-rules in priority order: the user's `first` ones, the
+%   built-in ones, the user's `last` ones (user_meta_rule/9).  A user
+%   meta-rule whose effect or new mode is not one it may give is an
+%   error naming it, not a silent failure.
+
+any_meta_rule(Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect) :-
+    (   user_meta_rule(first, Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect),
+        user_effect_checked(Name, NewMode, Effect)
+    ;   meta_rule(Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect)
+    ;   user_meta_rule(last, Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect),
+        user_effect_checked(Name, NewMode, Effect)
+    ).
+
+user_effect_checked(Name, NewMode, Effect) :-
+    (   atom(Name), \+ meta_rule_doc(Name, _),
+        ground(NewMode), user_mode(NewMode),
+        ground(Effect), user_effect(Effect, NewMode)
+    ->  true
+    ;   domain_error(user_meta_rule(name, new_mode, effect), user_meta_rule(Name, NewMode, Effect))
+    ).
+
+user_mode(go).
+user_mode(wait).
+user_mode(escape).
+user_mode(subgoal).
+user_mode(approach).
+user_mode(detour(Side, Left)) :- memberchk(Side, [left, right]), integer(Left).
+user_mode(unreachable).
+user_mode(gave_up).
+
+user_effect(hold(What), _) :- atom(What).
+user_effect(switch(_, _), _).
+user_effect(push_ahead(WPs), subgoal) :- is_list(WPs), WPs \== [], forall(member(W, WPs), W = p(_, _)).
+user_effect(outcome(_, Reason), Mode) :- atom(Reason), ended(Mode).
 
 %   target_percept(+Agent, +Percept0, +Situation, -Percept)
 %
@@ -981,6 +1055,7 @@ apply_effect(detour_end(Side, KB), Agent, What, false) :-
     restart_watch(Agent),
     format(atom(What), '~w -> ~w', [detour(Side), KB]).
 apply_effect(outcome(_, Reason), _Agent, Reason, false).
+apply_effect(hold(What), _Agent, What, false).
 apply_effect(escalate(Response), Agent, What, false) :-
     bump(Agent, level),
     restart_watch(Agent),

@@ -459,6 +459,27 @@ def _humanoid(values: dict[str, Any]) -> Any:
     return _from_options(HumanoidParams, values, "humanoid-")
 
 
+def _meta_rules_option(func: Any) -> Any:
+    """The ``--meta-rules FILE`` option of simulate, evaluate and serve (docs/agent.md)."""
+    return click.option(
+        "--meta-rules", type=click.Path(dir_okay=False),
+        help="the user's meta-rule file for the cognitive level (Prolog code, consulted: "
+             "cognitive:user_meta_rule/9 clauses, docs/agent.md)")(func)
+
+
+def _use_meta_rules(path: str) -> None:
+    """Consult the user's meta-rule file in this process's engine: its warnings on stderr with file
+    and line; a syntax error, a failing directive or a file without a meta-rule stops the command."""
+    from qlkb.instinctive.engine import MetaRuleError, engine
+
+    try:
+        _, warnings = engine().load_meta_rules(path)
+    except MetaRuleError as err:
+        raise click.ClickException(f"--meta-rules {_printable(path)} refused:\n{_printable(str(err))}") from None
+    for w in warnings:
+        _echo(f"warning: {_printable(str(w))}", err=True)
+
+
 def _obstacle_counts(text: str, capacity: int = 200) -> list[int]:
     """Obstacle counts from a range ``3-9`` or a list ``3,5,9``, each from 0 to ``capacity``.
 
@@ -638,12 +659,14 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--allow-remote", is_flag=True, help="with --remote: allow a server that is not on this host")
 @click.option("--key-file", type=click.Path(dir_okay=False),
               help="with --remote: the shared key that signs every datagram (HMAC-SHA256; docs/protocol.md)")
+@_meta_rules_option
 @_sim_options
 @_humanoid_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
              obstacles: int, dynamic: int, seed: Any, mission: str | None, plot: str | None,
              timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, allow_remote: bool,
-             key_file: str | None, body: str, backend: str, world: str | None, **values: Any) -> None:
+             key_file: str | None, body: str, backend: str, world: str | None, meta_rules: str | None,
+             **values: Any) -> None:
     """Run one episode and print its outcome, the rules fired and the cognitive switches."""
     import json
 
@@ -654,6 +677,9 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
     sim = _sim(values)
     if (allow_remote or key_file) and not remote:
         raise click.BadParameter("goes with --remote", param_hint="--allow-remote/--key-file")
+    if meta_rules and (remote or controller != "agent"):
+        raise click.BadParameter("user meta-rules drive the agent's cognitive level: they go with --controller "
+                                 "agent (with --remote, give them to qlkb serve)", param_hint="--meta-rules")
     remote_key = _remote_checks(_address(remote)[0], allow_remote, key_file, "--remote") if remote else None
     _distinct_outputs([("--plot", plot), ("--timeline", timeline)],
                       [("--kb", kb), ("--escape-kb", escape_kb if escape_kb not in ("", "none") else None),
@@ -709,6 +735,8 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         except OSError as err:
             raise click.ClickException(f"--remote {remote}: {err.strerror or err}") from None
     else:
+        if meta_rules:
+            _use_meta_rules(meta_rules)
         driver = _controller(controller, kb, escape, qtable)
         if goal_kbs and controller == "agent":
             driver.goal_kbs = {i: _load(path) for i, path in goal_kbs.items()}
@@ -783,12 +811,13 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
                    "OUT without .json + .records.jsonl")
 @click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
 @click.option("--quiet", is_flag=True, help="no progress lines on stderr (every 10 %% or 10 s, with an ETA)")
+@_meta_rules_option
 @_sim_options
 @_humanoid_options
 def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
              baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
              decisions: str, workers: int, bodies: str, scenario_files: str | None, out: str | None,
-             records: str | None, plot: str | None, quiet: bool, **values: Any) -> None:
+             records: str | None, plot: str | None, quiet: bool, meta_rules: str | None, **values: Any) -> None:
     """The paper's evaluation: success rate against the number of obstacles, for every KB (or on a
     set of scenario files, by family)."""
     import glob
@@ -819,6 +848,11 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
                                  param_hint="--baselines")
     if kinds and not kbs:
         raise click.UsageError("give the KBs to evaluate with --kbs (or --controllers '')")
+    if meta_rules and "agent" not in kinds:
+        raise click.BadParameter("user meta-rules drive the agent's cognitive level: they go with --controllers "
+                                 "agent", param_hint="--meta-rules")
+    if meta_rules:
+        _use_meta_rules(meta_rules)  # here first: a bad file stops the command before any worker starts
     if "orca" in base_kinds or "orca_compass" in base_kinds:
         import importlib.util
 
@@ -894,9 +928,13 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor
 
-        # the workers leave SIGINT to this process, which ends them (_interrupted)
+        from qlkb.experiments.evaluate import start_worker
+
+        # the workers leave SIGINT to this process, which ends them (_interrupted); each consults
+        # the meta-rule file in its own SWI-Prolog
         executor = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
-                                       initializer=signal.signal, initargs=(signal.SIGINT, signal.SIG_IGN))
+                                       initializer=start_worker,
+                                       initargs=(os.path.abspath(meta_rules) if meta_rules else None,))
     try:
         from qlkb.experiments.evaluate import progress_reporter
 
@@ -926,6 +964,7 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         from qlkb.knowledge.kbfile import write_atomically
 
         doc = {"format": 1, "seed": seed, "scenarios": scenarios, "obstacles": counts,
+               **({"meta_rules": meta_rules} if meta_rules else {}),
                "dynamic_fraction": dynamic_fraction, "params": params.as_dict(),
                "sim": {f.name: getattr(sim, f.name) for f in fields(sim)}, "rows": rows}
         if file_groups is not None:
@@ -1031,14 +1070,17 @@ def _limits_options(func: Any) -> Any:
 @click.option("--allow-remote", is_flag=True, help="allow a --host that is not a loopback address")
 @click.option("--key-file", type=click.Path(dir_okay=False),
               help="a shared key: every datagram must carry its HMAC-SHA256, and replies are signed (docs/protocol.md)")
+@_meta_rules_option
 @_limits_options
 @_sim_options
 def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, allow_remote: bool,
-          key_file: str | None, **values: Any) -> None:
+          key_file: str | None, meta_rules: str | None, **values: Any) -> None:
     """Serve the instinctive and cognitive levels over UDP (docs/protocol.md)."""
     from qlkb.remote.server import DecisionServer, ServerLimits, serve as run_server
 
     key = _remote_checks(host, allow_remote, key_file, "--host")
+    if meta_rules:
+        _use_meta_rules(meta_rules)
     limits = _from_options(ServerLimits, values)
     sim = _sim(values)
     goals = _mission_goals(kb, None if escape_kb in ("", "none") else escape_kb, mission)

@@ -14,7 +14,8 @@ from qlkb.cli import main
 from .conftest import KBS, ROOT
 
 
-@pytest.mark.parametrize("suite", ["test_instinctive.plt", "test_cognitive.plt", "test_batch.plt"])
+@pytest.mark.parametrize("suite", ["test_instinctive.plt", "test_cognitive.plt", "test_batch.plt",
+                                   "test_user_meta.plt"])
 def test_plunit_suite_passes(swipl, tmp_path, suite):
     run = subprocess.run([swipl, "-g", "run_tests", "-t", "halt", str(ROOT / "prolog" / "tests" / suite)],
                          capture_output=True, text=True, timeout=300, cwd=tmp_path)

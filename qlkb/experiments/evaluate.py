@@ -530,6 +530,19 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
     return rows
 
 
+def start_worker(meta_rules: str | None = None) -> None:
+    """The initializer of an evaluation's worker process: leave SIGINT to the parent (which ends
+    the workers), and consult the user's meta-rule file, if any, in this process's SWI-Prolog, so
+    that the agent's episodes run there with the same cognitive level as in the parent."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if meta_rules:
+        from qlkb.instinctive.engine import engine
+
+        engine().load_meta_rules(meta_rules)
+
+
 def job_class(spec: ControllerSpec, decisions: str) -> str:
     """The cost class (:func:`qlkb.experiments.progress.cost_class`) of ``spec``'s episodes."""
     return cost_class(spec.kind, decisions, spec.kind in TABULAR_KINDS and spec.body == "omni")

@@ -32,6 +32,7 @@ PROLOG_DIR = Path(__file__).resolve().parents[2] / "prolog"
 ENGINE_FILE = PROLOG_DIR / "instinctive.pl"
 COGNITIVE_FILE = PROLOG_DIR / "cognitive.pl"
 BATCH_FILE = PROLOG_DIR / "batch.pl"
+USER_META_FILE = PROLOG_DIR / "user_meta.pl"
 _REQUIRED = {
     ENGINE_FILE: ("instinctive", ("decide/5", "load_kb_result/3", "check_kb/3", "kb_summary/3", "unload_kb/1")),
     COGNITIVE_FILE: ("cognitive", ("start_mission/3", "tick/4", "mission_log/2", "end_mission/1",
@@ -58,6 +59,14 @@ class Problem:
 
 class KBError(ValueError):
     """A KB file was refused; ``problems`` says where and why."""
+
+    def __init__(self, problems: list[Problem]):
+        self.problems = problems
+        super().__init__("\n".join(str(p) for p in problems))
+
+
+class MetaRuleError(ValueError):
+    """A user's meta-rule file was refused; ``problems`` says where and why (file and line)."""
 
     def __init__(self, problems: list[Problem]):
         self.problems = problems
@@ -199,6 +208,33 @@ class Engine:
 
     def unload_kb(self, name: str) -> None:
         self._call("instinctive", "unload_kb", [name], 0)
+
+    # -- the user's meta-rules (prolog/user_meta.pl) ------------------------------------------
+    def load_meta_rules(self, path: str | os.PathLike[str]) -> tuple[int, list[Problem]]:
+        """Consult a user's meta-rule file (their own code: it is run, unlike a KB) into this
+        process's Prolog; (the number of cognitive:user_meta_rule/9 clauses it defines, its
+        warnings). Raise MetaRuleError for a syntax error, a failing or raising directive, or a
+        file without any user meta-rule: every error printed while it loaded, with its line (a
+        consult alone would only print a warning and go on). Nothing of a refused file stays
+        loaded; loading the same file again replaces its clauses."""
+        path = os.fspath(path)
+        if not os.path.isfile(path):
+            what = "not a regular file" if os.path.exists(path) else "no such file"
+            raise MetaRuleError([Problem(path, 0, f"cannot read {path!r}: {what}")])
+        self._call("user", "use_module", [str(USER_META_FILE)], 0)
+        out = self._call("user_meta", "load_meta_rules", [os.path.abspath(path)], 1)
+        if out is None:
+            raise EngineError(f"load_meta_rules/2 failed on {path}")
+        result = out[0]
+        if result[0] != "ok":
+            raise MetaRuleError(self._problems(result[1], path))
+        return int(result[1]), self._problems(result[2], path)
+
+    def unload_meta_rules(self) -> None:
+        """Unload every meta-rule file :meth:`load_meta_rules` loaded: the built-in meta-rules alone
+        are left (for a program that runs several commands in one process, such as the tests)."""
+        self._call("user", "use_module", [str(USER_META_FILE)], 0)
+        self._call("user_meta", "unload_meta_rules", [], 0)
 
     # -- decisions ------------------------------------------------------------------------
     def decide(self, kb: str, percept: Percept) -> Decision | None:
