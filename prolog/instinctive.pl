@@ -16,7 +16,8 @@
             explain/2,                  % +Facts, -Explanation
             explain/3,                  % +KB, +Facts, -Explanation
             why_not/3,                  % +Facts, +RuleId, -Unmet
-            why_not/4                   % +KB, +Facts, +RuleId, -Unmet
+            why_not/4,                  % +KB, +Facts, +RuleId, -Unmet
+            percept_warnings/1          % +Facts
           ]).
 :- reexport(kb_reader, [check_kb/2, check_kb/3, lint_kb/5]).
 :- use_module(kb_reader, [check_kb/5, exact_file/2, zone/1, quadrant/1, message_string/2]).
@@ -76,7 +77,16 @@ file as arguments of the program: give options such as `-g Goal` and
 
 :- multifile
     prolog:message//1,
-    user:prolog_load_file/2.
+    user:prolog_load_file/2,
+    current_kb_hook/1.
+
+%!  current_kb_hook(+Name) is semidet.
+%
+%   Multifile hook, called after the current KB may have changed (a KB
+%   loaded, selected or unloaded), with Name the current KB or `none`.
+%   The REPL (prolog/repl.pl) uses it to keep its views rule/4 and
+%   kb_meta/2 in step.  Never called when deciding.  An error in a hook
+%   is printed as a warning; a failure is ignored.
 
 
                  /*******************************
@@ -187,7 +197,15 @@ free_kb_name(Candidate, Dir, Abs, Name) :-
 store_kb(Name, Abs, Rules, Metas) :-
     kb_index(Rules, Ranked, Table),
     with_mutex(instinctive_kb_store,
-               transaction(store_kb_(Name, Abs, Rules, Metas, Ranked, Table))).
+               transaction(store_kb_(Name, Abs, Rules, Metas, Ranked, Table))),
+    current_kb_changed.
+
+current_kb_changed :-
+    (   current_kb_(Name)
+    ->  true
+    ;   Name = none
+    ),
+    forall(catch(current_kb_hook(Name), E, (print_message(warning, E), fail)), true).
 
 store_kb_(Name, Abs, Rules, Metas, Ranked, Table) :-
     remove_kb(Name),
@@ -279,7 +297,8 @@ use_kb(Name) :-
     with_mutex(instinctive_kb_store,
                transaction(( retractall(current_kb_(_)),
                              assertz(current_kb_(Name))
-                           ))).
+                           ))),
+    current_kb_changed.
 
 %!  current_kb(?Name) is semidet.
 %
@@ -300,7 +319,8 @@ current_kb(Name) :-
 unload_kb(Name) :-
     must_be(atom, Name),
     known_kb(Name),
-    with_mutex(instinctive_kb_store, transaction(remove_kb(Name))).
+    with_mutex(instinctive_kb_store, transaction(remove_kb(Name))),
+    current_kb_changed.
 
 %!  loaded_kb(?Name, ?File) is nondet.
 %
@@ -382,12 +402,17 @@ summary_condition(Conds, Pattern, Default) :-
 
 %!  decide(+Facts, -Action, -CF, -RuleId) is semidet.
 %
-%   As decide/5, using the current KB.
+%   As decide/5, using the current KB.  Meant for people (the REPL):
+%   it first prints a warning for each fact of Facts that no rule can
+%   ever match, such as `robot(zone, notsafe)` (an unknown zone) or
+%   `robot(zon, safe)` (an unknown kind of fact), so that a typo is not
+%   just `false`.  decide/5, which programs call every tick, does not.
 %
 %   @error error(no_current_kb, _) if no KB is current.
 
 decide(Facts, Action, CF, RuleId) :-
     the_current_kb(KB),
+    percept_warnings(Facts),
     decide(KB, Facts, Action, CF, RuleId).
 
 %!  decide(+KB, +Facts, -Action, -CF, -RuleId) is semidet.
@@ -532,6 +557,7 @@ explain(Facts) :-
 
 explain(Facts, Explanation) :-
     the_current_kb(KB),
+    percept_warnings(Facts),
     explain(KB, Facts, Explanation).
 
 %!  explain(+KB, +Facts, -Explanation) is det.
@@ -567,6 +593,7 @@ condition_support(Condition, Fact, met(Condition, Fact)).
 
 why_not(Facts, RuleId, Unmet) :-
     the_current_kb(KB),
+    percept_warnings(Facts),
     why_not(KB, Facts, RuleId, Unmet).
 
 %!  why_not(+KB, +Facts, +RuleId, -Unmet) is det.
@@ -583,6 +610,36 @@ why_not(KB, Facts, RuleId, Unmet) :-
 
 condition_met(Facts, Cond) :-
     \+ \+ memberchk(Cond, Facts).
+
+%!  percept_warnings(+Facts) is det.
+%
+%   Print a warning for each member of Facts that no rule of any KB can
+%   match: a zone, quadrant or direction that is not in the vocabulary
+%   (kb_reader.pl), or a fact of another form.  Unbound facts and
+%   values are left alone; a Facts that is not a list is left to the
+%   caller's type check.
+
+percept_warnings(Facts) :-
+    (   is_list(Facts)
+    ->  forall(( member(Fact, Facts),
+                 unknown_fact(Fact, Why)
+               ),
+               print_message(warning, instinctive(unknown_fact(Fact, Why))))
+    ;   true
+    ).
+
+unknown_fact(Fact, Why) :-
+    nonvar(Fact),
+    (   Fact = robot(zone, Z)
+    ->  atom(Z), \+ zone(Z), Why = zone
+    ;   Fact = target(quadrant, Q)
+    ->  atom(Q), \+ quadrant(Q), Why = quadrant
+    ;   Fact = obstacle(quadrant, Q)
+    ->  atom(Q), \+ quadrant(Q), Why = quadrant
+    ;   Fact = target(direction, D)
+    ->  atom(D), \+ kb_reader:compass_action(D), Why = direction
+    ;   Why = form
+    ).
 
 
                  /*******************************
@@ -711,8 +768,20 @@ prolog:message(error(kb_invalid(File, Problems), _)) -->
     problem_lines(Problems, File).
 prolog:message(error(no_current_kb, _)) -->
     [ 'No current KB; load one with load_kb/1 or select one with use_kb/1' ].
+prolog:message(instinctive(unknown_fact(Fact, Why))) -->
+    [ '~W in the percept matches no rule: '-[Fact, [quoted(true), spacing(next_argument)]] ],
+    unknown_fact_hint(Why).
 prolog:message(instinctive(kb_loaded(Name, Count, File))) -->
     [ 'loaded KB ~w (~D rules) from ~w'-[Name, Count, File] ].
+
+unknown_fact_hint(zone) -->
+    [ 'the zones are safe, not_safe, victory and collision' ].
+unknown_fact_hint(quadrant) -->
+    [ 'the quadrants are r1, r2, r3 and r4' ].
+unknown_fact_hint(direction) -->
+    [ 'the directions are the compass actions north, northeast, ..., northwest' ].
+unknown_fact_hint(form) -->
+    [ 'the facts are robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) and target(direction, D)' ].
 
 problem_lines([], _) -->
     [].

@@ -94,6 +94,7 @@ except KeyboardInterrupt:  # pragma: no cover - timing dependent
 
 PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
 ENGINE_FILE = PROLOG_DIR / "instinctive.pl"
+REPL_FILE = PROLOG_DIR / "repl.pl"
 
 
 class FiniteFloat(click.ParamType):
@@ -1192,8 +1193,11 @@ def show(kb: str, show_rules: bool) -> None:
 
 @main.command()
 @click.argument("kb", type=click.Path(dir_okay=False), nargs=-1)
-def repl(kb: tuple[str, ...]) -> None:
-    """Open SWI-Prolog with the instinctive level and these KBs loaded (as data)."""
+@click.option("--cognitive", is_flag=True,
+              help="also load the cognitive level: mission/0 starts a mission with the current KB, "
+                   "step(Percept) ticks it")
+def repl(kb: tuple[str, ...], cognitive: bool) -> None:
+    """Open SWI-Prolog with the instinctive level and these KBs loaded (as data); docs/repl.md."""
     from qlkb.instinctive.engine import engine
 
     for path in kb:
@@ -1203,9 +1207,10 @@ def repl(kb: tuple[str, ...]) -> None:
     swipl = shutil.which("swipl")
     if swipl is None:
         raise click.ClickException("swipl is not on PATH: install SWI-Prolog (Debian: swi-prolog-nox)")
-    # The KBs go after "--", as program arguments that swipl never consults: load_kb_arguments/0
-    # loads each as data, by the exact path checked above (swipl would add .pl to a bare name).
-    os.execv(swipl, [swipl, "-g", "instinctive:load_kb_arguments", str(ENGINE_FILE), "--", *kb])
+    # The KBs go after "--", as program arguments that swipl never consults: repl_start/1 loads
+    # each as data, by the exact path checked above (swipl would add .pl to a bare name).
+    start = "repl:repl_start([cognitive])" if cognitive else "repl:repl_start"
+    os.execv(swipl, [swipl, "-g", start, str(REPL_FILE), "--", *kb])
 
 
 if _SIGINT_BEFORE_IMPORT is not None:
