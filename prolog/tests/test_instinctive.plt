@@ -545,6 +545,79 @@ test(lint_bad_option, error(type_error(boolean, maybe))) :-
 
 
                  /*******************************
+                 *       PERCEPT WARNINGS       *
+                 *******************************/
+
+:- dynamic warned/1.
+:- multifile user:message_hook/3.
+
+user:message_hook(instinctive(unknown_fact(F, Why)), warning, _) :-
+    test_instinctive:capturing,
+    assertz(test_instinctive:warned(F-Why)).
+
+:- dynamic capturing/0.
+
+%   warnings_of(:Goal, -Warned): run Goal once (it may fail) and collect
+%   the unknown-fact warnings it printed.
+
+warnings_of(Goal, Warned) :-
+    retractall(warned(_)),
+    setup_call_cleanup(assertz(capturing), ignore(Goal), retractall(capturing)),
+    findall(W, retract(warned(W)), Warned).
+
+:- begin_tests(percept_warnings, [setup(load_fixture(valid)), cleanup(unload_all_kbs)]).
+
+test(unknown_zone_is_warned_and_decide_fails,
+     true(W == [robot(zone, notsafe)-zone])) :-
+    Facts = [robot(zone, notsafe), target(quadrant, r1), obstacle(quadrant, r3)],
+    warnings_of(decide(Facts, _, _, _), W),
+    assertion(\+ decide(valid, Facts, _, _, _)).
+
+test(each_kind_of_unknown_fact,
+     true(W == [target(quadrant, r9)-quadrant, obstacle(quadrant, q1)-quadrant,
+                target(direction, up)-direction, robot(zon, safe)-form, foo-form])) :-
+    warnings_of(decide([robot(zone, victory), target(quadrant, r9), obstacle(quadrant, q1),
+                        target(direction, up), robot(zon, safe), foo], _, _, _), W).
+
+test(known_facts_and_variables_are_not_warned, true(W == [])) :-
+    warnings_of(decide([robot(zone, not_safe), target(quadrant, r1), obstacle(quadrant, r3),
+                        target(direction, _)], _, _, _), W).
+
+test(explain_and_why_not_warn_too, true(W1-W2 == [robot(zone, notsafe)-zone]-[robot(zone, notsafe)-zone])) :-
+    warnings_of(explain([robot(zone, notsafe)], _), W1),
+    warnings_of(why_not([robot(zone, notsafe)], rule_1, _), W2).
+
+test(decide_5_does_not_warn, true(W == [])) :-
+    warnings_of(decide(valid, [robot(zone, notsafe)], _, _, _), W).
+
+:- end_tests(percept_warnings).
+
+
+                 /*******************************
+                 *       CURRENT KB HOOK        *
+                 *******************************/
+
+:- dynamic seen_current/1.
+:- multifile instinctive:current_kb_hook/1.
+
+instinctive:current_kb_hook(Name) :-
+    assertz(test_instinctive:seen_current(Name)).
+
+:- begin_tests(current_kb_hook, [setup(unload_all_kbs), cleanup(unload_all_kbs)]).
+
+test(called_on_load_use_and_unload, true(Seen == [valid, tie_order, valid, valid, none])) :-
+    retractall(test_instinctive:seen_current(_)),
+    load_fixture(valid),
+    load_fixture(tie_order),
+    use_kb(valid),
+    unload_kb(tie_order),           % not the current KB: still valid
+    unload_kb(valid),
+    findall(N, retract(test_instinctive:seen_current(N)), Seen).
+
+:- end_tests(current_kb_hook).
+
+
+                 /*******************************
                  *          EXPLAINING          *
                  *******************************/
 
