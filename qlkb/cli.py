@@ -1192,6 +1192,33 @@ def show(kb: str, show_rules: bool) -> None:
 
 
 @main.command()
+@click.argument("a", type=click.Path(dir_okay=False))
+@click.argument("b", type=click.Path(dir_okay=False))
+@click.option("--json", "as_json", is_flag=True, help="print the differences as JSON")
+def diff(a: str, b: str, as_json: bool) -> None:
+    """Compare two KBs: the states they decide differently (action or CF), and the kb_meta facts that
+    differ. Exit status 0 if there is no difference, 1 if there is, 2 if a file is not a valid KB."""
+    import json
+
+    from qlkb.instinctive.engine import engine
+    from qlkb.knowledge.diff import diff_json, diff_text, meta_diffs, state_diffs
+
+    problems = [p for path in (a, b) for p in engine().check_kb(path)]
+    if problems:  # both files checked: every problem of each, by file and line
+        for p in problems:
+            click.echo(_printable(str(p)), err=True)
+        raise SystemExit(2)
+    ka, kb_b = _load(a), _load(b)
+    states, meta = state_diffs(ka.rules, kb_b.rules), meta_diffs(ka.meta, kb_b.meta)
+    if as_json:
+        click.echo(json.dumps(diff_json(a, b, states, meta), indent=2, sort_keys=True))
+    else:
+        _echo(diff_text(a, b, states, meta))
+    if states or meta:
+        raise SystemExit(1)
+
+
+@main.command()
 @click.argument("kb", type=click.Path(dir_okay=False), nargs=-1)
 @click.option("--cognitive", is_flag=True,
               help="also load the cognitive level: mission/0 starts a mission with the current KB, "
