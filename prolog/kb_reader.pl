@@ -58,10 +58,11 @@ target quadrant, an obstacle quadrant, both or neither; rules of the
 other zones test no quadrant.  Every state -- each of the 16 not-safe
 states (target quadrant x obstacle quadrant) and each of the zones
 `safe`, `victory` and `collision` -- must be matched by at least one
-rule that does not fix the target direction (a gap is a problem).  A
-state matched by several rules is allowed: instinctive.pl decides by the
-highest CF, then the most conditions, then file order; lint_kb/5 reports
-such overlaps as notes.  The strict check (lint_kb/5 with strict(true),
+rule (a gap is a problem; a state whose rules all fix the target
+direction is a note of lint_kb/5).  A state matched by several rules is
+allowed: instinctive.pl decides by the highest CF, then the most
+conditions, then file order; lint_kb/5 reports such overlaps as notes.
+The strict check (lint_kb/5 with strict(true),
 `qlkb lint --strict`, which every learned KB passes) demands the shape
 the learner writes: a `not_safe` rule tests both quadrants and every
 state has exactly one rule.  `kb_meta(format, 1)` and `kb_meta(goal, G)`
@@ -179,8 +180,8 @@ check_kb(File, Abs, Problems, Rules, Metas) :-
 %
 %     - strict(Bool): if `true`, demand the shape the learner writes
 %       (every not_safe rule tests both quadrants, every state has
-%       exactly one rule): an overlap is then a problem, and Notes is
-%       `[]`.  Default `false`.
+%       exactly one rule): an overlap is then a problem, not a note.
+%       Default `false`.
 
 lint_kb(File, Options, Problems, Notes, Meta) :-
     must_be(list, Options),
@@ -1042,9 +1043,9 @@ kb_state(key(Zone, any, any), What) :-
 %   state_coverage(+Strict, +Rules, +State, +Acc0, -Acc)
 %
 %   Acc is Problems-Notes, difference lists.  A state no rule covers is
-%   a problem (a rule that fixes the target direction covers a state
-%   only for that direction).  A state matched by more than one rule is
-%   a problem in strict mode and a note otherwise.
+%   a problem; one whose rules all fix the target direction, a note.  A
+%   state matched by more than one rule is a problem in strict mode and a
+%   note otherwise.
 
 state_coverage(Strict, Rules, State, Ps0-Ns0, Ps-Ns) :-
     kb_state(State, What),
@@ -1055,16 +1056,17 @@ state_coverage(Strict, Rules, State, Ps0-Ns0, Ps-Ns) :-
             ),
             Matching),
     phrase(gap_problems(Matching, What), Ps0, Ps1),
+    phrase(direction_note(Matching, What), Ns0, Ns1),
     (   Matching = [_, _|_]
     ->  (   Strict == true
         ->  Matching = [rule(Line0, Id0, _, _)|More],
             phrase(extra_rules(More, Line0-Id0, What), Ps1, Ps),
-            Ns = Ns0
+            Ns = Ns1
         ;   Ps = Ps1,
-            phrase(overlap_note(Matching, What), Ns0, Ns)
+            phrase(overlap_note(Matching, What), Ns1, Ns)
         )
     ;   Ps = Ps1,
-        Ns = Ns0
+        Ns = Ns1
     ).
 
 key_covers(key(Zone, TQ, OQ), key(Zone, STQ, SOQ)) :-
@@ -1074,16 +1076,29 @@ key_covers(key(Zone, TQ, OQ), key(Zone, STQ, SOQ)) :-
 quadrant_covers(any, _) :- !.
 quadrant_covers(Q, Q).
 
-gap_problems(Matching, What) -->
-    (   { member(rule(_, _, Conds, _), Matching),
-          \+ fixed_direction(Conds, _)
+gap_problems([], What) -->
+    !,
+    line_problem(0, "no rule for ~w", [What]).
+gap_problems(_, _) -->
+    [].
+
+%   direction_note(+Matching, +What)//
+%
+%   A note if every rule that matches the state fixes the target
+%   direction: for the other directions no rule fires (the instinctive
+%   level answers no decision there, and the cognitive level holds).
+
+direction_note(Matching, What) -->
+    (   { Matching = [rule(Line, Id, _, _)|_],
+          \+ ( member(rule(_, _, Conds, _), Matching),
+               \+ fixed_direction(Conds, _) ),
+          findall(D, ( member(rule(_, _, Conds, _), Matching), fixed_direction(Conds, D) ), Ds0),
+          sort(Ds0, Ds),
+          atomic_list_concat(Ds, ', ', DText)
         }
-    ->  []
-    ;   { Matching = [rule(Line, Id, Conds, _)|_] }
-    ->  { fixed_direction(Conds, D) },
-        line_problem(0, "no rule for ~w in every target direction: ~q (line ~d) applies only when the target direction is ~w",
-                     [What, Id, Line, D])
-    ;   line_problem(0, "no rule for ~w", [What])
+    ->  line_problem(Line, "~w is matched only when the target direction is ~w (~q, line ~d): for the other directions no rule fires",
+                     [What, DText, Id, Line])
+    ;   []
     ).
 
 fixed_direction(Conds, D) :-

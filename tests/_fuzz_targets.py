@@ -96,6 +96,8 @@ def engine_resources(engine) -> tuple:
 
 def fuzz_kb(examples: int) -> None:
     from qlkb.instinctive.engine import KBError, Problem, engine as get_engine
+    from qlkb.knowledge.rules import winning_rule
+    from qlkb.learning.abstraction import ACTIONS
 
     engine = get_engine()
     before = engine_resources(engine)
@@ -114,7 +116,11 @@ def fuzz_kb(examples: int) -> None:
         except KBError as err:
             assert problems and err.problems == problems, (problems, err.problems)
         else:
-            assert not problems and len(kb.rules) == 19, problems
+            assert not problems, problems
+            # a loaded KB covers every state (rules may overlap): some rule matches each
+            assert all(any(winning_rule(kb.rules, z, t, o, d) is not None for d in ACTIONS)
+                       for z in ("not_safe", "safe", "victory", "collision")
+                       for t in ("r1", "r2", "r3", "r4") for o in ("r1", "r2", "r3", "r4")), kb.rules
             assert all(printable(str(v)) for v in kb.meta.values())
             assert all(printable(r.id) for r in kb.rules)
             loaded.add(kb.name)

@@ -524,14 +524,21 @@ test(strict_refuses_the_overlaps) :-
     assertion(has_problem(Problems, 62, "not-safe state target r4, obstacle r4 has more than one rule: tie_general (line 14) and rule_16 (line 62)")),
     assertion(has_problem(Problems, 74, "not-safe state target r1, obstacle r1 has more than one rule: rule_1 (line 17) and specific_high (line 74)")).
 
-test(gap_where_only_a_direction_rule_matches) :-
+test(note_where_only_a_direction_rule_matches) :-
     valid_lines(Valid),
     exclude([L]>>sub_string(L, _, _, _, "robot(zone, victory)"), Valid, Lines0),
     append(Lines0, ["rule(v, [robot(zone, victory), target(direction, east)], robot(action, success), 1.0)."],
            Lines),
-    with_tmp_kb(Lines, File, lint_kb(File, [], Problems, _, _)),
-    Problems = [problem(0, Msg)],
-    assertion(sub_string(Msg, 0, _, _, "no rule for zone victory in every target direction: v (line")).
+    length(Lines, N),
+    with_tmp_kb(Lines, File,
+                ( lint_kb(File, [], Problems, Notes, _),
+                  lint_kb(File, [strict(true)], StrictProblems, StrictNotes, _)
+                )),
+    assertion(Problems == []),
+    assertion(StrictProblems == []),
+    format(string(Msg), "zone victory is matched only when the target direction is east (v, line ~d): for the other directions no rule fires", [N]),
+    assertion(Notes == [problem(N, Msg)]),
+    assertion(StrictNotes == Notes).
 
 test(strict_accepts_the_valid_kb, Problems-Notes == []-[]) :-
     fixture(valid, Path),
