@@ -886,7 +886,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
                     raise click.UsageError(f"--controllers qtable: no Q-table {qtable} beside {path}")
                 if kind == "qtable":
                     _check_pair(path, qtable)
-                specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body, humanoid))
+                specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body, humanoid,
+                                            meta_rules=(meta_rules or "") if kind == "agent" else ""))
         specs += [ControllerSpec(b, body=body, humanoid=humanoid) for b in base_kinds]
     for spec in specs:
         if spec.kind in ("agent", "kb"):

@@ -2,6 +2,8 @@
 refused with file and line, and evaluate's worker processes load the file too."""
 
 import json
+import shlex
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -101,3 +103,10 @@ def test_evaluate_workers_each_load_the_meta_rules(tmp_path):
         rows[name] = json.loads(out.read_text())["rows"]
     assert rows["one"] == rows["two"]
     assert rows["one"][0]["mean_time"] > rows["none"][0]["mean_time"]
+    # each record's replay command runs the episode again with the same meta-rules
+    record = json.loads((tmp_path / "one.records.jsonl").read_text().splitlines()[0])
+    replay = shlex.split(record["replay"])
+    assert Path(replay[replay.index("--meta-rules") + 1]).resolve() == EXAMPLE
+    res = CliRunner().invoke(main, [*replay[1:], "--json"])
+    assert res.exit_code == 0, res.output
+    assert json.loads(res.output)["ticks"] == record["ticks"]

@@ -60,6 +60,7 @@ class ControllerSpec:
     qtable: str = ""
     body: str = "omni"
     humanoid: HumanoidParams | None = None  # the walker's limits when body is "humanoid"
+    meta_rules: str = ""  # agent: the user's meta-rule file (loaded by the CLI and start_worker)
 
     @property
     def label(self) -> str:
@@ -245,6 +246,8 @@ def _replay_driver(spec: ControllerSpec) -> tuple[str, ...]:
         parts += ["--kb", _shown(spec.kb), "--controller", spec.kind]
         if spec.kind == "agent":
             parts += ["--escape-kb", _shown(spec.escape_kb) if spec.escape_kb else "none"]
+            if spec.meta_rules:
+                parts += ["--meta-rules", _shown(spec.meta_rules)]
     elif spec.kind == "qtable":
         parts += ["--controller", "qtable", "--qtable", _shown(spec.qtable)]
     else:
