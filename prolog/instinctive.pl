@@ -737,11 +737,13 @@ argv_files([Arg|Args], Files) :-
 %
 %   Load every program argument (the arguments after `--`, flag argv)
 %   as a KB file, exactly as named, printing a banner or the problems
-%   for each.  This is how `qlkb repl` hands its KBs to swipl:
+%   for each:
 %
 %       ==
 %       swipl -g instinctive:load_kb_arguments prolog/instinctive.pl -- KB...
 %       ==
+%
+%   `qlkb repl` runs prolog/repl.pl, whose repl_start/1 calls this.
 %
 %   SWI-Prolog itself only loads command-line files that end in .pl;
 %   after `--` it loads none, so each KB is loaded as data here, by its
