@@ -16,14 +16,15 @@
             explain/2,                  % +Facts, -Explanation
             explain/3,                  % +KB, +Facts, -Explanation
             why_not/3,                  % +Facts, +RuleId, -Unmet
-            why_not/4                   % +KB, +Facts, +RuleId, -Unmet
+            why_not/4,                  % +KB, +Facts, +RuleId, -Unmet
+            percept_warnings/1          % +Facts
           ]).
-:- reexport(kb_reader, [check_kb/2, check_kb/3]).
+:- reexport(kb_reader, [check_kb/2, check_kb/3, lint_kb/5]).
 :- use_module(kb_reader, [check_kb/5, exact_file/2, zone/1, quadrant/1, message_string/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(apply), [exclude/3, include/3, maplist/3, maplist/4]).
 :- use_module(library(error), [must_be/2, existence_error/2]).
-:- use_module(library(lists), [append/2, append/3, member/2]).
+:- use_module(library(lists), [append/2, append/3, member/2, nth1/3]).
 :- use_module(library(pairs), [pairs_values/2]).
 
 % Libraries are imported with use_module/2 rather than autoload/2: the
@@ -41,9 +42,12 @@ percept.  It also exports kb_reader's check_kb/2 and check_kb/3.
 A KB file is *data*: kb_reader.pl reads it term by term with
 read_term/3 and checks it before anything is stored; nothing in it is
 ever called, consulted or compiled.  A KB holds only kb_meta/2 and
-rule/4 facts; kb_reader.pl describes them and what is refused.  The
-rule that fires for a percept is found by clause indexing on the zone
-and the quadrants, highest certainty factor first.
+rule/4 facts; kb_reader.pl describes them and what is refused.  Rules
+may overlap: of the rules that match a percept, the one with the
+highest certainty factor fires; among equal CFs the more specific one
+(more conditions); among those the first in the file.  That order is
+computed once, at load time, into a table indexed on the zone and the
+quadrants, so a decision is one indexed lookup and a short scan.
 
 A session at the toplevel:
 
@@ -73,7 +77,16 @@ file as arguments of the program: give options such as `-g Goal` and
 
 :- multifile
     prolog:message//1,
-    user:prolog_load_file/2.
+    user:prolog_load_file/2,
+    current_kb_hook/1.
+
+%!  current_kb_hook(+Name) is semidet.
+%
+%   Multifile hook, called after the current KB may have changed (a KB
+%   loaded, selected or unloaded), with Name the current KB or `none`.
+%   The REPL (prolog/repl.pl) uses it to keep its views rule/4 and
+%   kb_meta/2 in step.  Never called when deciding.  An error in a hook
+%   is printed as a warning; a failure is ignored.
 
 
                  /*******************************
@@ -184,7 +197,15 @@ free_kb_name(Candidate, Dir, Abs, Name) :-
 store_kb(Name, Abs, Rules, Metas) :-
     kb_index(Rules, Ranked, Table),
     with_mutex(instinctive_kb_store,
-               transaction(store_kb_(Name, Abs, Rules, Metas, Ranked, Table))).
+               transaction(store_kb_(Name, Abs, Rules, Metas, Ranked, Table))),
+    current_kb_changed.
+
+current_kb_changed :-
+    (   current_kb_(Name)
+    ->  true
+    ;   Name = none
+    ),
+    forall(catch(current_kb_hook(Name), E, (print_message(warning, E), fail)), true).
 
 store_kb_(Name, Abs, Rules, Metas, Ranked, Table) :-
     remove_kb(Name),
@@ -215,24 +236,31 @@ remove_kb(Name) :-
 
 %   kb_index(+Rules, -Ranked, -Table) is det.
 %
-%   Ranked holds the rules in decision order: highest CF first, ties
-%   in KB order, as ranked(Zone, TQ, OQ, r(Id, Conds, Action, CF)),
-%   where TQ and OQ are variables for rules that do not test them.
-%   Table holds, for every zone and every target and obstacle quadrant
-%   key (a quadrant or `none` for a percept without one), the ranked
-%   rules that can possibly match such a percept.  CFs are stored as
-%   floats.
+%   Ranked holds the rules in decision order, as
+%   ranked(Zone, TQ, OQ, r(Id, Conds, Action, CF)), where TQ and OQ are
+%   variables for rules that do not test them: highest CF first; among
+%   equal CFs, the more specific rule (more conditions) first; among
+%   those, KB (file) order.  Table holds, for every zone and every
+%   target and obstacle quadrant key (a quadrant or `none` for a
+%   percept without one), the ranked rules that can possibly match such
+%   a percept, so that the first of them whose conditions hold is the
+%   decision: the order is computed here, once, at load time, and a
+%   decision is one indexed lookup and a short scan (one rule for a KB
+%   with one rule per state).  CFs are stored as floats.
 
 kb_index(Rules, Ranked, Table) :-
-    findall(CF-ranked(Zone, TQ, OQ, r(Id, Conds, Action, CF)),
-            ( member(rule(_, Id, Conds, robot(action, Action), CF0,
-                          key(Zone, TQ0, OQ0)), Rules),
+    findall(k(NegCF, NegSpec, N)-ranked(Zone, TQ, OQ, r(Id, Conds, Action, CF)),
+            ( nth1(N, Rules, rule(_, Id, Conds, robot(action, Action), CF0,
+                                  key(Zone, TQ0, OQ0))),
               CF is float(CF0),
+              NegCF is -CF,
+              length(Conds, Spec),
+              NegSpec is -Spec,
               index_value(TQ0, TQ),
               index_value(OQ0, OQ)
             ),
             Keyed),
-    sort(1, @>=, Keyed, Sorted),                % stable: ties keep KB order
+    keysort(Keyed, Sorted),                     % keys are unique: N is the file position
     pairs_values(Sorted, Ranked),
     findall(candidates(Zone, TQ, OQ, Candidates),
             ( zone(Zone),
@@ -269,7 +297,8 @@ use_kb(Name) :-
     with_mutex(instinctive_kb_store,
                transaction(( retractall(current_kb_(_)),
                              assertz(current_kb_(Name))
-                           ))).
+                           ))),
+    current_kb_changed.
 
 %!  current_kb(?Name) is semidet.
 %
@@ -290,7 +319,8 @@ current_kb(Name) :-
 unload_kb(Name) :-
     must_be(atom, Name),
     known_kb(Name),
-    with_mutex(instinctive_kb_store, transaction(remove_kb(Name))).
+    with_mutex(instinctive_kb_store, transaction(remove_kb(Name))),
+    current_kb_changed.
 
 %!  loaded_kb(?Name, ?File) is nondet.
 %
@@ -337,18 +367,26 @@ the_current_kb(Name) :-
 %   The loaded KB as flat data, for programs: Meta is the list of
 %   meta(Key, Value, Line) in file order, Line the line of the fact in
 %   the file; Rules the list of
-%   rule(Id, Zone, TargetQuadrant, ObstacleQuadrant, Action, CF) in file
-%   order, with `none` for a quadrant the rule does not test and
-%   `target_direction` for an action taken from target(direction, X).
+%   rule(Id, Zone, TargetQuadrant, ObstacleQuadrant, Action, CF,
+%   Direction, Conditions) in file order, with `none` for a quadrant the
+%   rule does not test, `target_direction` for an action taken from
+%   target(direction, X), Direction the fixed target direction the rule
+%   tests (`none` if it tests none, or tests it with a variable) and
+%   Conditions the number of its conditions (its specificity).
 
 kb_summary(KB, Meta, Rules) :-
     known_kb(KB),
     findall(meta(K, V, Line), ( kb_meta(KB, K, V), kb_meta_line_(KB, K, Line) ), Meta),
-    findall(rule(Id, Zone, TQ, OQ, Action, CF),
+    findall(rule(Id, Zone, TQ, OQ, Action, CF, Dir, N),
             ( kb_rule(KB, Id, Conds, robot(action, A), CF),
               summary_condition(Conds, robot(zone, Zone), none),
               summary_condition(Conds, target(quadrant, TQ), none),
               summary_condition(Conds, obstacle(quadrant, OQ), none),
+              (   member(target(direction, D), Conds), atom(D)
+              ->  Dir = D
+              ;   Dir = none
+              ),
+              length(Conds, N),
               (   var(A)
               ->  Action = target_direction
               ;   Action = A
@@ -364,12 +402,17 @@ summary_condition(Conds, Pattern, Default) :-
 
 %!  decide(+Facts, -Action, -CF, -RuleId) is semidet.
 %
-%   As decide/5, using the current KB.
+%   As decide/5, using the current KB.  Meant for people (the REPL):
+%   it first prints a warning for each fact of Facts that no rule can
+%   ever match, such as `robot(zone, notsafe)` (an unknown zone) or
+%   `robot(zon, safe)` (an unknown kind of fact), so that a typo is not
+%   just `false`.  decide/5, which programs call every tick, does not.
 %
 %   @error error(no_current_kb, _) if no KB is current.
 
 decide(Facts, Action, CF, RuleId) :-
     the_current_kb(KB),
+    percept_warnings(Facts),
     decide(KB, Facts, Action, CF, RuleId).
 
 %!  decide(+KB, +Facts, -Action, -CF, -RuleId) is semidet.
@@ -385,7 +428,9 @@ decide(Facts, Action, CF, RuleId) :-
 %   A rule matches if each of its conditions unifies with a member of
 %   Facts (so X in `target(direction, X)` is bound to the target
 %   direction).  Of the matching rules, the one with the highest CF
-%   wins; ties go to the rule that comes first in the KB.  Action is
+%   wins; among rules of equal CF the more specific one (the one with
+%   more conditions) wins, and among those the one that comes first in
+%   the KB file.  Action is
 %   the action of its conclusion, CF its certainty factor (a float) and
 %   RuleId its id.  Fails if no rule matches.  Leaves no choicepoint.
 %
@@ -475,7 +520,9 @@ unifiable_fact(Pattern, Fact) :-
 %
 %   Print, for the current KB, which rule decide/4 fires for Facts and
 %   why: each condition with the percept fact that satisfied it, the
-%   CF, the other rules that also matched and lost, and the KB used.
+%   CF, the other rules that also matched and why each lost (a lower
+%   CF; the same CF and fewer conditions; or the same CF and conditions
+%   and later in the file), and the KB used.
 %
 %   @error error(no_current_kb, _) if no KB is current.
 
@@ -498,7 +545,9 @@ explain(Facts) :-
 %
 %   for the rule that decide/4 fires, and Losers is a list of match/4
 %   terms for the other matching rules, in decision order (highest CF
-%   first, ties in KB order).  Support is a list of
+%   first, then more conditions, then KB order; explain/1 prints why
+%   each lost: lower CF, less specific, or later in the file).
+%   Support is a list of
 %   met(Condition, Fact), one per condition of the rule in rule order:
 %   Condition as written in the KB (it may hold a variable, as
 %   `target(direction, _)`) and Fact the member of Facts that
@@ -508,6 +557,7 @@ explain(Facts) :-
 
 explain(Facts, Explanation) :-
     the_current_kb(KB),
+    percept_warnings(Facts),
     explain(KB, Facts, Explanation).
 
 %!  explain(+KB, +Facts, -Explanation) is det.
@@ -543,6 +593,7 @@ condition_support(Condition, Fact, met(Condition, Fact)).
 
 why_not(Facts, RuleId, Unmet) :-
     the_current_kb(KB),
+    percept_warnings(Facts),
     why_not(KB, Facts, RuleId, Unmet).
 
 %!  why_not(+KB, +Facts, +RuleId, -Unmet) is det.
@@ -559,6 +610,36 @@ why_not(KB, Facts, RuleId, Unmet) :-
 
 condition_met(Facts, Cond) :-
     \+ \+ memberchk(Cond, Facts).
+
+%!  percept_warnings(+Facts) is det.
+%
+%   Print a warning for each member of Facts that no rule of any KB can
+%   match: a zone, quadrant or direction that is not in the vocabulary
+%   (kb_reader.pl), or a fact of another form.  Unbound facts and
+%   values are left alone; a Facts that is not a list is left to the
+%   caller's type check.
+
+percept_warnings(Facts) :-
+    (   is_list(Facts)
+    ->  forall(( member(Fact, Facts),
+                 unknown_fact(Fact, Why)
+               ),
+               print_message(warning, instinctive(unknown_fact(Fact, Why))))
+    ;   true
+    ).
+
+unknown_fact(Fact, Why) :-
+    nonvar(Fact),
+    (   Fact = robot(zone, Z)
+    ->  atom(Z), \+ zone(Z), Why = zone
+    ;   Fact = target(quadrant, Q)
+    ->  atom(Q), \+ quadrant(Q), Why = quadrant
+    ;   Fact = obstacle(quadrant, Q)
+    ->  atom(Q), \+ quadrant(Q), Why = quadrant
+    ;   Fact = target(direction, D)
+    ->  atom(D), \+ kb_reader:compass_action(D), Why = direction
+    ;   Why = form
+    ).
 
 
                  /*******************************
@@ -656,11 +737,13 @@ argv_files([Arg|Args], Files) :-
 %
 %   Load every program argument (the arguments after `--`, flag argv)
 %   as a KB file, exactly as named, printing a banner or the problems
-%   for each.  This is how `qlkb repl` hands its KBs to swipl:
+%   for each:
 %
 %       ==
 %       swipl -g instinctive:load_kb_arguments prolog/instinctive.pl -- KB...
 %       ==
+%
+%   `qlkb repl` runs prolog/repl.pl, whose repl_start/1 calls this.
 %
 %   SWI-Prolog itself only loads command-line files that end in .pl;
 %   after `--` it loads none, so each KB is loaded as data here, by its
@@ -687,8 +770,20 @@ prolog:message(error(kb_invalid(File, Problems), _)) -->
     problem_lines(Problems, File).
 prolog:message(error(no_current_kb, _)) -->
     [ 'No current KB; load one with load_kb/1 or select one with use_kb/1' ].
+prolog:message(instinctive(unknown_fact(Fact, Why))) -->
+    [ '~W in the percept matches no rule: '-[Fact, [quoted(true), spacing(next_argument)]] ],
+    unknown_fact_hint(Why).
 prolog:message(instinctive(kb_loaded(Name, Count, File))) -->
     [ 'loaded KB ~w (~D rules) from ~w'-[Name, Count, File] ].
+
+unknown_fact_hint(zone) -->
+    [ 'the zones are safe, not_safe, victory and collision' ].
+unknown_fact_hint(quadrant) -->
+    [ 'the quadrants are r1, r2, r3 and r4' ].
+unknown_fact_hint(direction) -->
+    [ 'the directions are the compass actions north, northeast, ..., northwest' ].
+unknown_fact_hint(form) -->
+    [ 'the facts are robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) and target(direction, D)' ].
 
 problem_lines([], _) -->
     [].
@@ -707,12 +802,11 @@ explanation_lines(explanation(KB, none, _)) -->
 explanation_lines(explanation(KB, Winner, Losers)) -->
     kb_line(KB),
     [ nl ],
-    { Winner = match(_, _, WinnerCF, _) },
     match_lines(Winner, 'fired'),
     (   { Losers == [] }
     ->  [ nl, 'No other rule matched.' ]
-    ;   [ nl, 'Also matched, and lost:' ],
-        loser_lines(Losers, WinnerCF)
+    ;   [ nl, 'Also matched, and lost (highest CF wins, then more conditions, then file order):' ],
+        loser_lines(Losers, Winner)
     ).
 
 kb_line(KB) -->
@@ -739,11 +833,26 @@ support_lines([met(Condition, Fact)|Support]) -->
 
 loser_lines([], _) -->
     [].
-loser_lines([match(Id, Action, CF, _)|Losers], WinnerCF) -->
-    { (   CF < WinnerCF
-      ->  Why = 'lower CF'
-      ;   Why = 'same CF, later in the KB'
-      )
+loser_lines([Loser|Losers], Winner) -->
+    { Loser = match(Id, Action, CF, _),
+      loss_reason(Loser, Winner, Why)
     },
     [ nl, '  ~w: robot(action, ~q) with CF ~4f (~w)'-[Id, Action, CF, Why] ],
-    loser_lines(Losers, WinnerCF).
+    loser_lines(Losers, Winner).
+
+%!  loss_reason(+Loser, +Winner, -Why) is det.
+%
+%   Why (an atom) says why the matching rule Loser lost to Winner, both
+%   match/4 terms of explain/2: a lower CF, the same CF and fewer
+%   conditions (less specific), or the same CF and conditions and a
+%   later place in the KB file.
+
+loss_reason(match(_, _, CF, Support), match(_, _, WCF, WSupport), Why) :-
+    length(Support, N),
+    length(WSupport, WN),
+    (   CF < WCF
+    ->  format(atom(Why), 'lower CF than ~4f', [WCF])
+    ;   N < WN
+    ->  format(atom(Why), 'same CF, less specific: ~d conditions against ~d', [N, WN])
+    ;   Why = 'same CF and conditions, later in the KB file'
+    ).

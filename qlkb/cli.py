@@ -94,6 +94,7 @@ except KeyboardInterrupt:  # pragma: no cover - timing dependent
 
 PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
 ENGINE_FILE = PROLOG_DIR / "instinctive.pl"
+REPL_FILE = PROLOG_DIR / "repl.pl"
 
 
 class FiniteFloat(click.ParamType):
@@ -459,6 +460,27 @@ def _humanoid(values: dict[str, Any]) -> Any:
     return _from_options(HumanoidParams, values, "humanoid-")
 
 
+def _meta_rules_option(func: Any) -> Any:
+    """The ``--meta-rules FILE`` option of simulate, evaluate and serve (docs/agent.md)."""
+    return click.option(
+        "--meta-rules", type=click.Path(dir_okay=False),
+        help="the user's meta-rule file for the cognitive level (Prolog code, consulted: "
+             "cognitive:user_meta_rule/9 clauses, docs/agent.md)")(func)
+
+
+def _use_meta_rules(path: str) -> None:
+    """Consult the user's meta-rule file in this process's engine: its warnings on stderr with file
+    and line; a syntax error, a failing directive or a file without a meta-rule stops the command."""
+    from qlkb.instinctive.engine import MetaRuleError, engine
+
+    try:
+        _, warnings = engine().load_meta_rules(path)
+    except MetaRuleError as err:
+        raise click.ClickException(f"--meta-rules {_printable(path)} refused:\n{_printable(str(err))}") from None
+    for w in warnings:
+        _echo(f"warning: {_printable(str(w))}", err=True)
+
+
 def _obstacle_counts(text: str, capacity: int = 200) -> list[int]:
     """Obstacle counts from a range ``3-9`` or a list ``3,5,9``, each from 0 to ``capacity``.
 
@@ -638,12 +660,14 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--allow-remote", is_flag=True, help="with --remote: allow a server that is not on this host")
 @click.option("--key-file", type=click.Path(dir_okay=False),
               help="with --remote: the shared key that signs every datagram (HMAC-SHA256; docs/protocol.md)")
+@_meta_rules_option
 @_sim_options
 @_humanoid_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
              obstacles: int, dynamic: int, seed: Any, mission: str | None, plot: str | None,
              timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, allow_remote: bool,
-             key_file: str | None, body: str, backend: str, world: str | None, **values: Any) -> None:
+             key_file: str | None, body: str, backend: str, world: str | None, meta_rules: str | None,
+             **values: Any) -> None:
     """Run one episode and print its outcome, the rules fired and the cognitive switches."""
     import json
 
@@ -654,6 +678,9 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
     sim = _sim(values)
     if (allow_remote or key_file) and not remote:
         raise click.BadParameter("goes with --remote", param_hint="--allow-remote/--key-file")
+    if meta_rules and (remote or controller != "agent"):
+        raise click.BadParameter("user meta-rules drive the agent's cognitive level: they go with --controller "
+                                 "agent (with --remote, give them to qlkb serve)", param_hint="--meta-rules")
     remote_key = _remote_checks(_address(remote)[0], allow_remote, key_file, "--remote") if remote else None
     _distinct_outputs([("--plot", plot), ("--timeline", timeline)],
                       [("--kb", kb), ("--escape-kb", escape_kb if escape_kb not in ("", "none") else None),
@@ -709,6 +736,8 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         except OSError as err:
             raise click.ClickException(f"--remote {remote}: {err.strerror or err}") from None
     else:
+        if meta_rules:
+            _use_meta_rules(meta_rules)
         driver = _controller(controller, kb, escape, qtable)
         if goal_kbs and controller == "agent":
             driver.goal_kbs = {i: _load(path) for i, path in goal_kbs.items()}
@@ -783,12 +812,13 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
                    "OUT without .json + .records.jsonl")
 @click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
 @click.option("--quiet", is_flag=True, help="no progress lines on stderr (every 10 %% or 10 s, with an ETA)")
+@_meta_rules_option
 @_sim_options
 @_humanoid_options
 def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
              baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
              decisions: str, workers: int, bodies: str, scenario_files: str | None, out: str | None,
-             records: str | None, plot: str | None, quiet: bool, **values: Any) -> None:
+             records: str | None, plot: str | None, quiet: bool, meta_rules: str | None, **values: Any) -> None:
     """The paper's evaluation: success rate against the number of obstacles, for every KB (or on a
     set of scenario files, by family)."""
     import glob
@@ -819,6 +849,11 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
                                  param_hint="--baselines")
     if kinds and not kbs:
         raise click.UsageError("give the KBs to evaluate with --kbs (or --controllers '')")
+    if meta_rules and "agent" not in kinds:
+        raise click.BadParameter("user meta-rules drive the agent's cognitive level: they go with --controllers "
+                                 "agent", param_hint="--meta-rules")
+    if meta_rules:
+        _use_meta_rules(meta_rules)  # here first: a bad file stops the command before any worker starts
     if "orca" in base_kinds or "orca_compass" in base_kinds:
         import importlib.util
 
@@ -851,7 +886,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
                     raise click.UsageError(f"--controllers qtable: no Q-table {qtable} beside {path}")
                 if kind == "qtable":
                     _check_pair(path, qtable)
-                specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body, humanoid))
+                specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body, humanoid,
+                                            meta_rules=(meta_rules or "") if kind == "agent" else ""))
         specs += [ControllerSpec(b, body=body, humanoid=humanoid) for b in base_kinds]
     for spec in specs:
         if spec.kind in ("agent", "kb"):
@@ -894,9 +930,13 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor
 
-        # the workers leave SIGINT to this process, which ends them (_interrupted)
+        from qlkb.experiments.evaluate import start_worker
+
+        # the workers leave SIGINT to this process, which ends them (_interrupted); each consults
+        # the meta-rule file in its own SWI-Prolog
         executor = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
-                                       initializer=signal.signal, initargs=(signal.SIGINT, signal.SIG_IGN))
+                                       initializer=start_worker,
+                                       initargs=(os.path.abspath(meta_rules) if meta_rules else None,))
     try:
         from qlkb.experiments.evaluate import progress_reporter
 
@@ -926,6 +966,7 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
         from qlkb.knowledge.kbfile import write_atomically
 
         doc = {"format": 1, "seed": seed, "scenarios": scenarios, "obstacles": counts,
+               **({"meta_rules": meta_rules} if meta_rules else {}),
                "dynamic_fraction": dynamic_fraction, "params": params.as_dict(),
                "sim": {f.name: getattr(sim, f.name) for f in fields(sim)}, "rows": rows}
         if file_groups is not None:
@@ -1031,14 +1072,17 @@ def _limits_options(func: Any) -> Any:
 @click.option("--allow-remote", is_flag=True, help="allow a --host that is not a loopback address")
 @click.option("--key-file", type=click.Path(dir_okay=False),
               help="a shared key: every datagram must carry its HMAC-SHA256, and replies are signed (docs/protocol.md)")
+@_meta_rules_option
 @_limits_options
 @_sim_options
 def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, allow_remote: bool,
-          key_file: str | None, **values: Any) -> None:
+          key_file: str | None, meta_rules: str | None, **values: Any) -> None:
     """Serve the instinctive and cognitive levels over UDP (docs/protocol.md)."""
     from qlkb.remote.server import DecisionServer, ServerLimits, serve as run_server
 
     key = _remote_checks(host, allow_remote, key_file, "--host")
+    if meta_rules:
+        _use_meta_rules(meta_rules)
     limits = _from_options(ServerLimits, values)
     sim = _sim(values)
     goals = _mission_goals(kb, None if escape_kb in ("", "none") else escape_kb, mission)
@@ -1093,25 +1137,45 @@ def _load(kb: str) -> Any:
 
 
 @main.command()
-@click.argument("kb", type=click.Path(dir_okay=False))
-def lint(kb: str) -> None:
-    """Check a KB: every state covered by exactly one rule, the special rules, CFs in range."""
+@click.argument("kb", type=click.Path(dir_okay=False), nargs=-1, required=True)
+@click.option("--strict", is_flag=True,
+              help="demand the learner's shape: every state covered by exactly one rule (overlaps are errors)")
+def lint(kb: tuple[str, ...], strict: bool) -> None:
+    """Check KBs: every state covered by a rule, CFs in range, nothing but rule/4 and kb_meta/2.
+
+    A state matched by several rules is printed as information ("note:"); the engine then
+    fires the one with the highest CF, then the most conditions, then the first in the file.
+    With --strict (learned KBs, `make kbs`) each state must have exactly one rule. Exit status
+    1 if any KB has a problem.
+    """
+    failed = False
+    for path in kb:
+        failed |= not _lint_one(path, strict)
+    if failed:
+        raise SystemExit(1)
+
+
+def _lint_one(kb: str, strict: bool) -> bool:
+    """Lint one KB file, printing its problems or its summary and notes; whether it passed."""
     from qlkb.instinctive.engine import engine
 
-    problems = engine().check_kb(kb)
+    problems, notes = engine().lint_kb(kb, strict=strict)
     if problems:
         for p in problems:
             click.echo(str(p), err=True)
-        raise SystemExit(1)
+        return False
     handle = _load(kb)
     click.echo(f"{kb}: ok ({len(handle.rules)} rules, goal {handle.meta.get('goal')}, "
                f"{handle.meta.get('episodes')} episodes)")
+    for note in notes:
+        click.echo(f"{note.file}:{note.line}: note: {note.message}")
     from qlkb.knowledge.qtable import pair_problem
 
     beside = Path(kb).with_suffix(".qtable.json")
     problem = pair_problem(kb, beside) if beside.is_file() else None
     if problem:
         _echo(f"warning: {problem}", err=True)
+    return True
 
 
 @main.command()
@@ -1129,9 +1193,39 @@ def show(kb: str, show_rules: bool) -> None:
 
 
 @main.command()
+@click.argument("a", type=click.Path(dir_okay=False))
+@click.argument("b", type=click.Path(dir_okay=False))
+@click.option("--json", "as_json", is_flag=True, help="print the differences as JSON")
+def diff(a: str, b: str, as_json: bool) -> None:
+    """Compare two KBs: the states they decide differently (action or CF), and the kb_meta facts that
+    differ. Exit status 0 if there is no difference, 1 if there is, 2 if a file is not a valid KB."""
+    import json
+
+    from qlkb.instinctive.engine import engine
+    from qlkb.knowledge.diff import diff_json, diff_text, meta_diffs, state_diffs
+
+    problems = [p for path in (a, b) for p in engine().check_kb(path)]
+    if problems:  # both files checked: every problem of each, by file and line
+        for p in problems:
+            click.echo(_printable(str(p)), err=True)
+        raise SystemExit(2)
+    ka, kb_b = _load(a), _load(b)
+    states, meta = state_diffs(ka.rules, kb_b.rules), meta_diffs(ka.meta, kb_b.meta)
+    if as_json:
+        click.echo(json.dumps(diff_json(a, b, states, meta), indent=2, sort_keys=True))
+    else:
+        _echo(diff_text(a, b, states, meta))
+    if states or meta:
+        raise SystemExit(1)
+
+
+@main.command()
 @click.argument("kb", type=click.Path(dir_okay=False), nargs=-1)
-def repl(kb: tuple[str, ...]) -> None:
-    """Open SWI-Prolog with the instinctive level and these KBs loaded (as data)."""
+@click.option("--cognitive", is_flag=True,
+              help="also load the cognitive level: mission/0 starts a mission with the current KB, "
+                   "step(Percept) ticks it")
+def repl(kb: tuple[str, ...], cognitive: bool) -> None:
+    """Open SWI-Prolog with the instinctive level and these KBs loaded (as data); docs/repl.md."""
     from qlkb.instinctive.engine import engine
 
     for path in kb:
@@ -1141,9 +1235,10 @@ def repl(kb: tuple[str, ...]) -> None:
     swipl = shutil.which("swipl")
     if swipl is None:
         raise click.ClickException("swipl is not on PATH: install SWI-Prolog (Debian: swi-prolog-nox)")
-    # The KBs go after "--", as program arguments that swipl never consults: load_kb_arguments/0
-    # loads each as data, by the exact path checked above (swipl would add .pl to a bare name).
-    os.execv(swipl, [swipl, "-g", "instinctive:load_kb_arguments", str(ENGINE_FILE), "--", *kb])
+    # The KBs go after "--", as program arguments that swipl never consults: repl_start/1 loads
+    # each as data, by the exact path checked above (swipl would add .pl to a bare name).
+    start = "repl:repl_start([cognitive])" if cognitive else "repl:repl_start"
+    os.execv(swipl, [swipl, "-g", start, str(REPL_FILE), "--", *kb])
 
 
 if _SIGINT_BEFORE_IMPORT is not None:

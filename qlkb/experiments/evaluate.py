@@ -60,6 +60,7 @@ class ControllerSpec:
     qtable: str = ""
     body: str = "omni"
     humanoid: HumanoidParams | None = None  # the walker's limits when body is "humanoid"
+    meta_rules: str = ""  # agent: the user's meta-rule file (loaded by the CLI and start_worker)
 
     @property
     def label(self) -> str:
@@ -245,6 +246,8 @@ def _replay_driver(spec: ControllerSpec) -> tuple[str, ...]:
         parts += ["--kb", _shown(spec.kb), "--controller", spec.kind]
         if spec.kind == "agent":
             parts += ["--escape-kb", _shown(spec.escape_kb) if spec.escape_kb else "none"]
+            if spec.meta_rules:
+                parts += ["--meta-rules", _shown(spec.meta_rules)]
     elif spec.kind == "qtable":
         parts += ["--controller", "qtable", "--qtable", _shown(spec.qtable)]
     else:
@@ -528,6 +531,19 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
             else:
                 rows.append(summarise(spec, None, None, records, family=g.family, expect=g.expect))
     return rows
+
+
+def start_worker(meta_rules: str | None = None) -> None:
+    """The initializer of an evaluation's worker process: leave SIGINT to the parent (which ends
+    the workers), and consult the user's meta-rule file, if any, in this process's SWI-Prolog, so
+    that the agent's episodes run there with the same cognitive level as in the parent."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if meta_rules:
+        from qlkb.instinctive.engine import engine
+
+        engine().load_meta_rules(meta_rules)
 
 
 def job_class(spec: ControllerSpec, decisions: str) -> str:
