@@ -474,6 +474,15 @@ conditions_hold([Cond|Conds], Facts) :-
 %   Other percepts (several zones, unbound values) scan the ranked
 %   rules, narrowed by clause indexing on what is known.
 
+candidate_rule(KB, [robot(zone, Zone), target(quadrant, T), obstacle(quadrant, O), target(direction, _)], Rule) :-
+    % the percept as the reactive level sends it, every tick: the keys
+    % percept_key/3 would find, without filtering the facts three times
+    atom(Zone), atom(T), atom(O),
+    !,
+    percept_quadrant(T, TQ),
+    percept_quadrant(O, OQ),
+    kb_candidates_(KB, Zone, TQ, OQ, Candidates),
+    member(Rule, Candidates).
 candidate_rule(KB, Facts, Rule) :-
     percept_key(Facts, robot(zone, _), Zone),
     percept_key(Facts, target(quadrant, _), TQ),
@@ -506,6 +515,12 @@ percept_key(Facts, Pattern, Key) :-
         ;   Key = none
         )
     ;   true
+    ).
+
+percept_quadrant(Value, Key) :-
+    (   quadrant(Value)
+    ->  Key = Value
+    ;   Key = none
     ).
 
 unifiable_fact(Pattern, Fact) :-

@@ -316,6 +316,19 @@ test(not_safe_any_fact_order, true(Action-Id == northeast-rule_3)) :-
             target(quadrant, r1), robot(zone, not_safe)],
            Action, _, Id).
 
+test(sent_percept_as_any_order,
+     [ forall(( member(Z, [safe, not_safe, collision, victory, notsafe]),
+                member(TQ, [r1, r2, r3, r4, r5]), member(OQ, [r1, r3, none]), compass(D) ))
+     ]) :-
+    % the percept as the reactive level sends it takes a shortcut to its keys
+    % (candidate_rule/3): it decides as the same facts in another order
+    Sent = [robot(zone, Z), target(quadrant, TQ), obstacle(quadrant, OQ), target(direction, D)],
+    reverse(Sent, Other),
+    (   decide(valid, Sent, A1, CF1, R1)
+    ->  assertion(decide(valid, Other, A1, CF1, R1))
+    ;   assertion(\+ decide(valid, Other, _, _, _))
+    ).
+
 test(safe_direction, [forall(compass(D)), true(Action-Id == D-rule_17)]) :-
     decide([robot(zone, safe), target(direction, D)], Action, CF, Id),
     assertion(approx(CF, 0.9)).
