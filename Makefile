@@ -84,7 +84,8 @@ suites: suite-files
 		docs/results/paper_grid.json $(OUT)/paper_grid.records.jsonl
 
 # Every other figure and results file of docs/results.md and docs/bodies.md, by the commands shown
-# there; each command's printed table goes to $(OUT)/results/NAME.txt to be pasted beside it.
+# there; each command's printed table goes to $(OUT)/results/NAME.txt, and scripts/fill_results.py
+# pastes the evaluate tables (and their times) beside their commands.
 RESULTS_DIR := $(OUT)/results
 
 results: SHELL := /bin/bash
@@ -107,6 +108,7 @@ results: $(STAMP)
 		--plot docs/results/figure4.png --timeline docs/results/figure7.png | tee $(RESULTS_DIR)/figure4.txt
 	$(QLKB) evaluate --kbs kbs/goto_ball_500000.pl --body omni,humanoid --scenarios 200 --obstacles 3-9 \
 		--max-time 240 --baselines '' --out docs/results/bodies.json | tee $(RESULTS_DIR)/bodies.txt
+	$(PY) scripts/fill_results.py
 
 # Mutation testing (docs/testing.md; not part of `make test` nor of CI): cosmic-ray over the key
 # Python modules, each mutant tested by that module's own test files, then one flipped comparison
