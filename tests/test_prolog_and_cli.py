@@ -21,7 +21,7 @@ def test_plunit_suite_passes(swipl, tmp_path, suite):
                          capture_output=True, text=True, timeout=300, cwd=tmp_path)
     output = run.stdout + run.stderr
     assert run.returncode == 0, output
-    assert re.search(r"All \d+ tests passed", output), output
+    assert re.search(r"All [\d,]+ tests passed", output), output  # 1,031: SWI groups digits
 
 
 def kbs_commands():
