@@ -8,7 +8,7 @@ that the zones of eq. 2 mean the same for obstacles of any size.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -17,12 +17,12 @@ from qlkb.learning.abstraction import ACTIONS, REGION_NAMES, ZONE_NAMES, compass
 from qlkb.params import Params
 
 
-@dataclass(frozen=True)
-class Sensed:
+class Sensed(NamedTuple):
     """What the robot perceives at one tick, for its current goal.
 
     zone, target_region (1..4), obstacle_region (1..4), direction (compass index towards the
     goal) are the percept of the rules; the rest is the situation the cognitive level reasons on.
+    (A named tuple, immutable: made at every tick, it costs half a frozen dataclass.)
     """
 
     zone: int

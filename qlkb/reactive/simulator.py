@@ -25,7 +25,7 @@ from __future__ import annotations
 import math
 from collections import Counter
 from dataclasses import dataclass, field, replace
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 import numpy as np
 
@@ -66,9 +66,9 @@ ABANDON_OUTCOMES = ("unreachable", "gave_up")
 OUTCOMES = ("success", "collision", "timeout", *ABANDON_OUTCOMES)
 
 
-@dataclass(frozen=True)
-class View:
-    """What a controller is given each tick: the percept and the positions it came from."""
+class View(NamedTuple):
+    """What a controller is given each tick: the percept and the positions it came from (a named
+    tuple, immutable)."""
 
     tick: int
     sensed: Sensed
