@@ -24,7 +24,6 @@ from __future__ import annotations
 import math
 from collections import deque
 from collections.abc import Callable, Sequence
-from dataclasses import replace
 
 import numpy as np
 
@@ -82,7 +81,7 @@ class EpisodeRun:
         params, obstacles = self.params, self.obstacles
         cmd = self.agent.finish(c)
         if cmd.advance:
-            cmd = replace(cmd, events=cmd.events + claim_events(cmd, self.sensed.d_rg, self.agent.name))
+            cmd = cmd._replace(events=cmd.events + claim_events(cmd, self.sensed.d_rg, self.agent.name))
         if cmd.events:
             self.events.extend((self.tick, m, w) for m, w in cmd.events)
         if cmd.outcome:

@@ -29,7 +29,7 @@ import contextlib
 import io
 import math
 import sys
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -284,7 +284,7 @@ def run_irsim_episode(world: str | Path, controller: Controller, params: Params,
             cmd = controller.act(View(tick, sensed, robot, goals[goal_index], goal_index, obstacles))
             claims = claim_events(cmd, sensed.d_rg, controller.name)
             if claims:
-                cmd = replace(cmd, events=cmd.events + claims)
+                cmd = cmd._replace(events=cmd.events + claims)
             record.decision(tick, sensed, cmd, goal_index)
             if cmd.outcome:
                 outcome, reason = cmd.outcome, abandon_reason(cmd)

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import NamedTuple, Protocol
 
 import numpy as np
@@ -35,9 +35,8 @@ from qlkb.reactive.sensing import Sensed, sense
 from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
 
 
-@dataclass(frozen=True)
-class Command:
-    """A controller's answer for one tick.
+class Command(NamedTuple):
+    """A controller's answer for one tick (a named tuple, immutable; ``cmd._replace(...)`` for a changed copy).
 
     action: a compass index or STOP; advance: the controller claims the current goal is reached
     (only logged: the world decides, see :func:`goal_reached`); rule/cf/kb: which rule of which
@@ -240,7 +239,7 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
         cmd = controller.act(View(tick, sensed, robot, goals[goal_index], goal_index, obstacles))
         claims = claim_events(cmd, sensed.d_rg, controller.name)
         if claims:
-            cmd = replace(cmd, events=cmd.events + claims)
+            cmd = cmd._replace(events=cmd.events + claims)
         record.decision(tick, sensed, cmd, goal_index)
         if cmd.outcome:
             outcome, reason = cmd.outcome, abandon_reason(cmd)
