@@ -60,7 +60,7 @@ class EpisodeRun:
         self.events: list[tuple[int, str, str]] = []
         self.outcome, self.reason, self.tick = "timeout", "", 0
         self.ball_radius = np.array([sim.ball_radius])
-        # without paths of waypoints, the obstacles are stepped by compiled code (fast.step_bouncing)
+        # without paths of waypoints, the obstacles are stepped by compiled code (world.step_bouncing)
         self.compiled = not any(self.obstacles.paths) and len(self.obstacles.pos) > 0
         self.bouncing = self.obstacles.moving.copy()
         self.goal_index = advance_reached(scenario, self.goals, 0, self.robot, params, 0, self.events)

@@ -27,7 +27,7 @@ import numpy as np
 from qlkb._jit import njit
 from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, STOP, ZONE_NAMES, compass, region, zone
 from qlkb.params import Params, SimParams
-from qlkb.reactive.world import Scenario
+from qlkb.reactive.world import Scenario, step_bouncing
 
 #: The decision table's code for the KB's "success" (compass moves are 0..7, STOP is abstraction.STOP).
 SUCCESS = 8
@@ -91,32 +91,6 @@ def scenario_arrays(scenarios: Sequence[Scenario]) -> tuple[np.ndarray, ...]:
                 paths[i, j, :len(o.waypoints)] = o.waypoints
                 speed[i, j] = o.speed
     return robots, goals, pos, vel, radius, count, paths, path_len, speed
-
-
-@njit(cache=True)
-def step_bouncing(pos, vel, radius, bouncing, length, width, dt):
-    """ObstacleField.step for obstacles without paths, compiled, in place: the bouncing ones move
-    by ``vel * dt`` and are reflected off the walls (the same operations, in the same order, as
-    ObstacleField.step); used by :func:`_episode` and by the lockstep batches of
-    qlkb.experiments.batch."""
-    n = pos.shape[0]
-    for j in range(n):
-        if bouncing[j]:
-            pos[j, 0] += vel[j, 0] * dt
-            pos[j, 1] += vel[j, 1] * dt
-    for axis in range(2):
-        size = length if axis == 0 else width
-        for j in range(n):
-            if not bouncing[j]:
-                continue
-            lo = radius[j]
-            hi = size - radius[j]
-            if pos[j, axis] < lo:
-                pos[j, axis] = 2 * lo - pos[j, axis]
-                vel[j, axis] = abs(vel[j, axis])
-            elif pos[j, axis] > hi:
-                pos[j, axis] = 2 * hi - pos[j, axis]
-                vel[j, axis] = -abs(vel[j, axis])
 
 
 @njit(cache=True)

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from qlkb._jit import njit
 from qlkb.learning.abstraction import ACTION_VECTORS
 from qlkb.params import Params, SimParams
 
@@ -85,6 +86,8 @@ class ObstacleField:
         for i, path in enumerate(self.paths):
             if path:
                 self.vel[i] = self._towards(i, path[0])
+        self.bouncing = np.array([not p for p in self.paths], dtype=bool) & self.moving
+        self.any_bouncing = bool(self.bouncing.any())
 
     def _towards(self, i: int, wp: tuple[float, float]) -> np.ndarray:
         d = np.array(wp) - self.pos[i]
@@ -114,10 +117,33 @@ class ObstacleField:
                     self.pos[i] += d / dist * remaining
                     remaining = 0.0
             self.vel[i] = self._towards(i, path[self.next_wp[i]])
-        bouncing = np.array([not p for p in self.paths], dtype=bool) & self.moving
-        if bouncing.any():
-            self.pos[bouncing] += self.vel[bouncing] * dt
-            bounce_walls(self.pos, self.vel, self.radius, self.length, self.width, bouncing)
+        if self.any_bouncing:
+            step_bouncing(self.pos, self.vel, self.radius, self.bouncing, self.length, self.width, dt)
+
+
+@njit(cache=True)
+def step_bouncing(pos, vel, radius, bouncing, length, width, dt):
+    """The obstacles without paths of :meth:`ObstacleField.step`, compiled, in place: the bouncing
+    ones (the mask) move by ``vel * dt`` and are reflected off the walls, as :func:`bounce_walls`
+    does; also used by the compiled fast path (qlkb.experiments.fast) and the lockstep batches."""
+    n = pos.shape[0]
+    for j in range(n):
+        if bouncing[j]:
+            pos[j, 0] += vel[j, 0] * dt
+            pos[j, 1] += vel[j, 1] * dt
+    for axis in range(2):
+        size = length if axis == 0 else width
+        for j in range(n):
+            if not bouncing[j]:
+                continue
+            lo = radius[j]
+            hi = size - radius[j]
+            if pos[j, axis] < lo:
+                pos[j, axis] = 2 * lo - pos[j, axis]
+                vel[j, axis] = abs(vel[j, axis])
+            elif pos[j, axis] > hi:
+                pos[j, axis] = 2 * hi - pos[j, axis]
+                vel[j, axis] = -abs(vel[j, axis])
 
 
 def bounce_walls(pos: np.ndarray, vel: np.ndarray, radius: np.ndarray, length: float, width: float,
