@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from qlkb._jit import njit
 from qlkb.learning.abstraction import COLLISION, N_ACTIONS, N_STATES, NOT_SAFE, SAFE, VICTORY, compass
 from qlkb.learning.qlearning import greedy_action
 from qlkb.params import Params, SimParams
@@ -59,20 +60,38 @@ class PotentialFieldController:
         self.robot_radius = params.robot_radius
 
     def act(self, view: View) -> Command:
-        to_goal = view.goal - view.robot
-        force = to_goal / max(float(np.hypot(*to_goal)), 1e-9)
-        obs = view.obstacles
-        if len(obs.pos):
-            rel = view.robot - obs.pos
-            centre = np.hypot(rel[:, 0], rel[:, 1])
-            rho = np.maximum(centre - obs.radius - self.robot_radius, 1e-3)
-            near = rho < self.influence
-            if near.any():
-                push = self.gain * (1.0 / rho[near] - 1.0 / self.influence) / rho[near] ** 2
-                force = force + (rel[near] / np.maximum(centre[near], 1e-9)[:, None] * push[:, None]).sum(axis=0)
-        if math.hypot(*force) < 1e-6:
+        fx, fy = _field_force(float(view.robot[0]), float(view.robot[1]), float(view.goal[0]), float(view.goal[1]),
+                              view.obstacles.pos, view.obstacles.radius, self.robot_radius, self.influence, self.gain)
+        if math.hypot(fx, fy) < 1e-6:
             return Command(STOP)
-        return Command(compass(float(force[0]), float(force[1])))
+        return Command(compass(fx, fy))
+
+
+@njit(cache=True)
+def _field_force(rx: float, ry: float, gx: float, gy: float, pos: np.ndarray, radius: np.ndarray,
+                 robot_radius: float, influence: float, gain: float) -> tuple[float, float]:
+    """The potential field's force at the robot: the unit vector to the goal plus the repulsion of
+    each obstacle whose surface is within ``influence`` (summed in order, from the first term)."""
+    tx, ty = gx - rx, gy - ry
+    d = max(np.hypot(tx, ty), 1e-9)
+    fx, fy = tx / d, ty / d
+    sx, sy = 0.0, 0.0
+    first = True
+    for j in range(pos.shape[0]):
+        ox, oy = rx - pos[j, 0], ry - pos[j, 1]
+        centre = np.hypot(ox, oy)
+        rho = max(centre - radius[j] - robot_radius, 1e-3)
+        if rho < influence:
+            push = gain * (1.0 / rho - 1.0 / influence) / rho ** 2
+            c = max(centre, 1e-9)
+            px, py = ox / c * push, oy / c * push
+            if first:
+                sx, sy, first = px, py, False
+            else:
+                sx, sy = sx + px, sy + py
+    if first:
+        return fx, fy
+    return fx + sx, fy + sy
 
 
 def load_q_table(path: str | Path) -> np.ndarray:
