@@ -32,7 +32,7 @@ import numpy as np
 from qlkb.params import Params, SimParams
 from qlkb.reactive.bodies import STOP, Body, OmniBody  # noqa: F401 (STOP is part of this module's API)
 from qlkb.reactive.sensing import Sensed, sense
-from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls
+from qlkb.reactive.world import ObstacleField, Scenario, bounce_walls, touching
 
 
 class Command(NamedTuple):
@@ -222,6 +222,7 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
     obstacles = ObstacleField(scenario)
     goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
     goal_vel = [np.array([g.vx, g.vy], dtype=np.float64) for g in scenario.goals]
+    moving_goals = [(g, v) for g, v in zip(goals, goal_vel) if v.any()]  # a still goal never moves
     robot = body.reset(scenario, params).copy()
     contact = params.robot_radius + obstacles.radius
     max_ticks = int(round(sim.max_time / params.dt))
@@ -255,16 +256,14 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
                                  f"velocity of controller {controller.name}")
             robot = execute_velocity(cmd.velocity, params.dt).copy()
         obstacles.step(params.dt)
-        for g, v in zip(goals, goal_vel):
-            if v.any():
-                g += v * params.dt
-                bounce_walls(g[None, :], v[None, :], ball_radius, scenario.field_length,
-                             scenario.field_width)
+        for g, v in moving_goals:
+            g += v * params.dt
+            bounce_walls(g[None, :], v[None, :], ball_radius, scenario.field_length, scenario.field_width)
         tick += 1
         if len(contact):
-            gaps = np.hypot(*(obstacles.pos - robot).T) - contact
-            if (gaps < 0).any():
-                outcome, contact_with = "collision", int(np.argmin(gaps))
+            touched = touching(obstacles.pos, float(robot[0]), float(robot[1]), contact)
+            if touched >= 0:
+                outcome, contact_with = "collision", touched
                 record.positions(robot, goals[goal_index], obstacles.pos)
                 break
         goal_index = advance_reached(scenario, goals, goal_index, robot, params, tick, record.events)

@@ -146,6 +146,18 @@ def step_bouncing(pos, vel, radius, bouncing, length, width, dt):
                 vel[j, axis] = -abs(vel[j, axis])
 
 
+@njit(cache=True)
+def touching(pos: np.ndarray, rx: float, ry: float, contact: np.ndarray) -> int:
+    """The obstacle the robot at (rx, ry) touches most deeply (its centre closest inside
+    ``contact``, the robot's radius plus its own; the first of equals), or -1 if none touches."""
+    k, least = -1, 0.0
+    for j in range(pos.shape[0]):
+        gap = np.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - contact[j]
+        if gap < least:  # strictly: the first of equal minima, as argmin
+            k, least = j, gap
+    return k
+
+
 def bounce_walls(pos: np.ndarray, vel: np.ndarray, radius: np.ndarray, length: float, width: float,
                  mask: np.ndarray | None = None) -> None:
     """Reflect circles that crossed a wall back into the field, reversing that velocity component."""
