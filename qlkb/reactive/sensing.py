@@ -53,19 +53,32 @@ def sense(robot: np.ndarray, goal: np.ndarray, obs_pos: np.ndarray, obs_radius: 
     """The percept of a robot at ``robot`` going to ``goal`` among the given obstacles."""
     rx, ry = float(robot[0]), float(robot[1])
     gx, gy = float(goal[0]), float(goal[1])
-    d_rg = math.hypot(gx - rx, gy - ry)
-    if len(obs_pos):
-        k, d_ro, ox, oy, danger, moving, approaching = _closest(
-            rx, ry, obs_pos, obs_radius, obs_vel, obs_moving, params.obstacle_radius, params.rad_nz)
-    else:
-        k, d_ro, ox, oy, danger, moving, approaching = -1, math.inf, 1.0, 0.0, 0, False, False
-    z = zone(d_rg, d_ro, params.rad_vz, params.rad_col, params.rad_nz)
+    d_rg = math.hypot(gx - rx, gy - ry)  # Python's hypot, as ever (numba's may differ in the last bit)
+    (z, target_region, obstacle_region, direction, d_ro, k, obstacle_direction, danger, moving,
+     approaching) = _percept(d_rg, rx, ry, gx, gy, obs_pos, obs_radius, obs_vel, obs_moving, params.obstacle_radius,
+                             params.rad_vz, params.rad_col, params.rad_nz)
     return Sensed(
-        zone=z, target_region=region(gx - rx, gy - ry), obstacle_region=region(ox, oy),
-        direction=compass(gx - rx, gy - ry), d_rg=d_rg, d_ro=d_ro, closest=k,
-        obstacle_direction=compass(ox, oy), danger_quadrants=danger, closest_moving=moving,
-        closest_approaching=approaching,
+        zone=z, target_region=target_region, obstacle_region=obstacle_region, direction=direction, d_rg=d_rg,
+        d_ro=d_ro, closest=k, obstacle_direction=obstacle_direction, danger_quadrants=danger,
+        closest_moving=moving, closest_approaching=approaching,
     )
+
+
+@njit(cache=True)
+def _percept(d_rg: float, rx: float, ry: float, gx: float, gy: float, pos: np.ndarray, radius: np.ndarray,
+             vel: np.ndarray, moving: np.ndarray, obstacle_radius: float, rad_vz: float, rad_col: float,
+             rad_nz: float) -> tuple[int, int, int, int, float, int, int, int, bool, bool]:
+    """The fields of :class:`Sensed` but d_rg, in one compiled call: the zone, the target's and
+    the closest obstacle's regions, the compass move to the target, the closest obstacle
+    (:func:`_closest`; none: at infinity, its vector (1, 0))."""
+    if pos.shape[0]:
+        k, d_ro, ox, oy, danger, is_moving, approaching = _closest(rx, ry, pos, radius, vel, moving,
+                                                                   obstacle_radius, rad_nz)
+    else:
+        k, d_ro, ox, oy, danger, is_moving, approaching = -1, math.inf, 1.0, 0.0, 0, False, False
+    z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
+    return (z, region(gx - rx, gy - ry), region(ox, oy), compass(gx - rx, gy - ry), d_ro, k, compass(ox, oy), danger,
+            is_moving, approaching)
 
 
 @njit(cache=True)
