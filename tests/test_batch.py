@@ -91,7 +91,8 @@ def test_batches_on_a_dask_local_cluster_give_the_same_results():
     distributed = pytest.importorskip("dask.distributed")
     alone = _run([AGENT], "batch", counts=[4], n=6, chunk=3)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+                                  # its web servers on loopback, on a free port: None still means 8787
+                                  dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0") as cluster, distributed.Client(cluster) as client:
         assert _run([AGENT], "batch", counts=[4], n=6, chunk=3, executor=client.get_executor()) == alone
 
 

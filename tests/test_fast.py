@@ -80,7 +80,8 @@ def test_a_dask_local_cluster_gives_the_same_table():
     import dask.distributed as distributed
     alone = evaluate(SPECS, [5], 16, 7, P, SIM, chunk=5)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+                                  # its web servers on loopback, on a free port: None still means 8787
+                                  dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0") as cluster, distributed.Client(cluster) as client:
         assert evaluate(SPECS, [5], 16, 7, P, SIM, executor=client.get_executor(), chunk=5) == alone
 
 
