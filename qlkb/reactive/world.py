@@ -177,9 +177,16 @@ def bounce_walls(pos: np.ndarray, vel: np.ndarray, radius: np.ndarray, length: f
 
 def move_robot(robot: np.ndarray, action: int, params: Params, length: float, width: float) -> np.ndarray:
     """The robot's position after one compass move (index into ACTIONS), clipped at the walls."""
-    r = params.robot_radius
-    moved = robot + params.step_length * ACTION_VECTORS[action]
-    return np.minimum(np.maximum(moved, (r, r)), (length - r, width - r))
+    x, y = _move(float(robot[0]), float(robot[1]), ACTION_VECTORS[action, 0], ACTION_VECTORS[action, 1],
+                 params.step_length, params.robot_radius, length, width)
+    return np.array([x, y])
+
+
+@njit(cache=True)
+def _move(rx: float, ry: float, ux: float, uy: float, step: float, r: float, length: float,
+          width: float) -> tuple[float, float]:
+    """(rx, ry) + step (ux, uy), each coordinate clipped to [r, size - r]."""
+    return min(max(rx + step * ux, r), length - r), min(max(ry + step * uy, r), width - r)
 
 
 def move_robot_velocity(robot: np.ndarray, velocity: tuple[float, float], params: Params, length: float,
