@@ -510,6 +510,18 @@ def _obstacle_counts(text: str, capacity: int = 200) -> list[int]:
     return counts
 
 
+def _check_figure_options(outputs: list[tuple[str, str | None]]) -> None:
+    """A usage error, before any work, for a figure file whose extension is not a figure format."""
+    for option, path in outputs:
+        if path:
+            from qlkb.experiments.figures import check_figure_format
+
+            try:
+                check_figure_format(path)
+            except ValueError as err:
+                raise click.BadParameter(_printable(str(err)), param_hint=option) from None
+
+
 def _warn_task(kb: str, goal_kinds: list[str]) -> None:
     """One line on stderr when the task recorded in ``kb`` is not meant for these goals."""
     from qlkb.experiments.evaluate import task_mismatch
@@ -649,6 +661,10 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--plot", type=click.Path(dir_okay=False), help="write the field and path (Figure 4) here")
 @click.option("--timeline", type=click.Path(dir_okay=False), help="write x(t), y(t) (Figure 7) here")
 @click.option("--json", "as_json", is_flag=True, help="print the outcome as JSON")
+@click.option("--trajectory", is_flag=True,
+              help="with --json: add the episode tick by tick (positions, zones, actions, rules) and its events")
+@click.option("--animate", type=click.Path(dir_okay=False),
+              help="write the episode as an animation here: .gif (Pillow) or .mp4 (needs ffmpeg)")
 @click.option("--remote", help="HOST:PORT of a `qlkb serve` that decides (the simulator is then its client)")
 @click.option("--body", type=click.Choice(["omni", "humanoid"]), default="omni", show_default=True,
               help="the robot executing the behaviours: the omnidirectional F180 robot or the humanoid-like walker")
@@ -665,9 +681,9 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @_humanoid_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
              obstacles: int, dynamic: int, seed: Any, mission: str | None, plot: str | None,
-             timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, allow_remote: bool,
-             key_file: str | None, body: str, backend: str, world: str | None, meta_rules: str | None,
-             **values: Any) -> None:
+             timeline: str | None, as_json: bool, trajectory: bool, animate: str | None, remote: str | None,
+             watchdog_ticks: int, allow_remote: bool, key_file: str | None, body: str, backend: str,
+             world: str | None, meta_rules: str | None, **values: Any) -> None:
     """Run one episode and print its outcome, the rules fired and the cognitive switches."""
     import json
 
@@ -682,9 +698,21 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         raise click.BadParameter("user meta-rules drive the agent's cognitive level: they go with --controller "
                                  "agent (with --remote, give them to qlkb serve)", param_hint="--meta-rules")
     remote_key = _remote_checks(_address(remote)[0], allow_remote, key_file, "--remote") if remote else None
-    _distinct_outputs([("--plot", plot), ("--timeline", timeline)],
+    _distinct_outputs([("--plot", plot), ("--timeline", timeline), ("--animate", animate)],
                       [("--kb", kb), ("--escape-kb", escape_kb if escape_kb not in ("", "none") else None),
                        ("--qtable", qtable), ("--scenario", scenario_file), ("--mission", mission), ("--world", world)])
+    if trajectory and not as_json:
+        raise click.BadParameter("goes with --json", param_hint="--trajectory")
+    _check_figure_options([("--plot", plot), ("--timeline", timeline)])
+    if animate:
+        from qlkb.experiments.figures import check_animation_format
+
+        try:
+            check_animation_format(animate)
+        except ValueError as err:
+            raise click.BadParameter(_printable(str(err)), param_hint="--animate") from None
+        except RuntimeError as err:  # what is missing to write it (ffmpeg)
+            raise click.ClickException(_printable(str(err))) from None
     if backend == "irsim" and not world:
         raise click.BadParameter("--backend irsim needs --world FILE.yaml", param_hint="--world")
     if world and backend != "irsim":
@@ -760,7 +788,13 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
             plot_field(episode, world, params, plot)
         if timeline:
             plot_timeline(episode, params, timeline)
+    if animate:
+        from qlkb.experiments.figures import animate_episode
+
+        animate_episode(episode, world, params, animate)
     summary = episode.summary()
+    if trajectory:
+        summary["trajectory"] = episode.trajectory(params.dt)
     if remote:
         trips = sorted(driver.round_trips)
         summary["remote"] = {"faults": len(driver.faults_at), "fault_ticks": driver.faults_at[:100],
@@ -775,9 +809,9 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         from qlkb.experiments.report import episode_report
 
         _echo(episode_report(summary, n_goals=len(world.goals)))
-        for label, path in (("field", plot), ("timeline", timeline)):
+        for label, path in (("field figure", plot), ("timeline figure", timeline), ("animation", animate)):
             if path:
-                _echo(f"wrote {label} figure {path}")
+                _echo(f"wrote {label} {path}")
 
 
 @main.command()
@@ -810,7 +844,9 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
 @click.option("--records", type=click.Path(dir_okay=False),
               help="per-scenario records as JSON lines here, and as CSV beside it (.csv); default with --out: "
                    "OUT without .json + .records.jsonl")
-@click.option("--plot", type=click.Path(dir_okay=False), help="write Figure 6 (success vs obstacles) here")
+@click.option("--plot", type=click.Path(dir_okay=False),
+              help="write Figure 6 (success vs obstacles) here: .png, .pdf or .svg")
+@click.option("--ylim", help="with --plot: Figure 6's success axis in %%, BOTTOM,TOP (default: zoomed to the data)")
 @click.option("--quiet", is_flag=True, help="no progress lines on stderr (every 10 %% or 10 s, with an ETA)")
 @_meta_rules_option
 @_sim_options
@@ -818,7 +854,8 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
 def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: str, controllers: str,
              baselines: str, scenarios: int, obstacles: str, dynamic_fraction: float, seed: int,
              decisions: str, workers: int, bodies: str, scenario_files: str | None, out: str | None,
-             records: str | None, plot: str | None, quiet: bool, meta_rules: str | None, **values: Any) -> None:
+             records: str | None, plot: str | None, ylim: str | None, quiet: bool, meta_rules: str | None,
+             **values: Any) -> None:
     """The paper's evaluation: success rate against the number of obstacles, for every KB (or on a
     set of scenario files, by family)."""
     import glob
@@ -874,6 +911,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
 
     _distinct_outputs([("--out", out), ("--plot", plot), ("--records", records)],
                       [("--kbs", k) for k in kbs] + [("--escape-kb", escape)])
+    _check_figure_options([("--plot", plot)])
+    axis = _ylim(ylim, plot, scenario_files)
     params = _kb_params(kbs)
     counts = _obstacle_counts(obstacles, obstacle_capacity(params, sim))
     humanoid = _humanoid(values) if "humanoid" in body_names else None
@@ -981,8 +1020,29 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     if plot:
         from qlkb.experiments.figures import plot_families, plot_success
 
-        (plot_success if file_groups is None else plot_families)(rows, plot)
+        if file_groups is None:
+            plot_success(rows, plot, ylim=axis)
+        else:
+            plot_families(rows, plot)
         _echo(f"wrote {plot}")
+
+
+def _ylim(text: str | None, plot: str | None, scenario_files: str | None) -> tuple[float, float] | None:
+    """``--ylim BOTTOM,TOP`` (in %) as numbers, checked; None when not given."""
+    if text is None:
+        return None
+    if not plot or scenario_files:
+        raise click.BadParameter("goes with --plot of random scenarios (Figure 6), not with --scenario-files",
+                                 param_hint="--ylim")
+    parts = text.split(",")
+    try:
+        bottom, top = (float(p) for p in parts)
+    except ValueError:
+        raise click.BadParameter(f"{_printable(text)!r}: give BOTTOM,TOP in %, such as 95,100.5",
+                                 param_hint="--ylim") from None
+    if not (math.isfinite(bottom) and math.isfinite(top) and 0 <= bottom < top <= 200):
+        raise click.BadParameter(f"{_printable(text)!r}: need 0 <= BOTTOM < TOP <= 200 (%)", param_hint="--ylim")
+    return bottom, top
 
 
 def _scenario_paths(spec: str) -> list[str]:

@@ -125,14 +125,19 @@ def build_body(name: str, humanoid: HumanoidParams | None = None):
 
 
 def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
-    """The 95 % Wilson score interval of a rate of k successes in n trials."""
+    """The 95 % Wilson score interval of a rate of k successes in n trials, within [0, 1].
+
+    The lower bound is exactly 0.0 when k is 0 and the upper bound exactly 1.0 when k is n (the
+    formula's rounding would give 4.3e-19 or 0.9999999999999999 there)."""
     if n == 0:
         return 0.0, 1.0
     p = k / n
     denom = 1 + z * z / n
     centre = (p + z * z / (2 * n)) / denom
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
-    return max(0.0, centre - half), min(1.0, centre + half)
+    lo = 0.0 if k <= 0 else min(1.0, max(0.0, centre - half))
+    hi = 1.0 if k >= n else min(1.0, max(0.0, centre + half))
+    return lo, hi
 
 
 def dynamic_count(n_obstacles: int, fraction: float) -> int:
@@ -524,13 +529,32 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
             reporter.done(job_class(job[0], decisions), job[3] - job[2])
     rows = []
     for spec in specs:
+        own = spec_params(spec, params)
         for g in groups:
             records = kept.get((spec, g), [])
             if isinstance(g, Grid):
-                rows.append(summarise(spec, g.n_obstacles, dynamic_count(g.n_obstacles, dynamic_fraction), records))
+                row = summarise(spec, g.n_obstacles, dynamic_count(g.n_obstacles, dynamic_fraction), records)
             else:
-                rows.append(summarise(spec, None, None, records, family=g.family, expect=g.expect))
+                row = summarise(spec, None, None, records, family=g.family, expect=g.expect)
+            row["params"] = dict(own)
+            rows.append(row)
     return rows
+
+
+def spec_params(spec: ControllerSpec, params: Params) -> dict:
+    """The parameters a row of ``spec`` carries: those its KB records (``kb_meta/2``, missing
+    ones the defaults), else those its Q-table file records, else (a baseline) ``params``, the
+    world the episodes ran in."""
+    if spec.kb:
+        from qlkb.instinctive.engine import engine
+
+        return Params.from_meta(engine().load_kb(spec.kb).meta).as_dict()
+    if spec.qtable:
+        import json
+
+        recorded = json.loads(Path(spec.qtable).read_text(encoding="utf-8")).get("params") or {}
+        return Params.from_meta(recorded).as_dict()
+    return params.as_dict()
 
 
 def start_worker(meta_rules: str | None = None) -> None:

@@ -9,8 +9,12 @@
   knowledge base or baseline.
 
 Everything is drawn with matplotlib's object-oriented API on an Agg canvas (no pyplot, no global
-state) and written as PNG without a "Software" stamp, so the same inputs give the same bytes.
-:func:`draw_field` draws Figure 4's content on any axes, for composite figures.
+state) and written in the format the file's extension names (:data:`FORMATS`: ``.png``, ``.pdf``,
+``.svg``; any other is refused with a ValueError before any drawing) without a date or a software
+stamp, and SVG with a fixed hash salt, so the same inputs give the same bytes in every format.
+:func:`draw_field` and :func:`draw_success` draw Figure 4's and Figure 6's content on any axes,
+for composite figures. :func:`animate_episode` writes an episode as a GIF (Pillow) or an MP4
+(ffmpeg), frame by frame.
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
-from matplotlib import colormaps
+from matplotlib import colormaps, rc_context
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection
@@ -62,14 +66,42 @@ def _new_figure(width: float, height: float) -> Figure:
     return fig
 
 
-def _save(fig: Figure, path: str | os.PathLike) -> Path:
-    """Write ``fig`` as a reproducible PNG (no software stamp) at :data:`DPI`; return the path.
+#: The figure formats, by file extension, with the metadata that would make two drawings of the
+#: same figure differ (a date, the software's version), left out.
+FORMATS = {
+    ".png": ("png", {"Software": None}),
+    ".pdf": ("pdf", {"Creator": None, "Producer": None, "CreationDate": None}),
+    ".svg": ("svg", {"Creator": None, "Date": None}),
+}
+#: The salt of the ids in an SVG (matplotlib's ``svg.hashsalt``): fixed, so the ids are the same
+#: on every run.
+SVG_HASHSALT = "qlkb"
+#: The animation formats, by file extension, and the matplotlib writer of each.
+ANIMATION_FORMATS = {".gif": "pillow", ".mp4": "ffmpeg"}
 
-    The PNG is made in memory and written atomically (:func:`qlkb.knowledge.kbfile.write_atomically`).
+
+def check_figure_format(path: str | os.PathLike) -> str:
+    """The format of a figure file named ``path`` (``png``, ``pdf`` or ``svg``, by its extension,
+    in any case); ValueError naming the path and the formats for any other extension."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in FORMATS:
+        raise ValueError(f"{os.fspath(path)}: a figure is written as {', '.join(FORMATS)}; "
+                         + (f"not {Path(path).suffix!r}" if suffix else "give the file one of these extensions"))
+    return FORMATS[suffix][0]
+
+
+def _save(fig: Figure, path: str | os.PathLike) -> Path:
+    """Write ``fig`` at ``path`` in the format of its extension (:func:`check_figure_format`), at
+    :data:`DPI` for PNG, without date or software stamps; return the path.
+
+    The file is made in memory and written atomically (:func:`qlkb.knowledge.kbfile.write_atomically`).
     """
+    kind = check_figure_format(path)
     output_target(path)  # refuse a directory, device or FIFO before drawing
+    metadata = FORMATS[Path(path).suffix.lower()][1]
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=DPI, metadata={"Software": None})
+    with rc_context({"svg.hashsalt": SVG_HASHSALT}):
+        fig.savefig(buffer, format=kind, dpi=DPI, metadata=dict(metadata))
     return write_atomically(path, buffer.getvalue())
 
 
@@ -241,8 +273,9 @@ def plot_field(episode: Episode, scenario: Scenario, params: Params, path: str |
     The field to scale, every obstacle at its start (moving ones with their track and a faint
     final circle), the not-safe radius around each, the robot's path coloured by zone, its start
     and final circle, the goals, the contact point of a collision and a marker per cognitive-level
-    event. Written as a PNG at ``path`` (folders created); returns the path.
+    event. Written at ``path`` (folders created) in the format of its extension (:data:`FORMATS`); returns the path.
     """
+    check_figure_format(path)
     fig = _new_figure(10.0, 5.4)
     ax = fig.add_subplot()
     handles = draw_field(ax, episode, scenario, params)
@@ -285,9 +318,10 @@ def plot_timeline(episode: Episode, params: Params, path: str | os.PathLike, tit
 
     Two stacked axes over t = tick · dt: x(t), then y(t), of the robot and of the goal it pursues;
     dotted lines at goal changes and at the cognitive level's events (labelled with the meta-rule),
-    faint bands where the robot was in the not-safe or collision zone. Written as a PNG at ``path``;
-    returns the path.
+    faint bands where the robot was in the not-safe or collision zone. Written at ``path`` in the
+    format of its extension (:data:`FORMATS`); returns the path.
     """
+    check_figure_format(path)
     fig = _new_figure(9.0, 5.6)
     ax_x, ax_y = fig.subplots(2, 1, sharex=True)
     t = np.arange(len(episode.robot)) * params.dt
@@ -353,32 +387,47 @@ def _group_series(rows: Sequence[Mapping]) -> dict[tuple[str, str], list[Mapping
 
 
 def _series_labels(keys: Sequence[tuple[str, str]]) -> list[str]:
-    """A KB series is named by its KB, a baseline by its controller; clashes get both."""
-    short = [kb or controller for controller, kb in keys]
-    return [s if short.count(s) == 1 or not kb else f"{controller}: {kb}"
-            for s, (controller, kb) in zip(short, keys)]
+    """A KB series is named ``controller: kb`` (``agent: goto_ball_500000``, ``kb: ...``), so that
+    the legend tells how the KB drove; a baseline by its controller."""
+    return [f"{controller}: {kb}" if kb else controller for controller, kb in keys]
 
 
-def plot_success(rows: Sequence[Mapping], path: str | os.PathLike, title: str | None = None) -> Path:
-    """The paper's Figure 6 ("number of obstacles vs. success rate").
+#: Markers of the KB series, one each in order (then again); the baselines are drawn hollow.
+_KB_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "<", ">", "h", "p", "*")
 
-    ``rows``: one dict per (controller, kb, obstacle count) with keys ``controller``, ``kb`` ("" for
-    a baseline without KB), ``obstacles``, ``success`` (rate in [0, 1]) and, optionally,
-    ``success_lo``/``success_hi`` (95 % bounds, drawn as error bars) and ``scenarios`` (named in
-    the subtitle when equal on every row); other keys are ignored. One line per (controller, kb):
-    KB series solid with markers, baselines dashed in greys. Written as a PNG at ``path``;
-    returns the path.
+
+def success_ylim(lowest: float) -> tuple[float, float]:
+    """The success axis (in %) that shows every rate and bound from ``lowest`` (a rate in [0, 1])
+    to 100 %: its bottom on a round value (a step of 10, 5, 2, 1, 0.5 or 0.2 %, finer as the span
+    shrinks) below ``lowest``, its top a little above 100 % so that markers at 100 % show whole."""
+    low = 100.0 * min(1.0, max(0.0, lowest))
+    span = max(100.0 - low, 0.2)
+    step = next((st for limit, st in ((30, 10), (12, 5), (5, 2), (2.5, 1), (1.2, 0.5)) if span >= limit), 0.2)
+    bottom = max(0.0, step * math.floor((low - 0.1 * span) / step + 1e-9))
+    return bottom, 100.0 + max(0.4, 0.04 * (100.0 - bottom))
+
+
+def _bodies(rows: Sequence[Mapping]) -> list[str]:
+    return list(dict.fromkeys(str(row.get("body") or "omni") for row in rows))
+
+
+def draw_success(ax: Axes, rows: Sequence[Mapping], ylim: tuple[float, float] | None = None) -> list[str]:
+    """Draw Figure 6's content on ``ax`` (see :func:`plot_success`); return the series' labels.
+
+    ``ylim``: the success axis in % (bottom, top); None zooms to the data (:func:`success_ylim`).
     """
     if not rows:
         raise ValueError("plot_success needs at least one row")
+    if ylim is not None:
+        bottom, top = (float(v) for v in ylim)
+        if not (math.isfinite(bottom) and math.isfinite(top) and 0.0 <= bottom < top <= 200.0):
+            raise ValueError(f"the success axis must be 0 <= bottom < top <= 200 (%), not {bottom:g}, {top:g}")
     series = _group_series(rows)
     keys = list(series)
     labels = _series_labels(keys)
     n_kb = sum(1 for _, kb in keys if kb)
     kb_colours = _kb_colours(n_kb)
     spread = min(0.3, 0.08 * (len(keys) - 1))
-    fig = _new_figure(8.0, 4.8)
-    ax = fig.add_subplot()
     lowest, i_kb, i_base = 1.0, 0, 0
     for i, ((_controller, kb), points) in enumerate(series.items()):
         x = np.array([p["obstacles"] for p in points], dtype=float)
@@ -389,20 +438,41 @@ def plot_success(rows: Sequence[Mapping], path: str | os.PathLike, title: str | 
         lowest = min(lowest, float(np.min(lo)), float(np.min(y)))
         yerr = 100 * np.vstack([np.clip(y - lo, 0, None), np.clip(hi - y, 0, None)])
         if kb:
-            style = dict(color=kb_colours[i_kb], ls="-", marker="o", lw=1.6, ms=5)
+            style = dict(color=kb_colours[i_kb], ls="-", marker=_KB_MARKERS[i_kb % len(_KB_MARKERS)], lw=1.6, ms=6)
             i_kb += 1
         else:
-            style = dict(color=_BASELINE_GREYS[i_base % 4], ls="--", marker=_BASELINE_MARKERS[i_base % 4],
-                         lw=1.3, ms=5)
+            grey = _BASELINE_GREYS[i_base % len(_BASELINE_GREYS)]
+            style = dict(color=grey, ls="--", marker=_BASELINE_MARKERS[i_base % len(_BASELINE_MARKERS)],
+                         mfc="white", mec=grey, mew=1.3, lw=1.3, ms=6)
             i_base += 1
         ax.errorbar(x + offset, 100 * y, yerr=yerr, capsize=3, elinewidth=0.9, label=labels[i], **style)
-    bottom = max(0.0, min(90.0, 10 * math.floor((100 * lowest - 2) / 10)))
-    ax.set_ylim(bottom, 101.5)
-    ax.yaxis.set_major_formatter(PercentFormatter(100))
+    ax.set_ylim(*(ylim if ylim is not None else success_ylim(lowest)))
+    ax.yaxis.set_major_formatter(PercentFormatter(100, decimals=None))
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel("number of obstacles")
     ax.set_ylabel("success rate")
     ax.grid(alpha=0.3, lw=0.5)
+    return labels
+
+
+def plot_success(rows: Sequence[Mapping], path: str | os.PathLike, title: str | None = None,
+                 ylim: tuple[float, float] | None = None) -> Path:
+    """The paper's Figure 6 ("number of obstacles vs. success rate").
+
+    ``rows``: one dict per (controller, kb, obstacle count) with keys ``controller``, ``kb`` ("" for
+    a baseline without KB), ``obstacles``, ``success`` (rate in [0, 1]) and, optionally,
+    ``success_lo``/``success_hi`` (95 % bounds, drawn as error bars), ``body`` (named in the
+    title; omni if missing) and ``scenarios`` (named in the title when equal on every row);
+    other keys are ignored. One line per (controller, kb): KB series solid, each with its own
+    colour and marker and labelled ``controller: kb``; baselines dashed in greys with hollow
+    markers. The success axis zooms to the data (:func:`success_ylim`: 98-100 % when every rate
+    and bound is above 98.5 %) unless ``ylim`` (bottom, top in %) is given. Written at ``path``
+    in the format of its extension (:data:`FORMATS`); returns the path.
+    """
+    check_figure_format(path)
+    fig = _new_figure(8.0, 4.8)
+    ax = fig.add_subplot()
+    draw_success(ax, rows, ylim)
     ax.set_title(title if title is not None else _success_title(rows), fontsize=10)
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False, borderaxespad=0.0)
     return _save(fig, path)
@@ -416,7 +486,9 @@ def _kb_colours(n: int) -> list:
 
 
 def _success_title(rows: Sequence[Mapping]) -> str:
-    title = "Number of obstacles vs. success rate"
+    """The title: what is plotted, the body (or bodies) that drove, and the scenarios per point."""
+    bodies = _bodies(rows)
+    title = f"Number of obstacles vs. success rate, {' and '.join(bodies)} bod{'y' if len(bodies) == 1 else 'ies'}"
     counts = {row.get("scenarios") for row in rows}
     if len(counts) == 1 and None not in counts:
         title += f" ({counts.pop()} scenarios per point, 95 % intervals)"
@@ -432,8 +504,10 @@ def plot_families(rows: Sequence[Mapping], path: str | os.PathLike, title: str |
     rates ``success``, ``unreachable``, ``gave_up``, ``collision``, ``timeout``. One group of bars
     per family, one bar per series: success (solid), an honest unreachable or gave-up report
     (hatched), collision (black) and timeout (light grey) stacked to 100 %. Families meant to be
-    unreachable are marked with "(unreachable)". Written as a PNG at ``path``; returns the path.
+    unreachable are marked with "(unreachable)". Written at ``path`` in the format of its
+    extension (:data:`FORMATS`); returns the path.
     """
+    check_figure_format(path)
     if not rows:
         raise ValueError("plot_families needs at least one row")
     families = list(dict.fromkeys(r["family"] for r in rows))
@@ -471,3 +545,122 @@ def plot_families(rows: Sequence[Mapping], path: str | os.PathLike, title: str |
                  + (f"; {counts.pop()} scenarios each" if len(counts) == 1 else ""), fontsize=9)
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False, borderaxespad=0.0)
     return _save(fig, path)
+
+
+# -- an episode as an animation ------------------------------------------------------------------
+
+#: At most this many frames in an animation (longer episodes show every k-th tick, in real time).
+ANIMATION_MAX_FRAMES = 300
+#: Dots per inch of an animation's frames (a 8 x 4.6 in figure: 640 x 368 pixels).
+ANIMATION_DPI = 80
+
+
+def check_animation_format(path: str | os.PathLike) -> str:
+    """The matplotlib writer for an animation named ``path``: ``pillow`` for ``.gif``, ``ffmpeg``
+    for ``.mp4``. ValueError naming the path for another extension; RuntimeError saying what is
+    missing when ffmpeg is not installed for an ``.mp4``."""
+    from matplotlib import animation, rcParams
+
+    suffix = Path(path).suffix.lower()
+    if suffix not in ANIMATION_FORMATS:
+        raise ValueError(f"{os.fspath(path)}: an animation is written as {' or '.join(ANIMATION_FORMATS)}; "
+                         + (f"not {Path(path).suffix!r}" if suffix else "give the file one of these extensions"))
+    writer = ANIMATION_FORMATS[suffix]
+    if writer == "ffmpeg" and not animation.writers.is_available("ffmpeg"):
+        raise RuntimeError(f"{os.fspath(path)}: writing an .mp4 needs the ffmpeg program, which is not installed "
+                           f"(matplotlib looks for {rcParams['animation.ffmpeg_path']!r} on PATH); install it "
+                           "(apt-get install ffmpeg, brew install ffmpeg) or write a .gif instead")
+    return writer
+
+
+def animation_frames(ticks: int, max_frames: int = ANIMATION_MAX_FRAMES) -> list[int]:
+    """The ticks an animation of an episode of ``ticks`` ticks shows: every k-th from the start,
+    k as small as keeps them to ``max_frames``, and always the last one."""
+    stride = max(1, math.ceil((ticks + 1) / max(1, max_frames - 1)))
+    frames = list(range(0, ticks + 1, stride))
+    if frames[-1] != ticks:
+        frames.append(ticks)
+    return frames
+
+
+def animate_episode(episode: Episode, scenario: Scenario, params: Params, path: str | os.PathLike,
+                    max_frames: int = ANIMATION_MAX_FRAMES, dpi: int = ANIMATION_DPI) -> Path:
+    """Write ``episode`` as an animation at ``path``: a GIF (Pillow) or an MP4 (ffmpeg), by its
+    extension (:func:`check_animation_format`).
+
+    Each frame shows the field to scale, the obstacles where they are at that tick (with their
+    not-safe rings), the goal pursued, the robot coloured by its zone, its path so far coloured
+    by zone, and the time and the cognitive level's last event; the last frame names the
+    outcome. Frames are the ticks of :func:`animation_frames`, played in real time (one tick
+    lasts ``params.dt``). Made in a temporary folder, then written atomically; returns the path.
+    """
+    import tempfile
+
+    from matplotlib import animation
+
+    writer_name = check_animation_format(path)
+    output_target(path)
+    frames = animation_frames(episode.ticks, max_frames)
+    stride = frames[1] - frames[0] if len(frames) > 1 else 1
+    fps = max(1.0, 1.0 / (params.dt * stride))
+    fig = _new_figure(8.0, 4.6)
+    ax = fig.add_subplot()
+    length, width = scenario.field_length, scenario.field_width
+    field = Rectangle((0.0, 0.0), length, width, facecolor="#f4f8f2", edgecolor="0.2", lw=1.2, zorder=0)
+    ax.add_patch(field)
+    ax.set_xlim(-0.1, length + 0.1)
+    ax.set_ylim(-0.1, width + 0.1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    rings, bodies = [], []
+    for i, obstacle in enumerate(scenario.obstacles):
+        centre = episode.obstacles[0, i]
+        ring = Circle(centre, params.rad_nz + obstacle.radius - params.obstacle_radius, facecolor="tab:orange",
+                      alpha=0.08, edgecolor="tab:orange", lw=0.6, zorder=1)
+        body = Circle(centre, obstacle.radius, facecolor=MOVING_COLOUR if obstacle.moving else STATIC_COLOUR,
+                      edgecolor="black", lw=0.6, zorder=3)
+        ax.add_patch(ring)
+        ring.set_clip_path(field)
+        ax.add_patch(body)
+        rings.append(ring)
+        bodies.append(body)
+    segments = np.stack([episode.robot[:-1], episode.robot[1:]], axis=1)
+    colours = [ZONE_COLOURS.get(int(z), "black") for z in episode.zones]
+    path_so_far = LineCollection([], linewidths=2.0, capstyle="round", zorder=5)
+    ax.add_collection(path_so_far)
+    goal_ring = Circle(episode.goal[0], params.rad_vz, fill=False, edgecolor="tab:blue", ls="--", lw=0.7, zorder=4)
+    ax.add_patch(goal_ring)
+    (goal_dot,) = ax.plot(*episode.goal[0], marker="o", ms=7, mfc="gold", mec="black", mew=0.8, ls="none", zorder=7)
+    robot = Circle(episode.robot[0], params.robot_radius, facecolor=ZONE_COLOURS[SAFE], edgecolor="black",
+                   lw=1.2, zorder=6)
+    ax.add_patch(robot)
+    status = ax.text(0.01, 0.99, "", transform=ax.transAxes, ha="left", va="top", fontsize=8, zorder=9,
+                     bbox=dict(facecolor="white", alpha=0.8, edgecolor="none", pad=2))
+    name = _title(episode, episode.scenario or scenario.name).split(" · ")
+    heading = " · ".join(name[:2])
+
+    def draw(tick: int) -> None:
+        for i, (ring, body) in enumerate(zip(rings, bodies)):
+            ring.center = body.center = episode.obstacles[tick, i]
+        path_so_far.set_segments(segments[:tick])
+        path_so_far.set_color(colours[:tick])
+        goal_ring.center = episode.goal[tick]
+        goal_dot.set_data([episode.goal[tick, 0]], [episode.goal[tick, 1]])
+        robot.center = episode.robot[tick]
+        zone = int(episode.zones[min(tick, len(episode.zones) - 1)]) if len(episode.zones) else SAFE
+        robot.set_facecolor(ZONE_COLOURS.get(zone, "black"))
+        last = [f"{meta}: {what}" for t, meta, what in episode.events if t <= tick][-1:]
+        status.set_text("\n".join([f"t = {tick * params.dt:.1f} s", *last]))
+        end = f" · {episode.outcome} at t = {episode.time:.1f} s" if tick == episode.ticks else ""
+        ax.set_title((heading + end).encode("utf-8", "backslashreplace").decode("utf-8"), fontsize=10)
+
+    writer = animation.writers[writer_name](fps=fps)
+    with tempfile.TemporaryDirectory(prefix="qlkb-animation-") as folder:
+        scratch = Path(folder) / ("frames" + Path(path).suffix.lower())
+        with writer.saving(fig, str(scratch), dpi):
+            for tick in frames:
+                draw(tick)
+                writer.grab_frame()
+        data = scratch.read_bytes()
+    return write_atomically(path, data)

@@ -33,6 +33,15 @@ ENV_ID = "qlkb/Navigation-v0"
 RUNNING, SUCCESS, COLLIDED, TIMEOUT = "running", "success", "collision", "timeout"
 
 
+def has_display() -> bool:
+    """Whether a window can be opened: an X11 or Wayland display is set, or the system is macOS or
+    Windows (which always have one)."""
+    import os
+    import sys
+
+    return sys.platform in ("darwin", "win32") or bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
 class NavigationEnv(gymnasium.Env[int, int]):
     """Reach the ball on the F180 field without colliding, seeing only the 16 states of eq. 1.
 
@@ -130,10 +139,15 @@ class NavigationEnv(gymnasium.Env[int, int]):
     - ``sim``: the simulated world (``qlkb.params.SimParams``: obstacle speeds, clearance, time
       limit ``max_time``, ball radius; default its defaults).
     - ``safe_autopilot``: walk to the goal by itself in the safe zone (default ``True``).
-    - ``render_mode``: ``None`` or ``"ansi"`` (a text map of the field and a status line).
+    - ``render_mode``: ``None``; ``"ansi"`` (a text map of the field and a status line);
+      ``"rgb_array"`` (the field drawn to scale as an RGB image, ``uint8`` of shape (H, W, 3),
+      :data:`RENDER_SCALE` pixels a metre: obstacles, their not-safe rings, the ball, the robot
+      coloured by its zone and its track; what ``gymnasium.wrappers.RecordVideo`` records); or
+      ``"human"`` (that image in a matplotlib window, updated at every step; needs a display).
     """
 
-    metadata = {"render_modes": ["ansi"], "render_fps": 10}
+    #: ``human`` is a render mode only where a window can be opened (:func:`has_display`, at import).
+    metadata = {"render_modes": ["ansi", "rgb_array", *(["human"] if has_display() else [])], "render_fps": 10}
 
     #: The most scenarios ``reset`` draws before giving up.
     MAX_REDRAWS = 1000
@@ -146,9 +160,15 @@ class NavigationEnv(gymnasium.Env[int, int]):
         if safe_autopilot and n_obstacles < 1:
             raise ValueError("with safe_autopilot the field needs at least one obstacle:"
                              " without one the robot never leaves the safe zone")
+        if render_mode == "human" and not has_display():
+            raise ValueError("render_mode='human' opens a window, and there is no display here (DISPLAY and "
+                             "WAYLAND_DISPLAY are not set); use render_mode='rgb_array', with "
+                             "gymnasium.wrappers.RecordVideo to keep the frames as a video")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']},"
                              f" not {render_mode!r}")
+        self._window: Any = None
+        self._trail: list[np.ndarray] = []
         self.n_obstacles = int(n_obstacles)
         self.n_dynamic = int(n_dynamic)
         self.params = params if params is not None else Params()
@@ -191,6 +211,7 @@ class NavigationEnv(gymnasium.Env[int, int]):
         self._robot = np.array(scenario.robot, dtype=np.float64)
         self._goal = np.array([scenario.goals[0].x, scenario.goals[0].y], dtype=np.float64)
         self._tick = 0
+        self._trail = [self._robot.copy()]
         self._contact = self._touching()
         self._sensed = self._sense()
         self._zone = COLLISION if self._contact else self._sensed.zone
@@ -219,6 +240,7 @@ class NavigationEnv(gymnasium.Env[int, int]):
                                  self.scenario.field_width)
         self._obstacles.step(self.params.dt)
         self._tick += 1
+        self._trail.append(self._robot.copy())
         self._sensed = after = self._sense()
         # contact means d_ro < robot_radius + obstacle_radius < rad_col (Params checks the
         # second inequality), so only a robot in the collision zone can touch an obstacle
@@ -264,6 +286,7 @@ class NavigationEnv(gymnasium.Env[int, int]):
                                  " before the agent's first decision")
             info = self._info(len(moves), [])
             info.update(scenario_seed=None, redraws=0)
+            self._show()
             return self._obs(), info
         for redraws in range(self.MAX_REDRAWS):
             scenario_seed = int(self.np_random.integers(2**63))
@@ -272,6 +295,7 @@ class NavigationEnv(gymnasium.Env[int, int]):
             if not self._ended():
                 info = self._info(len(moves), [])
                 info.update(scenario_seed=scenario_seed, redraws=redraws)
+                self._show()
                 return self._obs(), info
         raise RuntimeError(f"no scenario out of {self.MAX_REDRAWS} lets the agent decide before the"
                            " episode ends; the obstacles never come near the robot's way")
@@ -288,15 +312,26 @@ class NavigationEnv(gymnasium.Env[int, int]):
         rewards += autopilot
         terminated = self._terminated()
         truncated = not terminated and self._tick >= self.max_ticks
+        self._show()
         return self._obs(), float(sum(rewards)), terminated, truncated, self._info(len(autopilot), rewards)
 
-    def render(self) -> str | None:
-        """With ``render_mode="ansi"``: a map of the field (0.25 m a character, north up) and a status line.
+    def render(self) -> str | np.ndarray | None:
+        """The frame of the ``render_mode``.
 
-        ``R`` robot, ``G`` goal, ``o`` obstacle, ``X`` robot on an obstacle's cell.
+        ``"ansi"``: a map of the field (0.25 m a character, north up) and a status line; ``R``
+        robot, ``G`` goal, ``o`` obstacle, ``X`` robot on an obstacle's cell. ``"rgb_array"``:
+        the image of :func:`render_field` (the field before ``reset``). ``"human"``: that image
+        shown in a window (``reset`` and ``step`` do it by themselves); returns None.
         """
         if self.render_mode is None:
-            gymnasium.logger.warn("render() without a render_mode; make the env with render_mode='ansi'")
+            gymnasium.logger.warn("render() without a render_mode; make the env with render_mode='ansi', "
+                                  "'rgb_array' or 'human'")
+            return None
+        if self.render_mode in ("rgb_array", "human"):
+            image = self._image()
+            if self.render_mode == "rgb_array":
+                return image
+            self._display(image)
             return None
         if self._sensed is None:
             return "(not reset)\n"
@@ -319,6 +354,125 @@ class NavigationEnv(gymnasium.Env[int, int]):
                   f"(goal {REGION_NAMES[s.target_region - 1]}, obstacle {REGION_NAMES[s.obstacle_region - 1]})  "
                   f"d_rg {s.d_rg:.2f} m  d_ro {s.d_ro:.2f} m  goal {ACTIONS[s.direction]}  {self._outcome()}")
         return "\n".join("".join(row) for row in grid) + "\n" + status + "\n"
+
+
+    def _image(self) -> np.ndarray:
+        o = self._obstacles
+        if o is None:
+            return render_field(self.params)
+        return render_field(self.params, self._robot, self._goal, o.pos, o.radius, o.moving, self._zone,
+                            np.array(self._trail), self.sim.ball_radius)
+
+    def _show(self) -> None:
+        if self.render_mode == "human":
+            self._display(self._image())
+
+    def _display(self, image: np.ndarray) -> None:
+        """Show ``image`` in this env's matplotlib window (made on first use), at ``render_fps``."""
+        import matplotlib.pyplot as plt
+
+        if self._window is None or not plt.fignum_exists(self._window[0].number):
+            fig, ax = plt.subplots(figsize=(image.shape[1] / 100, image.shape[0] / 100), dpi=100)
+            ax.set_axis_off()
+            fig.subplots_adjust(0, 0, 1, 1)
+            self._window = (fig, ax.imshow(image))
+            plt.show(block=False)
+        else:
+            self._window[1].set_data(image)
+        plt.pause(1.0 / self.metadata["render_fps"])
+
+    def close(self) -> None:
+        if self._window is not None:
+            import matplotlib.pyplot as plt
+
+            plt.close(self._window[0])
+            self._window = None
+        super().close()
+
+
+#: Pixels a metre of :func:`render_field`'s images.
+RENDER_SCALE = 100
+_RENDER_MARGIN = 0.1  # m of grey around the field
+_RGB = {  # the colours of qlkb.experiments.figures (matplotlib's tab10 and named colours)
+    "background": (217, 217, 217), "field": (244, 248, 242), "wall": (51, 51, 51),
+    "static": (89, 89, 89), "moving": (106, 90, 205), "ring": (255, 127, 14), "ball": (255, 215, 0),
+    "outline": (0, 0, 0), "trail": (60, 60, 60),
+    "safe": (44, 160, 44), "not_safe": (255, 127, 14), "victory": (31, 119, 180), "collision": (214, 39, 40),
+}
+
+
+def render_field(params: Params, robot: np.ndarray | None = None, goal: np.ndarray | None = None,
+                 obstacles: np.ndarray | None = None, radii: np.ndarray | None = None,
+                 moving: np.ndarray | None = None, zone: int = SAFE, trail: np.ndarray | None = None,
+                 ball_radius: float | None = None) -> np.ndarray:
+    """The field to scale as an RGB image (``uint8``, shape (H, W, 3), north up), drawn with numpy.
+
+    :data:`RENDER_SCALE` pixels a metre, a 0.1 m grey margin around the field, both sides padded
+    to a multiple of 16 pixels (as video encoders want): the field, each obstacle (grey, or
+    slate blue if it moves) inside its faint not-safe ring, the ball (gold, at least 3 pixels),
+    the robot's track (dark grey) and the robot, filled with the colour of its zone (green safe,
+    orange not safe, blue victory, red collision). Without a robot, the empty field.
+    ``ball_radius``: that of :class:`qlkb.params.SimParams` when None.
+    """
+    if ball_radius is None:
+        ball_radius = SimParams().ball_radius
+    scale = RENDER_SCALE
+    width_m = params.field_length + 2 * _RENDER_MARGIN
+    height_m = params.field_width + 2 * _RENDER_MARGIN
+    w = int(math.ceil(width_m * scale / 16)) * 16
+    h = int(math.ceil(height_m * scale / 16)) * 16
+    image = np.empty((h, w, 3), dtype=np.uint8)
+    image[:] = _RGB["background"]
+
+    def pixel(x: float, y: float) -> tuple[float, float]:  # column, row of a point in metres
+        return (x + _RENDER_MARGIN) * scale, h - (y + _RENDER_MARGIN) * scale
+
+    c0, r1 = pixel(0.0, 0.0)
+    c1, r0 = pixel(params.field_length, params.field_width)
+    field = (slice(max(0, int(round(r0))), int(round(r1))), slice(max(0, int(round(c0))), int(round(c1))))
+    image[field] = _RGB["wall"]
+    inner = (slice(field[0].start + 2, field[0].stop - 2), slice(field[1].start + 2, field[1].stop - 2))
+    image[inner] = _RGB["field"]
+    rows = np.arange(h)[:, None] + 0.5
+    cols = np.arange(w)[None, :] + 0.5
+
+    def disc(x: float, y: float, radius: float, colour: tuple[int, int, int], alpha: float = 1.0,
+             outline: tuple[int, int, int] | None = None) -> None:
+        cx, cy = pixel(x, y)
+        r = max(radius * scale, 1.5)
+        top, bottom = max(0, int(cy - r - 2)), min(h, int(cy + r + 3))
+        left, right = max(0, int(cx - r - 2)), min(w, int(cx + r + 3))
+        if top >= bottom or left >= right:
+            return
+        d = np.hypot(rows[top:bottom] - cy, cols[:, left:right] - cx)
+        patch = image[top:bottom, left:right]
+        inside = d <= r
+        patch[inside] = (alpha * np.array(colour) + (1 - alpha) * patch[inside]).astype(np.uint8)
+        if outline is not None:
+            patch[(d <= r) & (d > r - 1.5)] = outline
+
+    if obstacles is not None and radii is not None and len(obstacles):
+        ring = params.rad_nz - params.obstacle_radius
+        flags = moving if moving is not None else np.zeros(len(obstacles), dtype=bool)
+        for (x, y), radius in zip(obstacles, radii):
+            disc(x, y, radius + ring, _RGB["ring"], alpha=0.12)
+        for (x, y), radius, moves in zip(obstacles, radii, flags):
+            disc(x, y, radius, _RGB["moving" if moves else "static"], outline=_RGB["outline"])
+    if goal is not None:
+        disc(goal[0], goal[1], max(ball_radius, 0.03), _RGB["ball"], outline=_RGB["outline"])
+    if trail is not None and len(trail) > 1:
+        steps = np.hypot(*np.diff(trail, axis=0).T) * scale
+        points = [np.linspace(a, b, max(2, int(math.ceil(n)) + 1)) for a, b, n in zip(trail[:-1], trail[1:], steps)]
+        xy = np.concatenate(points)
+        cc = ((xy[:, 0] + _RENDER_MARGIN) * scale).astype(np.int64)
+        rr = (h - (xy[:, 1] + _RENDER_MARGIN) * scale).astype(np.int64)
+        for dr in (0, 1):
+            for dc in (0, 1):
+                r, c = np.clip(rr + dr, 0, h - 1), np.clip(cc + dc, 0, w - 1)
+                image[r, c] = _RGB["trail"]
+    if robot is not None:
+        disc(robot[0], robot[1], params.robot_radius, _RGB[ZONE_NAMES[zone]], outline=_RGB["outline"])
+    return image
 
 
 def register_envs() -> None:

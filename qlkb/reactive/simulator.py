@@ -133,6 +133,31 @@ class Episode:
             "contact_obstacle": self.contact_obstacle, "reason": self.reason,
         }
 
+    def trajectory(self, dt: float, digits: int = 6) -> dict:
+        """The episode tick by tick, JSON-ready (positions in m rounded to ``digits`` decimals).
+
+        ``t``, ``robot``, ``goal`` (the goal pursued) and ``obstacles`` (one [x, y] per obstacle)
+        have ticks + 1 entries, the start first; ``zone``, ``action`` (a compass move, or
+        ``stop``), ``goal_index``, ``rule``, ``kb`` and ``mode`` have one per decision (tick);
+        ``events`` are the cognitive level's and the world's events with their time.
+        """
+        from qlkb.learning.abstraction import ACTIONS, ZONE_NAMES
+
+        def points(a: np.ndarray) -> list:
+            return np.round(a.astype(np.float64), digits).tolist()
+
+        n = len(self.robot)
+        return {
+            "dt": dt,
+            "t": [round(k * dt, digits) for k in range(n)],
+            "robot": points(self.robot), "goal": points(self.goal), "obstacles": points(self.obstacles),
+            "zone": [ZONE_NAMES[int(z)] for z in self.zones],
+            "action": [ACTIONS[int(a)] if 0 <= int(a) < len(ACTIONS) else "stop" for a in self.actions],
+            "goal_index": [int(g) for g in self.goal_index],
+            "rule": list(self.rules), "kb": list(self.kbs), "mode": list(self.modes),
+            "events": [{"tick": k, "t": round(k * dt, digits), "meta_rule": m, "what": w} for k, m, w in self.events],
+        }
+
 
 class Recorder:
     """The record of an episode as it runs: positions after every tick, the decision of every tick."""
