@@ -368,9 +368,10 @@ def _timeline_legend(episode: Episode, styles: Mapping[str, tuple[str, str]]) ->
 # -- Figure 6: success rate against the number of obstacles ----------------------------------------
 
 def _series_key(controller: str, kb: str) -> tuple:
-    """Sort by controller, then by the episode count a KB name ends with, then by name."""
+    """KB series first, then baselines; each by controller, then by the episode count a KB name
+    ends with, then by name."""
     digits = re.search(r"(\d+)$", kb)
-    return (controller, int(digits.group(1)) if digits else math.inf, kb)
+    return (not kb, controller, int(digits.group(1)) if digits else math.inf, kb)
 
 
 def _group_series(rows: Sequence[Mapping]) -> dict[tuple[str, str], list[Mapping]]:
@@ -602,7 +603,7 @@ def animate_episode(episode: Episode, scenario: Scenario, params: Params, path: 
     output_target(path)
     frames = animation_frames(episode.ticks, max_frames)
     stride = frames[1] - frames[0] if len(frames) > 1 else 1
-    fps = max(1.0, 1.0 / (params.dt * stride))
+    fps = 1.0 / (params.dt * stride)
     fig = _new_figure(8.0, 4.6)
     ax = fig.add_subplot()
     length, width = scenario.field_length, scenario.field_width

@@ -1,0 +1,95 @@
+"""Results to dig into: exact interval bounds, each row's own KB parameters, and
+`simulate --json --trajectory` (the episode tick by tick and its events)."""
+
+import json
+import math
+
+from click.testing import CliRunner
+from hypothesis import given, strategies as st
+
+from qlkb.cli import main
+from qlkb.experiments.evaluate import ControllerSpec, spec_params, wilson_interval
+from qlkb.params import DEFAULTS, SIM_DEFAULTS, Params
+from qlkb.reactive.world import random_scenario
+
+from .conftest import ROOT
+
+KB_SMALL = ROOT / "kbs" / "goto_ball_10000.pl"
+KB_BIG = ROOT / "kbs" / "goto_ball_500000.pl"
+
+
+def run(*args):
+    return CliRunner().invoke(main, [str(a) for a in args])
+
+
+@given(st.integers(1, 100_000).flatmap(lambda n: st.tuples(st.integers(0, n), st.just(n))))
+def test_wilson_bounds_lie_in_0_1_around_the_rate_and_are_exact_at_the_ends(kn):
+    k, n = kn
+    lo, hi = wilson_interval(k, n)
+    assert 0.0 <= lo <= k / n <= hi <= 1.0
+    assert (lo == 0.0) == (k == 0)    # never 4.3e-19 for no success, never exactly 0 otherwise
+    assert (hi == 1.0) == (k == n)    # never 0.9999999999999999 for all successes
+
+
+def test_wilson_bound_of_no_success_in_500_is_printed_as_zero():
+    lo, hi = wilson_interval(0, 500)
+    assert json.dumps(lo) == "0.0" and 0.0076 < hi < 0.0077
+    assert json.dumps(wilson_interval(500, 500)[1]) == "1.0"
+
+
+def test_each_row_of_a_multi_kb_evaluation_carries_its_own_kbs_params(tmp_path):
+    out = tmp_path / "r.json"
+    res = run("evaluate", "--kbs", KB_SMALL, "--kbs", KB_BIG, "--controllers", "kb,qtable", "--baselines", "greedy",
+              "--scenarios", 2, "--obstacles", "3", "--out", out, "--quiet")
+    assert res.exit_code == 0, res.output
+    doc = json.loads(out.read_text())
+    episodes = {(r["controller"], r["kb"]): r["params"]["episodes"] for r in doc["rows"]}
+    assert episodes == {("kb", "goto_ball_10000"): 10_000, ("kb", "goto_ball_500000"): 500_000,
+                        ("qtable", "goto_ball_10000"): 10_000, ("qtable", "goto_ball_500000"): 500_000,
+                        ("greedy", ""): doc["params"]["episodes"]}
+    (greedy,) = [r for r in doc["rows"] if r["controller"] == "greedy"]
+    assert greedy["params"] == doc["params"]  # a baseline: the world the episodes ran in
+    for row in doc["rows"]:
+        assert set(row["params"]) == set(DEFAULTS.as_dict())
+        for key in [k for k in row if k.endswith(("_lo", "_hi"))]:
+            assert row[key] == 0.0 or 1e-6 < row[key] <= 1.0, (key, row[key])
+
+
+def test_spec_params_of_a_qtable_alone_are_those_it_records():
+    qtable = str(KB_SMALL.with_suffix(".qtable.json"))
+    assert spec_params(ControllerSpec("qtable", qtable=qtable), DEFAULTS)["episodes"] == 10_000
+    assert spec_params(ControllerSpec("greedy"), Params(seed=7))["seed"] == 7
+
+
+def test_simulate_json_trajectory_holds_every_tick_and_the_events():
+    res = run("simulate", "--controller", "greedy", "--obstacles", 2, "--dynamic", 1, "--seed", 3,
+              "--json", "--trajectory")
+    assert res.exit_code == 0, res.output
+    out = json.loads(res.output)
+    tr = out["trajectory"]
+    ticks = out["ticks"]
+    assert set(tr) == {"dt", "t", "robot", "goal", "obstacles", "zone", "action", "goal_index", "rule", "kb",
+                       "mode", "events"}
+    assert len(tr["t"]) == len(tr["robot"]) == len(tr["goal"]) == len(tr["obstacles"]) == ticks + 1
+    assert len(tr["zone"]) == len(tr["action"]) == len(tr["goal_index"]) == ticks
+    assert tr["dt"] == DEFAULTS.dt and tr["t"][-1] == round(ticks * DEFAULTS.dt, 6)
+    scenario = random_scenario(2, 1, 3, DEFAULTS, SIM_DEFAULTS)
+    assert tr["robot"][0] == [round(v, 6) for v in scenario.robot]
+    assert tr["obstacles"][0] == [[round(o.x, 6), round(o.y, 6)] for o in scenario.obstacles]
+    assert tr["obstacles"][1][0] != tr["obstacles"][0][0]  # the moving obstacle moves
+    (rx, ry), (gx, gy) = tr["robot"][-1], tr["goal"][-1]
+    assert out["outcome"] == "success" and math.hypot(rx - gx, ry - gy) <= DEFAULTS.rad_vz  # where it ended
+    assert tr["zone"][0] == "safe"  # the zone each decision saw
+    assert set(tr["action"]) <= {"north", "northeast", "east", "southeast", "south", "southwest", "west",
+                                 "northwest", "stop"}
+    (reached,) = tr["events"]
+    assert reached["meta_rule"] == "goal_reached" and reached["tick"] == ticks
+    assert reached["t"] == round(ticks * DEFAULTS.dt, 6)
+    plain = json.loads(run("simulate", "--controller", "greedy", "--obstacles", 2, "--dynamic", 1, "--seed", 3,
+                           "--json").output)
+    assert "trajectory" not in plain and {k: v for k, v in out.items() if k != "trajectory"} == plain
+
+
+def test_trajectory_goes_with_json():
+    res = run("simulate", "--controller", "greedy", "--obstacles", 1, "--dynamic", 0, "--trajectory")
+    assert res.exit_code == 2 and "--trajectory" in res.output and "goes with --json" in res.output
