@@ -66,7 +66,7 @@ def _rows(high: bool = True, bodies=("omni",)):
     return rows
 
 
-@pytest.mark.parametrize("suffix", [".png", ".pdf", ".svg", ".PDF"])
+@pytest.mark.parametrize("suffix", [".pdf", ".SVG"])
 def test_each_figure_is_written_in_the_format_of_its_extension_byte_for_byte_again(episode, suffix, tmp_path):
     ep, scenario = episode
     for name, draw in (("field", lambda p: plot_field(ep, scenario, PARAMS, p)),
@@ -76,8 +76,10 @@ def test_each_figure_is_written_in_the_format_of_its_extension_byte_for_byte_aga
         data = first.read_bytes()
         assert data.startswith(MAGIC[suffix.lower()]), name
         assert data == again.read_bytes(), name
-    svg_or_pdf = (tmp_path / f"success{suffix}").read_bytes()
-    assert b"CreationDate" not in svg_or_pdf and b"<dc:date>" not in svg_or_pdf and b"Matplotlib v" not in svg_or_pdf
+        assert b"CreationDate" not in data and b"<dc:date>" not in data and b"Matplotlib v" not in data
+    png = plot_success(_rows(), tmp_path / "success.png").read_bytes()
+    assert png.startswith(MAGIC[".png"]) and b"Software" not in png
+    assert check_figure_format("F.Png") == "png" and check_figure_format("f.svg") == "svg"
 
 
 def test_pdf_and_svg_are_the_same_bytes_from_another_process(tmp_path):

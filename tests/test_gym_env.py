@@ -212,7 +212,7 @@ def test_bad_arguments():
     with pytest.raises(ValueError, match="needs at least one obstacle"):
         NavigationEnv(n_obstacles=0)
     with pytest.raises(ValueError, match="render_mode must be None or one of"):
-        NavigationEnv(render_mode="human")
+        NavigationEnv(render_mode="video")
     env = NavigationEnv()
     with pytest.raises(RuntimeError, match=r"call reset\(\) before step\(\)"):
         env.step(0)
@@ -277,3 +277,89 @@ def test_contact_is_a_collision_even_in_the_victory_zone():
     assert info["d_rg"] <= env.params.rad_vz  # eq. 2 alone would say victory
     assert (terminated, truncated, r) == (True, False, -4.0)
     assert (info["zone"], info["outcome"], info["contact"]) == ("collision", "collision", True)
+
+
+# -- rendering as an image (rgb_array, human) --------------------------------------------------------
+
+def test_check_env_passes_with_rgb_array_render():
+    env = gymnasium.make(ENV_ID, n_obstacles=5, n_dynamic=2, render_mode="rgb_array").unwrapped
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env)
+
+
+def _pixel(env, xy):
+    """(row, column) of the point ``xy`` (m) in the env's rgb_array image."""
+    from qlkb.reactive.gym_env import RENDER_SCALE, _RENDER_MARGIN
+
+    h = env.render().shape[0]
+    return int(h - (xy[1] + _RENDER_MARGIN) * RENDER_SCALE), int((xy[0] + _RENDER_MARGIN) * RENDER_SCALE)
+
+
+def test_rgb_array_is_the_field_to_scale_and_follows_the_robot():
+    from qlkb.reactive.gym_env import _RGB, RENDER_SCALE
+
+    env = NavigationEnv(n_obstacles=3, n_dynamic=1, render_mode="rgb_array", safe_autopilot=False)
+    env.reset(seed=2)
+    first = env.render()
+    assert first.dtype == np.uint8 and first.shape == (432, 640, 3)  # 6.25 x 4.25 m at 100 px/m, padded to 16
+    assert first.shape[1] >= (env.params.field_length + 0.2) * RENDER_SCALE
+    start = env.robot_xy
+    assert tuple(first[_pixel(env, start)]) == _RGB[ZONE_NAMES[ZONE["safe"]]]  # the robot, in its zone's colour
+    for k, xy in enumerate(env.obstacles_xy):
+        colour = _RGB["moving" if env.scenario.obstacles[k].moving else "static"]
+        assert tuple(first[_pixel(env, xy)]) == colour
+    for _ in range(6):
+        env.step(int(env._sensed.direction))
+    after = env.render()
+    assert not np.array_equal(first, after)
+    assert np.hypot(*(env.robot_xy - start)) > 0.25
+    assert tuple(after[_pixel(env, env.robot_xy)]) == _RGB[ZONE_NAMES[env._zone]]
+    assert tuple(after[_pixel(env, start)]) == _RGB["trail"]  # where it was: its track
+    again = NavigationEnv(n_obstacles=3, n_dynamic=1, render_mode="rgb_array", safe_autopilot=False)
+    again.reset(seed=2)
+    assert np.array_equal(again.render(), first)  # same seed, same frame
+
+
+def test_rgb_array_frames_are_collected_by_a_gymnasium_wrapper():
+    """RenderCollection keeps every step's frame, as RecordVideo does before it encodes them."""
+    from gymnasium.wrappers import RenderCollection
+
+    env = RenderCollection(gymnasium.make(ENV_ID, render_mode="rgb_array"))
+    env.reset(seed=0)
+    for action in (0, 2, 4):
+        env.step(action)
+    frames = env.render()
+    assert len(frames) == 4 and all(f.shape == (432, 640, 3) for f in frames)
+    assert not np.array_equal(frames[0], frames[-1])
+
+
+def test_human_render_without_a_display_is_refused_with_what_to_use(monkeypatch):
+    import qlkb.reactive.gym_env as module
+
+    monkeypatch.setattr(module, "has_display", lambda: False)
+    with pytest.raises(ValueError, match="no display here.*render_mode='rgb_array'"):
+        NavigationEnv(render_mode="human")
+    with pytest.raises(ValueError, match="render_mode must be None or one of"):
+        NavigationEnv(render_mode="rgb")
+
+
+def test_human_render_shows_the_rgb_array_frame_in_a_window(monkeypatch):
+    """The window's code path on matplotlib's headless Agg canvas (no display here)."""
+    import matplotlib.pyplot as plt
+
+    import qlkb.reactive.gym_env as module
+
+    monkeypatch.setattr(module, "has_display", lambda: True)
+    monkeypatch.setattr(NavigationEnv, "metadata", {**NavigationEnv.metadata,  # as made where a display exists
+                                                    "render_modes": ["ansi", "rgb_array", "human"]})
+    plt.switch_backend("Agg")
+    monkeypatch.setattr(plt, "pause", lambda seconds: None)  # Agg cannot wait for a window
+    env = NavigationEnv(render_mode="human")
+    env.reset(seed=4)  # shows the first frame by itself
+    fig, image = env._window
+    assert np.array_equal(image.get_array(), env._image())
+    env.step(0)
+    assert np.array_equal(image.get_array(), env._image()) and env.render() is None
+    env.close()
+    assert env._window is None and not plt.fignum_exists(fig.number)
