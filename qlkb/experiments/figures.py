@@ -34,7 +34,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch, Rectangle
-from matplotlib.ticker import MaxNLocator, PercentFormatter
+from matplotlib.ticker import FuncFormatter, MaxNLocator, PercentFormatter
 
 from qlkb.knowledge.kbfile import output_target, write_atomically
 from qlkb.learning.abstraction import COLLISION, NOT_SAFE, SAFE, VICTORY
@@ -405,7 +405,7 @@ def success_ylim(lowest: float) -> tuple[float, float]:
     span = max(100.0 - low, 0.2)
     step = next((st for limit, st in ((30, 10), (12, 5), (5, 2), (2.5, 1), (1.2, 0.5)) if span >= limit), 0.2)
     bottom = max(0.0, step * math.floor((low - 0.1 * span) / step + 1e-9))
-    return bottom, 100.0 + max(0.4, 0.04 * (100.0 - bottom))
+    return bottom, 100.0 + 0.04 * (100.0 - bottom)
 
 
 def _bodies(rows: Sequence[Mapping]) -> list[str]:
@@ -447,8 +447,13 @@ def draw_success(ax: Axes, rows: Sequence[Mapping], ylim: tuple[float, float] | 
                          mfc="white", mec=grey, mew=1.3, lw=1.3, ms=6)
             i_base += 1
         ax.errorbar(x + offset, 100 * y, yerr=yerr, capsize=3, elinewidth=0.9, label=labels[i], **style)
-    ax.set_ylim(*(ylim if ylim is not None else success_ylim(lowest)))
-    ax.yaxis.set_major_formatter(PercentFormatter(100, decimals=None))
+    bottom, top = ylim if ylim is not None else success_ylim(lowest)
+    ax.set_ylim(bottom, top)
+    # ticks on round rates, none above 100 % (the axis goes a little beyond, for the markers)
+    ticks = [t for t in MaxNLocator(nbins=8, steps=[1, 2, 2.5, 5, 10]).tick_values(bottom, top)
+             if bottom - 1e-9 <= t <= min(top, 100.0) + 1e-9]
+    ax.set_yticks(ticks)
+    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{round(v, 6):g} %"))
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel("number of obstacles")
     ax.set_ylabel("success rate")
