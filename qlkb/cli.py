@@ -532,17 +532,21 @@ def _warn_task(kb: str, goal_kinds: list[str]) -> None:
 
 
 def _kb_params(kb_paths: list[str]) -> Params:
-    """The Params recorded in the KBs (they must agree on the world), or the defaults."""
-    def world(p: Params) -> tuple:
-        return p.field_length, p.field_width, p.robot_radius, p.speed, p.dt
+    """The Params recorded in the first KB, or the defaults; every KB must record the same world
+    (:data:`qlkb.experiments.evaluate.WORLD_FIELDS`), the one the episodes run in."""
+    from qlkb.experiments.evaluate import WORLD_FIELDS
 
-    chosen = None
+    chosen, first = None, ""
     for path in kb_paths:
         params = Params.from_meta(_load(path).meta)
-        if chosen is not None and world(params) != world(chosen):
-            raise click.UsageError(f"{path} was trained for another world (field, robot or time step) than "
-                                   f"the other KBs")
-        chosen = chosen or params
+        if chosen is not None:
+            differ = [f for f in WORLD_FIELDS if getattr(params, f) != getattr(chosen, f)]
+            if differ:
+                raise click.UsageError(f"{path} was trained for another world than {first}: "
+                                       + ", ".join(f"{f} {getattr(params, f):g} (not {getattr(chosen, f):g})"
+                                                   for f in differ))
+        else:
+            chosen, first = params, path
     return chosen or DEFAULTS
 
 
@@ -914,6 +918,10 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     _check_figure_options([("--plot", plot)])
     axis = _ylim(ylim, plot, scenario_files)
     params = _kb_params(kbs)
+    from qlkb.experiments.evaluate import world_differs
+
+    # the KB whose world a baseline's or a Q-table's replay command names, if it is not the default one
+    world_kb = kbs[0] if kbs and world_differs(params) else ""
     counts = _obstacle_counts(obstacles, obstacle_capacity(params, sim))
     humanoid = _humanoid(values) if "humanoid" in body_names else None
     specs = []
@@ -926,8 +934,9 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
                 if kind == "qtable":
                     _check_pair(path, qtable)
                 specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body, humanoid,
-                                            meta_rules=(meta_rules or "") if kind == "agent" else ""))
-        specs += [ControllerSpec(b, body=body, humanoid=humanoid) for b in base_kinds]
+                                            meta_rules=(meta_rules or "") if kind == "agent" else "",
+                                            world_kb=path if kind == "qtable" and world_kb else ""))
+        specs += [ControllerSpec(b, body=body, humanoid=humanoid, world_kb=world_kb) for b in base_kinds]
     for spec in specs:
         if spec.kind in ("agent", "kb"):
             _load(spec.kb)

@@ -93,3 +93,39 @@ def test_simulate_json_trajectory_holds_every_tick_and_the_events():
 def test_trajectory_goes_with_json():
     res = run("simulate", "--controller", "greedy", "--obstacles", 1, "--dynamic", 0, "--trajectory")
     assert res.exit_code == 2 and "--trajectory" in res.output and "goes with --json" in res.output
+
+
+def _wide_kb(tmp_path):
+    """A copy of a shipped KB recording another world: larger obstacles, a wider not-safe zone."""
+    text = KB_SMALL.read_text().replace("kb_meta(rad_nz, 0.5)", "kb_meta(rad_nz, 0.7)")
+    text = text.replace("kb_meta(obstacle_radius, 0.09)", "kb_meta(obstacle_radius, 0.12)")
+    path = tmp_path / "wide_10000.pl"
+    path.write_text(text)
+    return path
+
+
+def test_baseline_records_of_a_kbs_own_world_replay_in_that_world(tmp_path):
+    import shlex
+
+    wide = _wide_kb(tmp_path)
+    records = tmp_path / "r.jsonl"
+    res = run("evaluate", "--kbs", wide, "--controllers", "kb", "--baselines", "greedy", "--scenarios", 5,
+              "--obstacles", 8, "--records", records, "--quiet")
+    assert res.exit_code == 0, res.output
+    rows = [json.loads(line) for line in records.read_text().splitlines()]
+    greedy = [r for r in rows if r["controller"] == "greedy"]
+    assert greedy and all(f"--kb {wide}" in r["replay"] for r in greedy)
+    for r in rows:
+        again = json.loads(run(*shlex.split(r["replay"])[1:], "--json").output)
+        assert (again["outcome"], again["ticks"]) == (r["outcome"], r["ticks"]), r["replay"]
+    shipped = tmp_path / "d.jsonl"
+    assert run("evaluate", "--kbs", KB_SMALL, "--controllers", "kb", "--baselines", "greedy", "--scenarios", 1,
+               "--obstacles", 3, "--records", shipped, "--quiet").exit_code == 0
+    assert "--kb" not in json.loads(shipped.read_text().splitlines()[-1])["replay"]  # the default world
+
+
+def test_kbs_of_different_worlds_are_refused_naming_what_differs(tmp_path):
+    res = run("evaluate", "--kbs", KB_SMALL, "--kbs", _wide_kb(tmp_path), "--controllers", "kb", "--scenarios", 1,
+              "--obstacles", 3)
+    assert res.exit_code == 2 and "was trained for another world than" in res.output
+    assert "obstacle_radius 0.12 (not 0.09)" in res.output and "rad_nz 0.7 (not 0.5)" in res.output

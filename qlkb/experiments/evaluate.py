@@ -61,6 +61,9 @@ class ControllerSpec:
     body: str = "omni"
     humanoid: HumanoidParams | None = None  # the walker's limits when body is "humanoid"
     meta_rules: str = ""  # agent: the user's meta-rule file (loaded by the CLI and start_worker)
+    # a baseline or a Q-table: the KB whose recorded world (WORLD_FIELDS) the episodes ran in,
+    # named with --kb in the replay command (qlkb simulate takes the world from --kb); "" for the default world
+    world_kb: str = ""
 
     @property
     def label(self) -> str:
@@ -103,6 +106,17 @@ def build_controller(spec: ControllerSpec) -> Controller:
         escape = engine().load_kb(spec.escape_kb) if spec.escape_kb else None
         return KBAgent(kb, escape)
     raise ValueError(f"unknown controller kind {spec.kind!r}")
+
+
+#: The fields of :class:`qlkb.params.Params` that make the world an episode runs in (the field,
+#: the bodies, the move and the zones of eq. 2): the KBs of one evaluation must agree on them.
+WORLD_FIELDS = ("field_length", "field_width", "robot_radius", "obstacle_radius", "speed", "dt",
+                "rad_vz", "rad_col", "rad_nz")
+
+
+def world_differs(params: Params) -> bool:
+    """Whether ``params`` describe another world (:data:`WORLD_FIELDS`) than the defaults."""
+    return any(getattr(params, f) != getattr(DEFAULTS, f) for f in WORLD_FIELDS)
 
 
 #: The baselines ``evaluate --baselines`` knows (the ORCA ones need the ``orca`` extra, pyrvo).
@@ -257,6 +271,8 @@ def _replay_driver(spec: ControllerSpec) -> tuple[str, ...]:
         parts += ["--controller", "qtable", "--qtable", _shown(spec.qtable)]
     else:
         parts += ["--controller", spec.kind]
+    if spec.world_kb and spec.kind not in ("agent", "kb"):
+        parts += ["--kb", _shown(spec.world_kb)]
     if spec.body != "omni":
         parts += ["--body", spec.body]
         if spec.humanoid is not None:
