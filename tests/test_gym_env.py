@@ -290,7 +290,7 @@ def test_check_env_passes_with_rgb_array_render():
 
 def _pixel(env, xy):
     """(row, column) of the point ``xy`` (m) in the env's rgb_array image."""
-    from qlkb.reactive.gym_env import RENDER_SCALE, _RENDER_MARGIN
+    from qlkb.reactive.gym_env import _RENDER_MARGIN, RENDER_SCALE
 
     h = env.render().shape[0]
     return int(h - (xy[1] + _RENDER_MARGIN) * RENDER_SCALE), int((xy[0] + _RENDER_MARGIN) * RENDER_SCALE)
