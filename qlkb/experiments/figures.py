@@ -404,7 +404,7 @@ def success_ylim(lowest: float) -> tuple[float, float]:
     low = 100.0 * min(1.0, max(0.0, lowest))
     span = max(100.0 - low, 0.2)
     step = next((st for limit, st in ((30, 10), (12, 5), (5, 2), (2.5, 1), (1.2, 0.5)) if span >= limit), 0.2)
-    bottom = max(0.0, step * math.floor((low - 0.1 * span) / step + 1e-9))
+    bottom = max(0.0, float(step * math.floor((low - 0.1 * span) / step + 1e-9)))
     return bottom, 100.0 + 0.04 * (100.0 - bottom)
 
 
