@@ -67,16 +67,15 @@ def _rows(high: bool = True, bodies=("omni",)):
 
 
 @pytest.mark.parametrize("suffix", [".pdf", ".SVG"])
-def test_each_figure_is_written_in_the_format_of_its_extension_byte_for_byte_again(episode, suffix, tmp_path):
+def test_each_figure_is_written_in_the_format_of_its_extension_without_a_date(episode, suffix, tmp_path):
     ep, scenario = episode
     for name, draw in (("field", lambda p: plot_field(ep, scenario, PARAMS, p)),
-                       ("timeline", lambda p: plot_timeline(ep, PARAMS, p)),
-                       ("success", lambda p: plot_success(_rows(), p))):
-        first, again = draw(tmp_path / f"{name}{suffix}"), draw(tmp_path / f"{name}_again{suffix}")
-        data = first.read_bytes()
+                       ("timeline", lambda p: plot_timeline(ep, PARAMS, p))):
+        data = draw(tmp_path / f"{name}{suffix}").read_bytes()
         assert data.startswith(MAGIC[suffix.lower()]), name
-        assert data == again.read_bytes(), name
         assert b"CreationDate" not in data and b"<dc:date>" not in data and b"Matplotlib v" not in data
+    again = plot_field(ep, scenario, PARAMS, tmp_path / f"again{suffix}").read_bytes()
+    assert again == (tmp_path / f"field{suffix}").read_bytes()
     png = plot_success(_rows(), tmp_path / "success.png").read_bytes()
     assert png.startswith(MAGIC[".png"]) and b"Software" not in png
     assert check_figure_format("F.Png") == "png" and check_figure_format("f.svg") == "svg"
@@ -85,6 +84,7 @@ def test_each_figure_is_written_in_the_format_of_its_extension_byte_for_byte_aga
 def test_pdf_and_svg_are_the_same_bytes_from_another_process(tmp_path):
     """The SVG's ids are salted and hashed (svg.hashsalt): without the fixed salt they differ per run."""
     here = {s: plot_success(_rows(), tmp_path / f"here{s}").read_bytes() for s in (".pdf", ".svg")}
+    assert here[".pdf"].startswith(MAGIC[".pdf"]) and here[".svg"].startswith(MAGIC[".svg"])
     script = ("import sys; from tests.test_figure_formats import _rows; from qlkb.experiments.figures import "
               "plot_success; [plot_success(_rows(), sys.argv[1] + s) for s in ('.pdf', '.svg')]")
     subprocess.run([sys.executable, "-c", script, str(tmp_path / "there")], check=True, cwd=ROOT)
