@@ -655,6 +655,8 @@ def animate_episode(episode: Episode, scenario: Scenario, params: Params, path: 
         goal_dot.set_data([episode.goal[tick, 0]], [episode.goal[tick, 1]])
         robot.center = episode.robot[tick]
         zone = int(episode.zones[min(tick, len(episode.zones) - 1)]) if len(episode.zones) else SAFE
+        if tick == episode.ticks and episode.outcome in ("success", "collision"):  # where it ended
+            zone = VICTORY if episode.outcome == "success" else COLLISION
         robot.set_facecolor(ZONE_COLOURS.get(zone, "black"))
         last = [f"{meta}: {what}" for t, meta, what in episode.events if t <= tick][-1:]
         status.set_text("\n".join([f"t = {tick * params.dt:.1f} s", *last]))
