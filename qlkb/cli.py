@@ -662,8 +662,10 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @click.option("--seed", type=ScenarioSeed(), default="1", show_default=True,
               help="scenario seed: an integer, or integers a,b,c (the evaluation's scenario i of n obstacles is SEED,n,i)")
 @click.option("--mission", type=click.Path(dir_okay=False), help="mission JSON file: the goals in order")
-@click.option("--plot", type=click.Path(dir_okay=False), help="write the field and path (Figure 4) here")
-@click.option("--timeline", type=click.Path(dir_okay=False), help="write x(t), y(t) (Figure 7) here")
+@click.option("--plot", type=click.Path(dir_okay=False),
+              help="write the field and path (Figure 4) here: .png, .pdf or .svg")
+@click.option("--timeline", type=click.Path(dir_okay=False),
+              help="write x(t), y(t) (Figure 7) here: .png, .pdf or .svg")
 @click.option("--json", "as_json", is_flag=True, help="print the outcome as JSON")
 @click.option("--trajectory", is_flag=True,
               help="with --json: add the episode tick by tick (positions, zones, actions, rules) and its events")
@@ -850,7 +852,7 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
                    "OUT without .json + .records.jsonl")
 @click.option("--plot", type=click.Path(dir_okay=False),
               help="write Figure 6 (success vs obstacles) here: .png, .pdf or .svg")
-@click.option("--ylim", help="with --plot: Figure 6's success axis in %%, BOTTOM,TOP (default: zoomed to the data)")
+@click.option("--ylim", help="with --plot: Figure 6's success axis, BOTTOM,TOP in percent (default: zoomed to the data)")
 @click.option("--quiet", is_flag=True, help="no progress lines on stderr (every 10 %% or 10 s, with an ETA)")
 @_meta_rules_option
 @_sim_options
