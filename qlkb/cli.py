@@ -124,6 +124,24 @@ class FiniteFloatRange(click.FloatRange):
 INT64_MAX = 2**63 - 1
 
 
+class Int64(click.ParamType):
+    """An integer that fits int64 (the compiled code's integers); the help shows no range."""
+
+    name = "integer"
+
+    def convert(self, value: Any, param: Any, ctx: Any) -> Any:
+        if isinstance(value, int) and not isinstance(value, bool):
+            number = value
+        else:
+            try:
+                number = int(str(value).strip().replace("_", ""))
+            except ValueError:
+                self.fail(f"{_printable(repr(value))} is not an integer", param, ctx)
+        if not -INT64_MAX <= number <= INT64_MAX:
+            self.fail(f"{number} does not fit in 64 bits (at most 2^63 - 1 either way)", param, ctx)
+        return number
+
+
 def _option_type(default: Any) -> Any:
     """The click type of an option made from a dataclass field with this default."""
     if isinstance(default, bool):
@@ -131,8 +149,19 @@ def _option_type(default: Any) -> Any:
     if isinstance(default, float):
         return FiniteFloat()
     if isinstance(default, int):
-        return click.IntRange(-INT64_MAX, INT64_MAX)
+        return Int64()
     return type(default)
+
+
+class RoundedOption(click.Option):
+    """An option whose float default ``--help`` shows rounded to 4 significant digits (0.2618, not
+    0.2617993877991494); the value used is the exact default."""
+
+    def get_help_extra(self, ctx: click.Context) -> Any:
+        extra = super().get_help_extra(ctx)
+        if isinstance(self.default, float) and "default" in extra and self.show_default is True:
+            extra["default"] = f"{self.default:.4g}"
+        return extra
 
 
 def _param_options(func: Any) -> Any:
@@ -145,7 +174,7 @@ def _param_options(func: Any) -> Any:
             kind = _option_type(default)
         func = click.option(
             f"--{f.name.replace('_', '-')}", f.name, type=kind, default=default, show_default=True,
-            help=f.metadata["doc"],
+            help=f.metadata["doc"], cls=RoundedOption,
         )(func)
     return func
 
@@ -396,16 +425,19 @@ class ScenarioSeed(click.ParamType):
         return parts[0] if len(parts) == 1 else parts
 
 
-def _dataclass_options(cls: Any, prefix: str = "") -> Any:
-    """A decorator adding one ``--[prefix-]name`` option per field of the frozen dataclass ``cls``."""
+def _dataclass_options(cls: Any, prefix: str = "", groups: tuple[str, ...] | None = None) -> Any:
+    """A decorator adding one ``--[prefix-]name`` option per field of the frozen dataclass ``cls``
+    (with ``groups``, only the fields whose ``metadata["group"]`` is one of them; a field without
+    a group is in ``"cognitive"``)."""
     defaults = cls()
+    chosen = [f for f in fields(cls) if groups is None or f.metadata.get("group", "cognitive") in groups]
 
     def decorate(func: Any) -> Any:
-        for f in reversed(fields(cls)):
+        for f in reversed(chosen):
             default = getattr(defaults, f.name)
             func = click.option(f"--{prefix}{f.name.replace('_', '-')}", f"{prefix.replace('-', '_')}{f.name}",
                                 type=_option_type(default), default=default, show_default=True,
-                                help=f.metadata["doc"])(func)
+                                help=f.metadata["doc"], cls=RoundedOption)(func)
         return func
 
     return decorate
@@ -422,10 +454,25 @@ def _from_options(cls: Any, values: dict[str, Any], prefix: str = "") -> Any:
 
 
 def _sim_options(func: Any) -> Any:
-    """One ``--name`` option per SimParams field."""
+    """One ``--name`` option per SimParams field (simulate, evaluate: the world, the episode and the
+    cognitive level)."""
     from qlkb.params import SimParams
 
     return _dataclass_options(SimParams)(func)
+
+
+def _world_options(func: Any) -> Any:
+    """The SimParams fields that make a scenario (``group: world``): ``qlkb scenario`` shows only these."""
+    from qlkb.params import SimParams
+
+    return _dataclass_options(SimParams, groups=("world",))(func)
+
+
+def _cognitive_options(func: Any) -> Any:
+    """The SimParams fields of the cognitive level: ``qlkb serve`` decides, it simulates no world."""
+    from qlkb.params import SimParams
+
+    return _dataclass_options(SimParams, groups=("cognitive",))(func)
 
 
 def _humanoid_options(func: Any) -> Any:
@@ -510,6 +557,30 @@ def _obstacle_counts(text: str, capacity: int = 200) -> list[int]:
     return counts
 
 
+def _random_world_options(func: Any) -> Any:
+    """``--obstacles`` and ``--dynamic`` of a random scenario (simulate, scenario)."""
+    from qlkb.params import RANDOM_DYNAMIC, RANDOM_OBSTACLES
+
+    func = click.option("--dynamic", type=click.IntRange(0, 200), default=None,
+                        show_default=f"{RANDOM_DYNAMIC}, or all obstacles if fewer",
+                        help="how many of the random obstacles move (at a random heading and a speed in "
+                             "[--obstacle-speed-min, --obstacle-speed-max], bouncing off the walls)")(func)
+    return click.option("--obstacles", type=click.IntRange(0, 200), default=RANDOM_OBSTACLES, show_default=True,
+                        help="obstacles of the random scenario (without --scenario), placed with --clearance")(func)
+
+
+def _dynamic(dynamic: int | None, obstacles: int) -> int:
+    """The moving obstacles: ``--dynamic`` as given (at most ``--obstacles``), else the default
+    capped at the obstacle count, so that ``--obstacles 0`` works without ``--dynamic 0``."""
+    from qlkb.params import RANDOM_DYNAMIC
+
+    if dynamic is None:
+        return min(RANDOM_DYNAMIC, obstacles)
+    if dynamic > obstacles:
+        raise click.BadParameter(f"{dynamic} moving obstacles, but --obstacles is {obstacles}", param_hint="--dynamic")
+    return dynamic
+
+
 def _warn_task(kb: str, goal_kinds: list[str]) -> None:
     """One line on stderr when the task recorded in ``kb`` is not meant for these goals."""
     from qlkb.experiments.evaluate import task_mismatch
@@ -535,8 +606,7 @@ def _kb_params(kb_paths: list[str]) -> Params:
 
 
 @main.command()
-@click.option("--obstacles", type=click.IntRange(0, 200), default=8, show_default=True)
-@click.option("--dynamic", type=click.IntRange(0, 200), default=3, show_default=True, help="how many of them move")
+@_random_world_options
 @click.option("--goals", type=click.IntRange(1, 100), default=1, show_default=True,
               help="goals: the ball, then random points")
 @click.option("--seed", type=ScenarioSeed(), default="1", show_default=True,
@@ -545,9 +615,9 @@ def _kb_params(kb_paths: list[str]) -> Params:
 @click.option("--family", help="a hard family (docs/scenarios.md#hard-families), or 'all' with --out-dir")
 @click.option("--out-dir", type=click.Path(file_okay=False),
               help="with --family: write instances 0..suite-seeds-1 of the family (or all) here as FAMILY_SEED.json")
-@_sim_options
+@_world_options
 @_suite_options
-def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str | None, family: str | None,
+def scenario(obstacles: int, dynamic: int | None, goals: int, seed: Any, out: str | None, family: str | None,
              out_dir: str | None, **values: Any) -> None:
     """Write a seeded random scenario, or instances of a hard family, as JSON files (docs/scenarios.md)."""
     from qlkb.reactive.scenario_file import MAX_NAME, ScenarioError, save_scenario
@@ -558,8 +628,7 @@ def scenario(obstacles: int, dynamic: int, goals: int, seed: Any, out: str | Non
     if family is not None or out_dir is not None:
         _family_scenarios(family, seed, out, out_dir, _sim(values), _suite(values))
         return
-    if dynamic > obstacles:
-        raise click.BadParameter("cannot exceed --obstacles", param_hint="--dynamic")
+    dynamic = _dynamic(dynamic, obstacles)
     _distinct_outputs([("--out", out)])
     try:
         made = random_scenario(obstacles, dynamic, seed, DEFAULTS, _sim(values), n_goals=goals)
@@ -641,8 +710,7 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
               help="agent: KB with the cognitive level; kb: the KB alone; or a baseline")
 @click.option("--qtable", type=click.Path(dir_okay=False), help="Q-table JSON for --controller qtable")
 @click.option("--scenario", "scenario_file", type=click.Path(dir_okay=False), help="scenario JSON file")
-@click.option("--obstacles", type=click.IntRange(0, 200), default=8, show_default=True)
-@click.option("--dynamic", type=click.IntRange(0, 200), default=3, show_default=True)
+@_random_world_options
 @click.option("--seed", type=ScenarioSeed(), default="1", show_default=True,
               help="scenario seed: an integer, or integers a,b,c (the evaluation's scenario i of n obstacles is SEED,n,i)")
 @click.option("--mission", type=click.Path(dir_okay=False), help="mission JSON file: the goals in order")
@@ -664,7 +732,7 @@ def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | 
 @_sim_options
 @_humanoid_options
 def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None, scenario_file: str | None,
-             obstacles: int, dynamic: int, seed: Any, mission: str | None, plot: str | None,
+             obstacles: int, dynamic: int | None, seed: Any, mission: str | None, plot: str | None,
              timeline: str | None, as_json: bool, remote: str | None, watchdog_ticks: int, allow_remote: bool,
              key_file: str | None, body: str, backend: str, world: str | None, meta_rules: str | None,
              **values: Any) -> None:
@@ -711,10 +779,8 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
         except ScenarioError as err:
             raise click.ClickException(str(err)) from None
     else:
-        if dynamic > obstacles:
-            raise click.BadParameter("cannot exceed --obstacles", param_hint="--dynamic")
         try:
-            world = random_scenario(obstacles, dynamic, seed, params, sim)
+            world = random_scenario(obstacles, _dynamic(dynamic, obstacles), seed, params, sim)
         except ValueError as err:
             raise click.UsageError(str(err)) from None
     goal_kbs = {}
@@ -839,7 +905,8 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     kinds = [c for c in controllers.split(",") if c]
     bad = [c for c in kinds if c not in ("agent", "kb", "qtable")]
     if bad:
-        raise click.BadParameter(f"unknown controller {bad[0]!r}", param_hint="--controllers")
+        raise click.BadParameter(f"unknown controller {bad[0]!r}; controllers are agent, kb, qtable ('' for none)",
+                                 param_hint="--controllers")
     from qlkb.experiments.evaluate import BASELINES
 
     base_kinds = [b for b in baselines.split(",") if b]
@@ -1074,7 +1141,7 @@ def _limits_options(func: Any) -> Any:
               help="a shared key: every datagram must carry its HMAC-SHA256, and replies are signed (docs/protocol.md)")
 @_meta_rules_option
 @_limits_options
-@_sim_options
+@_cognitive_options
 def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, allow_remote: bool,
           key_file: str | None, meta_rules: str | None, **values: Any) -> None:
     """Serve the instinctive and cognitive levels over UDP (docs/protocol.md)."""

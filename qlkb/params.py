@@ -168,14 +168,15 @@ class SimParams:
     recorded in the KB that drives it, so a KB always runs in the world it was trained for.
     """
 
-    ball_radius: float = field(default=0.0215, metadata={"doc": "ball radius (m), a golf ball as in F180"})
+    ball_radius: float = field(default=0.0215, metadata={"doc": "ball radius (m), a golf ball as in F180", "group": "world"})
     clearance: float = field(
         default=0.35,
-        metadata={"doc": "minimum gap (m) between the surfaces of robot, ball and obstacles at the start"},
+        metadata={"doc": "minimum gap (m) between the surfaces of robot, ball and obstacles at the start",
+                  "group": "world"},
     )
-    obstacle_speed_min: float = field(default=0.1, metadata={"doc": "slowest moving obstacle (m/s)"})
-    obstacle_speed_max: float = field(default=0.3, metadata={"doc": "fastest moving obstacle (m/s)"})
-    max_time: float = field(default=90.0, metadata={"doc": "time limit of an episode (s); then a timeout"})
+    obstacle_speed_min: float = field(default=0.1, metadata={"doc": "slowest moving obstacle (m/s)", "group": "world"})
+    obstacle_speed_max: float = field(default=0.3, metadata={"doc": "fastest moving obstacle (m/s)", "group": "world"})
+    max_time: float = field(default=90.0, metadata={"doc": "time limit of an episode (s); then a timeout", "group": "episode"})
     surround_quadrants: int = field(
         default=3,
         metadata={"doc": "surrounded: obstacles in the not-safe zone in at least this many quadrants"},
@@ -291,3 +292,10 @@ class SuiteParams:
 
 
 SUITE_DEFAULTS = SuiteParams()
+
+
+#: A random scenario's default obstacle count and how many of them move (``qlkb simulate``,
+#: ``qlkb scenario``, :func:`qlkb.simulate`); with fewer obstacles than ``RANDOM_DYNAMIC`` all of
+#: them move.
+RANDOM_OBSTACLES = 8
+RANDOM_DYNAMIC = 3

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Install what `make demo` and `make test` need on a fresh Debian machine with Python 3.11:
+# Install what `make demo` and `make test` need on a fresh Debian machine with Python 3.11-3.13:
 # SWI-Prolog (Debian package swi-prolog-nox), Python's venv module, a virtual environment at
 # .venv and qlkb in it in editable mode with its extras (test, irsim, dask). Safe to run again.
 # It fails, saying why, if an install fails or anything it installs cannot be imported
@@ -31,12 +31,15 @@ if ! command -v swipl >/dev/null 2>&1; then
   apt_install swi-prolog-nox
 fi
 
+# The Pythons pyproject.toml's requires-python (">=3.11,<3.14") allows; tests/test_bootstrap.py
+# checks that this range, the README's and pyproject's agree.
+PYTHONS="3.11, 3.12 or 3.13"
 if ! command -v "$PYTHON" >/dev/null 2>&1; then
-  echo "bootstrap: $PYTHON not found; qlkb needs Python 3.11 or newer (set PYTHON=...)" >&2
+  echo "bootstrap: $PYTHON not found; qlkb needs Python $PYTHONS (set PYTHON=...)" >&2
   exit 1
 fi
-if ! "$PYTHON" -c 'import sys; sys.exit(sys.version_info < (3, 11))'; then
-  echo "bootstrap: $PYTHON is $("$PYTHON" -V 2>&1); qlkb needs Python 3.11 or newer (set PYTHON=...)" >&2
+if ! "$PYTHON" -c 'import sys; sys.exit(not (3, 11) <= sys.version_info[:2] < (3, 14))'; then
+  echo "bootstrap: $PYTHON is $("$PYTHON" -V 2>&1); qlkb needs Python $PYTHONS (set PYTHON=...)" >&2
   exit 1
 fi
 

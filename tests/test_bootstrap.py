@@ -47,3 +47,23 @@ def test_the_bootstrap_hides_the_editable_install_notice_and_nothing_else(tmp_pa
     errors = "ERROR: No matching distribution found for dask>=2099\n  a detail, indented\n!! not a notice\n"
     assert _filter(tmp_path, SETUPTOOLS_NOTICE + errors) == errors
     assert _filter(tmp_path, errors + SETUPTOOLS_NOTICE) == errors
+
+
+def test_the_bootstrap_readme_and_pyproject_name_the_same_pythons():
+    requires = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["requires-python"]
+    assert requires == ">=3.11,<3.14"
+    assert 'PYTHONS="3.11, 3.12 or 3.13"' in BOOTSTRAP
+    assert "not (3, 11) <= sys.version_info[:2] < (3, 14)" in BOOTSTRAP
+    readme = (ROOT / "README.md").read_text()
+    assert "Python 3.11, 3.12 or 3.13" in readme and "or newer" not in readme
+
+
+def test_the_bootstraps_first_run_names_what_it_installs(tmp_path):
+    """The first run (no qlkb in .venv) says it installs qlkb and lists every requirement it pulls in."""
+    snippet = re.search(r"deps=\$\(\.venv/bin/python - \"\$EXTRAS\" <<'PY'\n(.*?)\nPY\n", BOOTSTRAP, re.S).group(1)
+    extras = re.search(r"^EXTRAS=([\w,]+)$", BOOTSTRAP, re.M).group(1)
+    out = subprocess.run(["python3", "-c", snippet, extras], cwd=ROOT, capture_output=True, text=True, check=True)
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    listed = out.stdout.strip().split(", ")
+    assert listed == project["dependencies"] + [r for e in extras.split(",") for r in project["optional-dependencies"][e]]
+    assert 'echo "bootstrap: first run: installing qlkb into .venv (editable) with its extras [$EXTRAS]: $deps"' in BOOTSTRAP

@@ -314,7 +314,7 @@ def test_move_robot_takes_one_step_and_stops_at_the_walls():
 
 def test_random_scenario_names_kinds_and_dynamics():
     s = random_scenario(4, 2, 7, P, SIM, n_goals=3)
-    assert s.name == "random_4obs_2dyn_seed7" and s.seed == 7
+    assert s.name == "random_4obs_2dyn_3goals_seed7" and s.seed == 7
     assert [(g.kind, g.name) for g in s.goals] == [("ball", "ball"), ("point", "point_1"), ("point", "point_2")]
     assert [o.moving for o in s.obstacles] == [True, True, False, False]
     assert all(o.radius == P.obstacle_radius for o in s.obstacles)

@@ -166,7 +166,9 @@ def random_scenario(n_obstacles: int, n_dynamic: int, seed: int | tuple[int, ...
     of robot, goals and obstacles has a surface-to-surface gap of at least ``sim.clearance``.
     ``seed`` is an integer or a tuple of integers (numpy's seed sequence). The first
     ``n_dynamic`` obstacles move in a uniformly random direction at a speed drawn from
-    [obstacle_speed_min, obstacle_speed_max] and bounce off the walls.
+    [obstacle_speed_min, obstacle_speed_max] and bounce off the walls. The name is
+    ``random_{n}obs_{d}dyn_seed{seed}``, with ``{g}goals_`` before ``seed`` when ``n_goals`` is not 1
+    (the same seed with another goal count places the obstacles elsewhere).
     """
     if not 0 <= n_dynamic <= n_obstacles:
         raise ValueError(f"need 0 <= dynamic ({n_dynamic}) <= obstacles ({n_obstacles})")
@@ -199,5 +201,8 @@ def random_scenario(n_obstacles: int, n_dynamic: int, seed: int | tuple[int, ...
             vx, vy = speed * math.cos(heading), speed * math.sin(heading)
         obstacles.append(Obstacle(x, y, params.obstacle_radius, vx, vy))
     tag = "_".join(map(str, seed)) if isinstance(seed, tuple) else str(seed)
+    # the goals are placed before the obstacles, so another goal count is another layout: the
+    # name says how many goals there are when there is more than the ball
+    goals_tag = f"{n_goals}goals_" if n_goals != 1 else ""
     return Scenario(L, W, robot, tuple(goals), tuple(obstacles),
-                    name=f"random_{n_obstacles}obs_{n_dynamic}dyn_seed{tag}", seed=seed)
+                    name=f"random_{n_obstacles}obs_{n_dynamic}dyn_{goals_tag}seed{tag}", seed=seed)
