@@ -88,7 +88,15 @@ try:  # an interrupt while the imports run gets the same one-line message
 
     import click
 
-    from qlkb.params import DEFAULTS, Params
+    from qlkb.params import (
+        DEFAULTS,
+        ESCAPE_KB,
+        EVALUATE_BASELINES,
+        EVALUATE_DYNAMIC_FRACTION,
+        EVALUATE_OBSTACLES,
+        EVALUATE_SCENARIOS,
+        Params,
+    )
 except KeyboardInterrupt:  # pragma: no cover - timing dependent
     _interrupted()
 
@@ -399,7 +407,7 @@ def convergence(learning_rates: tuple[str, ...], exit_updates: tuple[str, ...], 
     click.echo(convergence_table(rows))
 
 
-SHIPPED_ESCAPE_KB = Path(__file__).resolve().parent.parent / "kbs" / "escape_500000.pl"
+SHIPPED_ESCAPE_KB = Path(ESCAPE_KB)
 CONTROLLERS = ("agent", "kb", "qtable", "greedy", "potential_field", "orca", "orca_compass")
 
 
@@ -853,12 +861,12 @@ def simulate(kb: str | None, escape_kb: str, controller: str, qtable: str | None
               help="the cognitive level's escape KB ('none' for no escape)")
 @click.option("--controllers", default="agent", show_default=True,
               help="how each KB drives: agent (with the cognitive level), kb (alone), qtable (its Q-table)")
-@click.option("--baselines", default="greedy,potential_field", show_default=True,
+@click.option("--baselines", default=",".join(EVALUATE_BASELINES), show_default=True,
               help="baselines run on the same scenarios ('' for none)")
-@click.option("--scenarios", type=click.IntRange(1, 1_000_000), default=500, show_default=True,
+@click.option("--scenarios", type=click.IntRange(1, 1_000_000), default=EVALUATE_SCENARIOS, show_default=True,
               help="scenarios per obstacle count (at most 1,000,000; 10,000,000 episodes in all)")
-@click.option("--obstacles", default="3-9", show_default=True, help="obstacle counts: a range 3-9 or a list")
-@click.option("--dynamic-fraction", type=FiniteFloatRange(0, 1), default=0.5, show_default=True,
+@click.option("--obstacles", default=EVALUATE_OBSTACLES, show_default=True, help="obstacle counts: a range 3-9 or a list")
+@click.option("--dynamic-fraction", type=FiniteFloatRange(0, 1), default=EVALUATE_DYNAMIC_FRACTION, show_default=True,
               help="fraction of the obstacles that move (rounded down)")
 @click.option("--seed", type=click.IntRange(0, 2**63 - 1), default=1, show_default=True)
 @click.option("--decisions", type=click.Choice(["memo", "prolog", "batch"]), default="memo", show_default=True,

@@ -12,6 +12,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field, fields
+from pathlib import Path
 from typing import Any
 
 #: Tasks the learner knows. A task is the goal g_i whose knowledge base KB_i the learner writes.
@@ -299,3 +300,13 @@ SUITE_DEFAULTS = SuiteParams()
 #: them move.
 RANDOM_OBSTACLES = 8
 RANDOM_DYNAMIC = 3
+
+#: The shipped escape KB, the cognitive level's default for leaving a collision zone (``--escape-kb``).
+ESCAPE_KB = str(Path(__file__).resolve().parent.parent / "kbs" / "escape_500000.pl")
+
+#: The evaluation's defaults (``qlkb evaluate``, :func:`qlkb.evaluate`): scenarios per obstacle
+#: count, the obstacle counts (paper, section 4), the fraction of them that move, the baselines.
+EVALUATE_SCENARIOS = 500
+EVALUATE_OBSTACLES = "3-9"
+EVALUATE_DYNAMIC_FRACTION = 0.5
+EVALUATE_BASELINES = ("greedy", "potential_field")
