@@ -14,7 +14,7 @@ KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
 
-.PHONY: all demo test lint kbs bench install clean suites suite-files mutate results
+.PHONY: all demo test lint kbs bench install clean suites suite-files mutate results schemas
 
 all: test
 
@@ -71,6 +71,11 @@ bench: $(STAMP)
 # results. The paper grid's per-scenario records (21,000) go to $(OUT)/, the others beside their JSON.
 SUITE_EVAL := nice -n 10 $(QLKB) evaluate --kbs kbs/goto_ball_500000.pl --controllers agent,kb \
 	--baselines potential_field,orca,orca_compass,greedy
+
+# The JSON Schemas of scenario and mission files and of the UDP datagrams (schemas/, for editors),
+# made from the key tables and bounds qlkb's own checks use (qlkb/schemas.py).
+schemas: $(STAMP)
+	$(PY) -m qlkb.schemas
 
 suite-files: $(STAMP)
 	$(QLKB) scenario --family all --out-dir suites/hard

@@ -57,10 +57,24 @@ MAX_REPORTED = 20            # problems listed in one ScenarioError message
 TOLERANCE = 1e-9             # m: "inside the field" and "no overlap" hold to within a nanometre
 GOAL_KINDS = ("ball", "point")
 
-_SCENARIO_KEYS = ("version", "name", "seed", "suite", "field", "robot", "ball", "goals", "obstacles")
 #: What an instance of a benchmark family is meant to be (the file's ``suite.expect``).
 SUITE_EXPECT = ("reach", "unreachable")
-_OBSTACLE_KEYS = ("x", "y", "radius", "vx", "vy", "waypoints", "speed")
+#: The key an editor reads a file's JSON Schema from (schemas/, docs/scenarios.md); a string that
+#: qlkb accepts at the top of a scenario or mission file and otherwise ignores.
+SCHEMA_KEY = "$schema"
+#: The keys of every object of the two formats: (required, optional). The checks below and the
+#: JSON Schemas of qlkb/schemas.py (schemas/*.schema.json) are made from this one table.
+KEYS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "scenario": (("version", "robot", "ball"), (SCHEMA_KEY, "name", "seed", "suite", "field", "goals", "obstacles")),
+    "suite": (("family", "expect"), ("check",)),
+    "field": ((), ("length", "width")),
+    "robot": (("x", "y"), ()),
+    "ball": (("x", "y"), ("vx", "vy")),
+    "goal": (("kind",), ("name", "x", "y")),
+    "obstacle": (("x", "y"), ("radius", "vx", "vy", "waypoints", "speed")),
+    "mission": (("version", "goals"), (SCHEMA_KEY, "escape_kb")),
+    "mission_goal": (("kind",), ("name", "x", "y", "kb")),
+}
 
 
 class ScenarioError(ValueError):
@@ -426,7 +440,7 @@ def _overlap(c: _Checker, loc: str, what: str, a: tuple[float, float, float],
 def _goal(c: _Checker, raw: Any, loc: str, index: int, allow_kb: bool, point_range: bool
           ) -> tuple[str, str, float | None, float | None, Any] | None:
     """(kind, name, x, y, raw kb) of a goal object, or None if it is bad."""
-    obj = c.object(raw, loc, ("kind",), ("name", "x", "y", "kb") if allow_kb else ("name", "x", "y"))
+    obj = c.object(raw, loc, *KEYS["mission_goal" if allow_kb else "goal"])
     if obj is None or "kind" not in obj:
         return None
     kind = obj["kind"]
@@ -498,16 +512,24 @@ def _seed(c: _Checker, raw: Any) -> int | tuple[int, ...] | None:
     return None
 
 
+def _schema_key(c: _Checker, doc: dict) -> None:
+    """``$schema``, if given, names the file's JSON Schema for editors: a string, else ignored."""
+    if SCHEMA_KEY in doc and (not isinstance(doc[SCHEMA_KEY], str) or len(doc[SCHEMA_KEY]) > 1000):
+        c.add(_join("", SCHEMA_KEY), f"must be a string of at most 1000 characters (the file's JSON Schema, "
+                                     f"for editors), got {_show(doc[SCHEMA_KEY])}")
+
+
 def _parse_scenario(doc: Any, display: str, default_name: str, params: Params, sim: SimParams
                     ) -> Scenario:
     c = _Checker()
     _version(c, doc, display)
-    c.object(doc, "", ("version", "robot", "ball"), _SCENARIO_KEYS[1:])
+    c.object(doc, "", *KEYS["scenario"])
+    _schema_key(c, doc)
     name = c.name(doc, "name", "", default_name or "scenario")
     seed = _seed(c, doc.get("seed"))
     suite = None
     if "suite" in doc:
-        s = c.object(doc["suite"], "suite", ("family", "expect"), ("check",))
+        s = c.object(doc["suite"], "suite", *KEYS["suite"])
         if s is not None:
             family, check = c.name(s, "family", "suite", ""), c.name(s, "check", "suite", "")
             expect = s.get("expect")
@@ -518,7 +540,7 @@ def _parse_scenario(doc: Any, display: str, default_name: str, params: Params, s
 
     length, width = params.field_length, params.field_width
     if "field" in doc:
-        f = c.object(doc["field"], "field", (), ("length", "width"))
+        f = c.object(doc["field"], "field", *KEYS["field"])
         if f is not None:
             length = c.number(f, "length", "field", length, lo=0.0, hi=MAX_SIDE, lo_open=True)
             width = c.number(f, "width", "field", width, lo=0.0, hi=MAX_SIDE, lo_open=True)
@@ -526,7 +548,7 @@ def _parse_scenario(doc: Any, display: str, default_name: str, params: Params, s
 
     robot = None
     if "robot" in doc:
-        r = c.object(doc["robot"], "robot", ("x", "y"))
+        r = c.object(doc["robot"], "robot", *KEYS["robot"])
         if r is not None:
             rx, ry = c.number(r, "x", "robot"), c.number(r, "y", "robot")
             if rx is not None and ry is not None:
@@ -534,7 +556,7 @@ def _parse_scenario(doc: Any, display: str, default_name: str, params: Params, s
 
     ball = None
     if "ball" in doc:
-        b = c.object(doc["ball"], "ball", ("x", "y"), ("vx", "vy"))
+        b = c.object(doc["ball"], "ball", *KEYS["ball"])
         if b is not None:
             bx, by = c.number(b, "x", "ball"), c.number(b, "y", "ball")
             bvx, bvy = c.number(b, "vx", "ball", 0.0), c.number(b, "vy", "ball", 0.0)
@@ -566,7 +588,7 @@ def _parse_scenario(doc: Any, display: str, default_name: str, params: Params, s
         for i, raw in enumerate(items or ()):
             loc = f"obstacles[{i}]"
             before = len(c.problems)
-            o = c.object(raw, loc, ("x", "y"), _OBSTACLE_KEYS[2:])
+            o = c.object(raw, loc, *KEYS["obstacle"])
             if o is None:
                 obstacles_ok = False
                 continue
@@ -637,7 +659,8 @@ def _parse_scenario(doc: Any, display: str, default_name: str, params: Params, s
 def _parse_mission(doc: Any, display: str, base: Path) -> Mission:
     c = _Checker()
     _version(c, doc, display)
-    c.object(doc, "", ("version", "goals"), ("escape_kb",))
+    c.object(doc, "", *KEYS["mission"])
+    _schema_key(c, doc)
     goals: list[MissionGoal] = []
     if "goals" in doc:
         items = c.array(doc["goals"], "goals", MAX_GOALS, "goals", least=1)

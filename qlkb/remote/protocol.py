@@ -49,6 +49,21 @@ REPLY_TYPES = ("welcome", "decision", "stats_reply", "error")
 ACTION_NAMES = (*ACTIONS, "stop")
 #: A decision's outcome: "" to carry on, or how the agent ends the episode (Command.outcome).
 REPLY_OUTCOMES = ("", *ABANDON_OUTCOMES)
+#: The fields each message may have (the checks below, and the JSON Schema of qlkb/schemas.py,
+#: schemas/protocol.schema.json, are made from this one table); ``body`` is a robot or target,
+#: ``obstacle`` an obstacle of a percept.
+FIELDS: dict[str, tuple[str, ...]] = {
+    "hello": ("v", "type", "seq", "client", "nonce", "pad", "mac"),
+    "stats": ("v", "type", "seq", "pad", "mac"),
+    "percept": ("v", "type", "seq", "client", "token", "t", "sent", "goal", "robot", "target", "obstacles", "mac"),
+    "welcome": ("v", "type", "seq", "client", "nonce", "token", "goals", "mac"),
+    "stats_reply": ("v", "type", "seq", "stats", "clients", "mac"),
+    "decision": ("v", "type", "seq", "token", "t", "goal", "action", "advance", "cf", "rule", "kb", "mode",
+                 "events", "received", "sent", "outcome", "mac"),
+    "error": ("v", "type", "seq", "token", "code", "error", "received", "mac"),
+    "body": ("x", "y", "vx", "vy"),
+    "obstacle": ("x", "y", "vx", "vy", "r"),
+}
 MAX_KEY_FILE = 4096          # bytes
 MIN_KEY = 16                 # bytes of shared key at least
 
@@ -242,7 +257,7 @@ def _only(doc: dict, allowed: set[str], where: str = "") -> None:
 def _body(raw: Any, where: str, radius: bool) -> Body:
     if not isinstance(raw, dict):
         raise ProtocolError(f"{where}: must be an object, got {type(raw).__name__}")
-    _only(raw, {"x", "y", "vx", "vy", "r"} if radius else {"x", "y", "vx", "vy"}, f"{where}: ")
+    _only(raw, set(FIELDS["obstacle" if radius else "body"]), f"{where}: ")
     w = f"{where}."
     return Body(
         _number(raw, "x", w, MAX_COORD), _number(raw, "y", w, MAX_COORD),
@@ -277,16 +292,15 @@ def parse_request(data: bytes) -> Request:
         if "mac" in doc and not isinstance(doc["mac"], str):
             raise ProtocolError("mac: must be a string")
         if kind == "stats":
-            _only(doc, {"v", "type", "seq", "pad", "mac"})
+            _only(doc, set(FIELDS["stats"]))
             _padded(doc, data, "stats")
             return StatsRequest(seq)
         if kind == "hello":
-            _only(doc, {"v", "type", "seq", "client", "nonce", "pad", "mac"})
+            _only(doc, set(FIELDS["hello"]))
             _padded(doc, data, "hello")
             return HelloRequest(seq, _text(doc, "client", _CLIENT, _CLIENT_RULE),
                                 _text(doc, "nonce", _HEX32, _TOKEN_RULE))
-        _only(doc, {"v", "type", "seq", "client", "token", "t", "sent", "goal", "robot", "target",
-                    "obstacles", "mac"})
+        _only(doc, set(FIELDS["percept"]))
         tok = _text(doc, "token", _HEX32, _TOKEN_RULE + " (from the server's welcome)")
         client = _text(doc, "client", _CLIENT, _CLIENT_RULE) if "client" in doc else ""
         obstacles = doc.get("obstacles")
@@ -368,7 +382,7 @@ def _reply(doc: dict) -> Reply:
     if "mac" in doc and not isinstance(doc["mac"], str):
         raise ProtocolError("mac: must be a string")
     if kind == "error":
-        _only(doc, {"v", "type", "seq", "token", "code", "error", "received", "mac"})
+        _only(doc, set(FIELDS["error"]))
         seq = doc.get("seq")
         if seq is not None and not (_is_int(seq) and 0 <= seq <= MAX_SEQ):
             raise ProtocolError("seq: must be an integer or null")
@@ -376,17 +390,16 @@ def _reply(doc: dict) -> Reply:
         return ErrorReply(seq, token, _text(doc, "code", limit=40), _text(doc, "error"))
     seq = _integer(doc, "seq", 0, MAX_SEQ)
     if kind == "welcome":
-        _only(doc, {"v", "type", "seq", "client", "nonce", "token", "goals", "mac"})
+        _only(doc, set(FIELDS["welcome"]))
         return Welcome(seq, _text(doc, "client", _CLIENT, _CLIENT_RULE), _text(doc, "nonce", _HEX32, _TOKEN_RULE),
                        _text(doc, "token", _HEX32, _TOKEN_RULE), _integer(doc, "goals", 1, MAX_GOALS))
     if kind == "stats_reply":
-        _only(doc, {"v", "type", "seq", "stats", "clients", "mac"})
+        _only(doc, set(FIELDS["stats_reply"]))
         stats = doc.get("stats")
         if not isinstance(stats, dict) or not all(_is_int(v) and v >= 0 for v in stats.values()):
             raise ProtocolError("stats: must be an object of counts")
         return StatsReply(seq, dict(stats), _integer(doc, "clients", 0, 2**31))
-    _only(doc, {"v", "type", "seq", "token", "t", "goal", "action", "advance", "cf", "rule", "kb", "mode",
-                "events", "received", "sent", "outcome", "mac"})
+    _only(doc, set(FIELDS["decision"]))
     action = doc.get("action")
     if action not in ACTION_NAMES:
         raise ProtocolError(f"action: must be one of {', '.join(ACTION_NAMES)}, got {str(action)[:40]!r}")
