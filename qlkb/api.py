@@ -272,6 +272,12 @@ def _controller(kind: str, kb: Any, escape_kb: Any, qtable: PathLike | None) -> 
         table = qtable or (Path(loaded.path).with_suffix(".qtable.json") if loaded is not None else None)
         if table is None or not Path(table).is_file():
             raise ValueError("controller 'qtable' needs qtable=FILE (or a kb with a .qtable.json beside it)")
+        if loaded is not None:
+            from qlkb.knowledge.qtable import pair_problem
+
+            problem = pair_problem(loaded.path, table)
+            if problem:
+                raise ValueError(problem)
         return build_controller(ControllerSpec("qtable", loaded.path if loaded else "", "", os.fspath(table))), params
     return build_controller(ControllerSpec(kind)), params
 
@@ -390,7 +396,15 @@ def evaluate(kbs: PathLike | Sequence[PathLike] = (), *, controllers: Sequence[s
     if controllers and not paths and not baselines:
         raise ValueError("nothing to evaluate: give kbs (with controllers) or baselines")
     loaded = {p: load_kb(p) for p in paths}  # every KB checked before any work
-    params = Params.from_meta(next(iter(loaded.values())).meta) if loaded else DEFAULTS
+    worlds = {p: Params.from_meta(kb.meta) for p, kb in loaded.items()}
+
+    def world(p: Params) -> tuple:
+        return p.field_length, p.field_width, p.robot_radius, p.speed, p.dt
+
+    params = next(iter(worlds.values())) if worlds else DEFAULTS
+    for path, other in worlds.items():
+        if world(other) != world(params):
+            raise ValueError(f"{path} was trained for another world (field, robot or time step) than the other KBs")
     escape = "" if escape_kb is None else os.fspath(escape_kb)
     if escape and "agent" in controllers:
         load_kb(escape)
@@ -402,6 +416,12 @@ def evaluate(kbs: PathLike | Sequence[PathLike] = (), *, controllers: Sequence[s
                 table = str(Path(path).with_suffix(".qtable.json")) if kind == "qtable" else ""
                 if kind == "qtable" and not Path(table).is_file():
                     raise ValueError(f"controller 'qtable': no Q-table {table} beside {path}")
+                if kind == "qtable":
+                    from qlkb.knowledge.qtable import pair_problem
+
+                    problem = pair_problem(path, table)
+                    if problem:
+                        raise ValueError(problem)
                 specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", table, body, humanoid))
         specs += [ControllerSpec(b, body=body, humanoid=humanoid) for b in baselines]
     groups = file_sets([os.fspath(p) for p in scenario_files], params, sim) if scenario_files is not None else None

@@ -96,3 +96,16 @@ def test_a_refused_kb_names_file_and_line(tmp_path):
     with pytest.raises(qlkb.KBError, match=r"bad\.pl:1: "):
         qlkb.load_kb(bad)
     assert qlkb.check_kb(bad) and all(p.startswith(f"{bad}:") for p in qlkb.check_kb(bad))
+
+
+def test_the_qtable_controller_runs_the_kbs_own_qtable_and_refuses_a_stale_pair(tmp_path):
+    kb = ROOT / "kbs" / "goto_ball_500000.pl"
+    scenario = qlkb.random_scenario(3, 1, seed=2)
+    assert qlkb.simulate(scenario, kb, controller="qtable").controller.startswith("qtable")
+    run = qlkb.train(1000, seed=3)
+    mine = run.save(tmp_path / "mine.pl", qtable=tmp_path / "mine.qtable.json")
+    qlkb.train(2000, seed=3).save(tmp_path / "other.pl", qtable=tmp_path / "mine.qtable.json")  # out of step
+    with pytest.raises(ValueError, match="mine"):
+        qlkb.simulate(scenario, mine, controller="qtable")
+    with pytest.raises(ValueError, match="mine"):
+        qlkb.evaluate([mine], controllers=["qtable"], baselines=[], scenarios=1, obstacles=3)
