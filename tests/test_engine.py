@@ -83,3 +83,16 @@ def test_every_shipped_kb_passes_lint_and_covers_every_state(engine, path):
     assert zones == ["collision", "safe", "victory"]
     safe_action = engine.decide(kb.name, Percept("safe", "r1", "r1", "west")).action
     assert safe_action == ("success" if kb.meta["task"] == "escape" else "west")
+
+
+def test_a_relative_kb_path_is_read_from_the_directory_changed_to_after_prolog_started(engine, tmp_path, monkeypatch):
+    """SWI-Prolog keeps its own working directory; after os.chdir (a notebook's %cd) a relative
+    path was looked for in the old one and refused as "not a regular file"."""
+    import shutil
+
+    from .conftest import ROOT
+
+    shutil.copy(ROOT / "kbs" / "goto_ball_10000.pl", tmp_path / "here.pl")
+    monkeypatch.chdir(tmp_path)
+    assert engine.check_kb("here.pl") == [] and engine.lint_kb("here.pl", strict=True) == ([], [])
+    assert engine.load_kb("here.pl").meta["episodes"] == 10000

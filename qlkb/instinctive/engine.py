@@ -125,6 +125,7 @@ class Engine:
         self._pl = FastProlog()
         self._call_error = PrologCallError
         self._batch: Any = None  # the compiled builder of lockstep batches' terms, made on first use
+        self._cwd = os.getcwd()  # SWI-Prolog's working directory, as it was at its start
         for path, (module, predicates) in _REQUIRED.items():
             if not path.is_file():
                 raise EngineError(f"the Prolog file {path} is missing")
@@ -145,6 +146,17 @@ class Engine:
             except self._call_error as err:
                 raise EngineError(f"Prolog raised {err} in {module}:{name}") from None
 
+    def _follow_cwd(self) -> None:
+        """Give SWI-Prolog the process's working directory before it opens a relative path.
+
+        SWI-Prolog keeps its own copy of the working directory: after an ``os.chdir`` (a test's
+        ``monkeypatch.chdir``, a notebook's ``%cd``) it would look for ``kb.pl`` in the old one.
+        """
+        cwd = os.getcwd()
+        if cwd != self._cwd:
+            self._call("user", "cd", [cwd], 0)
+            self._cwd = cwd
+
     # -- knowledge bases -----------------------------------------------------------------
     @staticmethod
     def _problems(raw: list[Any], file: str) -> list[Problem]:
@@ -160,6 +172,7 @@ class Engine:
         problem = file_problem(path)
         if problem:
             return [problem]
+        self._follow_cwd()
         raw, meta = self._call("instinctive", "check_kb", [path], 2)
         return self._problems(raw, path) or meta_problems(path, [(k, v, line) for _, k, v, line in meta])
 
@@ -174,6 +187,7 @@ class Engine:
         problem = file_problem(path)
         if problem:
             return [problem], []
+        self._follow_cwd()
         raw, notes, meta = self._call("instinctive", "lint_kb", [path, [("strict", bool(strict))]], 3)
         problems = self._problems(raw, path) or meta_problems(path, [(k, v, line) for _, k, v, line in meta])
         return problems, self._problems(notes, path)
@@ -189,6 +203,7 @@ class Engine:
         problems = self.check_kb(path)  # first, so that a refused file changes nothing loaded
         if problems:
             raise KBError(problems)
+        self._follow_cwd()
         if name is None:
             out = self._call("instinctive", "load_kb_result", [path], 2)
             name, result = out if out is not None else (None, None)
