@@ -237,3 +237,21 @@ def test_the_irsim_example_of_bodies_md_calls_what_exists():
     for call in calls:
         signature = inspect.signature(names[call.func.id])
         signature.bind(*[None] * len(call.args), **{k.arg: None for k in call.keywords})
+
+
+def test_the_time_comment_of_a_command_matches_the_time_its_output_prints():
+    """A ```sh block ending in `# N s` followed by the block of its output ("... episodes in X s"):
+    N is X rounded to the second (scripts/fill_results.py pastes both from one run)."""
+    pairs = []
+    for page in PAGES:
+        text = (ROOT / page).read_text(encoding="utf-8")
+        blocks = re.findall(r"^```(\w*)\n(.*?)^```", text, re.S | re.M)
+        for k, (kind, command) in enumerate(blocks):
+            said = re.search(r"#\s*(\d+(?:\.\d+)?) s\b", command) if kind == "sh" else None
+            following = next((b for kind2, b in blocks[k + 1:] if kind2 in ("", "sh")), "")
+            printed = re.search(r"^\d+ episodes in (\d+(?:\.\d+)?) s$", following, re.M)
+            if said and printed:
+                pairs.append((page, float(said.group(1)), float(printed.group(1))))
+    assert len(pairs) >= 4
+    for page, said, printed in pairs:
+        assert abs(said - printed) <= 0.5, (page, said, printed)
