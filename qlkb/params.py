@@ -12,6 +12,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field, fields
+from pathlib import Path
 from typing import Any
 
 #: Tasks the learner knows. A task is the goal g_i whose knowledge base KB_i the learner writes.
@@ -168,14 +169,15 @@ class SimParams:
     recorded in the KB that drives it, so a KB always runs in the world it was trained for.
     """
 
-    ball_radius: float = field(default=0.0215, metadata={"doc": "ball radius (m), a golf ball as in F180"})
+    ball_radius: float = field(default=0.0215, metadata={"doc": "ball radius (m), a golf ball as in F180", "group": "world"})
     clearance: float = field(
         default=0.35,
-        metadata={"doc": "minimum gap (m) between the surfaces of robot, ball and obstacles at the start"},
+        metadata={"doc": "minimum gap (m) between the surfaces of robot, ball and obstacles at the start",
+                  "group": "world"},
     )
-    obstacle_speed_min: float = field(default=0.1, metadata={"doc": "slowest moving obstacle (m/s)"})
-    obstacle_speed_max: float = field(default=0.3, metadata={"doc": "fastest moving obstacle (m/s)"})
-    max_time: float = field(default=90.0, metadata={"doc": "time limit of an episode (s); then a timeout"})
+    obstacle_speed_min: float = field(default=0.1, metadata={"doc": "slowest moving obstacle (m/s)", "group": "world"})
+    obstacle_speed_max: float = field(default=0.3, metadata={"doc": "fastest moving obstacle (m/s)", "group": "world"})
+    max_time: float = field(default=90.0, metadata={"doc": "time limit of an episode (s); then a timeout", "group": "episode"})
     surround_quadrants: int = field(
         default=3,
         metadata={"doc": "surrounded: obstacles in the not-safe zone in at least this many quadrants"},
@@ -291,3 +293,20 @@ class SuiteParams:
 
 
 SUITE_DEFAULTS = SuiteParams()
+
+
+#: A random scenario's default obstacle count and how many of them move (``qlkb simulate``,
+#: ``qlkb scenario``, :func:`qlkb.simulate`); with fewer obstacles than ``RANDOM_DYNAMIC`` all of
+#: them move.
+RANDOM_OBSTACLES = 8
+RANDOM_DYNAMIC = 3
+
+#: The shipped escape KB, the cognitive level's default for leaving a collision zone (``--escape-kb``).
+ESCAPE_KB = str(Path(__file__).resolve().parent.parent / "kbs" / "escape_500000.pl")
+
+#: The evaluation's defaults (``qlkb evaluate``, :func:`qlkb.evaluate`): scenarios per obstacle
+#: count, the obstacle counts (paper, section 4), the fraction of them that move, the baselines.
+EVALUATE_SCENARIOS = 500
+EVALUATE_OBSTACLES = "3-9"
+EVALUATE_DYNAMIC_FRACTION = 0.5
+EVALUATE_BASELINES = ("greedy", "potential_field")
