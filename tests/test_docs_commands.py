@@ -59,6 +59,8 @@ def sh_commands(page: str) -> list[list[str]]:
             words = shlex.split(line, comments=True)
             if words and words[-1] == "&":
                 words = words[:-1]
+            if ">" in words:  # a shell redirection of the output: the command is what comes before it
+                words = words[:words.index(">")]
             if words and Path(words[0]).name == "qlkb":
                 commands.append(words[1:])
     return commands
