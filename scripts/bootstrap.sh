@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Install what `make demo` and `make test` need on a fresh Debian machine with Python 3.11-3.13:
 # SWI-Prolog (Debian package swi-prolog-nox), Python's venv module, a virtual environment at
-# .venv and qlkb in it in editable mode with its extras (test, irsim, dask). Safe to run again.
+# .venv and qlkb in it in editable mode with its extras (test, irsim, dask, orca, video). Safe to run again.
 # It fails, saying why, if an install fails or anything it installs cannot be imported
 # (scripts/check_extras.py, the same list tests/conftest.py checks before every test run).
 set -euo pipefail
@@ -79,7 +79,7 @@ pip_install() {  # pip_install WHAT PIP-ARGS...
   show_unless_noise
 }
 
-EXTRAS=test,irsim,dask,orca
+EXTRAS=test,irsim,dask,orca,video
 if ! .venv/bin/python -c "import importlib.metadata as m; m.version('qlkb')" >/dev/null 2>&1; then
   deps=$(.venv/bin/python - "$EXTRAS" <<'PY'
 import sys, tomllib

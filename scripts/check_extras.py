@@ -14,13 +14,14 @@ import importlib.util
 import io
 import sys
 
-#: The modules each part of ``pip install -e '.[test,irsim,dask,orca]'`` provides ("" = qlkb itself).
+#: The modules each part of ``pip install -e '.[test,irsim,dask,orca,video]'`` provides ("" = qlkb itself).
 IMPORTS: dict[str, tuple[str, ...]] = {
     "": ("qlkb", "numpy", "numba", "click", "pyswip", "matplotlib", "gymnasium"),
     "test": ("pytest", "hypothesis", "ruff", "cosmic_ray", "jsonschema"),
     "irsim": ("irsim",),
     "dask": ("dask", "distributed", "dask.distributed"),
     "orca": ("pyrvo",),
+    "video": ("moviepy", "imageio_ffmpeg"),
 }
 
 

@@ -204,3 +204,18 @@ def test_mp4_without_ffmpeg_says_what_is_missing(monkeypatch, tmp_path):
 def test_animate_refuses_other_extensions(tmp_path):
     res = CliRunner().invoke(main, ["simulate", "--controller", "greedy", "--animate", str(tmp_path / "run.avi")])
     assert res.exit_code == 2 and "--animate" in res.output and ".gif or .mp4" in res.output
+
+
+def test_animate_writes_an_mp4_with_the_bundled_ffmpeg(episode, tmp_path):
+    """Without ffmpeg on PATH, the video extra's own (imageio-ffmpeg) writes the .mp4."""
+    from matplotlib import rcParams
+
+    ep, scenario = episode
+    old = rcParams["animation.ffmpeg_path"]
+    try:
+        rcParams["animation.ffmpeg_path"] = "ffmpeg"  # the default: not on this machine's PATH
+        mp4 = animate_episode(ep, scenario, PARAMS, tmp_path / "run.mp4", max_frames=6)
+    finally:
+        rcParams["animation.ffmpeg_path"] = old
+    data = mp4.read_bytes()
+    assert data[4:8] == b"ftyp" and len(data) > 1000

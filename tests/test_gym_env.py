@@ -363,3 +363,22 @@ def test_human_render_shows_the_rgb_array_frame_in_a_window(monkeypatch):
     assert np.array_equal(image.get_array(), env._image()) and env.render() is None
     env.close()
     assert env._window is None and not plt.fignum_exists(fig.number)
+
+
+def test_record_video_writes_an_mp4_of_an_episode(tmp_path):
+    """gymnasium's RecordVideo (moviepy, with the ffmpeg of the video extra) records the
+    rgb_array frames of an episode, headless."""
+    from gymnasium.wrappers import RecordVideo
+
+    env = RecordVideo(gymnasium.make(ENV_ID, n_obstacles=3, n_dynamic=1, render_mode="rgb_array"),
+                      video_folder=str(tmp_path / "videos"), episode_trigger=lambda e: True, disable_logger=True)
+    env.reset(seed=3)
+    for _ in range(12):
+        _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+        if terminated or truncated:
+            break
+    env.close()
+    videos = sorted((tmp_path / "videos").glob("*.mp4"))
+    assert len(videos) == 1
+    data = videos[0].read_bytes()
+    assert data[4:8] == b"ftyp" and len(data) > 1000  # an MP4 file, with frames in it

@@ -573,10 +573,27 @@ def check_animation_format(path: str | os.PathLike) -> str:
                          + (f"not {Path(path).suffix!r}" if suffix else "give the file one of these extensions"))
     writer = ANIMATION_FORMATS[suffix]
     if writer == "ffmpeg" and not animation.writers.is_available("ffmpeg"):
+        _use_bundled_ffmpeg()
+    if writer == "ffmpeg" and not animation.writers.is_available("ffmpeg"):
         raise RuntimeError(f"{os.fspath(path)}: writing an .mp4 needs the ffmpeg program, which is not installed "
                            f"(matplotlib looks for {rcParams['animation.ffmpeg_path']!r} on PATH); install it "
                            "(apt-get install ffmpeg, brew install ffmpeg) or write a .gif instead")
     return writer
+
+
+def _use_bundled_ffmpeg() -> None:
+    """Point matplotlib at the ffmpeg program of the ``video`` extra (imageio-ffmpeg ships one in
+    its wheel) when there is none on PATH; nothing if that extra is not installed."""
+    from matplotlib import rcParams
+
+    try:
+        import imageio_ffmpeg
+
+        exe = imageio_ffmpeg.get_ffmpeg_exe()
+    except (ImportError, RuntimeError):  # not installed, or its binary is missing
+        return
+    if rcParams["animation.ffmpeg_path"] == "ffmpeg":  # the default, not the user's own choice
+        rcParams["animation.ffmpeg_path"] = exe
 
 
 def animation_frames(ticks: int, max_frames: int = ANIMATION_MAX_FRAMES) -> list[int]:
