@@ -5,8 +5,11 @@ Written to kill the mutants `make mutate` found alive (docs/testing.md). The tra
 built by hand, so every certainty factor, note and line can be worked out from it.
 """
 
+import errno
 import json
+import os
 import stat
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -244,3 +247,172 @@ def test_convergence_table_rows():
     assert lines[3] == ("| 1/n | carry | 1 | 2 | 100 | 3 | 2 | 98.77% | 1.24% | 0.00% | "
                         "NE NE E SE S SW W NW NE NE E SE S SW W NW |")
     assert lines[4].startswith("| 1 | end | 0.5 | 1 | 200 | 0 |  | 100.00% | 0.00% | 0.00% | N NE ")
+
+
+# -- the atomic writer's clean-up of stale temporary files, and the KB / Q-table pair --------------
+
+def _temp(folder, name, age, now):
+    """A temporary file of our naming in ``folder``, last modified ``age`` seconds before ``now``."""
+    path = folder / name
+    path.write_text("partial")
+    os.utime(path, (now - age, now - age))
+    return path
+
+
+def test_a_temporary_file_is_stale_only_when_older_than_stale_temp_seconds(tmp_path):
+    from qlkb.knowledge.kbfile import STALE_TEMP_SECONDS, remove_stale_temps
+
+    assert STALE_TEMP_SECONDS == 600.0
+    now = 1_700_000_000.0
+    live = os.getpid()  # a live writer: only age makes its file stale
+    exactly = _temp(tmp_path, f".kb.pl.{live}.aaaaaaaa.tmp", 600.0, now)
+    older = _temp(tmp_path, f".kb.pl.{live}.bbbbbbbb.tmp", 600.5, now)
+    younger = _temp(tmp_path, f".kb.pl.{live}.cccccccc.tmp", 599.5, now)
+    assert remove_stale_temps(tmp_path / "kb.pl", now=now) == [older]
+    assert exactly.exists() and younger.exists() and not older.exists()
+
+
+def test_a_temporary_file_of_another_live_process_is_kept_until_it_is_old(tmp_path):
+    from qlkb.knowledge.kbfile import remove_stale_temps
+
+    now = 1_700_000_000.0
+    parent = _temp(tmp_path, f".kb.pl.{os.getppid()}.aaaaaaaa.tmp", 10.0, now)  # a live process, not us
+    assert remove_stale_temps(tmp_path / "kb.pl", now=now) == []
+    assert parent.exists()
+    assert remove_stale_temps(tmp_path / "kb.pl", now=now + 600.0) == [parent]
+
+
+def test_a_temporary_file_naming_a_pid_too_large_for_the_system_is_treated_as_live(tmp_path):
+    from qlkb.knowledge.kbfile import remove_stale_temps
+
+    now = 1_700_000_000.0
+    huge = _temp(tmp_path, ".kb.pl.123456789012345678901234567890.aaaaaaaa.tmp", 10.0, now)  # os.kill: OverflowError
+    assert remove_stale_temps(tmp_path / "kb.pl", now=now) == []
+    assert huge.exists()
+
+
+def test_stale_cleanup_in_a_missing_folder_finds_nothing(tmp_path):
+    from qlkb.knowledge.kbfile import remove_stale_temps
+
+    assert remove_stale_temps(tmp_path / "no" / "such" / "kb.pl") == []
+
+
+def test_stale_cleanup_skips_a_file_that_vanished_after_the_listing_and_goes_on(tmp_path, monkeypatch):
+    from qlkb.knowledge import kbfile
+
+    now = 1_700_000_000.0
+    stale = _temp(tmp_path, ".kb.pl.bbbbbbbb.tmp", 700.0, now)
+    monkeypatch.setattr(kbfile.os, "listdir", lambda folder: [".kb.pl.aaaaaaaa.tmp", stale.name])  # first one gone
+    assert kbfile.remove_stale_temps(tmp_path / "kb.pl", now=now) == [stale]
+
+
+def test_stale_cleanup_leaves_other_users_files_alone(tmp_path, monkeypatch):
+    from qlkb.knowledge import kbfile
+
+    now = 1_700_000_000.0
+    old = _temp(tmp_path, ".kb.pl.bbbbbbbb.tmp", 700.0, now)
+    real_uid = os.getuid()
+    monkeypatch.setattr(kbfile.os, "getuid", lambda: real_uid + 1)  # the file is now someone else's
+    assert kbfile.remove_stale_temps(tmp_path / "kb.pl", now=now) == []
+    assert old.exists()
+
+
+def test_stale_cleanup_goes_on_when_a_removal_fails(tmp_path, monkeypatch):
+    from qlkb.knowledge import kbfile
+
+    now = 1_700_000_000.0
+    first = _temp(tmp_path, ".kb.pl.aaaaaaaa.tmp", 700.0, now)
+    second = _temp(tmp_path, ".kb.pl.bbbbbbbb.tmp", 700.0, now)
+    real_unlink = os.unlink
+
+    def unlink(path):
+        if Path(path) == first:
+            raise PermissionError(errno.EACCES, "Permission denied", str(path))
+        real_unlink(path)
+
+    monkeypatch.setattr(kbfile.os, "unlink", unlink)
+    assert kbfile.remove_stale_temps(tmp_path / "kb.pl", now=now) == [second]
+    assert first.exists() and not second.exists()
+
+
+def test_a_temporary_name_too_long_for_the_folder_is_an_error_naming_the_target(tmp_path):
+    target = tmp_path / ("k" * 240)  # a legal name, but .NAME.PID.XXXXXXXX.tmp is over 255 bytes
+    with pytest.raises(OSError) as info:
+        write_atomically(target, "text")
+    assert info.value.errno == errno.ENAMETOOLONG
+    assert info.value.filename == str(target)
+    assert info.value.strerror == os.strerror(errno.ENAMETOOLONG)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_failed_replace_is_an_error_naming_the_target_and_removes_the_temporary(tmp_path, monkeypatch):
+    from qlkb.knowledge import kbfile
+
+    target = tmp_path / "k.pl"
+    target.write_text("old\n")
+
+    def replace(src, dst):
+        raise OSError(errno.EXDEV, "Invalid cross-device link", src)
+
+    monkeypatch.setattr(kbfile.os, "replace", replace)
+    with pytest.raises(OSError) as info:
+        write_atomically(target, "new\n")
+    assert (info.value.errno, info.value.strerror, info.value.filename) == \
+        (errno.EXDEV, "Invalid cross-device link", str(target))
+    assert [p.name for p in tmp_path.iterdir()] == ["k.pl"] and target.read_text() == "old\n"
+
+
+def test_output_target_error_codes_name_the_kind_of_file(tmp_path):
+    from qlkb.knowledge.kbfile import output_target
+
+    assert output_target(tmp_path / "new.pl") == tmp_path / "new.pl"
+    with pytest.raises(IsADirectoryError) as info:
+        output_target(tmp_path)
+    assert info.value.errno == errno.EISDIR and info.value.filename == str(tmp_path)
+    assert info.value.strerror == "is a directory; qlkb writes only regular files"
+    fifo = tmp_path / "f"
+    os.mkfifo(fifo)
+    link = tmp_path / "link"
+    link.symlink_to(fifo)
+    with pytest.raises(OSError) as info:
+        output_target(link)
+    assert info.value.errno == errno.EINVAL and info.value.filename == str(link)
+    assert info.value.strerror == f"is a FIFO (the link points to {fifo}); qlkb writes only regular files"
+    (tmp_path / "plain").write_text("x")
+    with pytest.raises(NotADirectoryError) as info:
+        output_target(tmp_path / "plain" / "kb.pl")
+    assert info.value.strerror == "a folder on the path is a file"
+
+
+def test_kb_digest_is_the_sha256_of_the_utf8_bytes():
+    import hashlib
+
+    from qlkb.knowledge.qtable import kb_digest
+
+    text = "rule(1, [], robot(action, north), 0.5000).\n% é\n"
+    assert kb_digest(text) == hashlib.sha256(text.encode("utf-8")).hexdigest()
+    assert kb_digest(text.encode("utf-8")) == kb_digest(text)
+
+
+def test_qtable_json_records_the_kb_digest_only_when_given_the_kb():
+    from qlkb.knowledge.qtable import kb_digest
+
+    r = _result()
+    assert "kb_sha256" not in json.loads(qtable_json(r))
+    assert json.loads(qtable_json(r, kb_text=""))["kb_sha256"] == kb_digest("")
+
+
+def test_pair_problem_names_a_mismatch_and_passes_what_it_cannot_check(tmp_path):
+    from qlkb.knowledge.qtable import kb_digest, pair_problem
+
+    kb, q = tmp_path / "kb.pl", tmp_path / "q.json"
+    kb.write_text("the KB\n")
+    q.write_text(json.dumps({"kb_sha256": kb_digest("the KB\n")}))
+    assert pair_problem(kb, q) is None
+    q.write_text(json.dumps({"kb_sha256": kb_digest("another KB\n")}))
+    assert pair_problem(kb, q) == (f"{q} was written with another KB than {kb} (its kb_sha256 does not match the "
+                                   "KB's bytes): the pair is out of step; train them again together")
+    assert pair_problem(tmp_path / "missing.pl", q) is None  # unreadable: the loaders name it
+    for text in ("{not json", json.dumps([1, 2]), json.dumps({"q": []})):
+        q.write_text(text)
+        assert pair_problem(kb, q) is None
