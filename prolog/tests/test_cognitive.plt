@@ -1933,3 +1933,225 @@ test(compass_on_axes_and_diagonals,
                  cognitive:compass(DX, DY, D) ), Ds).
 
 :- end_tests(cognitive_geometry).
+
+
+                 /*******************************
+                 *    BOUNDARIES (MUTATION)     *
+                 *******************************/
+
+%   Both sides of the comparisons of the deliberation that whole ticks
+%   do not reach (docs/testing.md, "Surviving mutants, explained"):
+%   the cognitive level's own predicates called with hand-worked
+%   inputs.  The F180 world of world_option/1 throughout: robot radius
+%   0.09, one move 0.05 m a tick of 0.1 s, zones 0.10, 0.25, 0.50.
+
+%   An empty 10 x 10 grid of 0.1 m cells, every cell inside the field.
+empty_grid(grid(10, 0.1, 0, 9, 0, 9, B)) :-
+    functor(B, cells, 100).
+
+points_close([], []).
+points_close([p(X, Y)|Ps], [p(X0, Y0)|Qs]) :-
+    approx(X, X0), approx(Y, Y0),
+    points_close(Ps, Qs).
+
+%   A mission in the world whose agenda starts with subgoal(SX, SY).
+start_with_subgoal(Agent, Statics, SX, SY) :-
+    start_world(Agent, Statics, []),
+    cognitive:retract(agenda(Agent, Goals)),
+    cognitive:assertz(agenda(Agent, [subgoal(SX, SY)|Goals])).
+
+%   east_gap(+Obstacle, -Gap): obstacle_gap/10 of the robot at (1, 2)
+%   moving east at 0.5 m/s, tick 0.1 s, horizon 0.6 s.
+east_gap(O, G) :-
+    cognitive:obstacle_gap(1.0, 2.0, 0.5, 0.0, 0.09, 0.1, 0.6, O, 1.0e9, G).
+
+%   subgoal_blocked(+Agent, +Sensed, +Mode, -NewMode): the meta-rule
+%   fires with the robot at (1, 2), the goal at (5, 2).
+subgoal_blocked(Agent, Sensed, Mode, NewMode) :-
+    at(1.0, 2.0, 5.0, 2.0, Sensed, S),
+    cognitive:meta_rule(subgoal_blocked, Agent, [], S, Mode, none, NewMode, _).
+
+%   budget_stall(+Agent, +Stale, -Mode): the answer to a stall after the
+%   plan budget is spent, Stale ticks without a step closer to the goal.
+budget_stall(Agent, Stale, Mode) :-
+    setting_of(Agent, plan, plan(_, _, _, Budget)),
+    cognitive:set_counter(Agent, level, 1),
+    cognitive:set_counter(Agent, plans, Budget),
+    cognitive:set_counter(Agent, stale, Stale),
+    at(1.0, 2.0, 5.0, 2.0, [], At),
+    situation(0, At, S),
+    percept(safe(east), P),
+    cognitive:stall_response(Agent, P, S, goto_ball_500000, Mode, _).
+
+setting_of(Agent, Key, Value) :-
+    cognitive:setting(Agent, Key, Value).
+
+%   oscillate(+Agent, +At, -C4): ticks 1-4 oscillating east without
+%   progress (an oscillation window of 4 ends in a stall).
+oscillate(Agent, At, C4) :-
+    forall(between(1, 3, T),
+           ( oscillating(east, T, Spec, Over),
+             append(Over, At, Over1),
+             step(Agent, Spec, T, Over1, _)
+           )),
+    oscillating(east, 4, Spec4, Over4),
+    append(Over4, At, Over4a),
+    step(Agent, Spec4, 4, Over4a, C4).
+
+:- begin_tests(cognitive_boundaries, [setup(unit_setup), cleanup(unit_cleanup)]).
+
+test(escape_kb_must_be_an_atom, [error(type_error(atom, 42))]) :-
+    start(t1, [escape_kb(42)]).
+
+test(victory_point_beyond_the_goal_from_the_obstacle) :-
+    % goal (3, 2), obstacle (3.2, 2): the goal (0.2 m) and the victory
+    % zone's east points (0.105 m) are within the collision band (0.25),
+    % the west point at 0.95 rad_vz (0.295 m) is not
+    assertion(cognitive:victory_point(3.0, 2.0, 0.1, 6.05, 4.05, 0.09, 0.09, 0.25, [o(3.2, 2.0, 0.09)])),
+    assertion(\+ cognitive:victory_point(3.0, 2.0, 0.1, 6.05, 4.05, 0.09, 0.09, 0.25, [o(3.05, 2.0, 0.09)])).
+
+test(in_band_at_exactly_the_collision_band) :-
+    % the band of an obstacle of the trained radius is rad_col round its centre
+    assertion(cognitive:in_band(3.25, 2.0, 0.09, 0.25, [o(3.0, 2.0, 0.09)])),
+    assertion(\+ cognitive:in_band(3.26, 2.0, 0.09, 0.25, [o(3.0, 2.0, 0.09)])).
+
+test(holds_robot_within_its_zone_only) :-
+    assertion(cognitive:holds_robot(1.0, 2.0, 0.41, o(1.3, 2.0, 0.09))),
+    assertion(\+ cognitive:holds_robot(1.0, 2.0, 0.41, o(1.6, 2.0, 0.09))).
+
+test(wall_clip_at_each_wall_and_just_off_it) :-
+    Lo is 0.09 + 1.0e-6, Off is 0.09 + 2.0e-6, Hi is 6.05 - 0.09 - 1.0e-6,
+    findall(U, ( member(U0-P, [(-1.0)-0.09, (-1.0)-Lo, (-1.0)-Off, 1.0-0.09, 1.0-Hi, 1.0-5.0, (-1.0)-5.96]),
+                 cognitive:wall_clip(U0, P, 0.09, 6.05, U) ), Us),
+    assertion(Us == [0.0, 0.0, -1.0, 1.0, 0.0, 1.0, -1.0]).
+
+test(obstacle_gap_of_static_and_moving_obstacles) :-
+    % the robot at (1, 2) moving east at 0.5 m/s, horizon 0.6 s
+    % a static obstacle 0.5 m east: after one tick, 0.45 - 0.18
+    east_gap(o(1.5, 2.0, 0.09, 0.0, 0.0), G1), assertion(approx(G1, 0.27)),
+    % the same, coming west at 0.5 m/s: closest at 0.5 s, contact (-0.18)
+    east_gap(o(1.5, 2.0, 0.09, -0.5, 0.0), G2), assertion(approx(G2, -0.18)),
+    % 0.5 m north, going north at 1 m/s: relative motion (-0.5, 1) moves
+    % it away at once, so the gap is the one after a tick
+    east_gap(o(1.0, 2.5, 0.09, 0.0, 1.0), G3), G3x is sqrt(0.05**2 + 0.6**2) - 0.18,
+    assertion(approx(G3, G3x)).
+
+test(rank_orders_safe_moves_by_direction_then_gap) :-
+    cognitive:rank(east, northeast, true, 0.1, K1), assertion(K1 == k(0, 1, -0.1)),
+    cognitive:rank(east, stop, true, 0.1, K2),      assertion(K2 == k(0, 2, -0.1)),
+    cognitive:rank(east, west, false, 0.2, K3),     assertion(K3 == k(1, 0, -0.2)),
+    cognitive:rank(stop, north, true, 0.3, K4),     assertion(K4 == k(0, 0, -0.3)).
+
+test(shield_notes_when_no_move_is_safe, [cleanup(end_mission(t1))]) :-
+    % movers close on every side: every move leaves less than the margin
+    start_world(t1, [], []),
+    Movers = [o(1.2, 2.0, 0.09, -0.5, 0.0), o(0.8, 2.0, 0.09, 0.5, 0.0),
+              o(1.0, 2.2, 0.09, 0.0, -0.5), o(1.0, 1.8, 0.09, 0.0, 0.5)],
+    at(1.0, 2.0, 5.0, 2.0, Movers, At),
+    step(t1, safe(east), 0, At, C0),
+    C0 = command(_, false, goto_ball_500000, shield, _, _, Events),
+    memberchk(event(shield, What), Events),
+    assertion(sub_atom(What, _, _, 0, ' (no safe move: the largest gap)')).
+
+test(shield_names_no_note_when_a_safe_move_is_left, [cleanup(end_mission(t1))]) :-
+    start_world(t1, [], []),
+    at(1.0, 2.0, 5.0, 2.0, [o(1.3, 2.0, 0.09, -0.4, 0.0)], At),
+    step(t1, safe(east), 0, At, C0),
+    C0 = command(_, false, goto_ball_500000, shield, _, go, [event(shield, What)]),
+    assertion(\+ sub_atom(What, _, _, _, 'no safe move')).
+
+test(plan_route_on_a_straight_way_is_empty, [cleanup(end_mission(t1))]) :-
+    start_world(t1, [], []),
+    at(1.0, 2.0, 5.0, 2.0, [], At),
+    plan_route(t1, At, [], 0.08, R),
+    assertion(R == route([])).
+
+test(plan_route_to_a_goal_enclosed_within_rad_nz, [cleanup(end_mission(t1))]) :-
+    % every cell within rad_nz (0.5) of the goal is within 0.59 m of the
+    % big obstacle's centre; the corners of the searched square are not
+    start_world(t1, [o(3.0, 2.0, 0.5)], []),
+    at(1.0, 2.0, 3.0, 2.0, [], At),
+    plan_route(t1, At, [], 0.0, R),
+    assertion(R = no_route(_)),
+    R = no_route(Why),
+    assertion(sub_atom(Why, 0, _, _, 'the goal is enclosed')).
+
+test(astar_goes_straight_along_each_axis) :-
+    empty_grid(G1),
+    cognitive:astar(G1, c(5, 2), c(5, 6), Up),
+    assertion(Up == [c(5, 2), c(5, 3), c(5, 4), c(5, 5), c(5, 6)]),
+    empty_grid(G2),
+    cognitive:astar(G2, c(2, 5), c(6, 5), East),
+    assertion(East == [c(2, 5), c(3, 5), c(4, 5), c(5, 5), c(6, 5)]),
+    empty_grid(G3),
+    cognitive:astar(G3, c(2, 2), c(5, 5), Diagonal),
+    assertion(Diagonal == [c(2, 2), c(3, 3), c(4, 4), c(5, 5)]).
+
+test(route_points_replace_the_robots_and_the_goals_own_cells) :-
+    empty_grid(G),
+    % the path starts in the robot's cell and ends in the goal's
+    cognitive:route_points(G, [c(1, 2), c(2, 2), c(3, 2)], 0.15, 0.25, 0.35, 0.25, P1),
+    assertion(points_close(P1, [p(0.15, 0.25), p(0.25, 0.25), p(0.35, 0.25)])),
+    % it starts in a cell beside the robot's and ends beside the goal's
+    cognitive:route_points(G, [c(2, 2), c(3, 2)], 0.15, 0.25, 0.45, 0.25, P2),
+    assertion(points_close(P2, [p(0.15, 0.25), p(0.25, 0.25), p(0.35, 0.25), p(0.45, 0.25)])),
+    % the same, off by one cell in y
+    cognitive:route_points(G, [c(1, 3), c(2, 3)], 0.15, 0.25, 0.25, 0.45, P3),
+    assertion(points_close(P3, [p(0.15, 0.25), p(0.15, 0.35), p(0.25, 0.35), p(0.25, 0.45)])).
+
+test(movers_as_obstacles_are_the_moving_ones_grown) :-
+    cognitive:movers_as_obstacles([obstacles([o(1.0, 1.0, 0.1, 0.0, 0.0), o(2.0, 2.0, 0.1, 0.2, 0.0),
+                                              o(3.0, 3.0, 0.1, 0.0, 0.4)])], Extra),
+    assertion(Extra = [o(2.0, 2.0, _), o(3.0, 3.0, _)]),
+    Extra = [o(_, _, R1), o(_, _, R2)],
+    assertion(approx(R1, 0.2)), assertion(approx(R2, 0.3)).
+
+test(plan_with_fallback_goes_round_a_mover, [cleanup(end_mission(t1))]) :-
+    start_world(t1, [], []),
+    at(1.0, 2.0, 5.0, 2.0, [o(3.0, 2.0, 0.3, 0.0, 0.1)], At),
+    cognitive:plan_with_fallback(t1, At, 0.08, R),
+    assertion(R = route([_|_])).
+
+test(target_progress_towards_a_subgoal, [cleanup(end_mission(t1))]) :-
+    start_with_subgoal(t1, [], 2.0, 2.0),
+    assertion(cognitive:target_progress(t1, [robot(1.0, 2.0)], false)),   % the first distance
+    assertion(\+ cognitive:target_progress(t1, [robot(1.0, 2.0)], true)), % no closer
+    assertion(cognitive:target_progress(t1, [robot(1.1, 2.0)], false)).
+
+test(subgoal_blocked_by_a_mover_not_by_a_static_obstacle, [cleanup(end_mission(t1))]) :-
+    start_with_subgoal(t1, [], 3.0, 2.0),           % the subgoal on the goal's y
+    assertion(subgoal_blocked(t1, [o(3.0, 2.0, 0.09, 0.0, 0.1)], go, subgoal)),
+    assertion(\+ subgoal_blocked(t1, [o(3.0, 2.0, 0.09, 0.0, 0.0)], go, _)),
+    end_mission(t1),
+    start_with_subgoal(t1, [], 5.0, 2.0),           % the subgoal on the goal: left alone
+    assertion(\+ subgoal_blocked(t1, [o(5.0, 2.0, 0.09, 0.0, 0.1)], go, _)).
+
+test(subgoal_blocked_without_a_route_goes_on_with_the_kb, [cleanup(end_mission(t1))]) :-
+    ring_statics(Ring),
+    start_with_subgoal(t1, Ring, 3.2, 2.0),
+    at(3.0, 2.0, 5.0, 2.0, [o(3.2, 2.0, 0.09, 0.0, 0.1)], S),
+    cognitive:meta_rule(subgoal_blocked, t1, [], S, subgoal, none, NewMode, Effect),
+    assertion(NewMode == go),
+    assertion(Effect == replace([])).
+
+test(surrounded_by_static_obstacles_escapes, [cleanup(end_mission(t1))]) :-
+    start_escape(t1, []),
+    step(t1, not_safe(r1, r3, east), 0, [danger_quadrants(3), closest(static)], C0),
+    assertion(mode(C0, escape)),
+    event_names(C0, Names),
+    assertion(memberchk(surrounded, Names)).
+
+test(first_response_detour_answers_the_first_stall_by_a_detour, [cleanup(end_mission(t1))]) :-
+    wall_statics(Wall),
+    start_world(t1, Wall, [oscillation_window(4), detour_ticks(3), first_response(detour)]),
+    at(2.6, 2.0, 5.0, 2.0, [], At),
+    oscillate(t1, At, C4),
+    assertion(C4 = command(_, false, goto_ball_500000, detour, _, detour(_, _), [event(oscillation, _)])).
+
+test(after_the_plan_budget_a_stall_gives_up_only_after_a_third_of_give_up_ticks,
+     [cleanup(end_mission(t1))]) :-
+    start_world(t1, [], [give_up_ticks(300), plan_budget(2)]),
+    budget_stall(t1, 100, M1), assertion(M1 == gave_up),      % 3 * 100 >= 300
+    budget_stall(t1, 99, M2), assertion(M2 = detour(_, _)).
+
+:- end_tests(cognitive_boundaries).
