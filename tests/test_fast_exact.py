@@ -316,18 +316,16 @@ def test_fast_path_moves_parked_and_path_obstacles_onto_a_still_robot():
     # the robot holds still at (3, 2); each obstacle (1.5 m/s, 0.15 m a tick) comes towards it
     # for the 10 ticks of the run, so its last position sets the smallest gap:
     #  - a parked path (one point, twice) approached along x, then along y: it must travel there
-    #    (fast path only: the simulator's ObstacleField.step loops forever on such a path when the
-    #    obstacle arrives with time left in the tick, a bug reported to world.py's owner);
-    #  - a two-point path starting on its first point: it moves on in the first tick (compared
-    #    with the simulator).
+    #    (the simulator's ObstacleField.step once looped forever on such a path; fixed in e0eca42);
+    #  - a two-point path starting on its first point: it moves on in the first tick.
     still = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
     parked = [Obstacle(1.0, 2.0, 0.09, waypoints=((2.5, 2.0), (2.5, 2.0)), speed=1.5),
               Obstacle(3.0, 0.5, 0.09, waypoints=((3.0, 1.5), (3.0, 1.5)), speed=1.5)]
     path = Obstacle(4.5, 2.6, 0.09, waypoints=((4.5, 2.6), (3.0, 2.6)), speed=1.5)
     scenarios = [_scenario((3.0, 2.0), (5.5, 0.5), [o], f"o{j}") for j, o in enumerate([*parked, path])]
     sim = SIM.replace(max_time=1.0)
-    fast, ref = _compare(still, scenarios[2:], sim)
-    assert fast == ref == [("timeout", 10)]
+    fast, ref = _compare(still, scenarios, sim)
+    assert fast == ref == [("timeout", 10)] * 3
     codes, ticks, _, gaps, _ = simulate_batch(still, scenario_arrays(scenarios), P, sim, P.field_length,
                                               P.field_width)
     assert codes.tolist() == [2, 2, 2] and ticks.tolist() == [10, 10, 10]
@@ -355,3 +353,22 @@ def test_fast_path_reaches_a_goal_exactly_rad_vz_away():
     assert codes.tolist() == [0, 0] and ticks.tolist() == [6, 0]
     assert [(e.outcome, e.ticks) for e in (run_episode(x, TableController(east), p, SIM) for x in s)] == \
         [("success", 6), ("success", 0)]
+
+
+@pytest.mark.parametrize("repeat", [1, 2], ids=["one_waypoint", "one_point_twice"])
+def test_fast_path_moves_an_obstacle_onto_its_one_point_path_as_the_simulator_does(repeat):
+    # the robot holds still 0.6 m beside each obstacle's one-point path; the obstacle (1.5 m/s,
+    # 0.15 m a tick) starts 1 m away and arrives in the 7th of 10 ticks, so the smallest gap is
+    # 0.6 - 0.18. The points and starts share coordinates (x of one = y of the other, e.g. (2, 2)
+    # from (1, 2)), so a parked test that compares the wrong coordinates takes a moving obstacle
+    # for a parked one. One waypoint alone (repeat 1) also makes the arrays' waypoint axis 1 long.
+    still = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
+    cases = [((2.0, 2.0), (1.0, 2.0), (2.0, 2.6)), ((3.0, 2.0), (2.0, 2.0), (3.0, 2.6)),
+             ((2.0, 2.0), (2.0, 1.0), (2.6, 2.0)), ((2.0, 1.0), (2.0, 2.0), (2.6, 1.0))]
+    scenarios = [_scenario(robot, (5.5, 0.5), [Obstacle(*start, 0.09, waypoints=(point,) * repeat, speed=1.5)],
+                           f"c{j}") for j, (point, start, robot) in enumerate(cases)]
+    sim = SIM.replace(max_time=1.0)
+    fast, ref = _compare(still, scenarios, sim)
+    assert fast == ref == [("timeout", 10)] * 4
+    gaps = simulate_batch(still, scenario_arrays(scenarios), P, sim, P.field_length, P.field_width)[3]
+    np.testing.assert_allclose(gaps, [0.6 - 0.18] * 4, atol=1e-9)
