@@ -9,6 +9,8 @@ import errno
 import json
 import os
 import stat
+import subprocess
+import sys
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -276,10 +278,17 @@ def test_a_temporary_file_of_another_live_process_is_kept_until_it_is_old(tmp_pa
     from qlkb.knowledge.kbfile import remove_stale_temps
 
     now = 1_700_000_000.0
-    parent = _temp(tmp_path, f".kb.pl.{os.getppid()}.aaaaaaaa.tmp", 10.0, now)  # a live process, not us
-    assert remove_stale_temps(tmp_path / "kb.pl", now=now) == []
-    assert parent.exists()
-    assert remove_stale_temps(tmp_path / "kb.pl", now=now + 600.0) == [parent]
+    # a live writer that is not us: a child of this test (never the test runner's parent, which a
+    # broken liveness check could signal)
+    child = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        other = _temp(tmp_path, f".kb.pl.{child.pid}.aaaaaaaa.tmp", 10.0, now)
+        assert remove_stale_temps(tmp_path / "kb.pl", now=now) == []
+        assert other.exists()
+        assert remove_stale_temps(tmp_path / "kb.pl", now=now + 600.0) == [other]
+    finally:
+        child.kill()
+        child.wait()
 
 
 def test_a_temporary_file_naming_a_pid_too_large_for_the_system_is_treated_as_live(tmp_path):
