@@ -528,6 +528,8 @@ def test_move_robot_velocity_clips_the_speed_then_the_walls():
     # exactly at the limit (norm 0.5): unchanged; twice the limit: halved to (0.3, 0.4) m/s
     np.testing.assert_allclose(move_robot_velocity(robot, (-0.3, 0.4), P, 6.05, 4.05), (0.97, 2.04), atol=1e-15)
     np.testing.assert_allclose(move_robot_velocity(robot, (0.6, 0.8), P, 6.05, 4.05), (1.03, 2.04), atol=1e-15)
+    # four times the limit (norm 2): scaled by 0.5 / 2, not by 0.5 * 2; the heading is kept
+    np.testing.assert_allclose(move_robot_velocity(robot, (-1.2, -1.6), P, 6.05, 4.05), (0.97, 1.96), atol=1e-15)
     # at the walls: the centre stays radius 0.09 inside, on every side
     np.testing.assert_allclose(move_robot_velocity(np.array([0.1, 0.1]), (-0.3, -0.4), P, 6.05, 4.05), (0.09, 0.09))
     np.testing.assert_allclose(move_robot_velocity(np.array([5.95, 3.95]), (0.3, 0.4), P, 6.05, 4.05),
