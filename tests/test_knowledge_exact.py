@@ -425,3 +425,45 @@ def test_pair_problem_names_a_mismatch_and_passes_what_it_cannot_check(tmp_path)
     for text in ("{not json", json.dumps([1, 2]), json.dumps({"q": []})):
         q.write_text(text)
         assert pair_problem(kb, q) is None
+
+
+def test_stale_cleanup_goes_on_past_a_folder_of_our_naming(tmp_path, monkeypatch):
+    from qlkb.knowledge import kbfile
+
+    now = 1_700_000_000.0
+    (tmp_path / ".kb.pl.aaaaaaaa.tmp").mkdir()
+    stale = _temp(tmp_path, ".kb.pl.bbbbbbbb.tmp", 700.0, now)
+    monkeypatch.setattr(kbfile.os, "listdir", lambda folder: [".kb.pl.aaaaaaaa.tmp", stale.name])  # folder first
+    assert kbfile.remove_stale_temps(tmp_path / "kb.pl", now=now) == [stale]
+    assert (tmp_path / ".kb.pl.aaaaaaaa.tmp").is_dir()
+
+
+def test_a_failed_replace_whose_temporary_is_already_gone_still_names_the_target(tmp_path, monkeypatch):
+    from qlkb.knowledge import kbfile
+
+    target = tmp_path / "k.pl"
+
+    def replace(src, dst):  # another writer's clean-up removed our temporary file, then the rename failed
+        os.unlink(src)
+        raise OSError(errno.ENOENT, "No such file or directory", src)
+
+    monkeypatch.setattr(kbfile.os, "replace", replace)
+    with pytest.raises(OSError) as info:
+        write_atomically(target, "new\n")
+    assert (info.value.errno, info.value.filename) == (errno.ENOENT, str(target))
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_folder_that_cannot_be_synced_does_not_fail_the_write(tmp_path, monkeypatch):
+    from qlkb.knowledge import kbfile
+
+    real_fsync = os.fsync
+
+    def fsync(fd):  # some file systems refuse fsync on a directory
+        if stat.S_ISDIR(os.fstat(fd).st_mode):
+            raise OSError(errno.EINVAL, "Invalid argument")
+        real_fsync(fd)
+
+    monkeypatch.setattr(kbfile.os, "fsync", fsync)
+    assert write_atomically(tmp_path / "k.pl", "new\n") == tmp_path / "k.pl"
+    assert (tmp_path / "k.pl").read_text() == "new\n"
