@@ -2178,6 +2178,44 @@ test(plan_route_to_a_goal_enclosed_within_rad_nz, [cleanup(end_mission(t1))]) :-
     R = no_route(Why),
     assertion(sub_atom(Why, 0, _, _, 'the goal is enclosed')).
 
+test(astar_round_a_wall_takes_a_shortest_path) :-
+    % a wall of cells (4, 2)-(4, 4) between (2, 3) and (7, 3): round its
+    % north end, 3 straight and 3 diagonal steps (the south way is as
+    % long; the first found is kept)
+    empty_grid(G),
+    G = grid(_, _, _, _, _, _, B),
+    forall(member(J, [2, 3, 4]), ( K is J * 10 + 4 + 1, nb_setarg(K, B, 1) )),
+    cognitive:astar(G, c(2, 3), c(7, 3), Cells),
+    assertion(Cells == [c(2, 3), c(3, 4), c(3, 5), c(4, 5), c(5, 5), c(6, 4), c(7, 3)]).
+
+test(plan_with_fallback_plans_round_the_statics_when_movers_close_the_way,
+     [cleanup(end_mission(t1))]) :-
+    % the ring's gap (east) is closed by a big mover: no route round it
+    % (grown by its speed), with the margin or half of it; round the
+    % static ring alone the way is straight through the gap
+    findall(o(X, Y, 0.09),
+            ( between(3, 21, K), A is K * pi / 12,
+              X is 3.0 + 0.8 * cos(A), Y is 2.0 + 0.8 * sin(A) ),
+            Ring),
+    start_world(t1, Ring, []),
+    at(2.6, 2.0, 5.0, 2.0, [o(3.75, 2.0, 0.6, 0.0, 0.1)], At),
+    assertion(plan_route(t1, At, [o(3.75, 2.0, 0.65)], 0.04, no_route(_))),
+    cognitive:plan_with_fallback(t1, At, 0.08, R),
+    assertion(R == route([])).
+
+test(final_step_takes_the_safe_one_of_two_steps, [cleanup(end_mission(t1))]) :-
+    % north-east and east both end in the victory zone of the goal
+    % (1.12, 2.04); a mover coming south from (1.05, 2.3) makes north-east
+    % unsafe (predicted gap -0.08 m) and leaves east safe (0.05 m)
+    start_world(t1, [], []),
+    Mover = o(1.05, 2.3, 0.09, 0.0, -0.3),
+    at(1.0, 2.0, 1.12, 2.04, [Mover], At),
+    situation(0, At, S),
+    assertion(\+ shield_move(t1, S, northeast, true, _)),
+    assertion(shield_move(t1, S, east, true, _)),
+    step(t1, not_safe(r1, r1, northeast), 0, At, C0),
+    assertion(C0 = command(east, false, goto_ball_500000, final_step, _, go, [])).
+
 test(astar_goes_straight_along_each_axis) :-
     empty_grid(G1),
     cognitive:astar(G1, c(5, 2), c(5, 6), Up),
