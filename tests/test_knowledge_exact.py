@@ -278,14 +278,23 @@ def test_a_temporary_file_of_another_live_process_is_kept_until_it_is_old(tmp_pa
     from qlkb.knowledge.kbfile import remove_stale_temps
 
     now = 1_700_000_000.0
-    # a live writer that is not us: a child of this test (never the test runner's parent, which a
-    # broken liveness check could signal)
-    child = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    # a live writer that is not us: a child of this test (never the test runner's parent), which
+    # blocks the signals a liveness check could send by mistake and reports those pending when
+    # its stdin closes: asking whether it is alive (signal 0) must send it nothing
+    code = ("import signal, sys\n"
+            "signal.pthread_sigmask(signal.SIG_BLOCK, set(signal.Signals) - {signal.SIGKILL, signal.SIGSTOP})\n"
+            "print('ready', flush=True)\n"
+            "sys.stdin.read()\n"
+            "print(sorted(s.name for s in signal.sigpending()), flush=True)\n")
+    child = subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     try:
+        assert child.stdout.readline() == "ready\n"
         other = _temp(tmp_path, f".kb.pl.{child.pid}.aaaaaaaa.tmp", 10.0, now)
         assert remove_stale_temps(tmp_path / "kb.pl", now=now) == []
         assert other.exists()
         assert remove_stale_temps(tmp_path / "kb.pl", now=now + 600.0) == [other]
+        out, _ = child.communicate(timeout=30)
+        assert out == "[]\n"  # no signal reached it
     finally:
         child.kill()
         child.wait()
