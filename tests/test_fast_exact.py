@@ -355,20 +355,26 @@ def test_fast_path_reaches_a_goal_exactly_rad_vz_away():
         [("success", 6), ("success", 0)]
 
 
-@pytest.mark.parametrize("repeat", [1, 2], ids=["one_waypoint", "one_point_twice"])
-def test_fast_path_moves_an_obstacle_onto_its_one_point_path_as_the_simulator_does(repeat):
+@pytest.mark.parametrize("repeat, padded", [(1, False), (2, False), (2, True)],
+                         ids=["one_waypoint", "one_point_twice", "one_point_twice_beside_a_longer_path"])
+def test_fast_path_moves_an_obstacle_onto_its_one_point_path_as_the_simulator_does(repeat, padded):
     # the robot holds still 0.6 m beside each obstacle's one-point path; the obstacle (1.5 m/s,
     # 0.15 m a tick) starts 1 m away and arrives in the 7th of 10 ticks, so the smallest gap is
     # 0.6 - 0.18. The points and starts share coordinates (x of one = y of the other, e.g. (2, 2)
     # from (1, 2)), so a parked test that compares the wrong coordinates takes a moving obstacle
-    # for a parked one. One waypoint alone (repeat 1) also makes the arrays' waypoint axis 1 long.
+    # for a parked one. One waypoint alone (repeat 1) also makes the arrays' waypoint axis 1 long;
+    # a three-point path in another scenario (padded) makes it 3 long, so the parked paths are
+    # padded with zeros after their two waypoints.
     still = np.full((4, 4, 4, 8), STOP, dtype=np.int8)
     cases = [((2.0, 2.0), (1.0, 2.0), (2.0, 2.6)), ((3.0, 2.0), (2.0, 2.0), (3.0, 2.6)),
              ((2.0, 2.0), (2.0, 1.0), (2.6, 2.0)), ((2.0, 1.0), (2.0, 2.0), (2.6, 1.0))]
     scenarios = [_scenario(robot, (5.5, 0.5), [Obstacle(*start, 0.09, waypoints=(point,) * repeat, speed=1.5)],
                            f"c{j}") for j, (point, start, robot) in enumerate(cases)]
+    if padded:
+        longer = Obstacle(5.0, 3.5, 0.09, waypoints=((5.5, 3.5), (5.5, 3.0), (5.0, 3.0)), speed=0.5)
+        scenarios.append(_scenario((1.0, 1.0), (5.5, 0.5), [longer], "longer"))
     sim = SIM.replace(max_time=1.0)
     fast, ref = _compare(still, scenarios, sim)
-    assert fast == ref == [("timeout", 10)] * 4
+    assert fast == ref == [("timeout", 10)] * len(scenarios)
     gaps = simulate_batch(still, scenario_arrays(scenarios), P, sim, P.field_length, P.field_width)[3]
-    np.testing.assert_allclose(gaps, [0.6 - 0.18] * 4, atol=1e-9)
+    np.testing.assert_allclose(gaps[:4], [0.6 - 0.18] * 4, atol=1e-9)
