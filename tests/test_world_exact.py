@@ -137,6 +137,9 @@ def test_escape_point_flees_where_a_moving_obstacle_will_be():
     np.testing.assert_allclose(_escape((3, 2), [(3, 1.5, 0.09, 0.0, 1.0)]), (3, 1), atol=1e-12)
     # looking 0.25 s ahead it is at (3, 1.75), still south: flee north
     np.testing.assert_allclose(_escape((3, 2), [(3, 1.5, 0.09, 0.0, 1.0)], lookahead=0.25), (3, 3), atol=1e-12)
+    # moving north at 0.5 m/s from (3.5, 2), east of the robot: in 1 s at (3.5, 2.5), so the robot
+    # flees south-west (2 s ahead, at (3.5, 3), it would flee at atan(2) below west)
+    np.testing.assert_allclose(_escape((3, 2), [(3.5, 2.0, 0.09, 0.0, 0.5)]), (3 - S, 2 - S), atol=1e-12)
 
 
 def test_escape_point_weighs_obstacles_within_the_horizon_by_inverse_square_gap():
