@@ -1233,6 +1233,9 @@ def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, al
     sim = _sim(values)
     goals = _mission_goals(kb, None if escape_kb in ("", "none") else escape_kb, mission)
     server = DecisionServer(goals, Params.from_meta(goals.kbs[0].meta), sim, limits=limits, key=key)
+    from qlkb.instinctive.engine import engine
+
+    engine().warm_up_batches()  # compiled before the first datagram, not while a client waits on it
 
     def ready(address: tuple[str, int]) -> None:
         click.echo(f"serving {', '.join(k.name for k in goals.kbs)} on udp://{address[0]}:{address[1]}")

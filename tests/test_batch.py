@@ -15,7 +15,7 @@ from hypothesis import given, settings, strategies as st
 
 from qlkb.cognitive.agent import TickInputs
 from qlkb.experiments.batch import agent_pool, run_lockstep
-from qlkb.experiments.evaluate import ControllerSpec, evaluate, file_sets
+from qlkb.experiments.evaluate import ControllerSpec, Grid, evaluate, file_sets
 from qlkb.instinctive.engine import EngineError, engine
 from qlkb.params import Params, SimParams
 
@@ -209,3 +209,16 @@ def test_compiled_command_reader_refuses_a_list_of_another_length():
             command_reader(pl, 3)(t)
     finally:
         fc.PL_discard_foreign_frame(fid)
+
+
+def test_warm_up_compiles_the_builder_and_the_reader_for_the_types_a_batch_uses():
+    """qlkb serve warms them up before its first datagram: afterwards a batch compiles nothing."""
+    from qlkb.instinctive import batchcall
+
+    engine().warm_up_batches()
+    built, read = len(batchcall._build.signatures), len(batchcall._read.signatures)
+    assert built >= 1 and read >= 1
+    agents = agent_pool(KB, ESCAPE, 2)
+    scenarios = [s for s, _ in Grid(4, 1, 0.5).scenarios(0, 2, P, SIM)]
+    run_lockstep(agents, scenarios, P, SIM, lambda i, r: None)
+    assert (len(batchcall._build.signatures), len(batchcall._read.signatures)) == (built, read)

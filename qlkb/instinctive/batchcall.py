@@ -270,3 +270,21 @@ def command_reader(pl: fc.FastProlog, n: int) -> Any:
         return out
 
     return read
+
+
+def warm_up(pl: fc.FastProlog) -> None:
+    """Compile the builder and the reader now (about half a second), on a batch of one that is
+    thrown away: a server then answers its first datagram as fast as the others."""
+    from qlkb.cognitive.agent import TickInputs
+
+    builder = BatchBuilder(pl)
+    inputs = TickInputs(("safe", "r1", "r1", "north"), 0, 0, "static", "false", "false", "north",
+                        (1.0, 1.0, 2.0, 2.0, np.zeros((1, 5))), ("safe", "r1", "r1", "north"))
+    fid = fc.PL_open_foreign_frame()
+    try:
+        t = fc.PL_new_term_refs(3)
+        builder.fill(["warm_up"], [inputs])(t)
+        pl.put(t, [("command", "north", "false", "kb", "rule_17", 0.9, "go", [])])
+        command_reader(pl, 1)(t)
+    finally:
+        fc.PL_discard_foreign_frame(fid)

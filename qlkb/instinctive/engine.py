@@ -292,6 +292,13 @@ class Engine:
             raise EngineError(f"batch tick_all_timed/5 failed for a batch of {len(agents)} agents")
         return [_command(c) for c in out[0]], float(out[1])
 
+    def warm_up_batches(self) -> None:
+        """Compile the lockstep batches' term builder and reader now rather than on the first tick."""
+        from qlkb.instinctive.batchcall import warm_up
+
+        with self._lock:
+            warm_up(self._pl)
+
     def cognitive_tick_batch(self, agents: list[str], inputs: list[Any],
                              timed: bool = False) -> tuple[list[CognitiveCommand], float]:
         """:meth:`cognitive_tick_all` for a batch given as :class:`~qlkb.cognitive.agent.TickInputs`,
