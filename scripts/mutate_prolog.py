@@ -5,7 +5,7 @@ Flips one comparison operator at a time in prolog/instinctive.pl and prolog/cogn
 (``<`` and ``>=``, ``>`` and ``=<``, ``==`` and ``\\==``, ``=:=`` and ``=\\=``, each way), outside
 comments, quoted atoms, strings and character codes, and runs the plunit suites on the mutated
 copy: test_instinctive.plt then test_cognitive.plt for a mutant of instinctive.pl (the cognitive
-level calls decide/5), test_cognitive.plt for one of cognitive.pl. A mutant is killed when a
+level calls decide/5), test_cognitive.plt and test_user_meta.plt for one of cognitive.pl. A mutant is killed when a
 suite fails or times out. The real files are never edited: the prolog/ and kbs/ folders are
 copied to a temporary directory, one copy per worker, and mutated there.
 
@@ -30,7 +30,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 FILES = {
     "instinctive.pl": ("test_instinctive.plt", "test_cognitive.plt"),
-    "cognitive.pl": ("test_cognitive.plt",),
+    "cognitive.pl": ("test_cognitive.plt", "test_user_meta.plt"),  # the user meta-rule hook is cognitive.pl's
 }
 FLIP = {"<": ">=", ">=": "<", ">": "=<", "=<": ">", "==": "\\==", "\\==": "==", "=:=": "=\\=", "=\\=": "=:="}
 SYMBOL_CHARS = set("+-*/\\^<>=~:.?@#&$")

@@ -41,7 +41,7 @@ def test_the_compiled_field_force_is_the_numpy_formula_bit_for_bit(robot, goal, 
     radius = np.array([r for _, _, r in obstacles], dtype=np.float64)
     got = _field_force(float(robot[0]), float(robot[1]), float(goal[0]), float(goal[1]), pos, radius, 0.09, 0.6, 0.02)
     want = _numpy_force(robot, goal, pos, radius, 0.09, 0.6, 0.02)
-    assert repr(got) == repr(want)
+    assert repr(tuple(float(v) for v in got)) == repr(want)  # float(): numpy scalars without the compiler
 
 
 def test_the_field_pushes_away_from_a_near_obstacle_and_stops_where_forces_cancel():
