@@ -114,6 +114,28 @@ test(switch_effect_changes_the_mode_and_asks_again,
     assertion(Events = [event(to_wait, 'go -> wait'), event(cleared, _)]),
     assertion(Action == east).
 
+test(push_ahead_pushes_the_waypoints_as_subgoals,
+     [setup(( no_user_rules,
+              assertz((cognitive:user_meta_rule(first, via, _, _, _, go, _, subgoal,
+                                                 push_ahead([p(1.0, 2.0)]))))
+            ))]) :-
+    mission(u8),
+    safe(P), situation(0, S),
+    tick(u8, P, S, command(_, _, _, _, _, Mode, [event(via, _)|_])),
+    mission_state(u8, state(_, [First|_])),
+    assertion(First == subgoal(1.0, 2.0)),
+    assertion(Mode \== go).
+
+test(push_ahead_of_no_waypoints_is_refused,
+     [ setup(( no_user_rules,
+               assertz((cognitive:user_meta_rule(first, via, _, _, _, go, _, subgoal, push_ahead([]))))
+             )),
+       error(domain_error(user_meta_rule(name, new_mode, effect), user_meta_rule(via, subgoal, push_ahead([]))))
+     ]) :-
+    mission(u9),
+    safe(P), situation(0, S),
+    tick(u9, P, S, _).
+
 test(an_unknown_effect_is_an_error_naming_the_rule,
      [ setup(( no_user_rules,
                assertz((cognitive:user_meta_rule(first, bad, _, _, _, Mode, _, Mode, fly(away))))
