@@ -378,3 +378,30 @@ def test_fast_path_moves_an_obstacle_onto_its_one_point_path_as_the_simulator_do
     assert fast == ref == [("timeout", 10)] * len(scenarios)
     gaps = simulate_batch(still, scenario_arrays(scenarios), P, sim, P.field_length, P.field_width)[3]
     np.testing.assert_allclose(gaps[:4], [0.6 - 0.18] * 4, atol=1e-9)
+
+
+def test_step_bouncing_touch_is_the_step_then_the_worlds_collision_test():
+    """The lockstep batches' one compiled call: the same positions and velocities as the world's
+    step_bouncing, and a touch exactly where world.touching finds one."""
+    from qlkb.experiments.fast import step_bouncing_touch
+    from qlkb.reactive.world import step_bouncing, touching
+
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        n = int(rng.integers(0, 6))
+        pos = rng.uniform([0, 0], [4, 3], (n, 2))
+        vel = rng.uniform(-0.5, 0.5, (n, 2))
+        radius = rng.uniform(0.05, 0.4, n)
+        mask = rng.random(n) < 0.6
+        rx, ry = (float(v) for v in rng.uniform([0, 0], [4, 3]))
+        contact = 0.09 + radius
+        p1, v1, p2, v2 = pos.copy(), vel.copy(), pos.copy(), vel.copy()
+        touch = step_bouncing_touch(p1, v1, radius, mask, 4.0, 3.0, 0.1, rx, ry, contact)
+        step_bouncing(p2, v2, radius, mask, 4.0, 3.0, 0.1)
+        assert (p1 == p2).all() and (v1 == v2).all()
+        assert touch == (touching(p2, rx, ry, contact) >= 0)
+    # touching at exactly the contact distance is not a collision (the gap must be below 0)
+    assert not step_bouncing_touch(np.array([[1.5, 1.0]]), np.zeros((1, 2)), np.array([0.41]), np.array([False]),
+                                   4.0, 3.0, 0.1, 1.0, 1.0, np.array([0.5]))
+    assert step_bouncing_touch(np.array([[1.49, 1.0]]), np.zeros((1, 2)), np.array([0.41]), np.array([False]),
+                               4.0, 3.0, 0.1, 1.0, 1.0, np.array([0.5]))
