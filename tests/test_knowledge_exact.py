@@ -476,3 +476,36 @@ def test_a_folder_that_cannot_be_synced_does_not_fail_the_write(tmp_path, monkey
     monkeypatch.setattr(kbfile.os, "fsync", fsync)
     assert write_atomically(tmp_path / "k.pl", "new\n") == tmp_path / "k.pl"
     assert (tmp_path / "k.pl").read_text() == "new\n"
+
+
+def test_a_rules_specificity_counts_its_conditions():
+    from qlkb.knowledge.rules import Rule
+
+    # rule 17: the zone, and the target direction as a variable (action None: "the target direction")
+    assert Rule("rule_17", "safe", None, 0.9).specificity == 2
+    assert Rule("r", "safe", "north", 0.9).specificity == 1                                  # the zone alone
+    assert Rule("r", "not_safe", "north", 0.5, target="r1").specificity == 2
+    assert Rule("r", "not_safe", "north", 0.5, obstacle="r3").specificity == 2
+    assert Rule("r", "not_safe", "north", 0.5, target="r1", obstacle="r3").specificity == 3
+    assert Rule("r", "not_safe", "north", 0.5, target="r1", obstacle="r3", direction="east").specificity == 4
+    assert Rule("r", "not_safe", None, 0.5, target="r1", obstacle="r3", direction="east").specificity == 4
+    assert Rule("r", "safe", "north", 0.9, conditions=7).specificity == 7                    # as the file says
+    assert Rule("r", "not_safe", "north", 0.5, target="r1", obstacle="r3", conditions=0).specificity == 0
+
+
+def test_the_winning_rule_is_the_highest_cf_then_the_most_specific_then_the_first():
+    from qlkb.knowledge.rules import Rule, winning_rule
+
+    general = Rule("general", "not_safe", "north", 0.5)
+    specific = Rule("specific", "not_safe", "south", 0.5, target="r1", obstacle="r3")
+    strong = Rule("strong", "not_safe", "east", 0.8)
+    twin = Rule("twin", "not_safe", "west", 0.5, target="r1", obstacle="r3")
+    other = Rule("other", "not_safe", "west", 0.9, target="r2")
+    assert winning_rule([general, specific], "not_safe", "r1", "r3", "east") is specific   # more conditions
+    assert winning_rule([specific, general], "not_safe", "r1", "r3", "east") is specific   # whatever the order
+    assert winning_rule([general, specific, strong], "not_safe", "r1", "r3", "east") is strong  # higher CF
+    assert winning_rule([specific, twin], "not_safe", "r1", "r3", "east") is specific     # the first of equals
+    assert winning_rule([twin, specific], "not_safe", "r1", "r3", "east") is twin
+    assert winning_rule([general, other], "not_safe", "r1", "r3", "east") is general      # other does not match
+    assert winning_rule([other], "not_safe", "r1", "r3", "east") is None
+    assert winning_rule([], "safe", "r1", "r1", "east") is None
