@@ -129,3 +129,31 @@ def test_kbs_of_different_worlds_are_refused_naming_what_differs(tmp_path):
               "--obstacles", 3)
     assert res.exit_code == 2 and "was trained for another world than" in res.output
     assert "obstacle_radius 0.12 (not 0.09)" in res.output and "rad_nz 0.7 (not 0.5)" in res.output
+
+
+def test_the_trajectory_names_every_action_and_rounds_to_six_digits():
+    """Episode.trajectory on a scripted episode: north (index 0), northwest (7) and stop by name,
+    times k * dt, positions rounded to 6 decimals."""
+    from qlkb.reactive.simulator import STOP, Command, run_episode
+    from qlkb.reactive.world import Goal, Obstacle, Scenario
+
+    class Script:
+        name = "script"
+        moves = [0, 7, STOP, 2]
+
+        def reset(self, scenario, params, sim):
+            self.k = 0
+
+        def act(self, view):
+            self.k += 1
+            return Command(self.moves[(self.k - 1) % len(self.moves)])
+
+    scenario = Scenario(4.0, 3.0, (1.0000049, 1.0), (Goal(3.5, 2.5),), (Obstacle(0.5, 2.5, 0.09, 0.1, 0.0),))
+    episode = run_episode(scenario, Script(), DEFAULTS, SIM_DEFAULTS.replace(max_time=0.4))
+    tr = episode.trajectory(0.1)
+    assert tr["action"] == ["north", "northwest", "stop", "east"]
+    assert tr["t"] == [0.0, 0.1, 0.2, 0.3, 0.4]
+    assert tr["robot"][0] == [1.000005, 1.0]  # 1.0000049 to 6 decimals (5 would give 1.0, 7 1.0000049)
+    assert tr["robot"][1] == [1.000005, round(1.0 + DEFAULTS.step_length, 6)]
+    assert tr["obstacles"][1] == [[0.51, 2.5]] and len(tr["obstacles"]) == 5
+    assert episode.trajectory(0.1, digits=7)["robot"][0] == [1.0000049, 1.0]
