@@ -509,3 +509,15 @@ def test_the_winning_rule_is_the_highest_cf_then_the_most_specific_then_the_firs
     assert winning_rule([general, other], "not_safe", "r1", "r3", "east") is general      # other does not match
     assert winning_rule([other], "not_safe", "r1", "r3", "east") is None
     assert winning_rule([], "safe", "r1", "r1", "east") is None
+
+
+def test_rule_text_adds_the_direction_condition_only_where_the_rule_has_one_more_condition():
+    from qlkb.knowledge.kbfile import rule_text
+    from qlkb.knowledge.rules import Rule
+
+    three = Rule("r", "not_safe", "north", 0.5, target="r1", obstacle="r3", conditions=3)
+    assert "target(direction" not in rule_text(three)
+    four = Rule("r", "not_safe", "north", 0.5, target="r1", obstacle="r3", conditions=4)
+    assert "obstacle(quadrant, r3), target(direction, _)]" in rule_text(four)
+    assert "target(direction, X)]" in rule_text(Rule("rule_17", "safe", None, 0.9))
+    assert "target(direction" not in rule_text(Rule("r", "safe", "north", 0.9))
