@@ -93,3 +93,12 @@ def test_zone_boundaries_are_closed_on_the_inside():
     assert zone(1.0, p.rad_col, p.rad_vz, p.rad_col, p.rad_nz) == COLLISION
     assert zone(1.0, p.rad_nz, p.rad_vz, p.rad_col, p.rad_nz) == NOT_SAFE
     assert zone(1.0, math.nextafter(p.rad_nz, 1), p.rad_vz, p.rad_col, p.rad_nz) == SAFE
+
+
+def test_stop_is_minus_one_and_no_compass_move():
+    """The one encoding of "hold still" (issue 13 found two): -1, outside the compass indices, so
+    that no table or array indexed by a move can take it for one."""
+    from qlkb.learning.abstraction import ACTIONS, STOP
+
+    assert STOP == -1
+    assert STOP not in range(len(ACTIONS))
