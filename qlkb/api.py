@@ -398,13 +398,14 @@ def evaluate(kbs: PathLike | Sequence[PathLike] = (), *, controllers: Sequence[s
     loaded = {p: load_kb(p) for p in paths}  # every KB checked before any work
     worlds = {p: Params.from_meta(kb.meta) for p, kb in loaded.items()}
 
-    def world(p: Params) -> tuple:
-        return p.field_length, p.field_width, p.robot_radius, p.speed, p.dt
+    from qlkb.experiments.evaluate import WORLD_FIELDS
 
     params = next(iter(worlds.values())) if worlds else DEFAULTS
-    for path, other in worlds.items():
-        if world(other) != world(params):
-            raise ValueError(f"{path} was trained for another world (field, robot or time step) than the other KBs")
+    for path, other in worlds.items():  # the same rule as qlkb evaluate: the whole world agrees
+        differ = [f"{f} {getattr(other, f):g} (not {getattr(params, f):g})" for f in WORLD_FIELDS
+                  if getattr(other, f) != getattr(params, f)]
+        if differ:
+            raise ValueError(f"{path} was trained for another world than the other KBs: {', '.join(differ)}")
     escape = "" if escape_kb is None else os.fspath(escape_kb)
     if escape and "agent" in controllers:
         load_kb(escape)

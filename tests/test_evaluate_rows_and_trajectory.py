@@ -157,3 +157,12 @@ def test_the_trajectory_names_every_action_and_rounds_to_six_digits():
     assert tr["robot"][1] == [1.000005, round(1.0 + DEFAULTS.step_length, 6)]
     assert tr["obstacles"][1] == [[0.51, 2.5]] and len(tr["obstacles"]) == 5
     assert episode.trajectory(0.1, digits=7)["robot"][0] == [1.0000049, 1.0]
+
+
+def test_the_api_refuses_kbs_of_different_worlds_as_the_command_does(tmp_path):
+    import pytest
+
+    import qlkb
+
+    with pytest.raises(ValueError, match=r"another world than the other KBs: .*rad_nz 0.7 \(not 0.5\)"):
+        qlkb.evaluate(kbs=[KB_SMALL, _wide_kb(tmp_path)], controllers=["kb"], scenarios=1, obstacles=[3])
