@@ -150,6 +150,10 @@ situation is a list of:
 %       answer to a stall when the geometry is known;
 %       progress_efficiency(E): the slow_progress threshold (0.65; 0
 %       turns that watch off);
+%       about_turn(D): in front of a mover, a move D degrees or more
+%       from last tick's move is an about-turn for steady/7 (135);
+%       final_step_spare(S): the final step must end S m inside the
+%       victory zone (0.005);
 %     - give_up_ticks(T): give up after T ticks without getting closer
 %       to the goal than ever before (450).
 
@@ -185,6 +189,10 @@ start_mission(Agent, Goals, Options) :-
     must_be(boolean, PA),
     option(progress_efficiency(PE), Options, 0.65),
     must_be_nonneg_number(PE),
+    option(about_turn(AT), Options, 135.0),
+    must_be_positive(AT),
+    option(final_step_spare(FS), Options, 0.005),
+    must_be_nonneg_number(FS),
     must_be(oneof([plan, detour]), FR),
     must_be(between(1, 4), SQ),
     must_be(positive_integer, SP),
@@ -210,7 +218,8 @@ start_mission(Agent, Goals, Options) :-
                         oscillation_window-OW, detour_ticks-DT, world-World1,
                         statics-Statics, shield-shield(SH, SM),
                         plan-plan(PR, PM, WR, PB), give_up_ticks-GU,
-                        first_response-FR, efficiency-PE, plan_ahead-PA]),
+                        first_response-FR, efficiency-PE, plan_ahead-PA,
+                        about_turn-AT, final_step_spare-FS]),
            assertz(setting(Agent, K, V))),
     new_counters(Agent),
     reset_counters(Agent).
@@ -680,7 +689,8 @@ behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) 
 %
 %   With the geometry, when the goal is within one move of the victory
 %   zone: Move, the KB's, does not bring the robot's centre within the
-%   victory zone (rad_vz, with 5 mm to spare for a rolling ball), but
+%   victory zone (rad_vz, less the final_step_spare setting, 5 mm, to
+%   spare for a rolling ball), but
 %   Step does, and the shield finds it safe (the largest predicted gap
 %   of those that do).  The robot then takes the last step instead of
 %   holding still or stepping round a mover next to the goal: only the
@@ -693,7 +703,8 @@ final_step(Agent, Situation, A0, D) :-
     memberchk(goal(GX, GY), Situation),
     distance(RX, RY, GX, GY, DG),
     DG =< VZ + Step,
-    Reach is VZ - 0.005,
+    setting(Agent, final_step_spare, Spare),
+    Reach is VZ - Spare,
     \+ steps_into(Agent, Situation, A0, RX, RY, GX, GY, Step, Reach),
     findall(NG-Mv,
             ( move_vector(Mv, _, _), Mv \== stop,
@@ -768,8 +779,8 @@ reaim(Agent, Percept, Situation, A0, D) :-
 %   steady(+Agent, +Situation, +Mode, +Decision0, -Decision, +Fired0, -Fired)
 %
 %   No about-turn in front of a mover.  With the geometry, in go or
-%   subgoal, while a moving obstacle is sensed: a move that turns 135
-%   degrees or more from the move made last tick (south after north,
+%   subgoal, while a moving obstacle is sensed: a move that turns
+%   about_turn degrees (135) or more from the move made last tick (south after north,
 %   southwest after northeast, ...) is replaced by holding still, if the
 %   shield finds holding still safe, else by last tick's move again, if
 %   that keeps the collision band's surface gap (rad_col less the two
@@ -788,7 +799,8 @@ steady(Agent, Situation, Mode, decision(A, KB, Rule, CF), Decision, Fired0, Fire
     memberchk(Mode, [go, subgoal]),
     A \== stop,
     counter(Agent, last_move, A0), A0 \== stop,
-    compass_gap(A, A0, Turn), Turn >= 3,
+    compass_gap(A, A0, Turn),
+    setting(Agent, about_turn, About), Turn * 45 >= About,
     mover_sensed(Situation),
     steady_move(Agent, Situation, A0, Move),
     !,

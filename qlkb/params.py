@@ -228,6 +228,16 @@ class SimParams:
         metadata={"doc": "seconds without getting closer to the goal than ever before, after which the agent"
                   " gives up (gave_up)"},
     )
+    about_turn: float = field(
+        default=135.0,
+        metadata={"doc": "steady: among movers, a move turning at least this many degrees from last tick's move is an"
+                  " about-turn, replaced by holding still (or last tick's move again); 180 keeps only reversals"},
+    )
+    final_step_spare: float = field(
+        default=0.005,
+        metadata={"doc": "final step: the step into the victory zone must end this far (m) inside it, to spare for a"
+                  " rolling ball"},
+    )
 
     def __post_init__(self) -> None:
         problems = [f"{f.name} must be finite, not {getattr(self, f.name)}" for f in fields(self)
@@ -253,6 +263,10 @@ class SimParams:
                 problems.append(f"{name} must be > 0")
         if not 0 <= self.progress_efficiency <= 1:
             problems.append("progress_efficiency must be in [0, 1]")
+        if not 0 < self.about_turn <= 180:
+            problems.append("about_turn must be in (0, 180] degrees")
+        if not self.final_step_spare >= 0:
+            problems.append("final_step_spare must be >= 0")
         for name in ("shield_margin", "plan_margin"):
             if not getattr(self, name) >= 0:
                 problems.append(f"{name} must be >= 0")

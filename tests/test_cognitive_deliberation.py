@@ -126,7 +126,8 @@ def test_the_agenda_follows_the_world_when_it_advances_the_goal(kbs, engine):
 
 def test_sim_params_refuse_bad_deliberation_settings():
     for bad in ({"shield_margin": -0.01}, {"shield_horizon": 0.0}, {"plan_resolution": -1.0},
-                {"plan_budget": 0}, {"give_up_time": float("nan")}):
+                {"plan_budget": 0}, {"give_up_time": float("nan")}, {"about_turn": 0.0}, {"about_turn": 181.0},
+                {"final_step_spare": -0.001}):
         with pytest.raises(ValueError):
             SimParams(**bad)
 

@@ -2046,6 +2046,39 @@ test(no_steady_for_a_right_angle, [cleanup(end_mission(t1))]) :-
     step(t1, not_safe(r2, r3, north), 1, At1, C1),
     assertion(C1 = command(north, false, goto_ball_500000, rule_7, _, go, [])).
 
+test(about_turn_180_lets_a_135_degree_turn_pass, [cleanup(end_mission(t1))]) :-
+    % east last tick, north-west now (135 degrees): with about_turn(180)
+    % only reversals are about-turns, so the KB's move stands; with the
+    % default (135) the same turn is held
+    start_world(t1, [], [about_turn(180.0)]),
+    at(1.0, 2.0, 0.3, 3.0, [], At0),
+    step(t1, safe(east), 0, At0, _),
+    Mover = o(1.3, 2.3, 0.09, 0.3, 0.0),
+    at(1.05, 2.0, 0.3, 3.0, [Mover], At1),
+    step(t1, safe(northwest), 1, At1, C1),
+    assertion(C1 = command(northwest, false, goto_ball_500000, rule_17, _, go, [])),
+    start_world(t1, [], []),
+    step(t1, safe(east), 0, At0, _),
+    step(t1, safe(northwest), 1, At1, C2),
+    assertion(C2 = command(stop, false, goto_ball_500000, steady, _, go, [])).
+
+test(final_step_spare_decides_which_steps_end_inside, [cleanup(end_mission(t1))]) :-
+    % the goal 0.126 m north-east: north-east ends 0.085 m from it and
+    % east 0.081 m; with final_step_spare(0.017) only east ends within
+    % 0.083 m of it, and it is the step taken (by default, both do and
+    % north-east comes first); with 0.05 neither does, and the KB's move
+    % stands
+    start_world(t1, [], [final_step_spare(0.017)]),
+    at(1.0, 2.0, 1.12, 2.04, [], At),
+    step(t1, not_safe(r1, r1, northeast), 0, At, C0),
+    assertion(C0 = command(east, false, goto_ball_500000, final_step, _, go, [])),
+    start_world(t1, [], [final_step_spare(0.05)]),
+    step(t1, not_safe(r1, r1, northeast), 0, At, C1),
+    assertion(C1 = command(southeast, false, goto_ball_500000, rule_1, _, go, [])).
+
+test(bad_about_turn, [error(domain_error(positive_number, 0.0))]) :-
+    start_mission(t1, [goal(ball, goto_ball_500000)], [about_turn(0.0)]).
+
 test(bad_world_option, [error(domain_error(positive_number, -1))]) :-
     start_mission(t1, [goal(ball, goto_ball_500000)],
                   [world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, -1)]).

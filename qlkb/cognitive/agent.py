@@ -107,6 +107,7 @@ class KBAgent:
                            plan_resolution=float(sim.plan_resolution), plan_margin=float(sim.plan_margin),
                            waypoint_reach=float(sim.waypoint_reach), plan_budget=sim.plan_budget,
                            progress_efficiency=float(sim.progress_efficiency),
+                           about_turn=float(sim.about_turn), final_step_spare=float(sim.final_step_spare),
                            plan_ahead="true" if sim.plan_ahead else "false",
                            give_up_ticks=max(1, int(round(sim.give_up_time / params.dt))))
             # The shield senses an obstacle whose surface could come within its margin of the robot's
