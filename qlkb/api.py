@@ -318,11 +318,7 @@ def simulate(scenario: Scenario | PathLike | None = None, kb: KnowledgeBase | Pa
     if body not in ("omni", "humanoid"):
         raise ValueError(f"unknown body {body!r}; bodies are omni, humanoid")
     if meta_rules is not None:
-        if controller != "agent":
-            raise ValueError("meta_rules drive the agent's cognitive level: they go with controller='agent'")
-        from qlkb.instinctive.engine import engine
-
-        engine().load_meta_rules(meta_rules)
+        _use_meta_rules(meta_rules, controller == "agent")
     the_mission = load_mission(mission) if mission is not None else None
     if the_mission is not None and the_mission.escape_kb and escape_kb == ESCAPE_KB:
         escape_kb = the_mission.escape_kb
@@ -363,25 +359,36 @@ def _counts(obstacles: int | str | Sequence[int]) -> list[int]:
     return counts
 
 
+def _use_meta_rules(meta_rules: PathLike, with_agent: bool) -> None:
+    """Consult the user's meta-rule file (code, unlike a KB) for the agent's cognitive level."""
+    if not with_agent:
+        raise ValueError("meta_rules drive the agent's cognitive level: they go with the 'agent' controller")
+    from qlkb.instinctive.engine import engine
+
+    engine().load_meta_rules(meta_rules)
+
+
 def evaluate(kbs: PathLike | Sequence[PathLike] = (), *, controllers: Sequence[str] = ("agent",),
              baselines: Sequence[str] = EVALUATE_BASELINES, scenarios: int = EVALUATE_SCENARIOS,
              obstacles: int | str | Sequence[int] = EVALUATE_OBSTACLES, seed: int = 1,
              dynamic_fraction: float = EVALUATE_DYNAMIC_FRACTION, bodies: Sequence[str] = ("omni",),
              escape_kb: PathLike | None = ESCAPE_KB, scenario_files: Sequence[PathLike] | None = None,
-             decisions: str = "memo", records: list | None = None, **options: Any) -> list[dict]:
+             decisions: str = "memo", records: list | None = None, meta_rules: PathLike | None = None,
+             **options: Any) -> list[dict]:
     """The paper's evaluation, as ``qlkb evaluate``: every KB under every controller, and the
     baselines, on the same ``scenarios`` random scenarios per obstacle count (or on
     ``scenario_files``, grouped by family). Returns the rows ``--out`` writes: one per controller,
     KB, body and obstacle count (or family), with ``success``, ``collision``, ... rates, their
     95 % intervals (``success_lo``, ``success_hi``, ...) and ``scenarios``. Give a list as ``records`` to have the per-scenario records
     (what ``--records`` writes, each with the ``simulate`` command that replays it) appended.
+    ``meta_rules``: the user's meta-rule file for the agent (consulted in this process: it is code).
 
     >>> rows = evaluate("kbs/goto_ball_500000.pl", controllers=["kb"], baselines=["greedy"],
     ...                 scenarios=20, obstacles=[3, 6])
     >>> [(r["controller"], r["obstacles"], r["scenarios"], r["success"]) for r in rows]
     [('kb', 3, 20, 1.0), ('kb', 6, 20, 1.0), ('greedy', 3, 20, 0.95), ('greedy', 6, 20, 0.95)]
     """
-    from qlkb.experiments.evaluate import BASELINES, BODIES, ControllerSpec, evaluate as run, file_sets
+    from qlkb.experiments.evaluate import BASELINES, BODIES, controller_specs, evaluate as run, file_sets
 
     _, sim_values, humanoid_values = _split_options(options)
     sim = _sim(sim_values)
@@ -409,22 +416,11 @@ def evaluate(kbs: PathLike | Sequence[PathLike] = (), *, controllers: Sequence[s
     escape = "" if escape_kb is None else os.fspath(escape_kb)
     if escape and "agent" in controllers:
         load_kb(escape)
+    if meta_rules is not None:
+        _use_meta_rules(meta_rules, "agent" in controllers)
     humanoid = _humanoid(humanoid_values) if "humanoid" in bodies else None
-    specs = []
-    for body in bodies:
-        for path in paths:
-            for kind in controllers:
-                table = str(Path(path).with_suffix(".qtable.json")) if kind == "qtable" else ""
-                if kind == "qtable" and not Path(table).is_file():
-                    raise ValueError(f"controller 'qtable': no Q-table {table} beside {path}")
-                if kind == "qtable":
-                    from qlkb.knowledge.qtable import pair_problem
-
-                    problem = pair_problem(path, table)
-                    if problem:
-                        raise ValueError(problem)
-                specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", table, body, humanoid))
-        specs += [ControllerSpec(b, body=body, humanoid=humanoid) for b in baselines]
+    specs = controller_specs(paths, controllers, baselines, bodies, params, escape, humanoid,
+                             "" if meta_rules is None else os.fspath(meta_rules))
     groups = file_sets([os.fspath(p) for p in scenario_files], params, sim) if scenario_files is not None else None
     on_records = records.extend if records is not None else None
     return run(specs, _counts(obstacles), scenarios, seed, params, sim, dynamic_fraction, decisions=decisions,

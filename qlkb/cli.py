@@ -941,7 +941,7 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     import glob
     import json
 
-    from qlkb.experiments.evaluate import BODIES, ControllerSpec, evaluate as run_evaluation
+    from qlkb.experiments.evaluate import BODIES, evaluate as run_evaluation
     from qlkb.experiments.report import results_table
 
     sim = _sim(values)
@@ -995,25 +995,14 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     _check_figure_options([("--plot", plot)])
     axis = _ylim(ylim, plot, scenario_files)
     params = _kb_params(kbs)
-    from qlkb.experiments.evaluate import world_differs
-
-    # the KB whose world a baseline's or a Q-table's replay command names, if it is not the default one
-    world_kb = kbs[0] if kbs and world_differs(params) else ""
     counts = _obstacle_counts(obstacles, obstacle_capacity(params, sim))
     humanoid = _humanoid(values) if "humanoid" in body_names else None
-    specs = []
-    for body in body_names:
-        for path in kbs:
-            for kind in kinds:
-                qtable = str(Path(path).with_suffix(".qtable.json")) if kind == "qtable" else ""
-                if kind == "qtable" and not Path(qtable).is_file():
-                    raise click.UsageError(f"--controllers qtable: no Q-table {qtable} beside {path}")
-                if kind == "qtable":
-                    _check_pair(path, qtable)
-                specs.append(ControllerSpec(kind, path, escape if kind == "agent" else "", qtable, body, humanoid,
-                                            meta_rules=(meta_rules or "") if kind == "agent" else "",
-                                            world_kb=path if kind == "qtable" and world_kb else ""))
-        specs += [ControllerSpec(b, body=body, humanoid=humanoid, world_kb=world_kb) for b in base_kinds]
+    from qlkb.experiments.evaluate import controller_specs
+
+    try:
+        specs = controller_specs(kbs, kinds, base_kinds, body_names, params, escape, humanoid, meta_rules or "")
+    except ValueError as err:  # a missing Q-table, or one out of step with its KB: named
+        raise click.ClickException(_printable(str(err))) from None
     for spec in specs:
         if spec.kind in ("agent", "kb"):
             _load(spec.kb)

@@ -109,3 +109,32 @@ def test_the_qtable_controller_runs_the_kbs_own_qtable_and_refuses_a_stale_pair(
         qlkb.simulate(scenario, mine, controller="qtable")
     with pytest.raises(ValueError, match="mine"):
         qlkb.evaluate([mine], controllers=["qtable"], baselines=[], scenarios=1, obstacles=3)
+
+
+def test_evaluate_gives_the_records_of_qlkb_evaluate_with_meta_rules_and_another_world(tmp_path):
+    """The API and the command build their controllers with one function: the agent's records name
+    the meta-rule file, and a baseline's, in a KB's non-default world, name that KB for the replay."""
+    from qlkb.instinctive.engine import engine
+
+    small = qlkb.train(2000, seed=5, field_length=5.0).save(tmp_path / "small.pl")
+    meta = str(ROOT / "examples" / "wait_at_waypoint.pl")
+    out = tmp_path / "r.json"
+    common = {"scenarios": 2, "obstacles": [2], "escape_kb": None}
+    try:
+        result = CliRunner().invoke(main, ["evaluate", "--kbs", str(small), "--controllers", "agent", "--baselines",
+                                           "greedy", "--scenarios", "2", "--obstacles", "2", "--escape-kb", "none",
+                                           "--meta-rules", meta, "--quiet", "--out", str(out),
+                                           "--records", str(tmp_path / "r.jsonl")])
+        assert result.exit_code == 0, result.output
+        records: list = []
+        rows = qlkb.evaluate([small], controllers=["agent"], baselines=["greedy"], meta_rules=meta,
+                             records=records, **common)
+    finally:
+        engine().unload_meta_rules()
+    assert rows == json.loads(out.read_text())["rows"]
+    assert records == [json.loads(line) for line in (tmp_path / "r.jsonl").read_text().splitlines()]
+    replay = {r["controller"]: r["replay"] for r in records}
+    assert "--meta-rules examples/wait_at_waypoint.pl" in replay["agent"]
+    assert replay["greedy"].startswith(f"qlkb simulate --controller greedy --kb {small} ")
+    with pytest.raises(ValueError, match="go with the 'agent' controller"):
+        qlkb.evaluate([small], controllers=["kb"], baselines=[], meta_rules=meta, **common)

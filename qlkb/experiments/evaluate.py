@@ -119,6 +119,37 @@ def world_differs(params: Params) -> bool:
     return any(getattr(params, f) != getattr(DEFAULTS, f) for f in WORLD_FIELDS)
 
 
+def controller_specs(kbs: Sequence[str], kinds: Sequence[str], baselines: Sequence[str], bodies: Sequence[str],
+                     params: Params, escape_kb: str = "", humanoid: HumanoidParams | None = None,
+                     meta_rules: str = "") -> list[ControllerSpec]:
+    """The controllers of an evaluation (``qlkb evaluate``, :func:`qlkb.evaluate`), in row order:
+    for each body, every KB under every KB controller kind, then the baselines. The agent gets
+    the escape KB and the meta-rule file; a ``qtable`` controller reads the Q-table beside its KB.
+    ``params`` is the KBs' common world: when it is not the default one, a baseline's or a
+    Q-table's replay command names the first KB (``world_kb``). Raises ValueError naming the file
+    for a missing Q-table, or one that records another KB than its own (a pair out of step)."""
+    from qlkb.knowledge.qtable import pair_problem
+
+    world_kb = kbs[0] if kbs and world_differs(params) else ""
+    specs = []
+    for body in bodies:
+        for path in kbs:
+            for kind in kinds:
+                qtable = ""
+                if kind == "qtable":
+                    qtable = str(Path(path).with_suffix(".qtable.json"))
+                    if not Path(qtable).is_file():
+                        raise ValueError(f"controller qtable: no Q-table {qtable} beside {path}")
+                    problem = pair_problem(path, qtable)
+                    if problem:
+                        raise ValueError(problem)
+                specs.append(ControllerSpec(kind, path, escape_kb if kind == "agent" else "", qtable, body, humanoid,
+                                            meta_rules=meta_rules if kind == "agent" else "",
+                                            world_kb=path if kind == "qtable" and world_kb else ""))
+        specs += [ControllerSpec(b, body=body, humanoid=humanoid, world_kb=world_kb) for b in baselines]
+    return specs
+
+
 #: The baselines ``evaluate --baselines`` knows (the ORCA ones need the ``orca`` extra, pyrvo).
 BASELINES = ("greedy", "potential_field", "orca", "orca_compass")
 
