@@ -327,6 +327,25 @@ bump(Agent, Name) :-
     ),
     nb_setarg(I, Counters, V).
 
+%   The counters are read and set at every tick, by name: where the
+%   name is known when a clause is compiled, the access is compiled
+%   inline (the slot's number found then, the store looked up once),
+%   the same goals counter/3, set_counter/3 and bump/2 run.
+
+goal_expansion(counters(Agent, Counters),
+               ( mission_store(Agent, Key), nb_getval(Key, Counters) )).
+goal_expansion(counter(Agent, Name, Value),
+               ( counters(Agent, C), arg(I, C, V), V \== '$unset', Value = V )) :-
+    atom(Name), counter_slot(Name, I).
+goal_expansion(set_counter(Agent, Name, Value),
+               ( counters(Agent, C), nb_setarg(I, C, Value) )) :-
+    atom(Name), counter_slot(Name, I).
+goal_expansion(bump(Agent, Name),
+               ( counters(Agent, C), arg(I, C, V0),
+                 ( V0 == '$unset' -> V = 1 ; V is V0 + 1 ),
+                 nb_setarg(I, C, V) )) :-
+    atom(Name), counter_slot(Name, I).
+
 %   failed_side(+Agent, ?Side): a detour on Side failed for this goal.
 
 failed_side(Agent, Side) :-
@@ -453,8 +472,11 @@ strip_subgoals(Gs, Gs).
 %   obstacles near the robot, each o(X, Y, R, VX, VY).
 
 tick(Agent, Percept0, Situation, Command) :-
-    must_be(list, Percept0),
-    must_be(list, Situation),
+    (   is_list(Percept0), is_list(Situation)     % the common case, without must_be/2's type dispatch
+    ->  true
+    ;   must_be(list, Percept0),
+        must_be(list, Situation)
+    ),
     (   mode(Agent, _)
     ->  true
     ;   existence_error(mission, Agent)

@@ -166,6 +166,9 @@ class BatchBuilder:
         self._handles = np.array([pl._functor(name, arity) if arity else pl.atom(name) for name, arity in _NAMES],
                                  dtype=np.uint64)
         self._atom = pl.atom
+        # the atoms' handles of each 4-tuple of texts seen (percepts, the situation's atoms): a
+        # handful of distinct tuples, each looked up once per tick rather than text by text
+        self._tuples: dict[tuple[str, str, str, str], tuple[int, int, int, int]] = {}
 
     def fill(self, agent_ids: Sequence[str], inputs: Sequence[Any]) -> Any:
         """A function that puts the batch's three lists into term refs t, t + 1, t + 2."""
@@ -181,11 +184,19 @@ class BatchBuilder:
         has_escape = np.zeros(n, dtype=np.bool_)
         offsets = np.zeros(n + 1, dtype=np.int64)
         blocks = []
+        handles = self._tuples
         for i, x in enumerate(inputs):
             p = x.percept
-            percepts[i] = (atom(p[0]), atom(p[1]), atom(p[2]), atom(p[3]))
+            h = handles.get(p)
+            if h is None:
+                h = handles[p] = (atom(p[0]), atom(p[1]), atom(p[2]), atom(p[3]))
+            percepts[i] = h
             ints[i] = (x.tick, x.danger_quadrants)
-            atoms[i] = (atom(x.closest), atom(x.approaching), atom(x.progress), atom(x.obstacle_direction))
+            key = (x.closest, x.approaching, x.progress, x.obstacle_direction)
+            h = handles.get(key)
+            if h is None:
+                h = handles[key] = (atom(key[0]), atom(key[1]), atom(key[2]), atom(key[3]))
+            atoms[i] = h
             count = 0
             if x.where is not None:
                 rx, ry, gx, gy, near = x.where
@@ -197,7 +208,10 @@ class BatchBuilder:
             offsets[i + 1] = offsets[i] + count
             if x.escape is not None:
                 e = x.escape
-                escapes[i] = (atom(e[0]), atom(e[1]), atom(e[2]), atom(e[3]))
+                h = handles.get(e)
+                if h is None:
+                    h = handles[e] = (atom(e[0]), atom(e[1]), atom(e[2]), atom(e[3]))
+                escapes[i] = h
                 has_escape[i] = True
         near_all = np.ascontiguousarray(np.concatenate(blocks), dtype=np.float64) if blocks else np.zeros((0, 5))
         handles = self._handles
@@ -258,12 +272,12 @@ def command_reader(pl: fc.FastProlog, n: int) -> Any:
         count = _read(t, refs, n, atoms, cfs, simple, np.zeros(1, dtype=np.uint64), np.zeros(1))
         if count != n:
             raise ValueError(f"batch tick_all/4 answered {count} commands for {n} agents")
-        name = pl._name
+        name, known = pl._name, pl._names.get
         out = []
-        for i in range(n):
-            if simple[i]:
-                action, advance, kb, rule, mode = (name(int(a)) for a in atoms[i])
-                out.append(CognitiveCommand(action, advance == "true", kb, rule, float(cfs[i]), mode, [],
+        for i, (row, cf, ok) in enumerate(zip(atoms.tolist(), cfs.tolist(), simple.tolist())):
+            if ok:
+                action, advance, kb, rule, mode = (known(a) or name(a) for a in row)
+                out.append(CognitiveCommand(action, advance == "true", kb, rule, cf, mode, [],
                                             mode if mode in ENDING_MODES else ""))
             else:
                 out.append(_command(pl.get(refs + i)))
