@@ -330,8 +330,26 @@ bump(Agent, Name) :-
 %   The counters are read and set at every tick, by name: where the
 %   name is known when a clause is compiled, the access is compiled
 %   inline (the slot's number found then, the store looked up once),
-%   the same goals counter/3, set_counter/3 and bump/2 run.
+%   the same goals counter/3, set_counter/3 and bump/2 run.  The _in
+%   forms work on the counters term itself (counters/2), for a clause
+%   that updates several.
 
+counter_in(C, Name, Value) :-
+    counter_slot(Name, I), arg(I, C, V), V \== '$unset', Value = V.
+set_counter_in(C, Name, Value) :-
+    counter_slot(Name, I), nb_setarg(I, C, Value).
+bump_in(C, Name) :-
+    counter_slot(Name, I), arg(I, C, V0),
+    (   V0 == '$unset' -> V = 1 ; V is V0 + 1 ),
+    nb_setarg(I, C, V).
+
+goal_expansion(counter_in(C, Name, Value), ( arg(I, C, V), V \== '$unset', Value = V )) :-
+    atom(Name), counter_slot(Name, I).
+goal_expansion(set_counter_in(C, Name, Value), nb_setarg(I, C, Value)) :-
+    atom(Name), counter_slot(Name, I).
+goal_expansion(bump_in(C, Name),
+               ( arg(I, C, V0), ( V0 == '$unset' -> V = 1 ; V is V0 + 1 ), nb_setarg(I, C, V) )) :-
+    atom(Name), counter_slot(Name, I).
 goal_expansion(counters(Agent, Counters),
                ( mission_store(Agent, Key), nb_getval(Key, Counters) )).
 goal_expansion(counter(Agent, Name, Value),
@@ -1361,37 +1379,38 @@ restart_watch(Agent) :-
 
 update_counters(Agent, Percept, Situation) :-
     memberchk(robot(zone, Z), Percept),
+    counters(Agent, C),                 % the store, looked up once for the tick's updates
     (   Z == collision
-    ->  bump(Agent, stop_ticks)
-    ;   set_counter(Agent, stop_ticks, 0)
+    ->  bump_in(C, stop_ticks)
+    ;   set_counter_in(C, stop_ticks, 0)
     ),
     (   memberchk(progress(true), Situation)
     ->  GoalProgress = true,
-        set_counter(Agent, stale, 0)
+        set_counter_in(C, stale, 0)
     ;   GoalProgress = false,
-        bump(Agent, stale)
+        bump_in(C, stale)
     ),
     (   target_progress(Agent, Situation, GoalProgress)
-    ->  set_counter(Agent, flat_ticks, 0),
-        set_counter(Agent, flips, 0)
-    ;   bump(Agent, flat_ticks)
+    ->  set_counter_in(C, flat_ticks, 0),
+        set_counter_in(C, flips, 0)
+    ;   bump_in(C, flat_ticks)
     ),
-    (   counter(Agent, last_zone, Z0), Z0 \== Z,
+    (   counter_in(C, last_zone, Z0), Z0 \== Z,
         memberchk(Z0, [safe, not_safe, collision]),
         memberchk(Z, [safe, not_safe, collision])
-    ->  bump(Agent, flips)
+    ->  bump_in(C, flips)
     ;   true
     ),
-    set_counter(Agent, last_zone, Z),
+    set_counter_in(C, last_zone, Z),
     watch_efficiency(Agent, Situation),
-    (   counter(Agent, verdict, _)
+    (   counter_in(C, verdict, _)
     ->  true
     ;   goal_verdict(Agent, Situation, V)
-    ->  set_counter(Agent, verdict, V),
+    ->  set_counter_in(C, verdict, V),
         (   V \= unreachable(_),
             setting(Agent, plan_ahead, true),
             way_blocked(Agent, Situation)
-        ->  set_counter(Agent, ahead, pending)
+        ->  set_counter_in(C, ahead, pending)
         ;   true
         )
     ;   true
