@@ -629,9 +629,13 @@ target_percept(Agent, P0, Situation, P) :-
     memberchk(robot(RX, RY), Situation),
     !,
     DX is X - RX, DY is Y - RY,
-    region(DX, DY, Q),
+    (   memberchk(target(sector, _), P0)    % a KB of eight sectors (qlkb train --sectors 8)
+    ->  sector8(DX, DY, S),
+        replace_fact(target(sector, _), target(sector, S), P0, P1)
+    ;   region(DX, DY, Q),
+        replace_fact(target(quadrant, _), target(quadrant, Q), P0, P1)
+    ),
     compass(DX, DY, D),
-    replace_fact(target(quadrant, _), target(quadrant, Q), P0, P1),
     replace_fact(target(direction, _), target(direction, D), P1, P).
 target_percept(_, P, _, P).
 
@@ -1526,6 +1530,23 @@ region(DX, DY, r2) :- DX =< 0, DY > 0, !.
 region(DX, DY, r3) :- DX < 0, DY =< 0, !.
 region(DX, DY, r4) :- DX >= 0, DY < 0, !.
 region(_, _, r1).
+
+%   sector8(+DX, +DY, -Sector): the sector s1..s8 of a vector, as
+%   qlkb.learning.abstraction.sector8: half-open sectors of 45 degrees
+%   counter-clockwise from east, s1 = [0, 45), s2 = [45, 90) ...; two
+%   sectors make up each quadrant of region/3, decided by comparing |DX|
+%   with |DY| (no trigonometry); the zero vector is in s1.
+
+sector8(DX, DY, S) :-
+    region(DX, DY, Q),
+    AX is abs(DX), AY is abs(DY),
+    sector_of(Q, AX, AY, S).
+
+sector_of(r1, AX, AY, S) :- ( AY < AX ; AX =:= 0, AY =:= 0 ), !, S = s1.
+sector_of(r1, _, _, s2).
+sector_of(r2, AX, AY, S) :- ( AX < AY -> S = s3 ; S = s4 ).
+sector_of(r3, AX, AY, S) :- ( AY < AX -> S = s5 ; S = s6 ).
+sector_of(r4, AX, AY, S) :- ( AX < AY -> S = s7 ; S = s8 ).
 
 %   compass(+DX, +DY, -Direction): the compass move closest in angle to
 %   a vector, as qlkb.learning.abstraction.compass.

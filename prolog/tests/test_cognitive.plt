@@ -2101,6 +2101,29 @@ test(compass_on_axes_and_diagonals,
     findall(D, ( member(DX-DY, [1-0, 1-1, 0-1, (-1)-1, (-1)-0, (-1)-(-1), 0-(-1), 1-(-1), 0-0]),
                  cognitive:compass(DX, DY, D) ), Ds).
 
+test(sector8_on_axes_diagonals_and_between,
+     Ss == [s1, s1, s2, s2, s3, s3, s4, s4, s5, s5, s6, s6, s7, s7, s8, s8, s1]) :-
+    % each half-axis and diagonal starts its sector (half-open, counter-
+    % clockwise from east), as qlkb.learning.abstraction.sector8; the
+    % vector after it (angle + 22.5 degrees) is in the same sector
+    findall(S, ( member(DX-DY, [1-0, 2-1, 1-1, 1-2, 0-1, (-1)-2, (-1)-1, (-2)-1, (-1)-0, (-2)-(-1),
+                                (-1)-(-1), (-1)-(-2), 0-(-1), 1-(-2), 1-(-1), 2-(-1), 0-0]),
+                 cognitive:sector8(DX, DY, S) ), Ss).
+
+test(subgoal_percept_of_an_eight_sector_kb, [cleanup(end_mission(t1))]) :-
+    % a percept with target(sector, S): towards a subgoal the sector is
+    % the subgoal's (north-west of the robot: s4), the quadrant fact is
+    % not added, and the direction is the subgoal's
+    start_world(t1, [], []),
+    mission_goals(t1, Goals),
+    cognitive:assertz(agenda(t1, [subgoal(0.5, 2.5)|Goals])),
+    cognitive:retract(agenda(t1, Goals)),
+    at(1.0, 2.0, 5.0, 2.0, [], At),
+    situation(0, At, S),
+    P0 = [robot(zone, safe), target(sector, s1), obstacle(sector, s5), target(direction, east)],
+    cognitive:target_percept(t1, P0, S, P),
+    assertion(P == [robot(zone, safe), target(sector, s4), obstacle(sector, s5), target(direction, northwest)]).
+
 :- end_tests(cognitive_geometry).
 
 
