@@ -176,6 +176,11 @@ def _param_options(func: Any) -> Any:
     """Decorate ``func`` with one ``--name`` option per Params field (except episodes/seed)."""
     for f in reversed([f for f in fields(Params) if f.name not in ("episodes", "seed")]):
         default = getattr(DEFAULTS, f.name)
+        if isinstance(default, bool):  # a feature switch of the abstraction: --motion / --no-motion
+            name = f.name.replace('_', '-')
+            func = click.option(f"--{name}/--no-{name}", f.name, default=default, show_default=True,
+                                help=f.metadata["doc"])(func)
+            continue
         if "choices" in f.metadata:
             kind: Any = click.Choice(f.metadata["choices"])
         else:

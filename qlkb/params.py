@@ -18,6 +18,18 @@ from typing import Any
 #: Tasks the learner knows. A task is the goal g_i whose knowledge base KB_i the learner writes.
 TASKS = ("goto_ball", "escape")
 
+#: The state abstraction's choices (section 2 generalised, docs/method.md "Other abstractions"):
+#: sectors per full turn for the goal and the obstacles, and the most distance rings.
+SECTOR_CHOICES = (4, 8)
+MAX_RINGS = 3
+#: The most obstacles a training episode places (``train_obstacles``).
+MAX_TRAIN_OBSTACLES = 32
+
+#: Metadata flag of the fields that a KB (kb_meta), its header and its Q-table record only when
+#: they differ from the default: the paper's abstraction and training task, so that every KB
+#: made before these fields existed, and every KB made with their defaults, keeps its bytes.
+OPTIONAL = "recorded_when_not_default"
+
 
 @dataclass(frozen=True)
 class Params:
@@ -52,6 +64,48 @@ class Params:
         metadata={"doc": "exploration in the not-safe zone: probability of a uniformly random move, else greedy"},
     )
     max_steps: int = field(default=600, metadata={"doc": "episode step cap"})
+    # -- the state abstraction (section 2; the defaults are the paper's 16 states) --
+    sectors: int = field(
+        default=4,
+        metadata={"doc": "sectors of the goal's and obstacles' directions: 4 quadrants (the paper) or 8 sectors"
+                  " of 45 degrees", OPTIONAL: True},
+    )
+    rings: int = field(
+        default=1,
+        metadata={"doc": f"equal distance rings of the closest obstacle inside the not-safe band, 1..{MAX_RINGS}"
+                  " (1: the paper, no ring condition)", OPTIONAL: True},
+    )
+    motion: bool = field(
+        default=False,
+        metadata={"doc": "the state tells whether the closest obstacle is approaching, receding or static",
+                  OPTIONAL: True},
+    )
+    motion_threshold: float = field(
+        default=0.05,
+        metadata={"doc": "radial speed (m/s) of the closest obstacle towards or away from the robot above which"
+                  " it is approaching or receding (else static)", OPTIONAL: True},
+    )
+    second_obstacle: bool = field(
+        default=False,
+        metadata={"doc": "the state holds the sector of the second-closest obstacle within rad_nz, or none",
+                  OPTIONAL: True},
+    )
+    # -- the training task's episodes (the defaults are the paper's: one static obstacle) --
+    train_obstacles: int = field(
+        default=1,
+        metadata={"doc": f"obstacles in each training episode, 1..{MAX_TRAIN_OBSTACLES}", OPTIONAL: True},
+    )
+    train_moving: int = field(
+        default=0,
+        metadata={"doc": "how many of the training obstacles move (straight, bouncing off the walls)",
+                  OPTIONAL: True},
+    )
+    train_speed_min: float = field(
+        default=0.1, metadata={"doc": "slowest moving training obstacle (m/s)", OPTIONAL: True},
+    )
+    train_speed_max: float = field(
+        default=0.3, metadata={"doc": "fastest moving training obstacle (m/s)", OPTIONAL: True},
+    )
     episodes: int = field(default=500_000, metadata={"doc": "training episodes"})
     seed: int = field(default=1, metadata={"doc": "random seed; same seed, same bytes"})
 
@@ -62,7 +116,7 @@ class Params:
         for f in fields(cls):
             if f.name in meta:
                 kind = type(getattr(DEFAULTS, f.name))
-                values[f.name] = kind(meta[f.name])
+                values[f.name] = meta_bool(meta[f.name]) if kind is bool else kind(meta[f.name])
         return cls(**values)
 
     def __post_init__(self) -> None:
@@ -84,7 +138,28 @@ class Params:
         return dataclasses.replace(self, **changes)
 
     def as_dict(self) -> dict[str, Any]:
-        return {f.name: getattr(self, f.name) for f in fields(self)}
+        """The recorded parameters (:func:`recorded_fields`) by name."""
+        return {f.name: getattr(self, f.name) for f in recorded_fields(self)}
+
+    @property
+    def paper_abstraction(self) -> bool:
+        """Whether the state abstraction is the paper's 16 states (eq. 1)."""
+        return (self.sectors, self.rings, self.motion, self.second_obstacle) == (4, 1, False, False)
+
+
+def recorded_fields(p: Params) -> list[Any]:
+    """The fields a KB, its header and its Q-table record for ``p``: every field, except the
+    :data:`OPTIONAL` ones that have their default value (so the paper's KBs keep their bytes)."""
+    return [f for f in fields(p) if not (f.metadata.get(OPTIONAL) and getattr(p, f.name) == getattr(DEFAULTS, f.name))]
+
+
+def meta_bool(value: Any) -> bool:
+    """A kb_meta boolean: the atom ``true`` or ``false`` (a Python bool passes); ValueError otherwise."""
+    if isinstance(value, bool):
+        return value
+    if value in ("true", "false"):
+        return value == "true"
+    raise ValueError(f"not a boolean (true or false): {value!r}")
 
 
 #: Bounds of :func:`validate` beyond positivity (SI units; docs/kb-format.md lists them).
@@ -151,6 +226,26 @@ def validate(p: Params) -> list[str]:
         out.append(f"episodes must be >= 1, not {p.episodes}")
     if not 0 <= p.seed < 2**63:
         out.append(f"seed must be in [0, 2**63), not {p.seed}")
+    if p.sectors not in SECTOR_CHOICES:
+        out.append(f"sectors must be 4 or 8, not {p.sectors}")
+    if not 1 <= p.rings <= MAX_RINGS:
+        out.append(f"rings must be 1..{MAX_RINGS}, not {p.rings}")
+    if not p.motion_threshold >= 0:
+        out.append(f"motion_threshold must be >= 0, not {p.motion_threshold}")
+    if not 1 <= p.train_obstacles <= MAX_TRAIN_OBSTACLES:
+        out.append(f"train_obstacles must be 1..{MAX_TRAIN_OBSTACLES}, not {p.train_obstacles}")
+    if not 0 <= p.train_moving <= p.train_obstacles:
+        out.append(f"train_moving must be 0..train_obstacles ({p.train_obstacles}), not {p.train_moving}")
+    if not 0 <= p.train_speed_min <= p.train_speed_max <= MAX_SPEED:
+        out.append(f"need 0 <= train_speed_min ({p.train_speed_min:g}) <= train_speed_max"
+                   f" ({p.train_speed_max:g}) <= {MAX_SPEED:g} m/s")
+    if p.motion and p.train_moving < 1:
+        out.append("motion needs moving obstacles in training to learn from: set train_moving >= 1"
+                   " (qlkb train --train-obstacles N --train-moving M)")
+    if p.second_obstacle and p.train_obstacles < 2:
+        out.append("second_obstacle needs at least 2 obstacles in training: set train_obstacles >= 2")
+    if (p.train_obstacles > 1 or p.train_moving > 0) and p.task == "escape":
+        out.append("the escape task trains with one static obstacle: train_obstacles 1, train_moving 0")
     return out
 
 

@@ -375,7 +375,12 @@ def meta_problems(file: str, meta: list[tuple[str, Any, int]]) -> list[Problem]:
         if key not in names:
             continue
         kind = type(getattr(DEFAULTS, key))
-        if kind is float and isinstance(value, (int, float)):
+        if kind is bool:
+            if value in ("true", "false"):
+                values[key] = value == "true"
+            else:
+                out.append(Problem(file, line, f"kb_meta {key} must be true or false, got {value!r}"))
+        elif kind is float and isinstance(value, (int, float)):
             try:
                 values[key] = float(value)
             except OverflowError:

@@ -20,7 +20,7 @@ from pathlib import Path
 from qlkb import __version__
 from qlkb.knowledge.rules import Rule, rules_from_training
 from qlkb.learning.qlearning import TrainingResult
-from qlkb.params import DEFAULTS, Params
+from qlkb.params import DEFAULTS, Params, recorded_fields
 
 FORMAT_VERSION = 1
 _PLAIN_ATOM = re.compile(r"[a-z][a-zA-Z0-9_]*\Z")
@@ -53,7 +53,9 @@ def reproduce_command(params: Params) -> str:
             continue
         value = getattr(params, f.name)
         if value != getattr(DEFAULTS, f.name):
-            parts.append(f"--{f.name.replace('_', '-')} {value}")
+            option = f.name.replace('_', '-')
+            parts.append(f"--{option}" if value is True else f"--no-{option}" if value is False
+                         else f"--{option} {value}")
     return " ".join(parts)
 
 
@@ -94,8 +96,8 @@ def kb_text(result: TrainingResult) -> str:
         "\n"
         "Parameters:"
     )]
-    width = max(len(f.name) for f in fields(p))
-    for f in fields(p):
+    width = max(len(f.name) for f in recorded_fields(p))
+    for f in recorded_fields(p):
         out.append(f"%   {f.name:<{width}}  {getattr(p, f.name)!s:<10}  {f.metadata['doc']}\n")
     out.append(_comment(
         f"\nTraining: {result.victories} victories, {result.collisions} collisions, "
@@ -104,7 +106,7 @@ def kb_text(result: TrainingResult) -> str:
     ))
     out.append("\n")
     meta: list[tuple[str, object]] = [("format", FORMAT_VERSION), ("goal", p.task)]
-    meta += [(f.name, getattr(p, f.name)) for f in fields(p)]
+    meta += [(f.name, getattr(p, f.name)) for f in recorded_fields(p)]
     meta += [("qlkb_version", __version__), ("training_victories", result.victories),
              ("training_collisions", result.collisions), ("training_timeouts", result.timeouts)]
     for key, value in meta:
