@@ -381,6 +381,10 @@ def train(episodes: int, seed: int, out: str, checkpoints: str, qtable: str | No
         _echo(f"wrote {path} ({result.episodes} episodes)")
         if qtable is not None:  # the Q-table records the KB's digest: a reader can tell a stale pair
             _echo(f"wrote {write_qtable(qtable.format(episodes=result.episodes), result, text)}")
+        state, least = result.least_visited()
+        never = int((result.state_visits() == 0).sum())
+        click.echo(f"  {result.q.shape[0]} states; least visited: state {state}, {least} updates"
+                   + (f"; {never} states never visited" if never else ""))
     click.echo(f"trained {episodes} episodes in {time.perf_counter() - start:.2f} s")
 
 

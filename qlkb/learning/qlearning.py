@@ -6,7 +6,12 @@ Episodes
     collision zone or whose goal lies within rad_col + rad_vz of the obstacle (where no move could
     reach the goal without entering the collision zone). For the ``escape`` task the robot
     starts in the obstacle's not-safe zone and the episode also ends in the safe zone
-    (:func:`qlkb.learning.reward.escape_reward` gives its reward).
+    (:func:`qlkb.learning.reward.escape_reward` gives its reward). With ``train_obstacles`` > 1
+    the episode has that many obstacles, the first ``train_moving`` of them moving in straight
+    lines at a speed in [train_speed_min, train_speed_max], bouncing off the walls
+    (:func:`sample_scenario`, :func:`move_obstacles`); the closest obstacle decides the zone and
+    the reward, so that the motion and second-obstacle features of the state have something to
+    learn from. The defaults are the paper's episode, draw for draw.
 Moves
     In the safe zone the robot takes the compass move closest to the goal's direction (rule 17)
     and nothing is learned. In the not-safe zone it explores ε-greedily: with probability ε a
@@ -47,14 +52,17 @@ from qlkb.learning.abstraction import (
     ACTION_VECTORS,
     COLLISION,
     N_ACTIONS,
-    N_STATES,
     NOT_SAFE,
     SAFE,
     VICTORY,
+    Abstraction,
+    abstract_state,
     compass,
     distance,
-    region,
-    state_index,
+    motion,
+    ring,
+    second_sector,
+    sector,
     zone,
 )
 from qlkb.learning.reward import ESCAPE, task_reward
@@ -99,12 +107,43 @@ def greedy_action(q, s):
     return best
 
 
+#: Columns of the obstacle array the compiled loops use: centre, velocity.
+OX, OY, OVX, OVY = range(4)
+
+
 @njit(cache=True)
-def _observe(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz):
+def _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings, n_motion, n_second, threshold):
+    """The robot's distances, zone and state (index 0..N−1) among the obstacles ``obs``.
+
+    The closest obstacle (the first of least distance) gives d_ro, the zone and the obstacle,
+    ring and motion features; the second-closest (the next of least distance) the
+    second-obstacle feature.
+    """
     d_rg = distance(rx, ry, gx, gy)
-    d_ro = distance(rx, ry, ox, oy)
+    i1 = 0
+    d_ro = distance(rx, ry, obs[0, OX], obs[0, OY])
+    i2 = -1
+    d2 = math.inf
+    for i in range(1, obs.shape[0]):
+        d = distance(rx, ry, obs[i, OX], obs[i, OY])
+        if d < d_ro:
+            i2, d2 = i1, d_ro
+            i1, d_ro = i, d
+        elif d < d2:
+            i2, d2 = i, d
     z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
-    s = state_index(region(gx - rx, gy - ry), region(ox - rx, oy - ry)) - 1
+    ox = obs[i1, OX]
+    oy = obs[i1, OY]
+    g = sector(gx - rx, gy - ry, n_sectors)
+    o = sector(ox - rx, oy - ry, n_sectors)
+    k = ring(d_ro, rad_col, rad_nz, n_rings) if n_rings > 1 else 1
+    m = motion(rx, ry, ox, oy, obs[i1, OVX], obs[i1, OVY], threshold) if n_motion > 1 else 1
+    q = 1
+    if n_second > 1:
+        q = n_sectors + 1
+        if i2 >= 0:
+            q = second_sector(obs[i2, OX] - rx, obs[i2, OY] - ry, d2, rad_nz, n_sectors)
+    s = abstract_state(g, o, k, m, q, n_sectors, n_rings, n_motion, n_second) - 1
     return d_rg, d_ro, z, s
 
 
@@ -114,12 +153,22 @@ def _place(g, lo, hi_x, hi_y):
 
 
 @njit(cache=True)
-def sample_scenario(g, task, length, width, robot_r, obst_r, rad_vz, rad_col, rad_nz):
-    """Robot, goal and obstacle centres for one training episode, drawn from generator g.
+def sample_scenario(g, task, length, width, robot_r, obst_r, rad_vz, rad_col, rad_nz, obs, n_moving,
+                    speed_min, speed_max):
+    """Robot and goal centres for one training episode, drawn from generator g; the obstacles'
+    centres and velocities are written into ``obs`` (one row per obstacle).
 
-    For the escape task the robot starts in the obstacle's not-safe zone (uniform in angle and
-    in distance over (rad_col, rad_nz]) and the goal is the point it flees towards.
+    The task's episode generator (docs/method.md): robot, goal and the first obstacle are drawn
+    uniformly (robot and obstacles wholly inside the field), then the other obstacles the same
+    way, then, for each of the first ``n_moving`` obstacles, a heading uniform in [0, 2π) and a
+    speed uniform in [speed_min, speed_max]; the others stand still. A placement is drawn again
+    if the robot starts in a victory or collision zone, or the goal lies within rad_col + rad_vz
+    of an obstacle. With one static obstacle (the defaults) this is the paper's episode, draw for
+    draw. For the escape task (one static obstacle) the robot starts in the obstacle's not-safe
+    zone (uniform in angle and in distance over (rad_col, rad_nz]) and the goal is the point it
+    flees towards.
     """
+    n = obs.shape[0]
     while True:
         if task == ESCAPE:
             gx, gy = _place(g, robot_r, length - robot_r, width - robot_r)
@@ -134,33 +183,75 @@ def sample_scenario(g, task, length, width, robot_r, obst_r, rad_vz, rad_col, ra
             rx, ry = _place(g, robot_r, length - robot_r, width - robot_r)
             gx, gy = _place(g, robot_r, length - robot_r, width - robot_r)
             ox, oy = _place(g, obst_r, length - obst_r, width - obst_r)
-        if (
-            distance(rx, ry, gx, gy) > rad_vz
-            and distance(rx, ry, ox, oy) > rad_col
-            and distance(gx, gy, ox, oy) > rad_col + rad_vz
-        ):
-            return rx, ry, gx, gy, ox, oy
+        obs[0, OX] = ox
+        obs[0, OY] = oy
+        for i in range(1, n):
+            obs[i, OX], obs[i, OY] = _place(g, obst_r, length - obst_r, width - obst_r)
+        for i in range(n):
+            obs[i, OVX] = 0.0
+            obs[i, OVY] = 0.0
+        for i in range(n_moving):
+            heading = 2.0 * math.pi * _rng.uniform(g)
+            v = speed_min + (speed_max - speed_min) * _rng.uniform(g)
+            obs[i, OVX] = v * math.cos(heading)
+            obs[i, OVY] = v * math.sin(heading)
+        ok = distance(rx, ry, gx, gy) > rad_vz
+        for i in range(n):
+            if not (distance(rx, ry, obs[i, OX], obs[i, OY]) > rad_col
+                    and distance(gx, gy, obs[i, OX], obs[i, OY]) > rad_col + rad_vz):
+                ok = False
+        if ok:
+            return rx, ry, gx, gy
+
+
+@njit(cache=True)
+def move_obstacles(obs, n_moving, dt, lo_x, hi_x, lo_y, hi_y):
+    """Move the first ``n_moving`` obstacles one time step in a straight line; an obstacle that
+    would leave the field [lo, hi] (its centre's range) is reflected off the wall, its velocity's
+    component across the wall reversed."""
+    for i in range(n_moving):
+        x = obs[i, OX] + dt * obs[i, OVX]
+        y = obs[i, OY] + dt * obs[i, OVY]
+        if x < lo_x:
+            x = min(2.0 * lo_x - x, hi_x)
+            obs[i, OVX] = -obs[i, OVX]
+        elif x > hi_x:
+            x = max(2.0 * hi_x - x, lo_x)
+            obs[i, OVX] = -obs[i, OVX]
+        if y < lo_y:
+            y = min(2.0 * lo_y - y, hi_y)
+            obs[i, OVY] = -obs[i, OVY]
+        elif y > hi_y:
+            y = max(2.0 * hi_y - y, lo_y)
+            obs[i, OVY] = -obs[i, OVY]
+        obs[i, OX] = x
+        obs[i, OY] = y
 
 
 @njit(cache=True)
 def run_episodes(
     q, visits, reward_sum, safe_stats, counters, g, n_episodes, policy, learn, task,
     length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, gamma, alpha, epsilon, max_steps, carry,
+    obs, n_moving, speed_min, speed_max, dt, n_sectors, n_rings, n_motion, n_second, threshold,
 ):
     """Run ``n_episodes`` episodes, learning into q/visits/reward_sum when ``learn`` is true.
 
     When ``learn`` is false the not-safe moves are ``policy[s]`` and nothing is updated: that
     evaluates a fixed policy on the training task. ``safe_stats`` = [moves, reward sum] of the
-    safe-zone moves; ``counters`` are indexed by the C_* slots.
+    safe-zone moves; ``counters`` are indexed by the C_* slots. ``obs`` is the obstacle array
+    (one row per training obstacle, :func:`sample_scenario` fills it), the first ``n_moving`` of
+    which move each step after the robot (:func:`move_obstacles`); n_sectors .. threshold are
+    the abstraction (:func:`_observe`).
     """
     lo_x = robot_r
     hi_x = length - robot_r
     lo_y = robot_r
     hi_y = width - robot_r
     for _ in range(n_episodes):
-        rx, ry, gx, gy, ox, oy = sample_scenario(g, task, length, width, robot_r, obst_r, rad_vz, rad_col,
-                                                 rad_nz)
-        d_rg, d_ro, z, s = _observe(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz)
+        rx, ry, gx, gy = sample_scenario(g, task, length, width, robot_r, obst_r, rad_vz, rad_col, rad_nz,
+                                         obs, n_moving, speed_min, speed_max)
+        d_rg, d_ro, z, s = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings, n_motion,
+                                    n_second, threshold)
         steps = 0
         pending = False
         p_s = 0
@@ -178,7 +269,10 @@ def run_episodes(
                 a = greedy_action(q, s)
             rx = min(max(rx + step * ACTION_VECTORS[a, 0], lo_x), hi_x)
             ry = min(max(ry + step * ACTION_VECTORS[a, 1], lo_y), hi_y)
-            d_rg1, d_ro1, z1, s1 = _observe(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz)
+            if n_moving > 0:
+                move_obstacles(obs, n_moving, dt, obst_r, length - obst_r, obst_r, width - obst_r)
+            d_rg1, d_ro1, z1, s1 = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings,
+                                            n_motion, n_second, threshold)
             r = task_reward(task, z, z1, d_ro, d_ro1, d_rg, d_rg1)
             if z == NOT_SAFE:
                 counters[C_NZ_MOVES] += 1
@@ -220,7 +314,8 @@ def run_episodes(
 class TrainingResult:
     """What a training run learned after ``episodes`` episodes.
 
-    ``q`` is the 16 × 8 Q-table (row s−1 is state s, columns in ACTIONS order); ``visits`` counts
+    ``q`` is the N × 8 Q-table (row s−1 is state s of the abstraction of ``params``, 16 states for
+    the paper's; columns in ACTIONS order); ``visits`` counts
     the updates of each entry; ``reward_sum`` sums the rewards received for them; ``safe_moves``
     and ``safe_reward_sum`` do the same for the safe-zone moves of rule 17. ``seconds`` is the
     wall time so far and is never written into a KB.
@@ -240,13 +335,31 @@ class TrainingResult:
     seconds: float
 
     def greedy_policy(self) -> np.ndarray:
-        """The greedy action (index into ACTIONS) of each state 1..16, ties to the first."""
-        return np.array([greedy_action(self.q, s) for s in range(N_STATES)], dtype=np.int64)
+        """The greedy action (index into ACTIONS) of each state 1..N, ties to the first."""
+        return np.array([greedy_action(self.q, s) for s in range(self.q.shape[0])], dtype=np.int64)
+
+    def state_visits(self) -> np.ndarray:
+        """The updates of each state 1..N (all its actions): how much training saw it."""
+        return self.visits.sum(axis=1)
+
+    def least_visited(self) -> tuple[int, int]:
+        """(state 1..N, its visits) of the least-visited state, the first of them on a tie."""
+        v = self.state_visits()
+        s = int(np.argmin(v))
+        return s + 1, int(v[s])
 
 
 def _physics(p: Params) -> tuple:
     return (p.field_length, p.field_width, p.robot_radius, p.obstacle_radius, p.step_length,
             p.rad_vz, p.rad_col, p.rad_nz)
+
+
+def _task_world(p: Params) -> tuple:
+    """The trailing arguments of :func:`run_episodes`: a fresh obstacle array, the training
+    obstacles' motion and the abstraction."""
+    _, _, rings, n_motion, n_second = Abstraction.of(p).radices
+    return (np.zeros((p.train_obstacles, 4), dtype=np.float64), p.train_moving, p.train_speed_min,
+            p.train_speed_max, p.dt, p.sectors, rings, n_motion, n_second, p.motion_threshold)
 
 
 def train(
@@ -263,14 +376,16 @@ def train(
     episodes just run.
     """
     stops = sorted({int(c) for c in checkpoints if 0 < int(c) < params.episodes} | {params.episodes})
-    q = np.zeros((N_STATES, N_ACTIONS), dtype=np.float64)
-    visits = np.zeros((N_STATES, N_ACTIONS), dtype=np.int64)
-    reward_sum = np.zeros((N_STATES, N_ACTIONS), dtype=np.float64)
+    n_states = Abstraction.of(params).n_states
+    q = np.zeros((n_states, N_ACTIONS), dtype=np.float64)
+    visits = np.zeros((n_states, N_ACTIONS), dtype=np.int64)
+    reward_sum = np.zeros((n_states, N_ACTIONS), dtype=np.float64)
     safe_stats = np.zeros(2, dtype=np.float64)
     counters = np.zeros(N_COUNTERS, dtype=np.int64)
     g = _rng.seed_state(params.seed)
-    policy = np.zeros(N_STATES, dtype=np.int64)
+    policy = np.zeros(n_states, dtype=np.int64)
     physics = _physics(params)
+    world = _task_world(params)
     task = TASKS.index(params.task)
     done = 0
     start = time.perf_counter()
@@ -280,7 +395,7 @@ def train(
             n = min(chunk, stop - done)
             run_episodes(q, visits, reward_sum, safe_stats, counters, g, n, policy, True, task, *physics,
                          params.gamma, params.alpha, params.epsilon, params.max_steps,
-                         params.exit_update == "carry")
+                         params.exit_update == "carry", *world)
             done += n
             if progress is not None:
                 progress(n)
@@ -309,19 +424,21 @@ class PolicyScore:
 
 
 def score_policy(policy: np.ndarray, params: Params, episodes: int, seed: int) -> PolicyScore:
-    """Run a fixed not-safe policy (16 action indices) on the training task: one static obstacle.
+    """Run a fixed not-safe policy (N action indices, one per state of the abstraction of
+    ``params``) on the training task (one static obstacle with the defaults).
 
     This is the learner's own check of a policy; the agent's evaluation with many moving
     obstacles is :mod:`qlkb.experiments`.
     """
+    n_states = Abstraction.of(params).n_states
     policy = np.asarray(policy, dtype=np.int64)
-    if policy.shape != (N_STATES,) or policy.min() < 0 or policy.max() >= N_ACTIONS:
-        raise ValueError("a policy is 16 action indices in 0..7")
+    if policy.shape != (n_states,) or policy.min() < 0 or policy.max() >= N_ACTIONS:
+        raise ValueError(f"a policy is {n_states} action indices in 0..7")
     counters = np.zeros(N_COUNTERS, dtype=np.int64)
-    dummy_q = np.zeros((N_STATES, N_ACTIONS))
-    dummy_v = np.zeros((N_STATES, N_ACTIONS), dtype=np.int64)
-    run_episodes(dummy_q, dummy_v, np.zeros((N_STATES, N_ACTIONS)), np.zeros(2), counters,
+    dummy_q = np.zeros((n_states, N_ACTIONS))
+    dummy_v = np.zeros((n_states, N_ACTIONS), dtype=np.int64)
+    run_episodes(dummy_q, dummy_v, np.zeros((n_states, N_ACTIONS)), np.zeros(2), counters,
                  _rng.seed_state(seed), episodes, policy, False, TASKS.index(params.task), *_physics(params),
-                 params.gamma, params.alpha, 0.0, params.max_steps, False)
+                 params.gamma, params.alpha, 0.0, params.max_steps, False, *_task_world(params))
     return PolicyScore(episodes, int(counters[C_VICTORIES]), int(counters[C_COLLISIONS]),
                        int(counters[C_TIMEOUTS]))

@@ -1,0 +1,87 @@
+"""Training over a generalised abstraction: the episode generator with several (moving) obstacles,
+the Q-table's size, the visits per state (qlkb.learning.qlearning, docs/method.md)."""
+
+import math
+
+import numpy as np
+from click.testing import CliRunner
+from hypothesis import given, settings, strategies as st
+
+from qlkb.cli import main
+from qlkb.learning import rng
+from qlkb.learning.qlearning import OVX, OVY, OX, OY, move_obstacles, sample_scenario, train
+from qlkb.params import Params
+
+RICH = Params(episodes=400, seed=3, sectors=8, rings=2, motion=True, second_obstacle=True,
+              train_obstacles=5, train_moving=2, train_speed_min=0.2, train_speed_max=0.4)
+
+
+@given(st.integers(0, 2**32), st.integers(1, 6), st.data())
+@settings(max_examples=30, deadline=None)
+def test_episode_generator_places_every_obstacle_by_the_rules(seed, n, data):
+    moving = data.draw(st.integers(0, n))
+    p = Params()
+    obs = np.zeros((n, 4))
+    rx, ry, gx, gy = sample_scenario(rng.seed_state(seed), 0, p.field_length, p.field_width, p.robot_radius,
+                                     p.obstacle_radius, p.rad_vz, p.rad_col, p.rad_nz, obs, moving, 0.1, 0.3)
+    assert math.dist((rx, ry), (gx, gy)) > p.rad_vz
+    for i in range(n):
+        centre = (obs[i, OX], obs[i, OY])
+        assert math.dist((rx, ry), centre) > p.rad_col and math.dist((gx, gy), centre) > p.rad_col + p.rad_vz
+        assert p.obstacle_radius <= centre[0] <= p.field_length - p.obstacle_radius
+        assert p.obstacle_radius <= centre[1] <= p.field_width - p.obstacle_radius
+        speed = math.hypot(obs[i, OVX], obs[i, OVY])
+        if i < moving:
+            assert 0.1 - 1e-12 <= speed <= 0.3 + 1e-12
+        else:
+            assert speed == 0.0
+
+
+@given(st.lists(st.tuples(st.floats(0, 6), st.floats(0, 4), st.floats(-2, 2), st.floats(-2, 2)), min_size=1,
+                max_size=5), st.floats(0.01, 1.0))
+def test_moving_obstacles_stay_on_the_field_and_keep_their_speed(rows, dt):
+    lo_x, hi_x, lo_y, hi_y = 0.09, 5.96, 0.09, 3.96
+    obs = np.array([(min(max(x, lo_x), hi_x), min(max(y, lo_y), hi_y), vx, vy) for x, y, vx, vy in rows])
+    speeds = np.hypot(obs[:, OVX], obs[:, OVY])
+    for _ in range(20):
+        move_obstacles(obs, len(rows), dt, lo_x, hi_x, lo_y, hi_y)
+        assert np.all((lo_x <= obs[:, OX]) & (obs[:, OX] <= hi_x) & (lo_y <= obs[:, OY]) & (obs[:, OY] <= hi_y))
+    np.testing.assert_allclose(np.hypot(obs[:, OVX], obs[:, OVY]), speeds)
+
+
+def test_a_rich_abstraction_trains_into_its_state_space_the_same_every_time():
+    a, = train(RICH)
+    b, = train(RICH)
+    assert a.q.shape == (8 * 8 * 2 * 3 * 9, 8)
+    assert a.q.tobytes() == b.q.tobytes() and np.array_equal(a.visits, b.visits)
+    assert a.victories + a.collisions + a.timeouts == RICH.episodes
+    seen = a.state_visits()
+    state, least = a.least_visited()
+    assert least == seen.min() == seen[state - 1] and seen.sum() == a.visits.sum()
+    # the motion and second-obstacle features are learned from: some visited states have an
+    # approaching closest obstacle, some a second obstacle within rad_nz
+    from qlkb.learning.abstraction import Abstraction
+
+    ab = Abstraction.of(RICH)
+    visited = [ab.decode(s + 1) for s in np.flatnonzero(seen)]
+    assert any(v[3] == 1 for v in visited) and any(v[4] <= 8 for v in visited)
+
+
+def test_paper_task_with_one_static_obstacle_is_the_default_episode():
+    # the generator's defaults draw exactly the paper's episode: same Q-table bit for bit
+    p = Params(episodes=500, seed=5)
+    a, = train(p)
+    b, = train(p.replace(train_speed_max=0.9))  # no obstacle moves: the speeds are never drawn
+    assert a.q.tobytes() == b.q.tobytes()
+
+
+def test_train_reports_the_least_visited_state(tmp_path):
+    res = CliRunner().invoke(main, ["train", "--episodes", "300", "--sectors", "8", "--quiet",
+                                    "--out", str(tmp_path / "kb.pl")])
+    assert res.exit_code == 0, res.output
+    assert "64 states; least visited: state " in res.output
+
+
+def test_motion_without_moving_training_obstacles_is_refused(tmp_path):
+    res = CliRunner().invoke(main, ["train", "--episodes", "10", "--motion", "--out", str(tmp_path / "kb.pl")])
+    assert res.exit_code == 2 and "train_moving" in res.output and not (tmp_path / "kb.pl").exists()
