@@ -19,6 +19,7 @@ from pathlib import Path
 
 from qlkb import __version__
 from qlkb.knowledge.rules import Rule, rules_from_training
+from qlkb.learning.abstraction import RING_NAMES, Abstraction
 from qlkb.learning.qlearning import TrainingResult
 from qlkb.params import DEFAULTS, Params, recorded_fields
 
@@ -66,10 +67,7 @@ def _comment(text: str) -> str:
 def rule_text(rule: Rule) -> str:
     """A rule as the Prolog fact that a KB file holds (its conditions in the learner's order)."""
     conditions = [f"robot(zone, {rule.zone})"]
-    if rule.target is not None:
-        conditions.append(f"target(quadrant, {rule.target})")
-    if rule.obstacle is not None:
-        conditions.append(f"obstacle(quadrant, {rule.obstacle})")
+    conditions += [f"{obj}({attribute}, {value})" for obj, attribute, value in rule.state_conditions()]
     if rule.direction is not None:
         conditions.append(f"target(direction, {rule.direction})")
     elif rule.action is None or (rule.conditions or 0) > len(conditions):
@@ -78,10 +76,37 @@ def rule_text(rule: Rule) -> str:
     return f"rule({prolog_atom(rule.id)}, [{', '.join(conditions)}],\n     robot(action, {action}), {rule.cf:.4f}).\n"
 
 
+def abstraction_text(abstraction: Abstraction) -> str:
+    """The abstraction in words, for a KB's header."""
+    parts = [f"{abstraction.sectors} sectors" if abstraction.sectors == 8 else "4 quadrants"]
+    if abstraction.rings > 1:
+        parts.append(f"{abstraction.rings} rings ({', '.join(RING_NAMES[abstraction.rings])})")
+    if abstraction.motion:
+        parts.append("motion (approaching, receding, static)")
+    if abstraction.second_obstacle:
+        parts.append("second obstacle's sector or none")
+    return ", ".join(parts)
+
+
 def kb_text(result: TrainingResult) -> str:
-    """The knowledge base file for a training result."""
+    """The knowledge base file for a training result.
+
+    A KB of the paper's abstraction is its 19 rules, one per state (Table 1). A KB of any other
+    abstraction holds the merged rules (:func:`qlkb.knowledge.rules.merged_rules`); its header
+    and kb_meta also give the state count, the rule counts before and after merging and the
+    least-visited state.
+    """
     p = result.params
     rules = rules_from_training(result)
+    abstraction = Abstraction.of(p)
+    merged: list[tuple[str, object]] = []
+    if not abstraction.is_paper:
+        state, least = result.least_visited()
+        never = int((result.state_visits() == 0).sum())
+        n_not_safe = sum(r.zone == "not_safe" for r in rules)
+        merged = [("states", abstraction.n_states), ("rules_before_merging", abstraction.n_states + 3),
+                  ("rules_after_merging", len(rules)), ("least_visited_state", state),
+                  ("least_state_visits", least), ("states_never_visited", never)]
     out = [_comment(
         f"qlkb knowledge base: task {p.task}, {result.episodes} episodes, seed {p.seed}\n"
         f"Written by qlkb {__version__}; made again, byte for byte, by:\n"
@@ -91,8 +116,12 @@ def kb_text(result: TrainingResult) -> str:
         "load_kb/1, e.g.  swipl prolog/instinctive.pl THIS_FILE  (it refuses anything else).\n"
         "\n"
         "rule(Id, Conditions, robot(action, Action), CF): when every condition is in the percept,\n"
-        "the robot takes Action. CF of rules 1-17 = (mean reward received for the rule's action\n"
-        "in training + 4) / 8; rules 18 and 19 follow from the zone definitions (CF 1).\n"
+        + ("the robot takes Action. CF of rules 1-17 = (mean reward received for the rule's action\n"
+           "in training + 4) / 8; rules 18 and 19 follow from the zone definitions (CF 1).\n"
+           if abstraction.is_paper else
+           "the robot takes Action. CF of the not-safe and safe-zone rules = (mean reward received\n"
+           "for the rule's action in training + 4) / 8; the victory and collision rules follow from\n"
+           "the zone definitions (CF 1).\n") +
         "\n"
         "Parameters:"
     )]
@@ -104,11 +133,21 @@ def kb_text(result: TrainingResult) -> str:
         f"{result.timeouts} timeouts;\n"
         f"{result.not_safe_moves} not-safe moves (learned), {result.safe_moves} safe moves."
     ))
+    if merged:
+        out.append(_comment(
+            f"\nAbstraction: {abstraction_text(abstraction)}: {abstraction.n_states} not-safe states.\n"
+            f"Least-visited state: {state}, {least} updates; {never} states never visited.\n"
+            f"Rules: {abstraction.n_states} not-safe states merged into {n_not_safe} rules that decide exactly\n"
+            "as the per-state table (each state is matched by exactly one rule), plus the 3 zone\n"
+            f"rules: {abstraction.n_states + 3} rules before merging, {len(rules)} after. A merged rule's CF\n"
+            "is the normalised mean reward of its action over all its states' visits."
+        ))
     out.append("\n")
     meta: list[tuple[str, object]] = [("format", FORMAT_VERSION), ("goal", p.task)]
     meta += [(f.name, getattr(p, f.name)) for f in recorded_fields(p)]
     meta += [("qlkb_version", __version__), ("training_victories", result.victories),
              ("training_collisions", result.collisions), ("training_timeouts", result.timeouts)]
+    meta += merged
     for key, value in meta:
         out.append(f"kb_meta({key}, {prolog_value(value)}).\n")
     for rule in rules:
