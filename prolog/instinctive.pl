@@ -367,21 +367,26 @@ the_current_kb(Name) :-
 %   The loaded KB as flat data, for programs: Meta is the list of
 %   meta(Key, Value, Line) in file order, Line the line of the fact in
 %   the file; Rules the list of
-%   rule(Id, Zone, TargetQuadrant, ObstacleQuadrant, Action, CF,
-%   Direction, Conditions) in file order, with `none` for a quadrant the
-%   rule does not test, `target_direction` for an action taken from
+%   rule(Id, Zone, Target, Obstacle, Action, CF, Direction, Conditions,
+%   Other) in file order, with Target and Obstacle the quadrant (r1..r4)
+%   or sector (s1..s8) the rule tests and `none` for one it does not
+%   test, `target_direction` for an action taken from
 %   target(direction, X), Direction the fixed target direction the rule
-%   tests (`none` if it tests none, or tests it with a variable) and
-%   Conditions the number of its conditions (its specificity).
+%   tests (`none` if it tests none, or tests it with a variable),
+%   Conditions the number of its conditions (its specificity) and Other
+%   the list of its conditions on the other features of the KB's
+%   abstraction, as written (obstacle(ring, near),
+%   obstacle(motion, approaching), obstacle2(sector, s5)).
 
 kb_summary(KB, Meta, Rules) :-
     known_kb(KB),
     findall(meta(K, V, Line), ( kb_meta(KB, K, V), kb_meta_line_(KB, K, Line) ), Meta),
-    findall(rule(Id, Zone, TQ, OQ, Action, CF, Dir, N),
+    findall(rule(Id, Zone, TQ, OQ, Action, CF, Dir, N, Other),
             ( kb_rule(KB, Id, Conds, robot(action, A), CF),
               summary_condition(Conds, robot(zone, Zone), none),
-              summary_condition(Conds, target(quadrant, TQ), none),
-              summary_condition(Conds, obstacle(quadrant, OQ), none),
+              summary_direction(Conds, target, TQ),
+              summary_direction(Conds, obstacle, OQ),
+              include(other_feature_condition, Conds, Other),
               (   member(target(direction, D), Conds), atom(D)
               ->  Dir = D
               ;   Dir = none
@@ -393,6 +398,23 @@ kb_summary(KB, Meta, Rules) :-
               )
             ),
             Rules).
+
+summary_direction(Conds, Object, Value) :-
+    (   member(C, Conds),
+        compound(C),
+        C =.. [Object, Attribute, Value0],
+        ( Attribute == quadrant ; Attribute == sector )
+    ->  Value = Value0
+    ;   Value = none
+    ).
+
+other_feature_condition(C) :-
+    compound(C),
+    (   C = obstacle(ring, _)
+    ;   C = obstacle(motion, _)
+    ;   C = obstacle2(_, _)
+    ),
+    !.
 
 summary_condition(Conds, Pattern, Default) :-
     (   member(C, Conds), C = Pattern
@@ -653,6 +675,16 @@ unknown_fact(Fact, Why) :-
     ->  atom(Q), \+ quadrant(Q), Why = quadrant
     ;   Fact = target(direction, D)
     ->  atom(D), \+ kb_reader:compass_action(D), Why = direction
+    ;   ( Fact = target(sector, S) ; Fact = obstacle(sector, S) )
+    ->  atom(S), \+ kb_reader:sector(S), Why = sector
+    ;   Fact = obstacle(ring, R)
+    ->  atom(R), \+ kb_reader:ring_name(R), Why = ring
+    ;   Fact = obstacle(motion, M)
+    ->  atom(M), \+ kb_reader:motion_name(M), Why = motion
+    ;   Fact = obstacle2(quadrant, Q)
+    ->  atom(Q), Q \== none, \+ quadrant(Q), Why = quadrant
+    ;   Fact = obstacle2(sector, S)
+    ->  atom(S), S \== none, \+ kb_reader:sector(S), Why = sector
     ;   Why = form
     ).
 
@@ -797,8 +829,14 @@ unknown_fact_hint(quadrant) -->
     [ 'the quadrants are r1, r2, r3 and r4' ].
 unknown_fact_hint(direction) -->
     [ 'the directions are the compass actions north, northeast, ..., northwest' ].
+unknown_fact_hint(sector) -->
+    [ 'the sectors are s1, ..., s8 (and none for obstacle2)' ].
+unknown_fact_hint(ring) -->
+    [ 'the rings are near, middle and far' ].
+unknown_fact_hint(motion) -->
+    [ 'the motions are approaching, receding and static' ].
 unknown_fact_hint(form) -->
-    [ 'the facts are robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) and target(direction, D)' ].
+    [ 'the facts are robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) and target(direction, D), and with other abstractions target(sector, S), obstacle(sector, S), obstacle(ring, R), obstacle(motion, M) and obstacle2(quadrant|sector, V)' ].
 
 problem_lines([], _) -->
     [].

@@ -11,7 +11,7 @@
           ]).
 :- use_module(library(apply), [exclude/3, foldl/4, maplist/2, maplist/3]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(library(lists), [append/2, append/3, member/2]).
+:- use_module(library(lists), [append/2, append/3, member/2, nextto/3, nth1/3, sum_list/2]).
 
 % Libraries are imported with use_module/2 rather than autoload/2: the
 % reader runs inside the hook user:prolog_load_file/2 of instinctive.pl,
@@ -97,6 +97,29 @@ quadrant(r1).
 quadrant(r2).
 quadrant(r3).
 quadrant(r4).
+
+%   The vocabulary of the other abstractions (kb_meta sectors, rings,
+%   motion, second_obstacle; docs/kb-format.md): eight sectors s1 (east
+%   to north-east) to s8, counted anticlockwise; the rings of the
+%   closest obstacle's distance; its motion; `none` for no second
+%   obstacle within the not-safe radius.
+
+sector(s1).
+sector(s2).
+sector(s3).
+sector(s4).
+sector(s5).
+sector(s6).
+sector(s7).
+sector(s8).
+
+ring_name(near).
+ring_name(middle).
+ring_name(far).
+
+motion_name(approaching).
+motion_name(receding).
+motion_name(static).
 
 compass_action(north).
 compass_action(northeast).
@@ -823,6 +846,24 @@ form_kind(target-quadrant, Q, Kind) :-
 form_kind(obstacle-quadrant, Q, Kind) :-
     !,
     vocabulary_kind(Q, quadrant, obstacle_quadrant(Q), Kind).
+form_kind(target-sector, S, Kind) :-
+    !,
+    vocabulary_kind(S, sector, target_sector(S), Kind).
+form_kind(obstacle-sector, S, Kind) :-
+    !,
+    vocabulary_kind(S, sector, obstacle_sector(S), Kind).
+form_kind(obstacle-ring, R, Kind) :-
+    !,
+    vocabulary_kind(R, ring, ring(R), Kind).
+form_kind(obstacle-motion, M, Kind) :-
+    !,
+    vocabulary_kind(M, motion, motion(M), Kind).
+form_kind(obstacle2-quadrant, Q, Kind) :-
+    !,
+    vocabulary_kind(Q, quadrant_or_none, second(quadrant, Q), Kind).
+form_kind(obstacle2-sector, S, Kind) :-
+    !,
+    vocabulary_kind(S, sector_or_none, second(sector, S), Kind).
 form_kind(target-direction, D, Kind) :-
     !,
     (   var(D)
@@ -841,6 +882,11 @@ vocabulary_kind(Value, Type, Kind0, Kind) :-
 known(zone, Z) :- zone(Z).
 known(quadrant, Q) :- quadrant(Q).
 known(direction, D) :- compass_action(D).
+known(sector, S) :- sector(S).
+known(ring, R) :- ring_name(R).
+known(motion, M) :- motion_name(M).
+known(quadrant_or_none, Q) :- ( Q == none -> true ; quadrant(Q) ).
+known(sector_or_none, S) :- ( S == none -> true ; sector(S) ).
 
 kinds_problems([], [], _) --> [].
 kinds_problems([C|Cs], [K|Ks], VarNames) -->
@@ -866,7 +912,16 @@ condition_problem(C, VarNames) -->
     ;   { Form == target-direction }
     ->  problem("unknown direction in condition ~w; directions are the compass actions",
                 [Text])
-    ;   problem("malformed condition ~w; expected robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) or target(direction, D)",
+    ;   { Form == target-sector ; Form == obstacle-sector }
+    ->  problem("unknown sector in condition ~w; sectors are ~w", [Text, "s1, ..., s8"])
+    ;   { Form == obstacle-ring }
+    ->  problem("unknown ring in condition ~w; rings are ~w", [Text, "near, middle, far"])
+    ;   { Form == obstacle-motion }
+    ->  problem("unknown motion in condition ~w; motions are ~w", [Text, "approaching, receding, static"])
+    ;   { Form == obstacle2-quadrant ; Form == obstacle2-sector }
+    ->  problem("unknown second obstacle in condition ~w; it is a quadrant (r1..r4) or a sector (s1..s8) as the KB's sectors, or none",
+                [Text])
+    ;   problem("malformed condition ~w; expected robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) or target(direction, D) (or, in a KB of another abstraction, target(sector, S), obstacle(sector, S), obstacle(ring, R), obstacle(motion, M), obstacle2(quadrant|sector, V))",
                 [Text])
     ).
 
@@ -879,14 +934,21 @@ structure_problems(Kinds, Key) -->
     { findall(Z, member(zone(Z), Kinds), Zones),
       findall(Q, member(target_quadrant(Q), Kinds), TQs),
       findall(Q, member(obstacle_quadrant(Q), Kinds), OQs),
-      findall(D, member(direction(D), Kinds), Ds)
+      findall(D, member(direction(D), Kinds), Ds),
+      findall(K, ( member(K, Kinds), other_feature_kind(K, _) ), Others),
+      findall(F, ( member(K, Others), other_feature_kind(K, F) ), Features0),
+      (   TQs == [] -> Features1 = Features0 ; Features1 = [target|Features0] ),
+      (   OQs == [] -> Features = Features1 ; Features = [obstacle|Features1] )
     },
     at_most_one(TQs, "target(quadrant, Q)"),
     at_most_one(OQs, "obstacle(quadrant, Q)"),
     at_most_one(Ds, "target(direction, D)"),
+    other_features_at_most_once(Features),
     (   { Zones = [Zone] }
-    ->  zone_structure(Zone, TQs, OQs, Key0),
-        { (   TQs = [_,_|_] ; OQs = [_,_|_] ; Ds = [_,_|_]
+    ->  zone_structure(Zone, TQs, OQs, Others, Key0),
+        { (   (   TQs = [_,_|_] ; OQs = [_,_|_] ; Ds = [_,_|_]
+              ;   msort(Features, All), sort(Features, Distinct), All \== Distinct
+              )
           ->  Key = none
           ;   Key = Key0
           )
@@ -902,18 +964,43 @@ at_most_one([], _) --> !.
 at_most_one([_], _) --> !.
 at_most_one(_, What) --> problem("more than one ~w condition", [What]).
 
-zone_structure(not_safe, TQs, OQs, key(not_safe, TQ, OQ)) -->
+zone_structure(not_safe, TQs, OQs, _, key(not_safe, TQ, OQ)) -->
     !,
     { first_or_any(TQs, TQ),
       first_or_any(OQs, OQ)
     }.
-zone_structure(Zone, TQs, OQs, Key) -->
-    (   { TQs == [], OQs == [] }
+zone_structure(Zone, TQs, OQs, Others, Key) -->
+    (   { TQs == [], OQs == [], Others == [] }
     ->  { Key = key(Zone, any, any) }
     ;   { Key = none },
-        problem("a ~w rule must not test quadrants; only not_safe rules are per state",
+        problem("a ~w rule must not test quadrants, sectors, rings, motion or a second obstacle; only not_safe rules are per state",
                 [Zone])
     ).
+
+%   other_feature_kind(+Kind, -Feature) is semidet.
+%
+%   Kind is a condition of the other abstractions' vocabulary.
+
+other_feature_kind(target_sector(_), target).
+other_feature_kind(obstacle_sector(_), obstacle).
+other_feature_kind(ring(_), ring).
+other_feature_kind(motion(_), motion).
+other_feature_kind(second(_, _), second).
+
+other_features_at_most_once(Features) -->
+    { msort(Features, Sorted),
+      findall(F, ( nextto(F, F1, Sorted), F == F1 ), Twice0),
+      sort(Twice0, Twice)
+    },
+    twice_problems(Twice).
+
+twice_problems([]) --> [].
+twice_problems([F|Fs]) -->
+    (   { memberchk(F, [target, obstacle]) }
+    ->  problem("more than one ~w quadrant or sector condition", [F])
+    ;   problem("more than one ~w condition", [F])
+    ),
+    twice_problems(Fs).
 
 first_or_any([X|_], X) :- !.
 first_or_any([], any).
@@ -950,13 +1037,258 @@ conclusion_problems(Concl, Conds, VarNames) -->
 kb_structure_problems(Strict, Rules, Metas, Problems, Notes) :-
     phrase(( duplicate_rule_ids(Rules),
              duplicate_meta_keys(Metas),
-             required_meta(Metas),
-             strict_shape(Strict, Rules)
+             required_meta(Metas)
            ),
            Problems0),
-    findall(State, kb_state(State, _), States),
-    foldl(state_coverage(Strict, Rules), States, Problems1-Notes, []-[]),
-    append(Problems0, Problems1, Problems).
+    kb_abstraction(Metas, Abs, AbsProblems),
+    (   AbsProblems \== []
+    ->  append(Problems0, AbsProblems, Problems),    % the states are unknown: no coverage
+        Notes = []
+    ;   phrase(vocabulary_fit(Abs, Rules), FitProblems),
+        (   Abs == abstraction(4, 1, false, false)
+        ->  phrase(strict_shape(Strict, Rules), Problems1),
+            findall(State, kb_state(State, _), States)
+        ;   abstraction_coverage(Strict, Abs, Rules, Problems1, Notes1),
+            findall(State, ( kb_state(State, _), State = key(Z, _, _), Z \== not_safe ), States)
+        ),
+        foldl(state_coverage(Strict, Rules), States, Problems2-Notes2, []-[]),
+        append([Problems0, FitProblems, Problems1, Problems2], Problems),
+        (   var(Notes1) -> Notes = Notes2 ; append(Notes1, Notes2, Notes) )
+    ).
+
+
+                 /*******************************
+                 *   THE KB'S STATE ABSTRACTION *
+                 *******************************/
+
+%   kb_abstraction(+Metas, -Abstraction, -Problems) is det.
+%
+%   Abstraction is abstraction(Sectors, Rings, Motion, Second), the
+%   state abstraction a KB records in kb_meta(sectors, 4|8),
+%   kb_meta(rings, 1..3), kb_meta(motion, true|false) and
+%   kb_meta(second_obstacle, true|false); a missing fact is the paper's
+%   value (4, 1, false, false: 16 not-safe states).  Problems are the
+%   values that are none of these, on their lines.
+
+kb_abstraction(Metas, abstraction(Sectors, Rings, Motion, Second), Problems) :-
+    phrase(( abstraction_meta(Metas, sectors, [4, 8], 4, Sectors),
+             abstraction_meta(Metas, rings, [1, 2, 3], 1, Rings),
+             abstraction_meta(Metas, motion, [true, false], false, Motion),
+             abstraction_meta(Metas, second_obstacle, [true, false], false, Second)
+           ),
+           Problems).
+
+abstraction_meta(Metas, Key, Allowed, Default, Value) -->
+    (   { memberchk(meta(Line, Key, Value0), Metas) }
+    ->  (   { memberchk(Value0, Allowed) }
+        ->  { Value = Value0 }
+        ;   { Value = Default,
+              atomic_list_concat(Allowed, ', ', AllowedText)
+            },
+            line_problem(Line, "kb_meta ~w must be one of ~w, got ~q", [Key, AllowedText, Value0])
+        )
+    ;   { Value = Default }
+    ).
+
+%   abstraction_feature(+Abstraction, ?Feature, -Object, -Attribute, -Values)
+%
+%   The features of the not-safe state of Abstraction, in the learner's
+%   order (qlkb.learning.abstraction): a condition on Feature is
+%   Object(Attribute, V) with V in Values.  A feature with one value is
+%   not a feature (no ring with one ring, no motion when it is off).
+
+abstraction_feature(abstraction(S, _, _, _), target, target, A, Vs) :-
+    sector_vocabulary(S, A, Vs).
+abstraction_feature(abstraction(S, _, _, _), obstacle, obstacle, A, Vs) :-
+    sector_vocabulary(S, A, Vs).
+abstraction_feature(abstraction(_, R, _, _), ring, obstacle, ring, Vs) :-
+    ring_vocabulary(R, Vs).
+abstraction_feature(abstraction(_, _, true, _), motion, obstacle, motion, Vs) :-
+    findall(M, motion_name(M), Vs).
+abstraction_feature(abstraction(S, _, _, true), second, obstacle2, A, Vs) :-
+    sector_vocabulary(S, A, Vs0),
+    append(Vs0, [none], Vs).
+
+sector_vocabulary(4, quadrant, Qs) :- findall(Q, quadrant(Q), Qs).
+sector_vocabulary(8, sector, Ss) :- findall(S, sector(S), Ss).
+
+ring_vocabulary(2, [near, far]).
+ring_vocabulary(3, [near, middle, far]).
+
+%   condition_feature(@Condition, -Feature) is semidet.
+%
+%   The state feature a condition tests.
+
+condition_feature(C, F) :-
+    compound(C),
+    C =.. [Object, Attribute, _],
+    atom(Attribute),
+    condition_feature_(Object, Attribute, F).
+
+condition_feature_(target, quadrant, target).
+condition_feature_(target, sector, target).
+condition_feature_(obstacle, quadrant, obstacle).
+condition_feature_(obstacle, sector, obstacle).
+condition_feature_(obstacle, ring, ring).
+condition_feature_(obstacle, motion, motion).
+condition_feature_(obstacle2, quadrant, second).
+condition_feature_(obstacle2, sector, second).
+
+%   vocabulary_fit(+Abstraction, +Rules)//
+%
+%   A problem for every condition on a state feature that the KB's
+%   abstraction does not have, or with a value it does not have (e.g.
+%   target(quadrant, r1) in a KB of 8 sectors, obstacle(ring, middle)
+%   with 2 rings).
+
+vocabulary_fit(Abs, Rules) -->
+    { findall(Line-C,
+              ( member(rule(Line, _, Conds, _, _, Key), Rules),
+                Key \== none,
+                member(C, Conds),
+                condition_feature(C, F),
+                \+ ( abstraction_feature(Abs, F, Object, Attribute, Values),
+                     C =.. [Object, Attribute, V],
+                     memberchk(V, Values) )
+              ),
+              Misfits),
+      abstraction_conditions_text(Abs, Allowed)
+    },
+    misfit_problems(Misfits, Abs, Allowed).
+
+misfit_problems([], _, _) --> [].
+misfit_problems([Line-C|Misfits], Abs, Allowed) -->
+    { Abs = abstraction(S, R, M, Q) },
+    line_problem(Line, "condition ~W does not fit the KB's abstraction (kb_meta sectors ~w, rings ~w, motion ~w, second_obstacle ~w), whose state conditions are ~w",
+                 [C, [quoted(true), spacing(next_argument)], S, R, M, Q, Allowed]),
+    misfit_problems(Misfits, Abs, Allowed).
+
+abstraction_conditions_text(Abs, Text) :-
+    findall(T, ( abstraction_feature(Abs, _, Object, Attribute, Values),
+                 atomic_list_concat(Values, '|', VText),
+                 format(string(T), "~w(~w, ~w)", [Object, Attribute, VText]) ),
+            Ts),
+    atomic_list_concat(Ts, ', ', Text).
+
+%   abstraction_coverage(+Strict, +Abstraction, +Rules, -Problems, -Notes)
+%
+%   Coverage of the not-safe states of an abstraction other than the
+%   paper's (whose 16 states state_coverage/5 checks one by one).  A
+%   not_safe rule matches the cube of states that agree with its
+%   conditions on the state features (a feature it does not test is
+%   free).  Two rules whose cubes meet overlap: a problem in strict
+%   mode, else a note, on the later rule's line.  A state no rule
+%   matches is a gap, a problem; the states are enumerated only when
+%   the cubes do not add up to a partition (so checking a merged KB of
+%   thousands of states stays quick), and the first ones are named.
+
+abstraction_coverage(Strict, Abs, Rules, Problems, Notes) :-
+    findall(F-Vs, abstraction_feature(Abs, F, _, _, Vs), Features),
+    findall(cube(Line, Id, Cube),
+            ( member(rule(Line, Id, Conds, _, _, key(not_safe, _, _)), Rules),
+              rule_cube(Features, Conds, Cube)
+            ),
+            Cubes),
+    findall(overlap(L2, I1, L1, I2),
+            ( append(_, [cube(L1, I1, C1)|Later], Cubes),
+              member(cube(L2, I2, C2), Later),
+              cubes_meet(C1, C2)
+            ),
+            Overlaps),
+    (   Strict == true
+    ->  phrase(overlap_messages(Overlaps, "not-safe states are matched by more than one rule: ~q (line ~d) and ~q (line ~d) overlap"),
+               OverlapProblems),
+        Notes = []
+    ;   OverlapProblems = [],
+        phrase(overlap_messages(Overlaps, "~q (line ~d) and ~q (line ~d) match some not-safe states both; the engine decides by CF, conditions, file order"),
+               Notes)
+    ),
+    foldl(cube_size_sum(Features), Cubes, 0, Covered),
+    foldl(feature_count, Features, 1, N),
+    (   Overlaps == [],
+        Covered =:= N
+    ->  GapProblems = []
+    ;   gap_states(Features, Cubes, Gaps),
+        phrase(gap_message(Gaps, N), GapProblems)
+    ),
+    append(OverlapProblems, GapProblems, Problems).
+
+rule_cube([], _, []).
+rule_cube([F-_|Features], Conds, [V|Cube]) :-
+    (   member(C, Conds),
+        condition_feature(C, F)
+    ->  arg(2, C, V)
+    ;   V = any
+    ),
+    rule_cube(Features, Conds, Cube).
+
+cubes_meet([], []).
+cubes_meet([A|As], [B|Bs]) :-
+    ( A == any ; B == any ; A == B ),
+    !,
+    cubes_meet(As, Bs).
+
+cube_size_sum(Features, cube(_, _, Cube), S0, S) :-
+    foldl(free_size, Features, Cube, 1, Size),
+    S is S0 + Size.
+
+free_size(_-Vs, V, P0, P) :-
+    (   V == any
+    ->  length(Vs, K),
+        P is P0 * K
+    ;   P = P0
+    ).
+
+feature_count(_-Vs, P0, P) :-
+    length(Vs, K),
+    P is P0 * K.
+
+gap_states(Features, Cubes, Gaps) :-
+    findall(State,
+            ( state_values(Features, State),
+              \+ ( member(cube(_, _, Cube), Cubes),
+                   cubes_meet(Cube, State) )
+            ),
+            Gaps).
+
+state_values([], []).
+state_values([_-Vs|Features], [V|State]) :-
+    member(V, Vs),
+    state_values(Features, State).
+
+first_gaps([], _, []) :- !.
+first_gaps(_, 0, []) :- !.
+first_gaps([G|Gs], N, [G|Show]) :-
+    N1 is N - 1,
+    first_gaps(Gs, N1, Show).
+
+%   At most this many overlapping pairs are named, then their count.
+max_overlaps_named(20).
+
+overlap_messages(Overlaps, Format) -->
+    { max_overlaps_named(Max) },
+    overlap_messages(Overlaps, Format, Max).
+
+overlap_messages([], _, _) --> !.
+overlap_messages(Os, _, 0) -->
+    !,
+    { length(Os, K),
+      Os = [overlap(L2, _, _, _)|_]
+    },
+    line_problem(L2, "and ~D more overlapping pairs of rules", [K]).
+overlap_messages([overlap(L2, I1, L1, I2)|Os], Format, Max) -->
+    line_problem(L2, Format, [I1, L1, I2, L2]),
+    { Max1 is Max - 1 },
+    overlap_messages(Os, Format, Max1).
+
+gap_message([], _) --> !.
+gap_message(Gaps, N) -->
+    { length(Gaps, K),
+      first_gaps(Gaps, 3, Show),
+      findall(T, ( member(G, Show), atomic_list_concat(G, ' ', T0), format(string(T), "(~w)", [T0]) ), Ts),
+      atomic_list_concat(Ts, ', ', Text)
+    },
+    line_problem(0, "no rule for ~D of the ~D not-safe states, e.g. ~w", [K, N, Text]).
 
 line_problem(Line, Format, Args) -->
     { format(string(Msg), Format, Args) },

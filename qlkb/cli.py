@@ -1339,15 +1339,21 @@ def _lint_one(kb: str, strict: bool) -> bool:
 @main.command()
 @click.argument("kb", type=click.Path(dir_okay=False))
 @click.option("--rules", "show_rules", is_flag=True, help="also print the rules as they stand in the file")
-def show(kb: str, show_rules: bool) -> None:
-    """Print a KB's policy as a table of the 16 not-safe states, with actions and CFs."""
-    from qlkb.knowledge.report import policy_table, rules_listing
+@click.option("--states", "show_states", is_flag=True,
+              help="a KB of another abstraction: also print every not-safe state with the rule that decides it")
+def show(kb: str, show_rules: bool, show_states: bool) -> None:
+    """Print a KB's policy as a table of the 16 not-safe states, with actions and CFs (a KB of another
+    abstraction: as a decision list)."""
+    from qlkb.knowledge.report import kb_abstraction, policy_table, rules_listing, state_table
 
     handle = _load(kb)
     if show_rules:
         click.echo(rules_listing(handle))
         click.echo()
     click.echo(policy_table(handle))
+    if show_states and not kb_abstraction(handle).is_paper:
+        click.echo()
+        click.echo(state_table(handle))
 
 
 @main.command()

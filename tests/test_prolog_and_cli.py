@@ -15,7 +15,7 @@ from .conftest import KBS, ROOT
 
 
 @pytest.mark.parametrize("suite", ["test_instinctive.plt", "test_cognitive.plt", "test_batch.plt",
-                                   "test_user_meta.plt"])
+                                   "test_user_meta.plt", "test_abstraction.plt"])
 def test_plunit_suite_passes(swipl, tmp_path, suite):
     run = subprocess.run([swipl, "-g", "run_tests", "-t", "halt", str(ROOT / "prolog" / "tests" / suite)],
                          capture_output=True, text=True, timeout=300, cwd=tmp_path)

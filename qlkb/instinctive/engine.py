@@ -440,12 +440,13 @@ def _command(term: tuple) -> CognitiveCommand:
 
 def _rule(row: tuple) -> Rule:
     """A Rule from instinctive:kb_summary/3's
-    rule(Id, Zone, Target, Obstacle, Action, CF, Direction, Conditions)."""
-    _, rule_id, zone, target, obstacle, action, cf, direction, conditions = row
+    rule(Id, Zone, Target, Obstacle, Action, CF, Direction, Conditions, Other)."""
+    _, rule_id, zone, target, obstacle, action, cf, direction, conditions, other = row
     return Rule(id=rule_id, zone=zone, action=None if action == "target_direction" else action,
                 cf=float(cf), target=None if target == "none" else target,
                 obstacle=None if obstacle == "none" else obstacle,
-                direction=None if direction == "none" else direction, conditions=int(conditions))
+                direction=None if direction == "none" else direction, conditions=int(conditions),
+                extra=tuple((str(c[0]), str(c[1]), str(c[2])) for c in other))
 
 
 def _term_text(value: Any) -> str:

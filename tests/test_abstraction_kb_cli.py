@@ -1,0 +1,59 @@
+"""A KB of another abstraction end to end: trained, linted strictly, shown, loaded as data in plain
+swipl, and its loaded rules decide exactly as the training's greedy policy."""
+
+import subprocess
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from qlkb.cli import main
+from qlkb.knowledge.rules import decided_policy
+from qlkb.learning.abstraction import Abstraction
+from qlkb.learning.qlearning import train
+from qlkb.params import Params
+
+from .conftest import ROOT
+
+OPTIONS = ["--sectors", "8", "--rings", "2", "--motion", "--second-obstacle", "--train-obstacles", "3",
+           "--train-moving", "1"]
+
+
+@pytest.fixture(scope="module")
+def merged_kb(tmp_path_factory):
+    out = tmp_path_factory.mktemp("abstraction") / "merged.pl"
+    res = CliRunner().invoke(main, ["train", "--episodes", "400", "--seed", "2", "--quiet", *OPTIONS,
+                                    "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    return out
+
+
+def test_a_merged_kb_passes_strict_lint(merged_kb):
+    res = CliRunner().invoke(main, ["lint", "--strict", str(merged_kb)])
+    assert res.exit_code == 0, res.output
+    assert ": ok (" in res.output
+
+
+def test_show_prints_the_merged_kb_as_a_decision_list(merged_kb):
+    res = CliRunner().invoke(main, ["show", str(merged_kb)])
+    assert res.exit_code == 0, res.output
+    assert "abstraction: 8 sectors, 2 rings (near, far), motion" in res.output
+    assert "3456 not-safe states" in res.output and "before merging" in res.output
+    assert "  if target(sector, " in res.output and "zone collision:\n  if (any state) then stop" in res.output
+
+
+def test_the_loaded_kb_decides_as_the_greedy_policy(merged_kb, engine):
+    kb = engine.load_kb(merged_kb)
+    params = Params.from_meta(kb.meta)
+    result, = train(params)  # same parameters and seed: the same Q-table
+    abstraction = Abstraction.of(params)
+    assert abstraction.n_states == 8 * 8 * 2 * 3 * 9
+    assert np.array_equal(decided_policy(kb.rules, abstraction), result.greedy_policy())
+    assert int(kb.meta["rules_after_merging"]) == len(kb.rules) < int(kb.meta["rules_before_merging"])
+
+
+def test_a_merged_kb_loads_as_data_in_plain_swipl(merged_kb, swipl):
+    goal = (f"use_module('{ROOT / 'prolog' / 'instinctive.pl'}'), load_kb('{merged_kb}'), "
+            "loaded_kb(merged, _), halt")
+    run = subprocess.run([swipl, "-g", goal, "-t", "halt(1)"], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stdout + run.stderr
