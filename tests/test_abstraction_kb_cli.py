@@ -15,8 +15,7 @@ from qlkb.params import Params
 
 from .conftest import ROOT
 
-OPTIONS = ["--sectors", "8", "--rings", "2", "--motion", "--second-obstacle", "--train-obstacles", "3",
-           "--train-moving", "1"]
+OPTIONS = ["--sectors", "8", "--rings", "2", "--motion", "--train-obstacles", "3", "--train-moving", "1"]
 
 
 @pytest.fixture(scope="module")
@@ -38,7 +37,7 @@ def test_show_prints_the_merged_kb_as_a_decision_list(merged_kb):
     res = CliRunner().invoke(main, ["show", str(merged_kb)])
     assert res.exit_code == 0, res.output
     assert "abstraction: 8 sectors, 2 rings (near, far), motion" in res.output
-    assert "3456 not-safe states" in res.output and "before merging" in res.output
+    assert "384 not-safe states" in res.output and "before merging" in res.output
     assert "  if target(sector, " in res.output and "zone collision:\n  if (any state) then stop" in res.output
 
 
@@ -47,7 +46,7 @@ def test_the_loaded_kb_decides_as_the_greedy_policy(merged_kb, engine):
     params = Params.from_meta(kb.meta)
     result, = train(params)  # same parameters and seed: the same Q-table
     abstraction = Abstraction.of(params)
-    assert abstraction.n_states == 8 * 8 * 2 * 3 * 9
+    assert abstraction.n_states == 8 * 8 * 2 * 3
     assert np.array_equal(decided_policy(kb.rules, abstraction), result.greedy_policy())
     assert int(kb.meta["rules_after_merging"]) == len(kb.rules) < int(kb.meta["rules_before_merging"])
 
@@ -57,3 +56,31 @@ def test_a_merged_kb_loads_as_data_in_plain_swipl(merged_kb, swipl):
             "loaded_kb(merged, _), halt")
     run = subprocess.run([swipl, "-g", goal, "-t", "halt(1)"], capture_output=True, text=True, timeout=60)
     assert run.returncode == 0, run.stdout + run.stderr
+
+
+def test_the_memoised_fast_path_of_a_merged_kb_equals_the_per_tick_simulator(merged_kb, engine):
+    """The compiled path (its AbstractionTable, the features sensed in compiled code) gives the
+    per-tick simulator's outcomes, tick for tick: there the percept facts are sensed in Python
+    (qlkb.reactive.sensing.abstraction_facts) and every decision is Prolog's decide/5."""
+    from qlkb.experiments.evaluate import ControllerSpec, build_controller, evaluation_scenario
+    from qlkb.experiments.fast import (
+        OUTCOME_NAMES,
+        AbstractionTable,
+        abstraction_table,
+        scenario_arrays,
+        simulate_batch,
+    )
+    from qlkb.params import SimParams
+    from qlkb.reactive.simulator import run_episode
+
+    sim = SimParams(max_time=20.0)
+    kb = engine.load_kb(merged_kb)
+    params = Params.from_meta(kb.meta)
+    controller = build_controller(ControllerSpec("kb", str(merged_kb)))
+    scenarios = [evaluation_scenario(3, n, i, 0.5, params, sim) for n in (4, 9) for i in range(3)]
+    per_tick = [(e.outcome, e.ticks) for e in (run_episode(s, controller, params, sim) for s in scenarios)]
+    table = abstraction_table(kb)
+    assert isinstance(table, AbstractionTable) and table.table.shape == (4, 384, 8)
+    codes, ticks, *_ = simulate_batch(table, scenario_arrays(scenarios), params, sim, params.field_length,
+                                      params.field_width)
+    assert [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)] == per_tick

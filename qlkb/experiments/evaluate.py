@@ -307,9 +307,14 @@ def _table(spec: ControllerSpec) -> np.ndarray:
     from qlkb.experiments.fast import STOP, SUCCESS, decision_table
 
     if spec.kind == "kb":
+        from qlkb.experiments.fast import abstraction_table
         from qlkb.instinctive.engine import engine
 
-        return decision_table(engine().load_kb(spec.kb).name)
+        kb = engine().load_kb(spec.kb)
+        kb_params = Params.from_meta(kb.meta)
+        if not kb_params.paper_abstraction:  # the larger, still finite, percept space of its abstraction
+            return abstraction_table(kb)  # type: ignore[return-value]
+        return decision_table(kb.name)
     table = np.empty((4, 4, 4, 8), dtype=np.int8)
     table[:] = np.arange(8, dtype=np.int8)  # every zone: towards the goal ...
     table[VICTORY] = SUCCESS

@@ -21,12 +21,30 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from qlkb._jit import njit
-from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, STOP, ZONE_NAMES, compass, region, zone
+from qlkb.learning.abstraction import (
+    ACTION_VECTORS,
+    ACTIONS,
+    N_MOTIONS,
+    REGION_NAMES,
+    STOP,
+    ZONE_NAMES,
+    Abstraction,
+    abstract_state,
+    compass,
+    region,
+    zone,
+)
 from qlkb.params import Params, SimParams
+from qlkb.reactive.sensing import state_features
+
+if TYPE_CHECKING:
+    from qlkb.instinctive.engine import KnowledgeBase
 from qlkb.reactive.world import Scenario, step_bouncing
 
 #: The decision table's code for the KB's "success" (compass moves are 0..7, STOP is abstraction.STOP).
@@ -55,6 +73,55 @@ def decision_table(kb: str) -> np.ndarray:
                     elif decision.action == "success":
                         table[z, t, o, d] = SUCCESS
     return table
+
+
+@dataclass(frozen=True)
+class AbstractionTable:
+    """The decisions of a KB of another abstraction than the paper's: ``table`` is int8
+    (zone, state − 1, direction) over the N not-safe states of ``abstraction`` (the other zones'
+    rules test no state feature, so their rows repeat one answer), ``threshold`` the KB's
+    motion_threshold. The percept space is finite, 4 × N × 8 percepts, so it is memoised as well."""
+
+    table: np.ndarray
+    abstraction: Abstraction
+    threshold: float
+
+
+def abstraction_table(kb: KnowledgeBase) -> AbstractionTable:
+    """:func:`decision_table` for a loaded KB of another abstraction than the paper's (the one its
+    kb_meta facts record):
+    the engine is asked once for each not-safe state and direction, with the state's facts
+    (:meth:`qlkb.learning.abstraction.Abstraction.facts`), and once for each other zone and
+    direction. When no not-safe rule of the KB tests a fixed target direction or concludes the
+    target's direction (as in every learned KB), no not-safe decision can depend on the
+    direction, and each state is asked once, for north."""
+    from qlkb.instinctive.engine import engine
+
+    e = engine()
+    params = Params.from_meta(kb.meta)
+    a = Abstraction.of(params)
+    by_direction = any(r.zone == "not_safe" and (r.direction is not None or r.action is None) for r in kb.rules)
+    table = np.full((4, a.n_states, 8), STOP, dtype=np.int8)
+
+    def code(facts: list) -> int:
+        decision = e.decide_facts(kb.name, facts)
+        if decision is None:
+            return STOP
+        if decision.action in ACTIONS:
+            return ACTIONS.index(decision.action)
+        return SUCCESS if decision.action == "success" else STOP
+
+    for z, zn in enumerate(ZONE_NAMES):
+        for s in range(1, a.n_states + 1) if zn == "not_safe" else (1,):
+            facts = [("robot", "zone", zn), *a.facts(s)]
+            if zn == "not_safe" and not by_direction:
+                table[z, s - 1, :] = code([*facts, ("target", "direction", ACTIONS[0])])
+                continue
+            for d, dn in enumerate(ACTIONS):
+                table[z, s - 1, d] = code([*facts, ("target", "direction", dn)])
+        if zn != "not_safe":
+            table[z, :, :] = table[z, 0, :]
+    return AbstractionTable(table, a, params.motion_threshold)
 
 
 def scenario_arrays(scenarios: Sequence[Scenario]) -> tuple[np.ndarray, ...]:
@@ -203,17 +270,89 @@ def _batch(table, robots, goals, pos, vel, radius, count, paths, path_len, speed
             length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, dt, max_ticks)
 
 
-def simulate_batch(table: np.ndarray, arrays: tuple[np.ndarray, ...], params: Params, sim: SimParams,
-                   length: float, width: float) -> tuple[np.ndarray, ...]:
+@njit(cache=True)
+def _episode_abstraction(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r, obst_r, step, rad_vz,
+                         rad_col, rad_nz, dt, max_ticks, n_sectors, n_rings, with_motion, with_second, threshold):
+    """:func:`_episode` for a KB of another abstraction (static and bouncing obstacles only): the
+    same world, the state of the KB's abstraction sensed as :func:`qlkb.reactive.sensing.
+    state_features` senses it, the decision looked up by (zone, state, direction)."""
+    rx, ry = robot0[0], robot0[1]
+    gx, gy = goal[0], goal[1]
+    pos = pos0[:n].copy()
+    vel = vel0[:n].copy()
+    bouncing = np.empty(n, dtype=np.bool_)
+    for j in range(n):
+        bouncing[j] = vel[j, 0] != 0.0 or vel[j, 1] != 0.0
+    n_motion = N_MOTIONS if with_motion else 1
+    n_second = n_sectors + 1 if with_second else 1
+    tick = 0
+    path = 0.0
+    claims = 0
+    gap = _gap(pos, radius, n, rx, ry, robot_r, math.inf)
+    if math.hypot(gx - rx, gy - ry) <= rad_vz:
+        return 0, tick, path, gap, claims
+    while tick < max_ticks:
+        d_rg = math.hypot(gx - rx, gy - ry)
+        d_ro = math.inf
+        for j in range(n):
+            eff = math.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - radius[j] + obst_r
+            if eff < d_ro:
+                d_ro = eff
+        z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
+        g, o, k, m, q = state_features(rx, ry, gx, gy, pos, radius, vel, obst_r, rad_col, rad_nz, n_sectors, n_rings,
+                                       with_motion, with_second, threshold)
+        s = abstract_state(g, o, k, m, q, n_sectors, n_rings, n_motion, n_second)
+        a = table[z, s - 1, compass(gx - rx, gy - ry)]
+        if a == SUCCESS:
+            claims += 1
+        elif a != STOP:
+            nx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
+            ny = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
+            path += math.hypot(nx - rx, ny - ry)
+            rx, ry = nx, ny
+        step_bouncing(pos, vel, radius, bouncing, length, width, dt)
+        tick += 1
+        gap = _gap(pos, radius, n, rx, ry, robot_r, gap)
+        if gap < 0.0:
+            return 1, tick, path, gap, claims
+        if math.hypot(gx - rx, gy - ry) <= rad_vz:
+            return 0, tick, path, gap, claims
+    return 2, tick, path, gap, claims
+
+
+@njit(cache=True)
+def _batch_abstraction(table, robots, goals, pos, vel, radius, count, length, width, robot_r, obst_r, step, rad_vz,
+                       rad_col, rad_nz, dt, max_ticks, n_sectors, n_rings, with_motion, with_second, threshold,
+                       outcomes, ticks, path_m, gaps, claims):
+    for i in range(robots.shape[0]):
+        outcomes[i], ticks[i], path_m[i], gaps[i], claims[i] = _episode_abstraction(
+            table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i], length, width, robot_r, obst_r, step,
+            rad_vz, rad_col, rad_nz, dt, max_ticks, n_sectors, n_rings, with_motion, with_second, threshold)
+
+
+def simulate_batch(table: np.ndarray | AbstractionTable, arrays: tuple[np.ndarray, ...], params: Params,
+                   sim: SimParams, length: float, width: float) -> tuple[np.ndarray, ...]:
     """Outcome codes (0 success, 1 collision, 2 timeout), ticks, path lengths (m), smallest
     surface gaps to an obstacle (m; inf without obstacles) and false claims of success (ticks on
-    which the KB concluded ``success`` where the world saw no goal reached) of every scenario."""
+    which the KB concluded ``success`` where the world saw no goal reached) of every scenario.
+
+    ``table`` is :func:`decision_table`'s, or an :class:`AbstractionTable` (static and bouncing
+    obstacles only: a scenario with an obstacle on a path is refused with ValueError)."""
     robots, goals, pos, vel, radius, count, paths, path_len, speed = arrays
     outcomes = np.zeros(len(robots), dtype=np.int64)
     ticks = np.zeros(len(robots), dtype=np.int64)
     path_m = np.zeros(len(robots))
     gaps = np.zeros(len(robots))
     claims = np.zeros(len(robots), dtype=np.int64)
+    if isinstance(table, AbstractionTable):
+        if path_len.any():
+            raise ValueError("the fast path of a KB of another abstraction runs static and bouncing obstacles only")
+        a = table.abstraction
+        _batch_abstraction(table.table, robots, goals, pos, vel, radius, count, length, width, params.robot_radius,
+                           params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz,
+                           params.dt, int(round(sim.max_time / params.dt)), a.sectors, a.rings, a.motion,
+                           a.second_obstacle, table.threshold, outcomes, ticks, path_m, gaps, claims)
+        return outcomes, ticks, path_m, gaps, claims
     _batch(table, robots, goals, pos, vel, radius, count, paths, path_len, speed, length, width, params.robot_radius,
            params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz, params.dt,
            int(round(sim.max_time / params.dt)), outcomes, ticks, path_m, gaps, claims)

@@ -11,6 +11,7 @@ from __future__ import annotations
 from qlkb.instinctive.engine import KnowledgeBase, Percept, engine
 from qlkb.learning.abstraction import ACTIONS
 from qlkb.params import Params, SimParams
+from qlkb.reactive.sensing import abstraction_facts
 from qlkb.reactive.simulator import STOP, Command, View
 from qlkb.reactive.world import Scenario
 
@@ -22,12 +23,22 @@ class InstinctiveController:
         self.kb = kb
         self.name = name or f"kb:{kb.name}"
         self.engine = engine()
+        # a KB of another abstraction than the paper's is asked with the facts of its features
+        self.kb_params = Params.from_meta(kb.meta)
+        self.paper = self.kb_params.paper_abstraction
 
     def reset(self, scenario: Scenario, params: Params, sim: SimParams) -> None:
         pass
 
     def act(self, view: View) -> Command:
-        d = self.engine.decide(self.kb.name, Percept(*view.sensed.facts()))
+        if self.paper:
+            d = self.engine.decide(self.kb.name, Percept(*view.sensed.facts()))
+        else:
+            zone, _, _, direction = view.sensed.facts()
+            features = abstraction_facts(view.robot, view.goal, view.obstacles.pos, view.obstacles.radius,
+                                         view.obstacles.vel, self.kb_params)
+            d = self.engine.decide_facts(self.kb.name, [("robot", "zone", zone), *features,
+                                                        ("target", "direction", direction)])
         if d is None:  # a valid KB covers every percept; this is a broken one
             return Command(STOP, rule="no_rule", kb=self.kb.name)
         if d.action in ACTIONS:

@@ -21,6 +21,7 @@ import os
 import re
 import stat
 import threading
+from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -258,6 +259,12 @@ class Engine:
         facts = [("robot", "zone", percept.zone), ("target", "quadrant", percept.target),
                  ("obstacle", "quadrant", percept.obstacle), ("target", "direction", percept.direction)]
         out = self._call("instinctive", "decide", [kb, facts], 3)
+        return None if out is None else Decision(out[0], float(out[1]), out[2])
+
+    def decide_facts(self, kb: str, facts: Sequence[tuple[str, str, str]]) -> Decision | None:
+        """The decision for a percept given as facts (object, attribute, value), e.g. the facts of
+        a KB of another abstraction: ``("obstacle", "ring", "near")`` (None if no rule)."""
+        out = self._call("instinctive", "decide", [kb, list(facts)], 3)
         return None if out is None else Decision(out[0], float(out[1]), out[2])
 
     # -- the cognitive level (prolog/cognitive.pl) ----------------------------------------------

@@ -13,7 +13,20 @@ from typing import NamedTuple
 import numpy as np
 
 from qlkb._jit import njit
-from qlkb.learning.abstraction import ACTIONS, REGION_NAMES, ZONE_NAMES, compass, region, zone
+from qlkb.learning.abstraction import (
+    ACTIONS,
+    REGION_NAMES,
+    STATIC,
+    ZONE_NAMES,
+    Abstraction,
+    compass,
+    motion,
+    region,
+    ring,
+    second_sector,
+    sector,
+    zone,
+)
 from qlkb.params import Params
 
 
@@ -104,6 +117,56 @@ def _closest(rx: float, ry: float, pos: np.ndarray, radius: np.ndarray, vel: np.
     is_moving = bool(moving[k])
     approaching = is_moving and vel[k, 0] * -ox + vel[k, 1] * -oy > 0.0
     return k, d_ro, ox, oy, danger, is_moving, approaching
+
+
+@njit(cache=True)
+def state_features(rx: float, ry: float, gx: float, gy: float, pos: np.ndarray, radius: np.ndarray, vel: np.ndarray,
+                   obstacle_radius: float, rad_col: float, rad_nz: float, n_sectors: int, n_rings: int,
+                   with_motion: bool, with_second: bool, threshold: float) -> tuple[int, int, int, int, int]:
+    """The five features (each from 1) of the state of a KB of any abstraction, as the learner
+    numbers them (:func:`qlkb.learning.abstraction.abstract_state`): the goal's and the closest
+    obstacle's sector, the closest obstacle's ring, its motion, the second obstacle's sector.
+
+    Distances are those of :func:`_closest` (the centre distance of an obstacle of the trained
+    radius at the same surface gap), the closest obstacle the first of least distance, the second
+    the next; a feature that is off is 1. Without obstacles the obstacle is at infinity east:
+    sector 1, the farthest ring, static, no second obstacle.
+    """
+    g = sector(gx - rx, gy - ry, n_sectors)
+    k, d1 = -1, math.inf
+    k2, d2 = -1, math.inf
+    for j in range(pos.shape[0]):
+        eff = np.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - radius[j] + obstacle_radius
+        if eff < d1 or k < 0:
+            k2, d2 = k, d1
+            k, d1 = j, eff
+        elif eff < d2 or k2 < 0:
+            k2, d2 = j, eff
+    if k < 0:
+        return g, 1, n_rings if n_rings > 1 else 1, STATIC if with_motion else 1, n_sectors + 1 if with_second else 1
+    ox, oy = pos[k, 0], pos[k, 1]
+    o = sector(ox - rx, oy - ry, n_sectors)
+    r = ring(d1, rad_col, rad_nz, n_rings) if n_rings > 1 else 1
+    m = motion(rx, ry, ox, oy, vel[k, 0], vel[k, 1], threshold) if with_motion else 1
+    q = 1
+    if with_second:
+        q = n_sectors + 1
+        if k2 >= 0:
+            q = second_sector(pos[k2, 0] - rx, pos[k2, 1] - ry, d2, rad_nz, n_sectors)
+    return g, o, r, m, q
+
+
+def abstraction_facts(robot: np.ndarray, goal: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray,
+                      obs_vel: np.ndarray, params: Params) -> tuple[tuple[str, str, str], ...]:
+    """The percept facts (object, attribute, value) of the state features of the abstraction of
+    ``params`` (a KB's :class:`Params`): ``target(sector, s3)``, ``obstacle(ring, near)``, ... in
+    the learner's order. With the paper's abstraction, the two quadrant facts of
+    :meth:`Sensed.facts`. The zone and the target direction are :func:`sense`'s."""
+    a = Abstraction.of(params)
+    values = state_features(float(robot[0]), float(robot[1]), float(goal[0]), float(goal[1]), obs_pos, obs_radius,
+                            obs_vel, params.obstacle_radius, params.rad_col, params.rad_nz, a.sectors, a.rings,
+                            a.motion, a.second_obstacle, params.motion_threshold)
+    return a.facts(a.encode(values))
 
 
 def escape_point(robot: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray, obs_vel: np.ndarray,
