@@ -1241,6 +1241,13 @@ def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, al
     limits = _from_options(ServerLimits, values)
     sim = _sim(values)
     goals = _mission_goals(kb, None if escape_kb in ("", "none") else escape_kb, mission)
+    from qlkb.cognitive.agent import require_paper_abstraction
+
+    try:  # the server drives with the cognitive level, which senses the paper's percept only
+        for k in (*goals.kbs, *([goals.escape_kb] if getattr(goals, "escape_kb", None) else [])):
+            require_paper_abstraction(k)
+    except ValueError as err:
+        raise click.ClickException(_printable(str(err))) from None
     server = DecisionServer(goals, Params.from_meta(goals.kbs[0].meta), sim, limits=limits, key=key)
     from qlkb.instinctive.engine import engine
 

@@ -84,3 +84,11 @@ def test_the_memoised_fast_path_of_a_merged_kb_equals_the_per_tick_simulator(mer
     codes, ticks, *_ = simulate_batch(table, scenario_arrays(scenarios), params, sim, params.field_length,
                                       params.field_width)
     assert [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)] == per_tick
+
+
+@pytest.mark.parametrize("argv", [["evaluate", "--controllers", "agent", "--scenarios", "1", "--obstacles", "3",
+                                   "--kbs"], ["simulate", "--seed", "1", "--kb"], ["serve", "--port", "0", "--kb"]])
+def test_the_cognitive_level_refuses_a_kb_of_another_abstraction(merged_kb, argv):
+    res = CliRunner().invoke(main, [*argv, str(merged_kb)])
+    assert res.exit_code == 1 and "is of another state abstraction than the paper's" in res.output, res.output
+    assert "Traceback" not in res.output

@@ -74,11 +74,24 @@ class TickInputs(NamedTuple):
         return _percept_terms(self.percept), situation
 
 
+def require_paper_abstraction(kb: KnowledgeBase) -> None:
+    """Refuse, with ValueError naming it, a KB of another abstraction than the paper's: the
+    cognitive level (prolog/cognitive.pl, its batched ticks) senses the paper's four-fact percept
+    only, so such a KB drives with the instinctive level alone (the ``kb`` controller)."""
+    if not Params.from_meta(kb.meta).paper_abstraction:
+        raise ValueError(f"KB {kb.name} ({kb.path}) is of another state abstraction than the paper's (kb_meta "
+                         "sectors, rings, motion, second_obstacle); the cognitive level senses the paper's "
+                         "percept only: drive it with the instinctive level alone (controller kb)")
+
+
 class KBAgent:
     """Drives the robot with KBs through the cognitive and instinctive levels."""
 
     def __init__(self, kb: KnowledgeBase, escape_kb: KnowledgeBase | None = None,
                  goal_kbs: dict[int, KnowledgeBase] | None = None, name: str | None = None):
+        for k in (kb, escape_kb, *(goal_kbs or {}).values()):
+            if k is not None:
+                require_paper_abstraction(k)
         self.kb = kb
         self.escape_kb = escape_kb
         self.goal_kbs = goal_kbs or {}
