@@ -1380,12 +1380,20 @@ def diff(a: str, b: str, as_json: bool) -> None:
         for p in problems:
             click.echo(_printable(str(p)), err=True)
         raise SystemExit(2)
+    from qlkb.knowledge.report import kb_abstraction
+
     ka, kb_b = _load(a), _load(b)
-    states, meta = state_diffs(ka.rules, kb_b.rules), meta_diffs(ka.meta, kb_b.meta)
+    abstraction = kb_abstraction(ka)
+    meta = meta_diffs(ka.meta, kb_b.meta)
+    if kb_abstraction(kb_b) != abstraction:  # their states are not the same states
+        _echo(diff_text(a, b, [], meta))
+        raise click.ClickException(f"{a} and {b} are of different state abstractions (kb_meta sectors, rings, "
+                                   "motion, second_obstacle): their states cannot be compared")
+    states = state_diffs(ka.rules, kb_b.rules, abstraction)
     if as_json:
         click.echo(json.dumps(diff_json(a, b, states, meta), indent=2, sort_keys=True))
     else:
-        _echo(diff_text(a, b, states, meta))
+        _echo(diff_text(a, b, states, meta, abstraction))
     if states or meta:
         raise SystemExit(1)
 

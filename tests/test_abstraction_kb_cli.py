@@ -92,3 +92,19 @@ def test_the_cognitive_level_refuses_a_kb_of_another_abstraction(merged_kb, argv
     res = CliRunner().invoke(main, [*argv, str(merged_kb)])
     assert res.exit_code == 1 and "is of another state abstraction than the paper's" in res.output, res.output
     assert "Traceback" not in res.output
+
+
+def test_diff_compares_the_states_of_a_shared_abstraction_and_refuses_others(merged_kb, tmp_path):
+    from .conftest import KBS
+
+    same = CliRunner().invoke(main, ["diff", str(merged_kb), str(merged_kb)])
+    assert same.exit_code == 0 and "no difference" in same.output, same.output
+    other = tmp_path / "other.pl"
+    res = CliRunner().invoke(main, ["train", "--episodes", "300", "--seed", "9", "--quiet", *OPTIONS,
+                                    "--out", str(other)])
+    assert res.exit_code == 0, res.output
+    res = CliRunner().invoke(main, ["diff", str(merged_kb), str(other)])
+    assert res.exit_code == 1 and " of 387 states decided differently" in res.output, res.output
+    assert "(target s" in res.output and "ring " in res.output and "motion " in res.output
+    res = CliRunner().invoke(main, ["diff", str(merged_kb), str(KBS[0])])
+    assert res.exit_code == 1 and "are of different state abstractions" in res.output

@@ -1,7 +1,7 @@
 """What differs between two knowledge bases: the decisions of each state, and the metadata.
 
-A *state* is one of the 16 not-safe states (target quadrant x obstacle quadrant) or one of the
-zones safe, victory and collision. Two KBs decide a state alike when, for every target direction,
+A *state* is one of the 16 not-safe states (target quadrant x obstacle quadrant), or of the N of
+another abstraction both KBs share, or one of the zones safe, victory and collision. Two KBs decide a state alike when, for every target direction,
 the rule that fires there (:func:`qlkb.knowledge.rules.winning_rule`, the engine's choice) gives
 the same action with the same CF; the rules' ids do not matter. With overlapping rules a decision
 may depend on the target direction, so a state may differ for some directions only.
@@ -12,8 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from qlkb.knowledge.rules import Rule, winning_rule
-from qlkb.learning.abstraction import ACTIONS, N_STATES, REGION_NAMES, state_regions
+from qlkb.knowledge.rules import Rule, state_percept, winning_rule
+from qlkb.learning.abstraction import ACTIONS, N_STATES, REGION_NAMES, Abstraction, state_regions
 
 #: The zones whose rules test no quadrant, after the 16 not-safe states.
 ZONE_STATES = ("safe", "victory", "collision")
@@ -55,16 +55,30 @@ class MetaDiff:
     b: Any
 
 
-def _states() -> list[tuple[str, str, str, str]]:
-    """(label, zone, target, obstacle) for each state, in the order of ``qlkb show``."""
+def _states(abstraction: Abstraction | None = None) -> list[tuple[str, str, str, str, frozenset]]:
+    """(label, zone, target, obstacle, other facts) for each state, in the order of ``qlkb show``:
+    the 16 of the paper's abstraction, or the N not-safe states of another, then the zones."""
     out = []
-    for s in range(1, N_STATES + 1):
-        g, o = state_regions(s)
-        tq, oq = REGION_NAMES[g - 1], REGION_NAMES[o - 1]
-        out.append((f"state {s} (target {tq}, obstacle {oq})", "not_safe", tq, oq))
-    # the zone rules test no quadrant: any quadrants will do
-    out += [(f"zone {z}", z, "r1", "r1") for z in ZONE_STATES]
+    if abstraction is None or abstraction.is_paper:
+        for s in range(1, N_STATES + 1):
+            g, o = state_regions(s)
+            tq, oq = REGION_NAMES[g - 1], REGION_NAMES[o - 1]
+            out.append((f"state {s} (target {tq}, obstacle {oq})", "not_safe", tq, oq, frozenset()))
+        first = ("r1", "r1", frozenset())
+    else:
+        for s in range(1, abstraction.n_states + 1):
+            tq, oq, facts = state_percept(abstraction, s)
+            values = ", ".join(f"{f.name} {v}" for f, (_, _, v) in zip(abstraction.features, abstraction.facts(s)))
+            out.append((f"state {s} ({values})", "not_safe", tq, oq, facts))
+        first = state_percept(abstraction, 1)
+    # the zone rules test no state feature: any state's will do
+    out += [(f"zone {z}", z, *first) for z in ZONE_STATES]
     return out
+
+
+def state_count(abstraction: Abstraction | None = None) -> int:
+    """The states :func:`state_diffs` compares: the not-safe states and the 3 zones."""
+    return (N_STATES if abstraction is None else abstraction.n_states) + len(ZONE_STATES)
 
 
 def _side(rule: Rule | None) -> Side:
@@ -77,12 +91,25 @@ def _decision(rule: Rule | None, direction: str) -> tuple[str, float] | None:
     return None if rule is None else (rule.action or direction, rule.cf)
 
 
-def state_diffs(a_rules: list[Rule], b_rules: list[Rule]) -> list[StateDiff]:
-    """The states whose action or CF differ between two rule lists, in state order."""
+def state_diffs(a_rules: list[Rule], b_rules: list[Rule], abstraction: Abstraction | None = None) -> list[StateDiff]:
+    """The states whose action or CF differ between two rule lists, in state order; the states
+    are those of ``abstraction`` (the paper's if None), which both KBs must share.
+
+    In another abstraction, a not-safe state whose rules (in both KBs) neither test a fixed target
+    direction nor conclude it is compared for one direction and stands for all eight."""
+    def by_direction(rules: list[Rule]) -> bool:
+        return any(r.zone == "not_safe" and (r.direction is not None or r.action is None) for r in rules)
+
+    one_direction = (abstraction is not None and not abstraction.is_paper
+                     and not by_direction(a_rules) and not by_direction(b_rules))
     out = []
-    for label, zone, tq, oq in _states():
-        wins = [(d, winning_rule(a_rules, zone, tq, oq, d), winning_rule(b_rules, zone, tq, oq, d))
-                for d in ACTIONS]
+    for label, zone, tq, oq, facts in _states(abstraction):
+        if one_direction and zone == "not_safe":
+            ra, rb = winning_rule(a_rules, zone, tq, oq, "north", facts), winning_rule(b_rules, zone, tq, oq, "north", facts)
+            wins = [(d, ra, rb) for d in ACTIONS]
+        else:
+            wins = [(d, winning_rule(a_rules, zone, tq, oq, d, facts), winning_rule(b_rules, zone, tq, oq, d, facts))
+                    for d in ACTIONS]
         differing = [(d, ra, rb) for d, ra, rb in wins if _decision(ra, d) != _decision(rb, d)]
         if not differing:
             continue
@@ -104,7 +131,8 @@ def meta_diffs(a_meta: dict[str, Any], b_meta: dict[str, Any]) -> list[MetaDiff]
             or type(a_meta[k]) is not type(b_meta[k])]
 
 
-def diff_text(a_path: str, b_path: str, states: list[StateDiff], meta: list[MetaDiff]) -> str:
+def diff_text(a_path: str, b_path: str, states: list[StateDiff], meta: list[MetaDiff],
+              abstraction: Abstraction | None = None) -> str:
     """The report of ``qlkb diff``: the differing states, then the differing metadata."""
     lines = [f"A: {a_path}", f"B: {b_path}"]
     if not states and not meta:
@@ -113,7 +141,7 @@ def diff_text(a_path: str, b_path: str, states: list[StateDiff], meta: list[Meta
     if states:
         width = max(len(s.state) for s in states)
         n_action = sum(s.action_differs for s in states)
-        lines.append(f"{len(states)} of {N_STATES + len(ZONE_STATES)} states decided differently, "
+        lines.append(f"{len(states)} of {state_count(abstraction)} states decided differently, "
                      f"{n_action} of them by the action, the others by the CF alone (action CF rule):")
         side = max(len(s.a.text()) for s in states)
         for s in states:
