@@ -108,3 +108,15 @@ def test_diff_compares_the_states_of_a_shared_abstraction_and_refuses_others(mer
     assert "(target s" in res.output and "ring " in res.output and "motion " in res.output
     res = CliRunner().invoke(main, ["diff", str(merged_kb), str(KBS[0])])
     assert res.exit_code == 1 and "are of different state abstractions" in res.output
+
+
+def test_the_header_command_makes_the_merged_kb_again_byte_for_byte(merged_kb, tmp_path):
+    import shlex
+
+    header = merged_kb.read_text(encoding="utf-8").splitlines()[2]
+    argv = shlex.split(header.lstrip("% "))
+    assert argv[:2] == ["qlkb", "train"] and "--motion" in argv and argv[-2:] == ["--out", "FILE"]
+    again = tmp_path / "again.pl"
+    res = CliRunner().invoke(main, [*argv[1:-1], str(again), "--quiet"])
+    assert res.exit_code == 0, res.output
+    assert again.read_bytes() == merged_kb.read_bytes()
