@@ -85,3 +85,29 @@ def test_train_reports_the_least_visited_state(tmp_path):
 def test_motion_without_moving_training_obstacles_is_refused(tmp_path):
     res = CliRunner().invoke(main, ["train", "--episodes", "10", "--motion", "--out", str(tmp_path / "kb.pl")])
     assert res.exit_code == 2 and "train_moving" in res.output and not (tmp_path / "kb.pl").exists()
+
+
+def test_the_gymnasium_env_observes_the_state_of_its_abstraction():
+    import warnings
+
+    from gymnasium.utils.env_checker import check_env
+
+    from qlkb.learning.abstraction import Abstraction
+    from qlkb.reactive.gym_env import NavigationEnv
+
+    p = Params(sectors=8, rings=2, motion=True, train_obstacles=2, train_moving=1)
+    env = NavigationEnv(n_obstacles=4, n_dynamic=2, params=p)
+    assert env.observation_space.n == Abstraction.of(p).n_states == 384
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        check_env(env, skip_render_check=True)
+    seen = set()
+    for seed in range(5):
+        obs, _ = env.reset(seed=seed)
+        for _ in range(30):
+            assert 0 <= obs < 384
+            seen.add(obs)
+            obs, _, terminated, truncated, _ = env.step(int(env.action_space.sample()))
+            if terminated or truncated:
+                break
+    assert len(seen) > 1

@@ -20,10 +20,19 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from qlkb.learning.abstraction import ACTIONS, COLLISION, N_ACTIONS, N_STATES, REGION_NAMES, SAFE, VICTORY, ZONE_NAMES
+from qlkb.learning.abstraction import (
+    ACTIONS,
+    COLLISION,
+    N_ACTIONS,
+    REGION_NAMES,
+    SAFE,
+    VICTORY,
+    ZONE_NAMES,
+    Abstraction,
+)
 from qlkb.learning.reward import reward
 from qlkb.params import Params, SimParams
-from qlkb.reactive.sensing import Sensed, sense
+from qlkb.reactive.sensing import Sensed, sense, state_features
 from qlkb.reactive.world import ObstacleField, Scenario, move_robot, random_scenario
 
 #: The id under which :func:`register_envs` registers :class:`NavigationEnv`.
@@ -80,6 +89,10 @@ class NavigationEnv(gymnasium.Env[int, int]):
     closest obstacle around the robot (R1 north-east, R2 north-west, R3 south-west, R4 south-east;
     ``docs/method.md`` gives the boundary rule). Observation 0 is (R1, R1), 15 is (R4, R4).
     With autopilot on, every observation of a running episode is a not-safe-zone state.
+    With ``params`` of another abstraction (``sectors``, ``rings``, ``motion``,
+    ``second_obstacle``; docs/method.md "Other abstractions") it is ``Discrete(N)``, the state
+    1..N of that abstraction minus one, sensed as a KB of it senses it
+    (:func:`qlkb.reactive.sensing.state_features`).
 
     ## Starting State
     A random scenario from ``qlkb.reactive.world.random_scenario`` with the env's
@@ -177,7 +190,8 @@ class NavigationEnv(gymnasium.Env[int, int]):
         self.render_mode = render_mode
         self.max_ticks = max(1, int(round(self.sim.max_time / self.params.dt)))
         self.action_space = spaces.Discrete(N_ACTIONS)
-        self.observation_space = spaces.Discrete(N_STATES)
+        self.abstraction = Abstraction.of(self.params)
+        self.observation_space = spaces.Discrete(self.abstraction.n_states)
         self.scenario: Scenario | None = None
         self._obstacles: ObstacleField | None = None
         self._robot = np.zeros(2)
@@ -258,7 +272,14 @@ class NavigationEnv(gymnasium.Env[int, int]):
     # -- the Gymnasium interface --------------------------------------------------------------
 
     def _obs(self) -> int:
-        return self._sensed.state - 1
+        if self.abstraction.is_paper:
+            return self._sensed.state - 1
+        a, obstacles = self.abstraction, self._obstacles
+        values = state_features(float(self._robot[0]), float(self._robot[1]), float(self._goal[0]),
+                                float(self._goal[1]), obstacles.pos, obstacles.radius, obstacles.vel,
+                                self.params.obstacle_radius, self.params.rad_col, self.params.rad_nz, a.sectors,
+                                a.rings, a.motion, a.second_obstacle, self.params.motion_threshold)
+        return a.encode(values) - 1
 
     def _outcome(self) -> str:
         if self._zone == VICTORY:
