@@ -73,6 +73,7 @@ file as arguments of the program: give options such as `-g Goal` and
     kb_meta_line_/3,                    % Name, Key, Line
     kb_ranked_/5,                       % Name, Zone, TQ, OQ, r(Id,Conds,Action,CF)
     kb_candidates_/5,                   % Name, Zone, TQKey, OQKey, [r(...)]
+    kb_sector_key_/2,                   % Name, Sector: a key of kb_candidates_/5
     current_kb_/1.                      % Name
 
 :- multifile
@@ -222,6 +223,8 @@ store_kb_(Name, Abs, Rules, Metas, Ranked, Table) :-
            assertz(kb_ranked_(Name, Zone, TQ, OQ, Rule))),
     forall(member(candidates(Zone, TQ, OQ, Rules1), Table),
            assertz(kb_candidates_(Name, Zone, TQ, OQ, Rules1))),
+    forall(( member(candidates(not_safe, S, none, _), Table), kb_reader:sector(S) ),
+           assertz(kb_sector_key_(Name, S))),
     retractall(current_kb_(_)),
     assertz(current_kb_(Name)).
 
@@ -232,6 +235,7 @@ remove_kb(Name) :-
     retractall(kb_rule_(Name, _, _, _, _)),
     retractall(kb_ranked_(Name, _, _, _, _)),
     retractall(kb_candidates_(Name, _, _, _, _)),
+    retractall(kb_sector_key_(Name, _)),
     retractall(current_kb_(Name)).
 
 %   kb_index(+Rules, -Ranked, -Table) is det.
@@ -262,10 +266,11 @@ kb_index(Rules, Ranked, Table) :-
             Keyed),
     keysort(Keyed, Sorted),                     % keys are unique: N is the file position
     pairs_values(Sorted, Ranked),
+    direction_keys(Ranked, Keys),
     findall(candidates(Zone, TQ, OQ, Candidates),
             ( zone(Zone),
-              quadrant_key(TQ),
-              quadrant_key(OQ),
+              member(TQ, Keys),
+              member(OQ, Keys),
               findall(Rule, ( member(ranked(Zone, TQ1, OQ1, Rule), Ranked),
                               key_matches(TQ1, TQ),
                               key_matches(OQ1, OQ)
@@ -279,6 +284,24 @@ index_value(Q, Q).
 
 quadrant_key(Q) :- quadrant(Q).
 quadrant_key(none).
+
+%   direction_keys(+Ranked, -Keys) is det.
+%
+%   The keys of the candidate table for the target's and the obstacle's
+%   direction: the quadrants and `none`, then the sectors (s1..s8) that
+%   rules of a KB of 8 sectors test.  A KB of the paper's abstraction
+%   has the quadrant keys only.
+
+direction_keys(Ranked, Keys) :-
+    findall(Q, quadrant_key(Q), Keys0),
+    findall(S, ( member(ranked(_, T, O, _), Ranked),
+                 member(S, [T, O]),
+                 atom(S),
+                 kb_reader:sector(S)
+               ),
+            Ss0),
+    sort(Ss0, Ss),
+    append(Keys0, Ss, Keys).
 
 key_matches(RuleQ, _) :-
     var(RuleQ),
@@ -507,8 +530,8 @@ candidate_rule(KB, [robot(zone, Zone), target(quadrant, T), obstacle(quadrant, O
     member(Rule, Candidates).
 candidate_rule(KB, Facts, Rule) :-
     percept_key(Facts, robot(zone, _), Zone),
-    percept_key(Facts, target(quadrant, _), TQ),
-    percept_key(Facts, obstacle(quadrant, _), OQ),
+    percept_direction_key(KB, Facts, target, TQ),
+    percept_direction_key(KB, Facts, obstacle, OQ),
     (   ground(Zone-TQ-OQ)
     ->  kb_candidates_(KB, Zone, TQ, OQ, Candidates),
         member(Rule, Candidates)
@@ -535,6 +558,35 @@ percept_key(Facts, Pattern, Key) :-
         ;   quadrant(Value)
         ->  Key = Value
         ;   Key = none
+        )
+    ;   true
+    ).
+
+%   percept_direction_key(+KB, +Facts, +Object, -Key) is det.
+%
+%   The table key of Object's (target or obstacle) direction in Facts:
+%   percept_key/3 of Object(quadrant, _) when no fact unifies with
+%   Object(sector, _) (the paper's percept, as ever); else, when no fact
+%   unifies with Object(quadrant, _), the sector V of the one fact
+%   Object(sector, V) if it is a key of KB's table, `none` if it is not
+%   (only rules that test no sector can match) or if there is no such
+%   fact; otherwise unbound (unknown).
+
+percept_direction_key(KB, Facts, Object, Key) :-
+    Quadrant =.. [Object, quadrant, _],
+    Sector =.. [Object, sector, _],
+    (   \+ ( member(F, Facts), unifiable_fact(Sector, F) )
+    ->  percept_key(Facts, Quadrant, Key)
+    ;   \+ ( member(F, Facts), unifiable_fact(Quadrant, F) )
+    ->  include(unifiable_fact(Sector), Facts, Matching),
+        (   Matching = [Fact],
+            arg(2, Fact, Value),
+            atom(Value)
+        ->  (   kb_sector_key_(KB, Value)
+            ->  Key = Value
+            ;   Key = none
+            )
+        ;   true
         )
     ;   true
     ).

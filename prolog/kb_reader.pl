@@ -11,7 +11,8 @@
           ]).
 :- use_module(library(apply), [exclude/3, foldl/4, maplist/2, maplist/3]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(library(lists), [append/2, append/3, member/2, nextto/3, nth1/3, sum_list/2]).
+:- use_module(library(lists), [append/2, append/3, member/2, nextto/3, nth1/3]).
+:- use_module(library(pairs), [group_pairs_by_key/2]).
 
 % Libraries are imported with use_module/2 rather than autoload/2: the
 % reader runs inside the hook user:prolog_load_file/2 of instinctive.pl,
@@ -944,8 +945,13 @@ structure_problems(Kinds, Key) -->
     at_most_one(OQs, "obstacle(quadrant, Q)"),
     at_most_one(Ds, "target(direction, D)"),
     other_features_at_most_once(Features),
+    { findall(S, member(target_sector(S), Kinds), TSs),
+      findall(S, member(obstacle_sector(S), Kinds), OSs),
+      append(TQs, TSs, TKeys),
+      append(OQs, OSs, OKeys)
+    },
     (   { Zones = [Zone] }
-    ->  zone_structure(Zone, TQs, OQs, Others, Key0),
+    ->  zone_structure(Zone, TKeys, OKeys, TQs, OQs, Others, Key0),
         { (   (   TQs = [_,_|_] ; OQs = [_,_|_] ; Ds = [_,_|_]
               ;   msort(Features, All), sort(Features, Distinct), All \== Distinct
               )
@@ -964,12 +970,18 @@ at_most_one([], _) --> !.
 at_most_one([_], _) --> !.
 at_most_one(_, What) --> problem("more than one ~w condition", [What]).
 
-zone_structure(not_safe, TQs, OQs, _, key(not_safe, TQ, OQ)) -->
+%   zone_structure(+Zone, +TKeys, +OKeys, +TQs, +OQs, +Others, -Key)//
+%
+%   Key is key(Zone, TQ, OQ), TQ and OQ the target's and the obstacle's
+%   quadrant or sector a not_safe rule tests (TKeys, OKeys), `any` for
+%   one it does not test.
+
+zone_structure(not_safe, TKeys, OKeys, _, _, _, key(not_safe, TQ, OQ)) -->
     !,
-    { first_or_any(TQs, TQ),
-      first_or_any(OQs, OQ)
+    { first_or_any(TKeys, TQ),
+      first_or_any(OKeys, OQ)
     }.
-zone_structure(Zone, TQs, OQs, Others, Key) -->
+zone_structure(Zone, _, _, TQs, OQs, Others, Key) -->
     (   { TQs == [], OQs == [], Others == [] }
     ->  { Key = key(Zone, any, any) }
     ;   { Key = none },
@@ -1189,12 +1201,7 @@ abstraction_coverage(Strict, Abs, Rules, Problems, Notes) :-
               rule_cube(Features, Conds, Cube)
             ),
             Cubes),
-    findall(overlap(L2, I1, L1, I2),
-            ( append(_, [cube(L1, I1, C1)|Later], Cubes),
-              member(cube(L2, I2, C2), Later),
-              cubes_meet(C1, C2)
-            ),
-            Overlaps),
+    meeting_cubes(Cubes, Overlaps),
     (   Strict == true
     ->  phrase(overlap_messages(Overlaps, "not-safe states are matched by more than one rule: ~q (line ~d) and ~q (line ~d) overlap"),
                OverlapProblems),
@@ -1212,6 +1219,43 @@ abstraction_coverage(Strict, Abs, Rules, Problems, Notes) :-
         phrase(gap_message(Gaps, N), GapProblems)
     ),
     append(OverlapProblems, GapProblems, Problems).
+
+%   meeting_cubes(+Cubes, -Overlaps) is det.
+%
+%   Overlaps are overlap(Line2, Id1, Line1, Id2) for every pair of cubes
+%   that meet, the first one earlier in Cubes, in the order of the pairs
+%   (by the first, then by the second).  Two cubes that fix the first
+%   feature to different values never meet, so only the pairs within a
+%   value of it, and with the cubes that leave it free, are compared.
+
+meeting_cubes(Cubes, Overlaps) :-
+    findall(V-(N-C), ( nth1(N, Cubes, C), C = cube(_, _, [V|_]) ), Pairs0),
+    msort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    (   memberchk(any-Free, Groups)
+    ->  true
+    ;   Free = []
+    ),
+    findall(N1-N2-overlap(L2, I1, L1, I2),
+            ( member(V-Group, Groups),
+              (   member(N1-C1, Group),
+                  member(N2-C2, Group),
+                  N1 < N2
+              ;   V \== any,
+                  member(Na-Ca, Group),
+                  member(Nb-Cb, Free),
+                  (   Na < Nb
+                  ->  N1-C1 = Na-Ca, N2-C2 = Nb-Cb
+                  ;   N1-C1 = Nb-Cb, N2-C2 = Na-Ca
+                  )
+              ),
+              C1 = cube(L1, I1, F1),
+              C2 = cube(L2, I2, F2),
+              cubes_meet(F1, F2)
+            ),
+            Keyed),
+    msort(Keyed, Sorted),
+    findall(O, member(_-_-O, Sorted), Overlaps).
 
 rule_cube([], _, []).
 rule_cube([F-_|Features], Conds, [V|Cube]) :-

@@ -48,6 +48,13 @@ def test_the_loaded_kb_decides_as_the_greedy_policy(merged_kb, engine):
     abstraction = Abstraction.of(params)
     assert abstraction.n_states == 8 * 8 * 2 * 3
     assert np.array_equal(decided_policy(kb.rules, abstraction), result.greedy_policy())
+    # and the engine's decide/5 (its index on sectors) decides every state so
+    from qlkb.learning.abstraction import ACTIONS
+
+    for s in range(1, abstraction.n_states + 1):
+        d = engine.decide_facts(kb.name, [("robot", "zone", "not_safe"), *abstraction.facts(s),
+                                          ("target", "direction", "west")])
+        assert d is not None and ACTIONS.index(d.action) == result.greedy_policy()[s - 1]
     assert int(kb.meta["rules_after_merging"]) == len(kb.rules) < int(kb.meta["rules_before_merging"])
 
 

@@ -137,4 +137,27 @@ test(kb_summary_gives_the_other_conditions) :-
     assertion(memberchk(rule(far_static_r1, not_safe, none, r1, southwest, _, none, 4,
                              [obstacle(ring, far), obstacle(motion, static)]), Rules)).
 
+test(sector_rules_are_indexed_and_other_sectors_fall_back, [cleanup(unload_kb(Name))]) :-
+    tmp_file_stream(text, Path, Out),
+    format(Out, "kb_meta(format, 1).~nkb_meta(goal, goto_ball).~nkb_meta(sectors, 8).~n", []),
+    format(Out, "rule(s1, [robot(zone, not_safe), target(sector, s1)], robot(action, east), 0.9).~n", []),
+    format(Out, "rule(o4, [robot(zone, not_safe), obstacle(sector, s4)], robot(action, south), 0.8).~n", []),
+    format(Out, "rule(all, [robot(zone, not_safe)], robot(action, north), 0.5).~n", []),
+    format(Out, "rule(go, [robot(zone, safe), target(direction, X)], robot(action, X), 0.5).~n", []),
+    format(Out, "rule(won, [robot(zone, victory)], robot(action, success), 1).~n", []),
+    format(Out, "rule(halt, [robot(zone, collision)], robot(action, stop), 1).~n", []),
+    close(Out),
+    load_kb(Path),
+    file_base_name(Path, Base),
+    file_name_extension(Name, _, Base),
+    delete_file(Path),
+    D = target(direction, east),
+    decide(Name, [robot(zone, not_safe), target(sector, s1), obstacle(sector, s4), D], A1, _, _),
+    decide(Name, [robot(zone, not_safe), target(sector, s5), obstacle(sector, s4), D], A2, _, _),
+    decide(Name, [robot(zone, not_safe), target(sector, s5), obstacle(sector, s2), D], A3, _, _),
+    decide(Name, [robot(zone, not_safe), target(sector, s9), obstacle(sector, s7), D], A4, _, _),
+    decide(Name, [robot(zone, not_safe), obstacle(sector, S), D], A5, _, R5),   % unknown sector: a scan
+    assertion([A1, A2, A3, A4] == [east, south, north, north]),
+    assertion(A5-R5-S == south-o4-s4).
+
 :- end_tests(abstraction_decisions).
