@@ -3,8 +3,8 @@ issue 12), and, for comparison, a few larger abstractions with several (moving) 
 
     .venv/bin/python bench/training.py [--episodes N]
 
-Each run is timed after a compiling run; the figures are printed, never asserted (timings depend
-on the machine and its load).
+Each abstraction is timed after a compiling run, the best of three runs; the figures are
+printed, never asserted (timings depend on the machine and its load).
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from qlkb.learning.qlearning import train  # noqa: E402
 from qlkb.params import Params  # noqa: E402
 
 TARGET_S = 1.0  # 500,000 episodes of the paper's task
+REPEATS = 3
 
 ABSTRACTIONS = (
     ("paper: 4 sectors", {}),
@@ -39,9 +40,12 @@ def main() -> None:
     for label, changes in ABSTRACTIONS:
         p = Params(episodes=args.episodes, **changes)
         train(p.replace(episodes=100))  # compile
-        t0 = time.perf_counter()
-        (result,) = train(p)
-        seconds = time.perf_counter() - t0
+        times = []
+        for _ in range(REPEATS):  # the best of a few runs: the machine is shared
+            t0 = time.perf_counter()
+            (result,) = train(p)
+            times.append(time.perf_counter() - t0)
+        seconds = min(times)
         _, least = result.least_visited()
         never = int((result.state_visits() == 0).sum())
         print(f"{label:<70} {result.q.shape[0]:>6} {seconds:>8.3f} {least:>12} {never:>6}")
