@@ -99,7 +99,8 @@ def load_q_table(path: str | Path) -> np.ndarray:
     doc = json.loads(Path(path).read_text(encoding="utf-8"))
     q = np.array(doc["q"], dtype=np.float64)
     if q.shape != (N_STATES, N_ACTIONS):
-        raise ValueError(f"{path}: a Q-table is 16 x 8, not {q.shape}")
+        raise ValueError(f"{path}: the qtable controller drives a Q-table of the paper's abstraction, 16 x 8, not "
+                         f"{q.shape} (a Q-table of another abstraction drives through its KB: controller kb)")
     return q
 
 
