@@ -111,3 +111,35 @@ def test_the_gymnasium_env_observes_the_state_of_its_abstraction():
             if terminated or truncated:
                 break
     assert len(seen) > 1
+
+
+@given(st.sampled_from([(4, 1, False, False), (8, 2, True, False), (4, 3, True, True), (8, 3, True, True)]),
+       st.lists(st.tuples(st.floats(0, 6), st.floats(0, 4), st.floats(-0.5, 0.5), st.floats(-0.5, 0.5)),
+                min_size=1, max_size=5),
+       st.floats(0, 6), st.floats(0, 4), st.floats(0, 6), st.floats(0, 4))
+@settings(max_examples=60, deadline=None)
+def test_every_configuration_is_in_exactly_one_state_of_its_abstraction(abstraction, rows, rx, ry, gx, gy):
+    """The learner's observation (qlkb.learning.qlearning._observe) of any robot, goal and obstacles
+    is one state in 0..N-1, the one of the features computed one by one (an independent composition)."""
+    from qlkb.learning.abstraction import Abstraction, motion, ring, second_sector, sector
+    from qlkb.learning.qlearning import _observe
+
+    a = Abstraction(*abstraction)
+    _, _, rings, n_motion, n_second = a.radices
+    obs = np.array(rows, dtype=np.float64)
+    p = Params()
+    _, d_ro, _, s = _observe(rx, ry, gx, gy, obs, p.rad_vz, p.rad_col, p.rad_nz, a.sectors, rings, n_motion, n_second,
+                             0.05)
+    assert 0 <= s < a.n_states
+    d = [math.sqrt((x - rx) ** 2 + (y - ry) ** 2) for x, y, _, _ in rows]
+    order = sorted(range(len(rows)), key=lambda i: (d[i], i))
+    k = order[0]
+    values = [sector(gx - rx, gy - ry, a.sectors), sector(rows[k][0] - rx, rows[k][1] - ry, a.sectors),
+              ring(d[k], p.rad_col, p.rad_nz, a.rings) if a.rings > 1 else 1,
+              motion(rx, ry, rows[k][0], rows[k][1], rows[k][2], rows[k][3], 0.05) if a.motion else 1, 1]
+    if a.second_obstacle:
+        k2 = order[1] if len(rows) > 1 else None
+        values[4] = (a.sectors + 1 if k2 is None else
+                     second_sector(rows[k2][0] - rx, rows[k2][1] - ry, d[k2], p.rad_nz, a.sectors))
+    assert d_ro == d[k]
+    assert s + 1 == a.encode(tuple(values))
