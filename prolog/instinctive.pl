@@ -73,6 +73,7 @@ file as arguments of the program: give options such as `-g Goal` and
     kb_meta_line_/3,                    % Name, Key, Line
     kb_ranked_/5,                       % Name, Zone, TQ, OQ, r(Id,Conds,Action,CF)
     kb_candidates_/5,                   % Name, Zone, TQKey, OQKey, [r(...)]
+    kb_sector_key_/2,                   % Name, Sector: a key of kb_candidates_/5
     current_kb_/1.                      % Name
 
 :- multifile
@@ -222,6 +223,8 @@ store_kb_(Name, Abs, Rules, Metas, Ranked, Table) :-
            assertz(kb_ranked_(Name, Zone, TQ, OQ, Rule))),
     forall(member(candidates(Zone, TQ, OQ, Rules1), Table),
            assertz(kb_candidates_(Name, Zone, TQ, OQ, Rules1))),
+    forall(( member(candidates(not_safe, S, none, _), Table), kb_reader:sector(S) ),
+           assertz(kb_sector_key_(Name, S))),
     retractall(current_kb_(_)),
     assertz(current_kb_(Name)).
 
@@ -232,6 +235,7 @@ remove_kb(Name) :-
     retractall(kb_rule_(Name, _, _, _, _)),
     retractall(kb_ranked_(Name, _, _, _, _)),
     retractall(kb_candidates_(Name, _, _, _, _)),
+    retractall(kb_sector_key_(Name, _)),
     retractall(current_kb_(Name)).
 
 %   kb_index(+Rules, -Ranked, -Table) is det.
@@ -262,10 +266,11 @@ kb_index(Rules, Ranked, Table) :-
             Keyed),
     keysort(Keyed, Sorted),                     % keys are unique: N is the file position
     pairs_values(Sorted, Ranked),
+    direction_keys(Ranked, Keys),
     findall(candidates(Zone, TQ, OQ, Candidates),
             ( zone(Zone),
-              quadrant_key(TQ),
-              quadrant_key(OQ),
+              member(TQ, Keys),
+              member(OQ, Keys),
               findall(Rule, ( member(ranked(Zone, TQ1, OQ1, Rule), Ranked),
                               key_matches(TQ1, TQ),
                               key_matches(OQ1, OQ)
@@ -279,6 +284,24 @@ index_value(Q, Q).
 
 quadrant_key(Q) :- quadrant(Q).
 quadrant_key(none).
+
+%   direction_keys(+Ranked, -Keys) is det.
+%
+%   The keys of the candidate table for the target's and the obstacle's
+%   direction: the quadrants and `none`, then the sectors (s1..s8) that
+%   rules of a KB of 8 sectors test.  A KB of the paper's abstraction
+%   has the quadrant keys only.
+
+direction_keys(Ranked, Keys) :-
+    findall(Q, quadrant_key(Q), Keys0),
+    findall(S, ( member(ranked(_, T, O, _), Ranked),
+                 member(S, [T, O]),
+                 atom(S),
+                 kb_reader:sector(S)
+               ),
+            Ss0),
+    sort(Ss0, Ss),
+    append(Keys0, Ss, Keys).
 
 key_matches(RuleQ, _) :-
     var(RuleQ),
@@ -367,21 +390,26 @@ the_current_kb(Name) :-
 %   The loaded KB as flat data, for programs: Meta is the list of
 %   meta(Key, Value, Line) in file order, Line the line of the fact in
 %   the file; Rules the list of
-%   rule(Id, Zone, TargetQuadrant, ObstacleQuadrant, Action, CF,
-%   Direction, Conditions) in file order, with `none` for a quadrant the
-%   rule does not test, `target_direction` for an action taken from
+%   rule(Id, Zone, Target, Obstacle, Action, CF, Direction, Conditions,
+%   Other) in file order, with Target and Obstacle the quadrant (r1..r4)
+%   or sector (s1..s8) the rule tests and `none` for one it does not
+%   test, `target_direction` for an action taken from
 %   target(direction, X), Direction the fixed target direction the rule
-%   tests (`none` if it tests none, or tests it with a variable) and
-%   Conditions the number of its conditions (its specificity).
+%   tests (`none` if it tests none, or tests it with a variable),
+%   Conditions the number of its conditions (its specificity) and Other
+%   the list of its conditions on the other features of the KB's
+%   abstraction, as written (obstacle(ring, near),
+%   obstacle(motion, approaching), obstacle2(sector, s5)).
 
 kb_summary(KB, Meta, Rules) :-
     known_kb(KB),
     findall(meta(K, V, Line), ( kb_meta(KB, K, V), kb_meta_line_(KB, K, Line) ), Meta),
-    findall(rule(Id, Zone, TQ, OQ, Action, CF, Dir, N),
+    findall(rule(Id, Zone, TQ, OQ, Action, CF, Dir, N, Other),
             ( kb_rule(KB, Id, Conds, robot(action, A), CF),
               summary_condition(Conds, robot(zone, Zone), none),
-              summary_condition(Conds, target(quadrant, TQ), none),
-              summary_condition(Conds, obstacle(quadrant, OQ), none),
+              summary_direction(Conds, target, TQ),
+              summary_direction(Conds, obstacle, OQ),
+              include(other_feature_condition, Conds, Other),
               (   member(target(direction, D), Conds), atom(D)
               ->  Dir = D
               ;   Dir = none
@@ -393,6 +421,23 @@ kb_summary(KB, Meta, Rules) :-
               )
             ),
             Rules).
+
+summary_direction(Conds, Object, Value) :-
+    (   member(C, Conds),
+        compound(C),
+        C =.. [Object, Attribute, Value0],
+        ( Attribute == quadrant ; Attribute == sector )
+    ->  Value = Value0
+    ;   Value = none
+    ).
+
+other_feature_condition(C) :-
+    compound(C),
+    (   C = obstacle(ring, _)
+    ;   C = obstacle(motion, _)
+    ;   C = obstacle2(_, _)
+    ),
+    !.
 
 summary_condition(Conds, Pattern, Default) :-
     (   member(C, Conds), C = Pattern
@@ -485,8 +530,8 @@ candidate_rule(KB, [robot(zone, Zone), target(quadrant, T), obstacle(quadrant, O
     member(Rule, Candidates).
 candidate_rule(KB, Facts, Rule) :-
     percept_key(Facts, robot(zone, _), Zone),
-    percept_key(Facts, target(quadrant, _), TQ),
-    percept_key(Facts, obstacle(quadrant, _), OQ),
+    percept_direction_key(KB, Facts, target, TQ),
+    percept_direction_key(KB, Facts, obstacle, OQ),
     (   ground(Zone-TQ-OQ)
     ->  kb_candidates_(KB, Zone, TQ, OQ, Candidates),
         member(Rule, Candidates)
@@ -513,6 +558,35 @@ percept_key(Facts, Pattern, Key) :-
         ;   quadrant(Value)
         ->  Key = Value
         ;   Key = none
+        )
+    ;   true
+    ).
+
+%   percept_direction_key(+KB, +Facts, +Object, -Key) is det.
+%
+%   The table key of Object's (target or obstacle) direction in Facts:
+%   percept_key/3 of Object(quadrant, _) when no fact unifies with
+%   Object(sector, _) (the paper's percept, as ever); else, when no fact
+%   unifies with Object(quadrant, _), the sector V of the one fact
+%   Object(sector, V) if it is a key of KB's table, `none` if it is not
+%   (only rules that test no sector can match) or if there is no such
+%   fact; otherwise unbound (unknown).
+
+percept_direction_key(KB, Facts, Object, Key) :-
+    Quadrant =.. [Object, quadrant, _],
+    Sector =.. [Object, sector, _],
+    (   \+ ( member(F, Facts), unifiable_fact(Sector, F) )
+    ->  percept_key(Facts, Quadrant, Key)
+    ;   \+ ( member(F, Facts), unifiable_fact(Quadrant, F) )
+    ->  include(unifiable_fact(Sector), Facts, Matching),
+        (   Matching = [Fact],
+            arg(2, Fact, Value),
+            atom(Value)
+        ->  (   kb_sector_key_(KB, Value)
+            ->  Key = Value
+            ;   Key = none
+            )
+        ;   true
         )
     ;   true
     ).
@@ -653,6 +727,16 @@ unknown_fact(Fact, Why) :-
     ->  atom(Q), \+ quadrant(Q), Why = quadrant
     ;   Fact = target(direction, D)
     ->  atom(D), \+ kb_reader:compass_action(D), Why = direction
+    ;   ( Fact = target(sector, S) ; Fact = obstacle(sector, S) )
+    ->  atom(S), \+ kb_reader:sector(S), Why = sector
+    ;   Fact = obstacle(ring, R)
+    ->  atom(R), \+ kb_reader:ring_name(R), Why = ring
+    ;   Fact = obstacle(motion, M)
+    ->  atom(M), \+ kb_reader:motion_name(M), Why = motion
+    ;   Fact = obstacle2(quadrant, Q)
+    ->  atom(Q), Q \== none, \+ quadrant(Q), Why = quadrant
+    ;   Fact = obstacle2(sector, S)
+    ->  atom(S), S \== none, \+ kb_reader:sector(S), Why = sector
     ;   Why = form
     ).
 
@@ -797,8 +881,14 @@ unknown_fact_hint(quadrant) -->
     [ 'the quadrants are r1, r2, r3 and r4' ].
 unknown_fact_hint(direction) -->
     [ 'the directions are the compass actions north, northeast, ..., northwest' ].
+unknown_fact_hint(sector) -->
+    [ 'the sectors are s1, ..., s8 (and none for obstacle2)' ].
+unknown_fact_hint(ring) -->
+    [ 'the rings are near, middle and far' ].
+unknown_fact_hint(motion) -->
+    [ 'the motions are approaching, receding and static' ].
 unknown_fact_hint(form) -->
-    [ 'the facts are robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) and target(direction, D)' ].
+    [ 'the facts are robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) and target(direction, D), and with other abstractions target(sector, S), obstacle(sector, S), obstacle(ring, R), obstacle(motion, M) and obstacle2(quadrant|sector, V)' ].
 
 problem_lines([], _) -->
     [].

@@ -176,6 +176,11 @@ def _param_options(func: Any) -> Any:
     """Decorate ``func`` with one ``--name`` option per Params field (except episodes/seed)."""
     for f in reversed([f for f in fields(Params) if f.name not in ("episodes", "seed")]):
         default = getattr(DEFAULTS, f.name)
+        if isinstance(default, bool):  # a feature switch of the abstraction: --motion / --no-motion
+            name = f.name.replace('_', '-')
+            func = click.option(f"--{name}/--no-{name}", f.name, default=default, show_default=True,
+                                help=f.metadata["doc"])(func)
+            continue
         if "choices" in f.metadata:
             kind: Any = click.Choice(f.metadata["choices"])
         else:
@@ -376,6 +381,10 @@ def train(episodes: int, seed: int, out: str, checkpoints: str, qtable: str | No
         _echo(f"wrote {path} ({result.episodes} episodes)")
         if qtable is not None:  # the Q-table records the KB's digest: a reader can tell a stale pair
             _echo(f"wrote {write_qtable(qtable.format(episodes=result.episodes), result, text)}")
+        state, least = result.least_visited()
+        never = int((result.state_visits() == 0).sum())
+        click.echo(f"  {result.q.shape[0]} states; least visited: state {state}, {least} updates"
+                   + (f"; {never} states never visited" if never else ""))
     click.echo(f"trained {episodes} episodes in {time.perf_counter() - start:.2f} s")
 
 
@@ -1221,6 +1230,13 @@ def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, al
     limits = _from_options(ServerLimits, values)
     sim = _sim(values)
     goals = _mission_goals(kb, None if escape_kb in ("", "none") else escape_kb, mission)
+    from qlkb.cognitive.agent import require_paper_abstraction
+
+    try:  # the server drives with the cognitive level, which senses the paper's percept only
+        for k in (*goals.kbs, *([goals.escape_kb] if getattr(goals, "escape_kb", None) else [])):
+            require_paper_abstraction(k)
+    except ValueError as err:
+        raise click.ClickException(_printable(str(err))) from None
     server = DecisionServer(goals, Params.from_meta(goals.kbs[0].meta), sim, limits=limits, key=key)
     from qlkb.instinctive.engine import engine
 
@@ -1319,15 +1335,21 @@ def _lint_one(kb: str, strict: bool) -> bool:
 @main.command()
 @click.argument("kb", type=click.Path(dir_okay=False))
 @click.option("--rules", "show_rules", is_flag=True, help="also print the rules as they stand in the file")
-def show(kb: str, show_rules: bool) -> None:
-    """Print a KB's policy as a table of the 16 not-safe states, with actions and CFs."""
-    from qlkb.knowledge.report import policy_table, rules_listing
+@click.option("--states", "show_states", is_flag=True,
+              help="a KB of another abstraction: also print every not-safe state with the rule that decides it")
+def show(kb: str, show_rules: bool, show_states: bool) -> None:
+    """Print a KB's policy as a table of the 16 not-safe states, with actions and CFs (a KB of another
+    abstraction: as a decision list)."""
+    from qlkb.knowledge.report import kb_abstraction, policy_table, rules_listing, state_table
 
     handle = _load(kb)
     if show_rules:
         click.echo(rules_listing(handle))
         click.echo()
     click.echo(policy_table(handle))
+    if show_states and not kb_abstraction(handle).is_paper:
+        click.echo()
+        click.echo(state_table(handle))
 
 
 @main.command()
@@ -1347,12 +1369,20 @@ def diff(a: str, b: str, as_json: bool) -> None:
         for p in problems:
             click.echo(_printable(str(p)), err=True)
         raise SystemExit(2)
+    from qlkb.knowledge.report import kb_abstraction
+
     ka, kb_b = _load(a), _load(b)
-    states, meta = state_diffs(ka.rules, kb_b.rules), meta_diffs(ka.meta, kb_b.meta)
+    abstraction = kb_abstraction(ka)
+    meta = meta_diffs(ka.meta, kb_b.meta)
+    if kb_abstraction(kb_b) != abstraction:  # their states are not the same states
+        _echo(diff_text(a, b, [], meta))
+        raise click.ClickException(f"{a} and {b} are of different state abstractions (kb_meta sectors, rings, "
+                                   "motion, second_obstacle): their states cannot be compared")
+    states = state_diffs(ka.rules, kb_b.rules, abstraction)
     if as_json:
         click.echo(json.dumps(diff_json(a, b, states, meta), indent=2, sort_keys=True))
     else:
-        _echo(diff_text(a, b, states, meta))
+        _echo(diff_text(a, b, states, meta, abstraction))
     if states or meta:
         raise SystemExit(1)
 

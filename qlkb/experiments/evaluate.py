@@ -338,9 +338,14 @@ def _table(spec: ControllerSpec) -> np.ndarray:
     from qlkb.experiments.fast import STOP, SUCCESS, decision_table
 
     if spec.kind == "kb":
+        from qlkb.experiments.fast import abstraction_table
         from qlkb.instinctive.engine import engine
 
-        return decision_table(engine().load_kb(spec.kb).name)
+        kb = engine().load_kb(spec.kb)
+        kb_params = Params.from_meta(kb.meta)
+        if not kb_params.paper_abstraction:  # the larger, still finite, percept space of its abstraction
+            return abstraction_table(kb)  # type: ignore[return-value]
+        return decision_table(kb.name)
     table = np.empty((4, 4, 4, 8), dtype=np.int8)
     table[:] = np.arange(8, dtype=np.int8)  # every zone: towards the goal ...
     table[VICTORY] = SUCCESS
@@ -548,6 +553,12 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
     """
     if decisions not in DECISION_MODES:
         raise ValueError(f"decisions must be one of {DECISION_MODES}, not {decisions!r}")
+    for spec in specs:  # before any work: the agent runs the paper's abstraction only
+        if spec.kind == "agent":
+            from qlkb.cognitive.agent import require_paper_abstraction
+            from qlkb.instinctive.engine import engine
+
+            require_paper_abstraction(engine().load_kb(spec.kb))
     if scenario_files is None:
         check_bounds(len(specs), obstacle_counts, n_scenarios, params, sim)
         groups: list[Grid | Files] = [Grid(n, seed, dynamic_fraction) for n in obstacle_counts]

@@ -21,6 +21,7 @@ import os
 import re
 import stat
 import threading
+from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -260,6 +261,12 @@ class Engine:
         out = self._call("instinctive", "decide", [kb, facts], 3)
         return None if out is None else Decision(out[0], float(out[1]), out[2])
 
+    def decide_facts(self, kb: str, facts: Sequence[tuple[str, str, str]]) -> Decision | None:
+        """The decision for a percept given as facts (object, attribute, value), e.g. the facts of
+        a KB of another abstraction: ``("obstacle", "ring", "near")`` (None if no rule)."""
+        out = self._call("instinctive", "decide", [kb, list(facts)], 3)
+        return None if out is None else Decision(out[0], float(out[1]), out[2])
+
     # -- the cognitive level (prolog/cognitive.pl) ----------------------------------------------
     def start_mission(self, agent: str, goals: list[tuple[str, str]], options: dict[str, Any]) -> None:
         """Start ``agent``'s mission: goals as (name, KB name) pairs, options as in cognitive.pl."""
@@ -375,7 +382,12 @@ def meta_problems(file: str, meta: list[tuple[str, Any, int]]) -> list[Problem]:
         if key not in names:
             continue
         kind = type(getattr(DEFAULTS, key))
-        if kind is float and isinstance(value, (int, float)):
+        if kind is bool:
+            if value in ("true", "false"):
+                values[key] = value == "true"
+            else:
+                out.append(Problem(file, line, f"kb_meta {key} must be true or false, got {value!r}"))
+        elif kind is float and isinstance(value, (int, float)):
             try:
                 values[key] = float(value)
             except OverflowError:
@@ -435,12 +447,13 @@ def _command(term: tuple) -> CognitiveCommand:
 
 def _rule(row: tuple) -> Rule:
     """A Rule from instinctive:kb_summary/3's
-    rule(Id, Zone, Target, Obstacle, Action, CF, Direction, Conditions)."""
-    _, rule_id, zone, target, obstacle, action, cf, direction, conditions = row
+    rule(Id, Zone, Target, Obstacle, Action, CF, Direction, Conditions, Other)."""
+    _, rule_id, zone, target, obstacle, action, cf, direction, conditions, other = row
     return Rule(id=rule_id, zone=zone, action=None if action == "target_direction" else action,
                 cf=float(cf), target=None if target == "none" else target,
                 obstacle=None if obstacle == "none" else obstacle,
-                direction=None if direction == "none" else direction, conditions=int(conditions))
+                direction=None if direction == "none" else direction, conditions=int(conditions),
+                extra=tuple((str(c[0]), str(c[1]), str(c[2])) for c in other))
 
 
 def _term_text(value: Any) -> str:

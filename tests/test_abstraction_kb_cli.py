@@ -1,0 +1,129 @@
+"""A KB of another abstraction end to end: trained, linted strictly, shown, loaded as data in plain
+swipl, and its loaded rules decide exactly as the training's greedy policy."""
+
+import subprocess
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from qlkb.cli import main
+from qlkb.knowledge.rules import decided_policy
+from qlkb.learning.abstraction import Abstraction
+from qlkb.learning.qlearning import train
+from qlkb.params import Params
+
+from .conftest import ROOT
+
+OPTIONS = ["--sectors", "8", "--rings", "2", "--motion", "--train-obstacles", "3", "--train-moving", "1"]
+
+
+@pytest.fixture(scope="module")
+def merged_kb(tmp_path_factory):
+    out = tmp_path_factory.mktemp("abstraction") / "merged.pl"
+    res = CliRunner().invoke(main, ["train", "--episodes", "400", "--seed", "2", "--quiet", *OPTIONS,
+                                    "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    return out
+
+
+def test_a_merged_kb_passes_strict_lint(merged_kb):
+    res = CliRunner().invoke(main, ["lint", "--strict", str(merged_kb)])
+    assert res.exit_code == 0, res.output
+    assert ": ok (" in res.output
+
+
+def test_show_prints_the_merged_kb_as_a_decision_list(merged_kb):
+    res = CliRunner().invoke(main, ["show", str(merged_kb)])
+    assert res.exit_code == 0, res.output
+    assert "abstraction: 8 sectors, 2 rings (near, far), motion" in res.output
+    assert "384 not-safe states" in res.output and "before merging" in res.output
+    assert "  if target(sector, " in res.output and "zone collision:\n  if (any state) then stop" in res.output
+
+
+def test_the_loaded_kb_decides_as_the_greedy_policy(merged_kb, engine):
+    kb = engine.load_kb(merged_kb)
+    params = Params.from_meta(kb.meta)
+    result, = train(params)  # same parameters and seed: the same Q-table
+    abstraction = Abstraction.of(params)
+    assert abstraction.n_states == 8 * 8 * 2 * 3
+    assert np.array_equal(decided_policy(kb.rules, abstraction), result.greedy_policy())
+    # and the engine's decide/5 (its index on sectors) decides every state so
+    from qlkb.learning.abstraction import ACTIONS
+
+    for s in range(1, abstraction.n_states + 1):
+        d = engine.decide_facts(kb.name, [("robot", "zone", "not_safe"), *abstraction.facts(s),
+                                          ("target", "direction", "west")])
+        assert d is not None and ACTIONS.index(d.action) == result.greedy_policy()[s - 1]
+    assert int(kb.meta["rules_after_merging"]) == len(kb.rules) < int(kb.meta["rules_before_merging"])
+
+
+def test_a_merged_kb_loads_as_data_in_plain_swipl(merged_kb, swipl):
+    goal = (f"use_module('{ROOT / 'prolog' / 'instinctive.pl'}'), load_kb('{merged_kb}'), "
+            "loaded_kb(merged, _), halt")
+    run = subprocess.run([swipl, "-g", goal, "-t", "halt(1)"], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stdout + run.stderr
+
+
+def test_the_memoised_fast_path_of_a_merged_kb_equals_the_per_tick_simulator(merged_kb, engine):
+    """The compiled path (its AbstractionTable, the features sensed in compiled code) gives the
+    per-tick simulator's outcomes, tick for tick: there the percept facts are sensed in Python
+    (qlkb.reactive.sensing.abstraction_facts) and every decision is Prolog's decide/5."""
+    from qlkb.experiments.evaluate import ControllerSpec, build_controller, evaluation_scenario
+    from qlkb.experiments.fast import (
+        OUTCOME_NAMES,
+        AbstractionTable,
+        abstraction_table,
+        scenario_arrays,
+        simulate_batch,
+    )
+    from qlkb.params import SimParams
+    from qlkb.reactive.simulator import run_episode
+
+    sim = SimParams(max_time=20.0)
+    kb = engine.load_kb(merged_kb)
+    params = Params.from_meta(kb.meta)
+    controller = build_controller(ControllerSpec("kb", str(merged_kb)))
+    scenarios = [evaluation_scenario(3, n, i, 0.5, params, sim) for n in (4, 9) for i in range(3)]
+    per_tick = [(e.outcome, e.ticks) for e in (run_episode(s, controller, params, sim) for s in scenarios)]
+    table = abstraction_table(kb)
+    assert isinstance(table, AbstractionTable) and table.table.shape == (4, 384, 8)
+    codes, ticks, *_ = simulate_batch(table, scenario_arrays(scenarios), params, sim, params.field_length,
+                                      params.field_width)
+    assert [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)] == per_tick
+
+
+@pytest.mark.parametrize("argv", [["evaluate", "--controllers", "agent", "--scenarios", "1", "--obstacles", "3",
+                                   "--kbs"], ["simulate", "--seed", "1", "--kb"], ["serve", "--port", "0", "--kb"]])
+def test_the_cognitive_level_refuses_a_kb_of_another_abstraction(merged_kb, argv):
+    res = CliRunner().invoke(main, [*argv, str(merged_kb)])
+    assert res.exit_code == 1 and "is of another state abstraction than the paper's" in res.output, res.output
+    assert "Traceback" not in res.output
+
+
+def test_diff_compares_the_states_of_a_shared_abstraction_and_refuses_others(merged_kb, tmp_path):
+    from .conftest import KBS
+
+    same = CliRunner().invoke(main, ["diff", str(merged_kb), str(merged_kb)])
+    assert same.exit_code == 0 and "no difference" in same.output, same.output
+    other = tmp_path / "other.pl"
+    res = CliRunner().invoke(main, ["train", "--episodes", "300", "--seed", "9", "--quiet", *OPTIONS,
+                                    "--out", str(other)])
+    assert res.exit_code == 0, res.output
+    res = CliRunner().invoke(main, ["diff", str(merged_kb), str(other)])
+    assert res.exit_code == 1 and " of 387 states decided differently" in res.output, res.output
+    assert "(target s" in res.output and "ring " in res.output and "motion " in res.output
+    res = CliRunner().invoke(main, ["diff", str(merged_kb), str(KBS[0])])
+    assert res.exit_code == 1 and "are of different state abstractions" in res.output
+
+
+def test_the_header_command_makes_the_merged_kb_again_byte_for_byte(merged_kb, tmp_path):
+    import shlex
+
+    header = merged_kb.read_text(encoding="utf-8").splitlines()[2]
+    argv = shlex.split(header.lstrip("% "))
+    assert argv[:2] == ["qlkb", "train"] and "--motion" in argv and argv[-2:] == ["--out", "FILE"]
+    again = tmp_path / "again.pl"
+    res = CliRunner().invoke(main, [*argv[1:-1], str(again), "--quiet"])
+    assert res.exit_code == 0, res.output
+    assert again.read_bytes() == merged_kb.read_bytes()
