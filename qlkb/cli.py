@@ -1230,11 +1230,10 @@ def serve(kb: str, escape_kb: str, mission: str | None, host: str, port: int, al
     limits = _from_options(ServerLimits, values)
     sim = _sim(values)
     goals = _mission_goals(kb, None if escape_kb in ("", "none") else escape_kb, mission)
-    from qlkb.cognitive.agent import require_paper_abstraction
+    from qlkb.cognitive.agent import check_goal_kbs
 
-    try:  # the server drives with the cognitive level, which senses the paper's percept only
-        for k in (*goals.kbs, *([goals.escape_kb] if getattr(goals, "escape_kb", None) else [])):
-            require_paper_abstraction(k)
+    try:  # before any client: every session's agent senses one percept for all the goal KBs
+        check_goal_kbs(list(goals.kbs))
     except ValueError as err:
         raise click.ClickException(_printable(str(err))) from None
     server = DecisionServer(goals, Params.from_meta(goals.kbs[0].meta), sim, limits=limits, key=key)

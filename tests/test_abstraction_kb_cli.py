@@ -93,12 +93,34 @@ def test_the_memoised_fast_path_of_a_merged_kb_equals_the_per_tick_simulator(mer
     assert [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)] == per_tick
 
 
-@pytest.mark.parametrize("argv", [["evaluate", "--controllers", "agent", "--scenarios", "1", "--obstacles", "3",
-                                   "--kbs"], ["simulate", "--seed", "1", "--kb"], ["serve", "--port", "0", "--kb"]])
-def test_the_cognitive_level_refuses_a_kb_of_another_abstraction(merged_kb, argv):
-    res = CliRunner().invoke(main, [*argv, str(merged_kb)])
-    assert res.exit_code == 1 and "is of another state abstraction than the paper's" in res.output, res.output
-    assert "Traceback" not in res.output
+def test_the_agent_drives_a_kb_of_another_abstraction_batched_as_per_tick(merged_kb, tmp_path):
+    """The cognitive level asks the KB with its own percept (the sectors, ring and motion facts):
+    batched lockstep runs give the per-tick reference's records, and the rules fired are the KB's."""
+    out = {}
+    for mode in ("batch", "prolog"):
+        records = tmp_path / f"{mode}.jsonl"
+        res = CliRunner().invoke(main, ["evaluate", "--kbs", str(merged_kb), "--controllers", "agent", "--baselines",
+                                        "", "--scenarios", "3", "--obstacles", "4,8", "--max-time", "20", "--quiet",
+                                        "--decisions", mode, "--records", str(records)])
+        assert res.exit_code == 0, res.output
+        out[mode] = records.read_text()
+    assert out["batch"] == out["prolog"] and out["batch"].count("\n") == 6
+    res = CliRunner().invoke(main, ["simulate", "--kb", str(merged_kb), "--obstacles", "3", "--dynamic", "2",
+                                    "--seed", "4", "--max-time", "20", "--json"])
+    assert res.exit_code == 0, res.output
+    import json
+
+    fired = json.loads(res.output)["rules_fired"]
+    assert any(r.startswith("rule_") for r in fired), fired
+
+
+def test_an_agents_goal_kbs_of_different_abstractions_are_refused(merged_kb):
+    from qlkb.cognitive.agent import KBAgent
+    from qlkb.instinctive.engine import engine
+
+    mine, paper = engine().load_kb(merged_kb), engine().load_kb(ROOT / "kbs" / "goto_ball_500000.pl")
+    with pytest.raises(ValueError, match="must share a state abstraction.*goto_ball_500000, merged do not"):
+        KBAgent(paper, goal_kbs={1: mine})
 
 
 def test_diff_compares_the_states_of_a_shared_abstraction_and_refuses_others(merged_kb, tmp_path):

@@ -128,6 +128,11 @@ def test_evaluate_decisions_batch_writes_the_per_tick_table_and_records(tmp_path
 
 _ATOMS = st.sampled_from(["safe", "not_safe", "collision", "q1", "q4", "north", "south_west", "true", "moving"])
 _FLOATS = st.floats(allow_nan=False, allow_infinity=False, width=64)
+# a percept: the paper's four atoms, or a KB of another abstraction's facts (object, attribute, value)
+_FACTS = st.tuples(st.sampled_from(["robot", "target", "obstacle", "obstacle2"]),
+                   st.sampled_from(["zone", "sector", "ring", "motion", "direction"]), _ATOMS)
+_PERCEPTS = st.one_of(st.lists(_ATOMS, min_size=4, max_size=4).map(tuple),
+                      st.lists(_FACTS, min_size=1, max_size=7).map(tuple))
 
 
 @st.composite
@@ -136,8 +141,8 @@ def _tick_inputs(draw):
     if draw(st.booleans()):
         near = np.array(draw(st.lists(st.tuples(*[_FLOATS] * 5), max_size=5)), dtype=np.float64).reshape(-1, 5)
         where = (*draw(st.tuples(*[_FLOATS] * 4)), near)
-    escape = tuple(draw(st.lists(_ATOMS, min_size=4, max_size=4))) if draw(st.booleans()) else None
-    return TickInputs(tuple(draw(st.lists(_ATOMS, min_size=4, max_size=4))), draw(st.integers(0, 2**62)),
+    escape = draw(_PERCEPTS) if draw(st.booleans()) else None
+    return TickInputs(draw(_PERCEPTS), draw(st.integers(0, 2**62)),
                       draw(st.integers(0, 4)), draw(_ATOMS), draw(_ATOMS), draw(_ATOMS), draw(_ATOMS), where, escape)
 
 

@@ -24,9 +24,9 @@ from typing import NamedTuple
 import numpy as np
 
 from qlkb.instinctive.engine import CognitiveCommand, KnowledgeBase, engine
-from qlkb.learning.abstraction import ACTIONS, SAFE
+from qlkb.learning.abstraction import ACTIONS, SAFE, Abstraction
 from qlkb.params import Params, SimParams
-from qlkb.reactive.sensing import escape_point, near_obstacles, sense
+from qlkb.reactive.sensing import Sensed, abstraction_facts, escape_point, near_obstacles, sense
 from qlkb.reactive.simulator import STOP, Command, View
 from qlkb.reactive.world import ObstacleField, Scenario
 
@@ -36,20 +36,29 @@ _agent_ids = itertools.count(1)
 _NO_OBSTACLES = np.zeros((0, 5))
 
 
-def _percept_terms(facts: tuple[str, str, str, str]) -> list:
-    zone, target, obstacle, direction = facts
+#: A percept as the reactive level sends it: the paper's four atoms (zone, target quadrant,
+#: obstacle quadrant, target direction), or, for a KB of another abstraction, its facts as
+#: (object, attribute, value): the zone, the features' facts (``target(sector, s3)``,
+#: ``obstacle(ring, near)`` ...) and the target direction.
+PerceptValues = tuple[str, str, str, str] | tuple[tuple[str, str, str], ...]
+
+
+def _percept_terms(percept: PerceptValues) -> list:
+    if isinstance(percept[0], tuple):
+        return list(percept)
+    zone, target, obstacle, direction = percept
     return [("robot", "zone", zone), ("target", "quadrant", target),
             ("obstacle", "quadrant", obstacle), ("target", "direction", direction)]
 
 
 class TickInputs(NamedTuple):
     """One tick's percept and situation for ``cognitive:tick/4`` (prolog/cognitive.pl documents
-    each), as values: the percept's four atoms (zone, target quadrant, obstacle quadrant, target
-    direction); the situation's tick, danger quadrants and atoms; with the geometry, ``where`` =
-    (robot x, y, goal x, y, the sensed obstacles as rows x, y, r, vx, vy); the escape percept's
-    four atoms where it is sent. :meth:`terms` gives the lists :meth:`KBAgent.prepare` sends."""
+    each), as values: the percept (:data:`PerceptValues`); the situation's tick, danger quadrants
+    and atoms; with the geometry, ``where`` = (robot x, y, goal x, y, the sensed obstacles as rows
+    x, y, r, vx, vy); the escape percept where it is sent. :meth:`terms` gives the lists
+    :meth:`KBAgent.prepare` sends."""
 
-    percept: tuple[str, str, str, str]
+    percept: PerceptValues
     tick: int
     danger_quadrants: int
     closest: str
@@ -57,7 +66,7 @@ class TickInputs(NamedTuple):
     progress: str
     obstacle_direction: str
     where: tuple[float, float, float, float, np.ndarray] | None
-    escape: tuple[str, str, str, str] | None
+    escape: PerceptValues | None
 
     def terms(self) -> tuple[list, list]:
         situation = [
@@ -74,14 +83,39 @@ class TickInputs(NamedTuple):
         return _percept_terms(self.percept), situation
 
 
-def require_paper_abstraction(kb: KnowledgeBase) -> None:
-    """Refuse, with ValueError naming it, a KB of another abstraction than the paper's: the
-    cognitive level (prolog/cognitive.pl, its batched ticks) senses the paper's four-fact percept
-    only, so such a KB drives with the instinctive level alone (the ``kb`` controller)."""
-    if not Params.from_meta(kb.meta).paper_abstraction:
-        raise ValueError(f"KB {kb.name} ({kb.path}) is of another state abstraction than the paper's (kb_meta "
-                         "sectors, rings, motion, second_obstacle); the cognitive level senses the paper's "
-                         "percept only: drive it with the instinctive level alone (controller kb)")
+def _abstraction_key(kb: KnowledgeBase) -> tuple:
+    """What a KB's percept depends on besides the world: its abstraction and motion threshold."""
+    p = Params.from_meta(kb.meta)
+    return (Abstraction.of(p), p.motion_threshold if p.motion else None)
+
+
+def check_goal_kbs(kbs: list[KnowledgeBase]) -> None:
+    """Refuse, with ValueError naming them, goal KBs of one agent that do not share a state
+    abstraction: the reactive level senses one percept a tick, before the cognitive level picks
+    the goal's KB (the escape KB's percept is sensed apart, with its own)."""
+    if len({_abstraction_key(k) for k in kbs}) > 1:
+        raise ValueError("the goal KBs of one agent must share a state abstraction (kb_meta sectors, rings, "
+                         f"motion, motion_threshold, second_obstacle): {', '.join(sorted({k.name for k in kbs}))} "
+                         "do not")
+
+
+def percept_params(kb: KnowledgeBase) -> Params | None:
+    """The Params whose abstraction senses the percept of ``kb``, or None for the paper's
+    (its four facts come from :meth:`~qlkb.reactive.sensing.Sensed.facts`)."""
+    p = Params.from_meta(kb.meta)
+    return None if p.paper_abstraction else p
+
+
+def percept_of(sensed: Sensed, robot: np.ndarray, target: np.ndarray, obs: ObstacleField,
+               params: Params | None) -> PerceptValues:
+    """The percept a KB whose abstraction is that of ``params`` (None: the paper's) is asked with,
+    robot at ``robot`` going to ``target``: the zone and the target direction of ``sensed``, and
+    the state's features as :func:`~qlkb.reactive.sensing.abstraction_facts` gives them."""
+    if params is None:
+        return sensed.facts()
+    zone, _, _, direction = sensed.facts()
+    features = abstraction_facts(robot, target, obs.pos, obs.radius, obs.vel, params)
+    return (("robot", "zone", zone), *features, ("target", "direction", direction))
 
 
 class KBAgent:
@@ -89,9 +123,10 @@ class KBAgent:
 
     def __init__(self, kb: KnowledgeBase, escape_kb: KnowledgeBase | None = None,
                  goal_kbs: dict[int, KnowledgeBase] | None = None, name: str | None = None):
-        for k in (kb, escape_kb, *(goal_kbs or {}).values()):
-            if k is not None:
-                require_paper_abstraction(k)
+        check_goal_kbs([kb, *(goal_kbs or {}).values()])
+        # the percept of a KB of another abstraction than the paper's is sensed with its features
+        self._percept_params = percept_params(kb)
+        self._escape_params = percept_params(escape_kb) if escape_kb is not None else None
         self.kb = kb
         self.escape_kb = escape_kb
         self.goal_kbs = goal_kbs or {}
@@ -198,8 +233,11 @@ class KBAgent:
         if self.escape_kb is not None and len(obs.pos) and (sensed.zone != SAFE or self.mode == "escape"):
             point = escape_point(robot, obs.pos, obs.radius, obs.vel, self.params, self.scenario.field_length,
                                  self.scenario.field_width)
-            escape = sense(robot, point, obs.pos, obs.radius, obs.vel, obs.moving, self.params).facts()
-        return TickInputs(sensed.facts(), tick, sensed.danger_quadrants,
+            escape = percept_of(sense(robot, point, obs.pos, obs.radius, obs.vel, obs.moving, self.params), robot,
+                                point, obs, self._escape_params)
+        percept = sensed.facts() if self._percept_params is None else percept_of(sensed, robot, view.goal, obs,
+                                                                                 self._percept_params)
+        return TickInputs(percept, tick, sensed.danger_quadrants,
                           "moving" if sensed.closest_moving else "static",
                           "true" if sensed.closest_approaching else "false", "true" if progress else "false",
                           ACTIONS[sensed.obstacle_direction], where, escape)

@@ -553,12 +553,6 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
     """
     if decisions not in DECISION_MODES:
         raise ValueError(f"decisions must be one of {DECISION_MODES}, not {decisions!r}")
-    for spec in specs:  # before any work: the agent runs the paper's abstraction only
-        if spec.kind == "agent":
-            from qlkb.cognitive.agent import require_paper_abstraction
-            from qlkb.instinctive.engine import engine
-
-            require_paper_abstraction(engine().load_kb(spec.kb))
     if scenario_files is None:
         check_bounds(len(specs), obstacle_counts, n_scenarios, params, sim)
         groups: list[Grid | Files] = [Grid(n, seed, dynamic_fraction) for n in obstacle_counts]

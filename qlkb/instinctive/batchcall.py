@@ -54,14 +54,14 @@ _get_atom = _with_pointer("PL_get_atom")
 _get_float = _with_pointer("PL_get_float")
 _ATOM, _FLOAT, _NIL = int(_core.PL_ATOM), int(_core.PL_FLOAT), int(_core.PL_NIL)
 
-# The functors and atoms the terms are made of, in the order of the handle array F.
+# The functors and atoms the situation's terms are made of, in the order of the handle array F (a
+# percept's are its facts' own: BatchBuilder._percept).
 _NAMES: tuple[tuple[str, int], ...] = (
     ("tick", 1), ("danger_quadrants", 1), ("closest", 1), ("approaching", 1), ("progress", 1),
-    ("obstacle", 2), ("robot", 2), ("goal", 2), ("obstacles", 1), ("o", 5), ("escape", 1), ("target", 2),
-    ("zone", 0), ("quadrant", 0), ("direction", 0),
+    ("obstacle", 2), ("robot", 2), ("goal", 2), ("obstacles", 1), ("o", 5), ("escape", 1), ("direction", 0),
 )
 (F_TICK, F_DANGER, F_CLOSEST, F_APPROACHING, F_PROGRESS, F_OBSTACLE, F_ROBOT, F_GOAL, F_OBSTACLES, F_O,
- F_ESCAPE, F_TARGET, A_ZONE, A_QUADRANT, A_DIRECTION) = range(len(_NAMES))
+ F_ESCAPE, A_DIRECTION) = range(len(_NAMES))
 
 
 @njit(cache=False)
@@ -81,25 +81,27 @@ def _one(h: int, functor: int, atom: int) -> None:
     _cons(h, functor, a)
 
 
+#: The most facts a percept has: the zone, the target's and the obstacle's direction features,
+#: the ring, the motion, the second obstacle and the target direction.
+MAX_FACTS = 7
+
+
 @njit(cache=False)
-def _percept(t: int, h: int, F: np.ndarray, atoms: np.ndarray) -> None:
-    """t = [robot(zone, Z), target(quadrant, T), obstacle(quadrant, O), target(direction, D)]."""
+def _percept(t: int, h: int, facts: np.ndarray, count: int) -> None:
+    """t = the list of ``count`` facts f(a, v), each three handles (functor f/2, atoms a and v)
+    in a row of ``facts`` (flat: 3 handles a fact)."""
     _put_nil(t)
-    _fact(h, F[F_TARGET], F[A_DIRECTION], atoms[3])
-    _cons_list(t, h, t)
-    _fact(h, F[F_OBSTACLE], F[A_QUADRANT], atoms[2])
-    _cons_list(t, h, t)
-    _fact(h, F[F_TARGET], F[A_QUADRANT], atoms[1])
-    _cons_list(t, h, t)
-    _fact(h, F[F_ROBOT], F[A_ZONE], atoms[0])
-    _cons_list(t, h, t)
+    for j in range(count - 1, -1, -1):
+        _fact(h, facts[3 * j], facts[3 * j + 1], facts[3 * j + 2])
+        _cons_list(t, h, t)
 
 
 @njit(cache=False)
-def _build(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, ints: np.ndarray,
+def _build(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, counts: np.ndarray, ints: np.ndarray,
            atoms: np.ndarray, where: np.ndarray, has_where: np.ndarray, offsets: np.ndarray,
-           near: np.ndarray, escapes: np.ndarray, has_escape: np.ndarray) -> None:
-    """Term refs t, t + 1, t + 2 = the lists Agents, Percepts, Situations of the batch."""
+           near: np.ndarray, escapes: np.ndarray, escape_counts: np.ndarray) -> None:
+    """Term refs t, t + 1, t + 2 = the lists Agents, Percepts, Situations of the batch (an
+    escape percept of no facts is none)."""
     n = agents.shape[0]
     h = _new_ref()
     item = _new_ref()
@@ -110,13 +112,13 @@ def _build(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, ints
     for i in range(n - 1, -1, -1):
         _put_atom(h, agents[i])
         _cons_list(t, h, t)
-        _percept(item, h, F, percepts[i])
+        _percept(item, h, percepts[i], counts[i])
         _cons_list(t + 1, item, t + 1)
         # the situation, built from its end: [tick, danger, closest, approaching, progress,
         # obstacle(direction, D), robot, goal, obstacles, escape]
         _put_nil(item)
-        if has_escape[i]:
-            _percept(inner, h, F, escapes[i])
+        if escape_counts[i]:
+            _percept(inner, h, escapes[i], escape_counts[i])
             _cons(h, F[F_ESCAPE], inner)
             _cons_list(item, h, item)
         if has_where[i]:
@@ -166,31 +168,46 @@ class BatchBuilder:
         self._handles = np.array([pl._functor(name, arity) if arity else pl.atom(name) for name, arity in _NAMES],
                                  dtype=np.uint64)
         self._atom = pl.atom
-        # the atoms' handles of each 4-tuple of texts seen (percepts, the situation's atoms): a
-        # handful of distinct tuples, each looked up once per tick rather than text by text
+        # the handles of each percept seen and of each 4-tuple of the situation's atoms: a handful
+        # of distinct ones, each looked up once a tick rather than text by text
+        self._percepts: dict[tuple, tuple[tuple[int, ...], int]] = {}
         self._tuples: dict[tuple[str, str, str, str], tuple[int, int, int, int]] = {}
+
+    def _percept(self, p: tuple) -> tuple[tuple[int, ...], int]:
+        """The flat handles (functor, attribute, value a fact) of percept ``p`` (the paper's four
+        atoms or facts (object, attribute, value)) and its count of facts."""
+        h = self._percepts.get(p)
+        if h is None:
+            from qlkb.cognitive.agent import _percept_terms
+
+            facts = _percept_terms(p)
+            if len(facts) > MAX_FACTS:
+                raise ValueError(f"a percept of at most {MAX_FACTS} facts, not {len(facts)}: {facts}")
+            pl, atom = self._pl, self._atom
+            flat = tuple(x for f, a, v in facts for x in (pl._functor(f, 2), atom(a), atom(v)))
+            h = self._percepts[p] = (flat, len(facts))
+        return h
 
     def fill(self, agent_ids: Sequence[str], inputs: Sequence[Any]) -> Any:
         """A function that puts the batch's three lists into term refs t, t + 1, t + 2."""
         n = len(inputs)
         atom = self._atom
         agents = np.fromiter((atom(a) for a in agent_ids), dtype=np.uint64, count=n)
-        percepts = np.empty((n, 4), dtype=np.uint64)
-        escapes = np.zeros((n, 4), dtype=np.uint64)
+        percepts = np.zeros((n, 3 * MAX_FACTS), dtype=np.uint64)
+        counts = np.zeros(n, dtype=np.int64)
+        escapes = np.zeros((n, 3 * MAX_FACTS), dtype=np.uint64)
+        escape_counts = np.zeros(n, dtype=np.int64)
         ints = np.empty((n, 2), dtype=np.int64)
         atoms = np.empty((n, 4), dtype=np.uint64)
         where = np.zeros((n, 4), dtype=np.float64)
         has_where = np.zeros(n, dtype=np.bool_)
-        has_escape = np.zeros(n, dtype=np.bool_)
         offsets = np.zeros(n + 1, dtype=np.int64)
         blocks = []
-        handles = self._tuples
+        known, percept, handles = self._percepts.get, self._percept, self._tuples
         for i, x in enumerate(inputs):
-            p = x.percept
-            h = handles.get(p)
-            if h is None:
-                h = handles[p] = (atom(p[0]), atom(p[1]), atom(p[2]), atom(p[3]))
-            percepts[i] = h
+            flat, k = known(x.percept) or percept(x.percept)
+            percepts[i, :3 * k] = flat
+            counts[i] = k
             ints[i] = (x.tick, x.danger_quadrants)
             key = (x.closest, x.approaching, x.progress, x.obstacle_direction)
             h = handles.get(key)
@@ -207,18 +224,15 @@ class BatchBuilder:
                     blocks.append(near)
             offsets[i + 1] = offsets[i] + count
             if x.escape is not None:
-                e = x.escape
-                h = handles.get(e)
-                if h is None:
-                    h = handles[e] = (atom(e[0]), atom(e[1]), atom(e[2]), atom(e[3]))
-                escapes[i] = h
-                has_escape[i] = True
+                flat, k = known(x.escape) or percept(x.escape)
+                escapes[i, :3 * k] = flat
+                escape_counts[i] = k
         near_all = np.ascontiguousarray(np.concatenate(blocks), dtype=np.float64) if blocks else np.zeros((0, 5))
         handles = self._handles
 
         def put(t: int) -> None:
-            _build(t, handles, agents, percepts, ints, atoms, where, has_where, offsets, near_all, escapes,
-                   has_escape)
+            _build(t, handles, agents, percepts, counts, ints, atoms, where, has_where, offsets, near_all, escapes,
+                   escape_counts)
 
         return put
 
