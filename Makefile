@@ -60,6 +60,8 @@ bench: $(STAMP)
 	$(PY) bench/run.py
 	@echo "== bench/latency.py: one decision in process (decide/5, cognitive tick) and a round trip over loopback UDP"
 	$(PY) bench/latency.py
+	@echo "== bench/training.py: training speed of the paper's abstraction and of larger ones"
+	$(PY) bench/training.py
 	@echo "== bench/batch.py: the agent in lockstep batches of 256, the cost of an agent-tick inside Prolog and around it"
 	$(PY) bench/batch.py --agents 256 --scenarios 1024
 	@echo "== bench/soak.py: $(SOAK_MINUTES) min of good and hostile UDP traffic against qlkb serve (RSS drift, decisions, faults)"

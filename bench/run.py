@@ -82,7 +82,7 @@ def main() -> None:
     (a,), t_train = timed(train, p)
     (b,), _ = timed(train, p)
     assert a.q.tobytes() == b.q.tobytes() and np.array_equal(a.visits, b.visits), "same seed, other bytes"
-    rows.append(("training, 500,000 episodes", t_train, "s", 2.0, t_ref * p.episodes / ref_episodes,
+    rows.append(("training, 500,000 episodes", t_train, "s", 1.0, t_ref * p.episodes / ref_episodes,
                  f"reference: {ref_episodes:,} episodes x {p.episodes // ref_episodes}; Q-tables identical"))
 
     # -- evaluation -----------------------------------------------------------------------------
