@@ -528,6 +528,19 @@ candidate_rule(KB, [robot(zone, Zone), target(quadrant, T), obstacle(quadrant, O
     percept_quadrant(O, OQ),
     kb_candidates_(KB, Zone, TQ, OQ, Candidates),
     member(Rule, Candidates).
+candidate_rule(KB, [robot(zone, Zone), target(A, T), obstacle(A, O)|Rest], Rule) :-
+    % the percept the reactive level sends for a KB of another
+    % abstraction: the zone, the target's and the obstacle's sector (or
+    % quadrant), then the other features and the target direction only;
+    % the keys the general clause would find, looked up directly
+    atom(Zone), atom(T), atom(O),
+    direction_attribute(A),
+    other_features(Rest),
+    !,
+    direction_key(A, KB, T, TQ),
+    direction_key(A, KB, O, OQ),
+    kb_candidates_(KB, Zone, TQ, OQ, Candidates),
+    member(Rule, Candidates).
 candidate_rule(KB, Facts, Rule) :-
     percept_key(Facts, robot(zone, _), Zone),
     percept_direction_key(KB, Facts, target, TQ),
@@ -589,6 +602,31 @@ percept_direction_key(KB, Facts, Object, Key) :-
         ;   true
         )
     ;   true
+    ).
+
+direction_attribute(quadrant).
+direction_attribute(sector).
+
+%   other_features(+Facts): every fact is one of the features that are
+%   not table keys (the ring, the motion, the second obstacle) or the
+%   target direction, so no fact of Facts bears on the keys.
+
+other_features([]).
+other_features([F|Fs]) :-
+    other_feature(F),
+    other_features(Fs).
+
+other_feature(obstacle(ring, _)).
+other_feature(obstacle(motion, _)).
+other_feature(obstacle2(_, _)).
+other_feature(target(direction, _)).
+
+direction_key(quadrant, _, Value, Key) :-
+    percept_quadrant(Value, Key).
+direction_key(sector, KB, Value, Key) :-
+    (   kb_sector_key_(KB, Value)
+    ->  Key = Value
+    ;   Key = none
     ).
 
 percept_quadrant(Value, Key) :-

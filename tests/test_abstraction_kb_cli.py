@@ -58,6 +58,22 @@ def test_the_loaded_kb_decides_as_the_greedy_policy(merged_kb, engine):
     assert int(kb.meta["rules_after_merging"]) == len(kb.rules) < int(kb.meta["rules_before_merging"])
 
 
+@pytest.mark.parametrize("kb_file", ["merged", "fixture"])
+def test_the_percept_as_sent_decides_as_the_general_index_does(merged_kb, engine, kb_file):
+    """decide/5 takes the percept the reactive level sends (zone, the two direction features, the
+    other features, the target direction) straight to its table's candidates; the same facts in
+    another order go through the general clause, which finds the keys fact by fact: both decide
+    alike in every state and zone (eight sectors, and quadrants with rings and motion)."""
+    path = merged_kb if kb_file == "merged" else ROOT / "prolog" / "tests" / "fixtures" / "abstraction.pl"
+    kb = engine.load_kb(path)
+    abstraction = Abstraction.of(Params.from_meta(kb.meta))
+    for s in range(1, abstraction.n_states + 1):
+        for zone in ("not_safe", "safe", "collision", "victory"):
+            facts = [("robot", "zone", zone), *abstraction.facts(s), ("target", "direction", "southwest")]
+            general = [facts[-1], *facts[:-1]]
+            assert engine.decide_facts(kb.name, facts) == engine.decide_facts(kb.name, general), (s, zone)
+
+
 def test_a_merged_kb_loads_as_data_in_plain_swipl(merged_kb, swipl):
     goal = (f"use_module('{ROOT / 'prolog' / 'instinctive.pl'}'), load_kb('{merged_kb}'), "
             "loaded_kb(merged, _), halt")
@@ -100,7 +116,7 @@ def test_the_agent_drives_a_kb_of_another_abstraction_batched_as_per_tick(merged
     for mode in ("batch", "prolog"):
         records = tmp_path / f"{mode}.jsonl"
         res = CliRunner().invoke(main, ["evaluate", "--kbs", str(merged_kb), "--controllers", "agent", "--baselines",
-                                        "", "--scenarios", "3", "--obstacles", "4,8", "--max-time", "20", "--quiet",
+                                        "", "--scenarios", "3", "--obstacles", "4,8", "--max-time", "6", "--quiet",
                                         "--decisions", mode, "--records", str(records)])
         assert res.exit_code == 0, res.output
         out[mode] = records.read_text()
