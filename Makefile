@@ -10,11 +10,13 @@ OUT   := out
 # (with its Q-tables, for the raw Q-table baseline), the escape KB of the cognitive level, and
 # the paper's learner (learning rate 1, exit valued by its reward alone) for comparison. A learned
 # KB has exactly one rule per state: `lint --strict` checks that shape (overlaps are errors).
+# kbs/abstractions/: KBs of other state abstractions (issue 12, `make abstractions`), their rules
+# merged into a partition of the states (`lint --strict` checks it too).
 KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
 
-.PHONY: all demo test lint kbs bench install clean suites suite-files mutate results schemas
+.PHONY: all demo test lint kbs bench install clean suites suite-files mutate results schemas abstractions
 
 all: test
 
@@ -49,7 +51,16 @@ kbs: $(STAMP)
 	$(QLKB) train --quiet --task goto_ball --episodes $(KB_EPISODES) --seed $(KB_SEED) \
 		--learning-rate 1 --exit-update end \
 		--out 'kbs/paper_goto_ball_{episodes}.pl' --qtable 'kbs/paper_goto_ball_{episodes}.qtable.json'
-	$(QLKB) lint --strict kbs/*.pl
+	@mkdir -p kbs/abstractions
+	$(QLKB) train --quiet --task goto_ball --episodes 500000 --seed 1 --sectors 8 \
+		--out kbs/abstractions/goto_ball_s8_500000.pl
+	$(QLKB) train --quiet --task goto_ball --episodes 2000000 --seed 1 --rings 2 --motion \
+		--train-obstacles 8 --train-moving 4 --train-speed-max 0.45 --out kbs/abstractions/goto_ball_r2_motion_2000000.pl
+	$(QLKB) train --quiet --task goto_ball --episodes 2000000 --seed 1 --epsilon 0.5 --sectors 8 --rings 2 \
+		--train-obstacles 8 --train-moving 4 --train-speed-max 0.45 --out kbs/abstractions/goto_ball_s8_r2_2000000.pl
+	$(QLKB) train --quiet --task goto_ball --episodes 3000000 --seed 1 --sectors 8 --rings 2 --motion \
+		--train-obstacles 8 --train-moving 4 --train-speed-max 0.45 --out kbs/abstractions/goto_ball_s8_r2_motion_3000000.pl
+	$(QLKB) lint --strict kbs/*.pl kbs/abstractions/*.pl
 
 # Speed: every figure against its target and against the pure-Python reference (docs/performance.md);
 # then the soak: `qlkb serve` under mixed good and hostile traffic (docs/protocol.md).
@@ -118,6 +129,14 @@ results: $(STAMP)
 	$(QLKB) evaluate --kbs kbs/goto_ball_500000.pl --body omni,humanoid --scenarios 200 --obstacles 3-9 \
 		--max-time 240 --baselines '' --out docs/results/bodies.json | tee $(RESULTS_DIR)/bodies.txt
 	$(PY) scripts/fill_results.py
+
+# The state abstractions compared (docs/results.md, "Learned knowledge that carries more of the
+# load"): each KB of scripts/abstractions.py trained again (and checked against kbs/ byte for byte),
+# then alone and under the cognitive level, beside the potential field and ORCA, on the paper's
+# grid, the dense grid and suites/hard; docs/results/abstractions.json and .png, and the tables
+# between the abstractions markers of docs/results.md.
+abstractions: $(STAMP)
+	nice -n 10 $(PY) scripts/abstractions.py --workers 2 --doc docs/results.md
 
 # Mutation testing (docs/testing.md; not part of `make test` nor of CI): cosmic-ray over the key
 # Python modules, each mutant tested by that module's own test files, then one flipped comparison
