@@ -31,8 +31,11 @@ def kbs_commands():
     assert run.returncode == 0, run.stderr
     text = run.stdout.replace("\\\n", " ")
     commands = [shlex.split(line) for line in text.splitlines() if " train " in line]
-    assert len(commands) == 3, run.stdout
-    return commands
+    # the KBs of other abstractions (kbs/abstractions/, 7-14 s of training each) are trained again
+    # and compared byte for byte by `make abstractions`; tests/test_abstractions.py checks their commands
+    paper = [c for c in commands if not any(a.startswith("kbs/abstractions/") for a in c)]
+    assert len(paper) == 3 and len(commands) == 7, run.stdout
+    return paper
 
 
 def test_shipped_kbs_are_what_make_kbs_makes(tmp_path):
@@ -42,7 +45,7 @@ def test_shipped_kbs_are_what_make_kbs_makes(tmp_path):
         args = [a.replace("kbs/", f"{tmp_path}/") for a in argv[1:]]
         res = CliRunner().invoke(main, args, catch_exceptions=False)
         assert res.exit_code == 0, res.output
-    shipped = sorted(p.name for p in (ROOT / "kbs").iterdir())
+    shipped = sorted(p.name for p in (ROOT / "kbs").iterdir() if p.is_file())
     assert sorted(p.name for p in tmp_path.iterdir()) == shipped
     assert len(shipped) == 16  # six goto_ball KBs, the escape KB and the paper's, each with its Q-table
     for name in shipped:
