@@ -27,7 +27,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -45,6 +44,8 @@ DENSE_TARGET = 0.95
 #: neighbourhood holds, half moving, as fast as the dense grid's fastest (0.45 m/s).
 MOVERS = {"train_obstacles": 8, "train_moving": 4, "train_speed_max": 0.45}
 BASELINES = ("potential_field", "orca")
+#: The grids, in the order of the tables and the figure's panels.
+GRIDS = ("paper", "dense", "suite")
 #: The 19-rule agent every other agent is held against (issue 12's second target).
 PAPER_NAME = "paper"
 
@@ -138,17 +139,50 @@ def grids(paper_scenarios: int, paper_obstacles: str, dense_scenarios: int, dens
 
 
 def evaluate(kbs: Sequence[str], grid: list[str], workers: int, out: Path) -> tuple[list[dict], str, float]:
-    """`qlkb evaluate` of the KBs alone and under the cognitive level, with the baselines: its rows,
-    its command (as the docs show it) and its run time."""
-    args = ["evaluate", "--kbs", *kbs, "--controllers", "agent,kb", "--baselines", ",".join(BASELINES),
-            *grid, "--workers", str(workers), "--quiet", "--out", str(out)]
+    """`qlkb evaluate` (in this process; with ``workers`` > 1 it starts its own) of the KBs alone
+    and under the cognitive level, with the baselines: its rows, its command (as the docs show
+    it) and its run time."""
+    from click.testing import CliRunner
+
+    from qlkb.cli import main as cli
+
+    def command(paths: Sequence[str], options: Sequence[str]) -> list[str]:
+        return ["evaluate", "--kbs", *paths, "--controllers", "agent,kb", "--baselines", ",".join(BASELINES),
+                *options, "--workers", str(workers), "--quiet", "--out", str(out)]
+
+    args = command(kbs, grid)  # as shown: paths relative to the repository
+    absolute = command([str(ROOT / k) for k in kbs],
+                       [str(ROOT / o) if prev == "--scenario-files" else o for prev, o in zip(["", *grid], grid)])
     start = time.perf_counter()
-    run = subprocess.run([sys.executable, "-m", "qlkb.cli", *args], capture_output=True, text=True, cwd=ROOT)
+    run = CliRunner().invoke(cli, absolute)
     seconds = time.perf_counter() - start
-    if run.returncode != 0:
-        raise SystemExit(f"qlkb {' '.join(args)} failed:\n{run.stdout}{run.stderr}")
+    if run.exit_code != 0:
+        raise SystemExit(f"qlkb {' '.join(args)} failed:\n{run.output}")
     rows = json.loads(out.read_text(encoding="utf-8"))["rows"]
     return rows, "qlkb " + " ".join(a for a in args[:-2] if a != "--quiet"), seconds
+
+
+def collisions_in_the_band(records: Sequence[Mapping], kb_path: str, kb: str, sim: Mapping[str, object]) -> dict:
+    """Why the KB alone collides on a grid: each of its collisions replayed (the records' seeds),
+    counted by the zone of the rule that decided the robot's last move. The paper's collision-zone
+    rule (``stop``, CF 1) is not learned: a robot stopped there is hit by a mover."""
+    import qlkb
+
+    rules = {r.id: r.zone for r in qlkb.load_kb(kb_path).rules}
+    out = {"collisions": 0, "replayed": 0, "last_rule_collision_zone": 0, "last_rule_not_safe": 0, "other": 0}
+    for r in records:
+        if r["controller"] != "kb" or r["kb"] != kb or r["outcome"] != "collision":
+            continue
+        out["collisions"] += 1
+        scenario = qlkb.random_scenario(r["obstacles"], r["dynamic"], seed=r["seed"], **sim)
+        episode = qlkb.simulate(scenario, kb_path, controller="kb")
+        if episode.outcome != "collision":
+            continue
+        out["replayed"] += 1
+        zone = rules.get(next((x for x in reversed(episode.rules) if x), ""), "")
+        key = {"collision": "last_rule_collision_zone", "not_safe": "last_rule_not_safe"}.get(zone, "other")
+        out[key] += 1
+    return out
 
 
 ROW_KEYS = ("controller", "kb", "obstacles", "dynamic", "family", "expect", "scenarios", "success", "success_lo",
@@ -245,7 +279,7 @@ def grid_table(rows: Sequence[Mapping], abstractions: Sequence[dict], rules: Map
             k, n = solvable(rows, key)
             lo, hi = wilson_interval(k, n)
             cells.append(f"**{_pct(k / n)}** [{_pct(lo)}-{_pct(hi)}]" if n else "")
-        out.append(f"| {key} | {rules.get(kb, '')} | " + " | ".join(cells) + " |")
+        out.append(f"| {key} | {format(rules[kb], ',') if kb in rules else ''} | " + " | ".join(cells) + " |")
     return out
 
 
@@ -266,13 +300,15 @@ def render(doc: dict, seconds: Mapping[str, float], run_seconds: float) -> str:
         lines.append(f"| {a['name']}: {a['note']} | `{opts}` | {a['states']:,} | {a['rules_after_merging']:,} "
                      f"| {seconds.get(a['kb'], 0):.1f} s | {a['least_visited_state']} "
                      f"({a['least_state_visits']:,}{never}) | {shipped} |")
-    lines += ["", "MOVERS = `" + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in MOVERS.items()) + "`.",
+    lines += ["", "The evaluations below are run by `make abstractions` as shown (a KB not shipped is read "
+              "from where it trained it, out/abstractions/).", "", "MOVERS = `" + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in MOVERS.items()) + "`.",
               "Training time: `qlkb.train` in process, on this machine while other jobs shared its cores."]
     titles = {"paper": "The paper's grid: success % [95 % interval] at each K",
               "dense": "The dense grid: success % [95 % interval] at each K",
               "suite": "The hard-worlds suite: success % per family (the last two meant to be unreachable)"}
-    for grid, rows in doc["rows"].items():
-        lines += ["", f"#### {titles[grid]}", "", "```sh", doc["commands"][grid], "```", ""]
+    for grid in (g for g in GRIDS if g in doc["rows"]):
+        rows = doc["rows"][grid]
+        lines += ["", f"#### {titles[grid]}", "", "```text", doc["commands"][grid], "```", ""]
         lines += grid_table(rows, abstractions, rules)
     lines += ["", f"#### The targets of issue 12, for each learned KB of at most {RULE_BUDGET} rules", "",
               "| KB | rules | alone, not below the potential field at any K (paper grid) "
@@ -288,6 +324,14 @@ def render(doc: dict, seconds: Mapping[str, float], run_seconds: float) -> str:
                      f"| {'yes' if t['kb_alone_not_below_potential_field_paper_grid'] else '**no**: ' + below} "
                      f"| {'yes' if t['kb_alone_at_least_95_dense_grid'] else '**no**: ' + dense} "
                      f"| {'yes' if t['agent_at_least_paper_agent'] else '**no**: ' + worse} |")
+    if doc.get("dense_collisions"):
+        lines += ["", "Why the KB alone collides on the dense grid: each of its collisions replayed, by the zone "
+                  "of the rule that decided its last move:", "",
+                  "| KB | collisions | replayed | last rule: collision zone (`stop`) | last rule: not safe | other |",
+                  "|---|---:|---:|---:|---:|---:|"]
+        for kb, c in doc["dense_collisions"].items():
+            lines.append(f"| {kb} | {c['collisions']} | {c['replayed']} | {c['last_rule_collision_zone']} "
+                         f"| {c['last_rule_not_safe']} | {c['other']} |")
     lines += ["", f"`make abstractions` took {run_seconds / 60:.1f} min (training and the three evaluations).",
               "", END]
     return "\n".join(lines)
@@ -312,9 +356,11 @@ def plot(doc: dict, path: Path) -> Path:
     from qlkb.experiments.evaluate import wilson_interval
     from qlkb.experiments.figures import _new_figure, _save
 
-    grids_ = list(doc["rows"])
+    grids_ = [g for g in GRIDS if g in doc["rows"]]
     fig = _new_figure(4.0 * len(grids_) + 1.5, 4.2)
-    rules = {a["kb"]: a["rules_after_merging"] for a in doc["abstractions"]}
+    ordered = sorted(doc["abstractions"], key=lambda a: (a["rules_after_merging"], a["name"]))
+    rules = {a["kb"]: a["rules_after_merging"] for a in ordered}
+    names = {a["kb"]: a["name"] for a in ordered}
     titles = {"paper": "paper's grid (lowest K)", "dense": "dense grid (lowest K)",
               "suite": "hard suite (solvable families)"}
 
@@ -341,6 +387,10 @@ def plot(doc: dict, path: Path) -> Path:
                     ys.append(100 * p[0])
                     errs[0].append(100 * (p[0] - p[1]))
                     errs[1].append(100 * (p[2] - p[0]))
+            if xs and controller == "kb" and i == 0:
+                for kb, x, y in zip([k for k in rules if point(rows, f"kb:{k}", grid)], xs, ys):
+                    ax.annotate(names[kb], (x, y), textcoords="offset points", xytext=(4, -10), fontsize=7,
+                                color="tab:blue")
             if xs:
                 ax.errorbar(xs, ys, yerr=errs, marker=marker, color=colour, capsize=3, linewidth=1,
                             label="KB alone" if controller == "kb" else "agent (cognitive level)")
@@ -348,7 +398,7 @@ def plot(doc: dict, path: Path) -> Path:
             p = point(rows, baseline, grid)
             if p is not None:
                 ax.axhline(100 * p[0], color="0.4", linestyle=style, linewidth=1, label=baseline)
-        ax.axvline(RULE_BUDGET, color="0.75", linewidth=0.8)
+        ax.axvline(RULE_BUDGET, color="0.75", linewidth=0.8, label=f"{RULE_BUDGET} rules (issue 12's budget)")
         ax.set_xscale("log")
         ax.set_xlabel("rules after merging")
         ax.set_title(titles[grid], fontsize=10)
@@ -392,17 +442,25 @@ def main(argv: Sequence[str] | None = None) -> int:
                  f", {'same bytes as' if t['same_bytes_as_shipped'] else 'NOT the bytes of'} {a.shipped}"),
               flush=True)
         trained.append(t)
-    rows, commands = {}, {}
+    rows, commands, dense_collisions = {}, {}, {}
     with tempfile.TemporaryDirectory() as tmp:
         for grid, options in grids(args.paper_scenarios, args.paper_obstacles, args.dense_scenarios,
                                    args.dense_obstacles, args.suite).items():
-            kbs = [os.path.relpath(t["_path"], ROOT) for t in trained]
+            # a shipped KB trained again to the same bytes is evaluated from kbs/, the others from kb_dir
+            kbs = [t["shipped"] if t["same_bytes_as_shipped"] else os.path.relpath(t["_path"], ROOT) for t in trained]
             got, command, seconds = evaluate(kbs, options, args.workers, Path(tmp) / f"{grid}.json")
             rows[grid], commands[grid] = [_keep(r) for r in got], command
             print(f"{grid}: {len(got)} rows in {seconds:.0f} s: {command}", flush=True)
+            if grid == "dense":
+                records = [json.loads(line) for line in
+                           (Path(tmp) / "dense.records.jsonl").read_text(encoding="utf-8").splitlines() if line]
+                for t in trained:
+                    if t["name"] != PAPER_NAME and t["rules_after_merging"] <= RULE_BUDGET:
+                        dense_collisions[t["kb"]] = collisions_in_the_band(
+                            records, t["_path"], t["kb"], {"obstacle_speed_max": 0.45, "clearance": 0.2})
     abstractions = [{k: v for k, v in t.items() if not k.startswith("_")} for t in trained]
     doc = {"format": 1, "abstractions": abstractions, "commands": commands, "rows": rows,
-           "targets": targets(abstractions, rows)}
+           "targets": targets(abstractions, rows), "dense_collisions": dense_collisions}
     from qlkb.knowledge.kbfile import write_atomically
 
     write_atomically(ROOT / args.json, json.dumps(doc, indent=1, sort_keys=True) + "\n")

@@ -33,16 +33,16 @@ def _script():
 
 def test_make_abstractions_runs_and_writes_its_json_figure_and_doc_block(tmp_path):
     script = _script()
-    suite = tmp_path / "suite" / "corridor"
+    suite = tmp_path / "suite" / "head_on"
     suite.mkdir(parents=True)
-    shutil.copy(ROOT / "suites" / "hard" / "corridor_000.json", suite)
+    shutil.copy(ROOT / "suites" / "hard" / "head_on_000.json", suite)
     doc = tmp_path / "page.md"
     doc.write_text(f"before\n{script.BEGIN}\nold\n{script.END}\nafter\n")
     out = tmp_path / "abstractions.json"
     assert script.main(["--only", "paper,sectors8", "--episodes", "5000", "--kb-dir", str(tmp_path / "kbs"),
                         "--json", str(out), "--plot", str(tmp_path / "a.png"), "--doc", str(doc),
                         "--workers", "1", "--paper-scenarios", "3", "--paper-obstacles", "3",
-                        "--dense-scenarios", "2", "--dense-obstacles", "12", "--suite", str(suite.parent)]) == 0
+                        "--dense-scenarios", "1", "--dense-obstacles", "12", "--suite", str(suite.parent)]) == 0
     result = json.loads(out.read_text())
     assert [a["name"] for a in result["abstractions"]] == ["paper", "sectors8"]
     assert [a["states"] for a in result["abstractions"]] == [16, 64]
@@ -51,8 +51,12 @@ def test_make_abstractions_runs_and_writes_its_json_figure_and_doc_block(tmp_pat
     series = {(r["controller"], r["kb"]) for r in result["rows"]["dense"]}
     assert series == {("kb", "goto_ball_500000"), ("agent", "goto_ball_500000"), ("kb", "goto_ball_s8_500000"),
                       ("agent", "goto_ball_s8_500000"), ("potential_field", ""), ("orca", "")}
-    assert all(r["scenarios"] == 3 for r in result["rows"]["paper"])
+    assert all(r["scenarios"] == 3 for r in result["rows"]["paper"]) and [r["family"] for r in result["rows"]["suite"]][:1] == ["head_on"]
     assert [t["kb"] for t in result["targets"]] == ["goto_ball_s8_500000"]  # the paper's KB is the reference
+    collisions = result["dense_collisions"]["goto_ball_s8_500000"]
+    dense_kb, = [r for r in result["rows"]["dense"] if (r["controller"], r["kb"]) == ("kb", "goto_ball_s8_500000")]
+    assert collisions["collisions"] == round(dense_kb["collision"] * dense_kb["scenarios"])
+    assert collisions["replayed"] == collisions["collisions"]  # the replay is the evaluated episode
     assert (tmp_path / "a.png").read_bytes()[:4] == b"\x89PNG"
     page = doc.read_text()
     assert page.startswith("before\n") and page.endswith("after\n") and "old" not in page
