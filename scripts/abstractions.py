@@ -472,6 +472,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         write_atomically(page, update(page.read_text(encoding="utf-8"), block))
         print(f"updated {args.doc}")
     print(f"wrote {args.json}, {args.plot} in {(time.perf_counter() - start) / 60:.1f} min")
+    differ = [t["shipped"] for t in trained if t["same_bytes_as_shipped"] is False]
+    if differ and args.episodes is None:  # at the shipped budget the shipped bytes must come out
+        print(f"error: trained again, {', '.join(differ)} differ from the shipped files (run make kbs)",
+              file=sys.stderr)
+        return 1
     return 0
 
 

@@ -182,7 +182,7 @@ def _fewer_figures(command: list[str]) -> list[str]:
 
 @pytest.mark.parametrize("page", [p for p in PAGES if sh_commands(p)])
 def test_the_commands_of_the_page_run(page, docs_folder):
-    shipped = {p: p.read_bytes() for p in (ROOT / "kbs").iterdir()}
+    shipped = {p: p.read_bytes() for p in (ROOT / "kbs").rglob("*") if p.is_file()}  # kbs/abstractions/ too
     ran = 0
     for i, args in enumerate(sh_commands(page)):
         if skip_reason(args):
@@ -203,7 +203,7 @@ def test_the_commands_of_the_page_run(page, docs_folder):
                 assert Path(value).exists(), f"{page}: qlkb {shlex.join(command)} did not write {value}"
         ran += 1
     assert ran or all(skip_reason(a) for a in sh_commands(page))
-    assert {p: p.read_bytes() for p in (ROOT / "kbs").iterdir()} == shipped
+    assert {p: p.read_bytes() for p in (ROOT / "kbs").rglob("*") if p.is_file()} == shipped
 
 
 def _bodies_blocks() -> list[str]:
