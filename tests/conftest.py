@@ -53,6 +53,29 @@ def kbs(engine):
     return engine.load_kb(KB), engine.load_kb(ESCAPE)
 
 
+@pytest.fixture(scope="session")
+def spawn_pool():
+    """Two spawned worker processes, shared by the tests that check a pool gives the results of
+    one process (each starts its own SWI-Prolog: starting them once saves seconds)."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        yield pool
+
+
+@pytest.fixture(scope="session")
+def dask_executor():
+    """An executor of a Dask LocalCluster of two worker processes on loopback, shared likewise."""
+    import dask.distributed as distributed
+
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  # its web servers on loopback, on a free port: None still means 8787
+                                  dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0") as cluster, \
+            distributed.Client(cluster) as client:
+        yield client.get_executor()
+
+
 @pytest.fixture
 def in_tmp(tmp_path):
     old = os.getcwd()

@@ -5,8 +5,6 @@ episodes joining and leaving a batch; several processes and a Dask cluster."""
 
 from __future__ import annotations
 
-import multiprocessing
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -81,19 +79,14 @@ def test_tick_all_with_lists_of_other_lengths_is_an_error():
         e.cognitive_tick_all(["a", "b"], [[]], [[], []])
 
 
-def test_batches_on_two_spawned_processes_give_the_same_results():
+def test_batches_on_two_spawned_processes_give_the_same_results(spawn_pool):
     alone = _run([AGENT], "batch", counts=[5], n=10, chunk=4)
-    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
-        assert _run([AGENT], "batch", counts=[5], n=10, chunk=4, executor=pool) == alone
+    assert _run([AGENT], "batch", counts=[5], n=10, chunk=4, executor=spawn_pool) == alone
 
 
-def test_batches_on_a_dask_local_cluster_give_the_same_results():
-    distributed = pytest.importorskip("dask.distributed")
+def test_batches_on_a_dask_local_cluster_give_the_same_results(dask_executor):
     alone = _run([AGENT], "batch", counts=[4], n=6, chunk=3)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  # its web servers on loopback, on a free port: None still means 8787
-                                  dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0") as cluster, distributed.Client(cluster) as client:
-        assert _run([AGENT], "batch", counts=[4], n=6, chunk=3, executor=client.get_executor()) == alone
+    assert _run([AGENT], "batch", counts=[4], n=6, chunk=3, executor=dask_executor) == alone
 
 
 def test_atoms_read_back_keep_their_names_after_atom_garbage_collection():

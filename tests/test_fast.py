@@ -1,9 +1,7 @@
 """The fast paths agree with the references: learner vs plain Python, memoised vs per-tick
 decisions, one process vs several (spawn) vs a Dask cluster."""
 
-import multiprocessing
 import sys
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pytest
@@ -69,20 +67,15 @@ def test_memoised_decisions_give_the_rows_of_asking_prolog_every_tick():
     assert memo[:6] == evaluate_reference([KB, SPECS[1].kb], [3, 6, 9], 12, 2, P, SIM)
 
 
-def test_one_and_two_spawned_workers_give_identical_tables():
+def test_one_and_two_spawned_workers_give_identical_tables(spawn_pool):
     specs = SPECS + [ControllerSpec("agent", KB, str(ROOT / "kbs" / "escape_500000.pl"))]
     alone = evaluate(specs, [4, 8], 10, 5, P, SIM, chunk=4)
-    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
-        assert evaluate(specs, [4, 8], 10, 5, P, SIM, executor=pool, chunk=4) == alone
+    assert evaluate(specs, [4, 8], 10, 5, P, SIM, executor=spawn_pool, chunk=4) == alone
 
 
-def test_a_dask_local_cluster_gives_the_same_table():
-    import dask.distributed as distributed
+def test_a_dask_local_cluster_gives_the_same_table(dask_executor):
     alone = evaluate(SPECS, [5], 16, 7, P, SIM, chunk=5)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  # its web servers on loopback, on a free port: None still means 8787
-                                  dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0") as cluster, distributed.Client(cluster) as client:
-        assert evaluate(SPECS, [5], 16, 7, P, SIM, executor=client.get_executor(), chunk=5) == alone
+    assert evaluate(SPECS, [5], 16, 7, P, SIM, executor=dask_executor, chunk=5) == alone
 
 
 RADII = (0.05, 0.09, 0.2, 0.4, 0.7, 1.0)
