@@ -8,7 +8,7 @@ examples/). What changes, and why:
 
 * budgets: `train --episodes N` runs N/500 episodes (checkpoints alike); `evaluate` runs 1
   scenario of the first obstacle count (`--scenarios 1`), one scenario file of a folder, in at most
-  10 simulated seconds, in one process (`--workers 1`);
+  10 simulated seconds, in one process (`--workers 1`); `simulate --animate` 1 simulated second;
 * outputs into the repository (kbs/, docs/, suites/, out/) or absolute paths (/tmp/...) are
   written to the temporary folder instead, so the shipped KBs and the docs' results are never
   touched; relative names (`my_kb.pl`, read by the next command) stay as they are;
@@ -48,6 +48,7 @@ SKIPPED = {
 }
 BUDGET_DIVISOR = 500         # train: N episodes run as N / 500
 EVALUATE_MAX_TIME = "10"     # evaluate: simulated seconds per episode
+ANIMATE_MAX_TIME = "1"       # simulate --animate: simulated seconds (10 frames; test_figure_formats tests the rest)
 
 
 def sh_commands(page: str) -> list[list[str]]:
@@ -113,6 +114,8 @@ def tiny(args: list[str], index: int) -> list[str]:
             args = _set(args, "--workers", "1")
         args = _set(args, "--max-time", EVALUATE_MAX_TIME)
         args.append("--quiet")
+    if command == "simulate" and "--animate" in args:  # a frame a tick: the drawing is the cost
+        args = _set(args, "--max-time", ANIMATE_MAX_TIME)
     return args
 
 
