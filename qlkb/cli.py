@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import signal
 import sys
 
@@ -187,12 +188,30 @@ def _param_options(func: Any) -> Any:
     return func
 
 
+def _value_error(err: ValueError, cls: Any, chosen: dict[str, Any], prefix: str = "") -> click.UsageError:
+    """A parameter check's message as a usage error that names the options it is about.
+
+    ``chosen`` are the ``cls`` fields the command's options set (``--PREFIX-NAME`` each); those the
+    message names (``max_time must be > 0``) become click's "Invalid value for '--max-time'" (of
+    several, those set to other than their default).
+    """
+    message = str(err)
+    found = [n for n in chosen if re.search(rf"(?<![\w.]){re.escape(n)}(?![\w])", message)]
+    default = {f.name: f.default for f in fields(cls)}
+    found = [n for n in found if chosen[n] != default.get(n)] or found
+    if not found:
+        return click.UsageError(message)
+    hint = " / ".join(f"'--{prefix}{n.replace('_', '-')}'" for n in found)
+    return click.BadParameter(message, param_hint=hint)
+
+
 def _params(**values: Any) -> Params:
     names = {f.name for f in fields(Params)}
+    given = {k: v for k, v in values.items() if k in names}
     try:
-        return DEFAULTS.replace(**{k: v for k, v in values.items() if k in names})
+        return DEFAULTS.replace(**given)
     except ValueError as err:
-        raise click.UsageError(str(err)) from None
+        raise _value_error(err, Params, given) from None
 
 
 #: The most items a comma-separated list option (seeds, checkpoints) takes.
@@ -205,6 +224,8 @@ def _int_list(text: str | None, what: str = "episode counts", minimum: int = 1, 
     if not text:
         return []
     items = [x for x in text.split(",") if x.strip()]
+    if not items:
+        raise click.BadParameter(f"{_printable(repr(text))} holds no {what}", param_hint=option)
     if len(items) > MAX_LIST_ITEMS:
         raise click.BadParameter(f"at most {MAX_LIST_ITEMS} {what}, not {len(items)}", param_hint=option)
     try:
@@ -241,6 +262,13 @@ def _echo(text: Any = "", err: bool = False) -> None:
     click.echo(_printable(str(text)), err=err)
 
 
+#: The format an ``{episodes:...}`` placeholder may have: an integer's fill, align, sign, zero
+#: padding, a width up to 99, a thousands separator, ``d`` or ``n``.
+_EPISODES_SPEC = re.compile(r"(?:.?[<>=^])?[+\- ]?0?\d{0,2}[,_]?[dn]?\Z")
+#: The longest file name (bytes) a file system takes.
+NAME_MAX = 255
+
+
 def _template(text: str, option: str) -> str:
     """Check an output name template: ``{episodes}`` is its one placeholder (``{{``/``}}`` for braces).
 
@@ -258,7 +286,12 @@ def _template(text: str, option: str) -> str:
                 raise ValueError(f"unknown placeholder {{{field}}}")
             if conversion is not None:
                 raise ValueError(f"a conversion !{conversion} in {{episodes}}")
+            if _spec and not _EPISODES_SPEC.match(_spec):
+                raise ValueError(f"a format {{episodes:{_spec}}}: only an integer format of width at most 99 "
+                                 "(e.g. {episodes:07d})")
         text.format(episodes=1)
+        if len(os.path.basename(text.format(episodes=INT64_MAX)).encode("utf-8", "surrogateescape")) > NAME_MAX:
+            raise ValueError(f"the file name would be longer than {NAME_MAX} bytes")
     except (ValueError, KeyError, IndexError, AttributeError, TypeError) as err:
         raise click.BadParameter(
             f"{_printable(repr(text))}: {err}; the one placeholder is {{episodes}} (write {{{{ and }}}} for a brace)",
@@ -458,7 +491,7 @@ def _from_options(cls: Any, values: dict[str, Any], prefix: str = "") -> Any:
     try:
         return cls(**chosen)
     except ValueError as err:
-        raise click.UsageError(str(err)) from None
+        raise _value_error(err, cls, chosen, prefix) from None
 
 
 def _sim_options(func: Any) -> Any:
@@ -709,12 +742,29 @@ def _family_scenarios(family: str | None, seed: Any, out: str | None, out_dir: s
                f"to {folder}")
 
 
+def _not_a_file(path: str) -> str:
+    """Why ``path`` is no regular file to read: what it is instead."""
+    import stat
+
+    try:
+        mode = os.stat(path).st_mode
+    except OSError as err:
+        return err.strerror or "cannot be read"
+    for test, what in ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+                       (stat.S_ISBLK, "a block device"), (stat.S_ISDIR, "a folder"), (stat.S_ISSOCK, "a socket")):
+        if test(mode):
+            return f"is {what}; qlkb reads only regular files"
+    return "is not a regular file"
+
+
 def _controller(kind: str, kb: str | None, escape_kb: str | None, qtable: str | None) -> Any:
     from qlkb.experiments.evaluate import ControllerSpec, build_controller
 
     if kind in ("agent", "kb") and not kb:
         raise click.UsageError(f"--controller {kind} needs --kb")
     if kind == "qtable":
+        if qtable is not None and not Path(qtable).is_file():  # a FIFO, a device, a folder, nothing
+            raise click.BadParameter(f"{_printable(qtable)}: {_not_a_file(qtable)}", param_hint="--qtable")
         qtable = qtable or (str(Path(kb).with_suffix(".qtable.json")) if kb else None)
         if not qtable or not Path(qtable).is_file():
             raise click.UsageError("--controller qtable needs --qtable FILE (or a KB with a .qtable.json beside it)")
@@ -987,6 +1037,10 @@ def evaluate(kb_options: tuple[str, ...], more_kbs: tuple[str, ...], escape_kb: 
     bad = [b for b in body_names if b not in BODIES]
     if bad or not body_names:
         raise click.BadParameter(f"unknown body {bad[0] if bad else ''!r}; bodies are {', '.join(BODIES)}",
+                                 param_hint="--body")
+    twice = [b for b in BODIES if body_names.count(b) > 1]
+    if twice:
+        raise click.BadParameter(f"body {twice[0]!r} named {body_names.count(twice[0])} times; name each once",
                                  param_hint="--body")
     from qlkb.experiments.evaluate import MAX_EPISODES, obstacle_capacity
 
@@ -1335,10 +1389,10 @@ def show(kb: str, show_rules: bool) -> None:
     from qlkb.knowledge.report import policy_table, rules_listing
 
     handle = _load(kb)
-    if show_rules:
-        click.echo(rules_listing(handle))
+    if show_rules:  # atoms from the file: escaped (a zero-width or bidi character never printed raw)
+        _echo(rules_listing(handle))
         click.echo()
-    click.echo(policy_table(handle))
+    _echo(policy_table(handle))
 
 
 @main.command()

@@ -126,7 +126,8 @@ def validate(p: Params) -> list[str]:
         )
     room = 2 * max(p.robot_radius, p.obstacle_radius) + p.rad_nz
     if min(p.field_length, p.field_width) <= room:
-        out.append(f"the field ({p.field_length:g} x {p.field_width:g} m) is too small for the radii")
+        out.append(f"the field ({p.field_length:g} x {p.field_width:g} m) is too small for the radii"
+                   f" (2 x max(robot_radius, obstacle_radius) + rad_nz = {room:g} m)")
     if p.rad_vz + p.rad_col >= min(p.field_length, p.field_width) / 2:  # else training cannot place a goal
         out.append(f"rad_vz + rad_col ({p.rad_vz + p.rad_col:g} m) must be below half the field's width "
                    f"({min(p.field_length, p.field_width) / 2:g} m)")

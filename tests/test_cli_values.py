@@ -256,3 +256,40 @@ def test_a_file_name_that_is_not_utf8_gets_a_message(command):
     name = os.fsdecode(b"kb\xff.pl")  # what an undecodable argument becomes: a surrogate escape
     res = run(*command, name)
     refused(res, "kb\\udcff.pl", code=1)
+
+
+# -- found by bench/attack.py (the issue's inputs rebuilt, with variants) ---------------------------
+
+@pytest.mark.parametrize("template, why", [
+    ("x{episodes:>99999999}.pl", "a format {episodes:>99999999}: only an integer format of width at most 99"),
+    ("x{episodes:%}.pl", "a format {episodes:%}"),
+    ("x{episodes:099}" + "y" * 200 + ".pl", "the file name would be longer than 255 bytes"),
+])
+def test_train_refuses_a_placeholder_format_that_is_no_short_integer_before_training(tmp_path, template, why):
+    """``{episodes:>99999999}`` made a 100 MB file name (15 s, then an OS error printed whole)."""
+    res = run("train", "--quiet", "--episodes", 20, "--out", tmp_path / template)
+    refused(res, "--out", why)
+    assert len(res.output) < 1000 and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("args, fragments", [
+    (["simulate", "--controller", "greedy", "--max-time", "-1"], ["Invalid value for '--max-time'", "max_time must be > 0"]),
+    ([*EVALUATE, "--max-time", "0"], ["Invalid value for '--max-time'"]),
+    (["simulate", "--controller", "greedy", "--humanoid-max-speed", "-1"], ["Invalid value for '--humanoid-max-speed'"]),
+    (["train", "--out", "never.pl", "--rad-nz", "1e300"], ["Invalid value for '--rad-nz'", "too small for the radii"]),
+    (["train", "--out", "never.pl", "--dt", "-1"], ["Invalid value for '--dt'"]),
+    (["convergence", "--learning-rate", "2"], ["Invalid value for '--learning-rate'"]),
+    (["convergence", "--seeds", ",,"], ["--seeds", "',,' holds no seeds"]),
+    ([*EVALUATE, "--body", ",".join(["omni"] * 10_000)], ["--body", "body 'omni' named 10000 times"]),
+])
+def test_a_parameter_check_names_the_option_it_is_about(args, fragments):
+    """The parameter checks said "max_time must be > 0" without the option; ``--seeds ,,`` ran
+    the default seed; ``--body omni`` 10,000 times ran 10,000 evaluations."""
+    refused(run(*args), *fragments)
+
+
+def test_a_qtable_that_is_no_regular_file_is_named(tmp_path):
+    fifo = tmp_path / "q.json"
+    os.mkfifo(fifo)
+    refused(run("simulate", "--kb", KBS[-1], "--controller", "qtable", "--qtable", fifo),
+            "--qtable", f"{fifo}: is a FIFO; qlkb reads only regular files")

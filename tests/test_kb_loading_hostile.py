@@ -280,3 +280,12 @@ def test_a_refused_reload_leaves_the_loaded_kb_as_it_was(engine, tmp_path):
     with pytest.raises(KBError, match="speed must be > 0"):
         engine.load_kb(path)
     assert engine.decide(kb.name, Percept("safe", "r1", "r1", "east")).action == "east"
+
+
+def test_show_escapes_a_zero_width_character_in_a_rule_id(engine, tmp_path):
+    """Found by bench/attack.py: a rule id with U+200B passed the reader (not a control character)
+    and ``show`` printed it raw."""
+    kb = kb_with(tmp_path, "zw.pl", text=GOOD.replace("rule(rule_1,", "rule('rule\\x200b\\_1',"))
+    res = CliRunner().invoke(main, ["show", "--rules", str(kb)])
+    assert res.exit_code == 0, res.output
+    assert "rule\\u200b_1" in res.output and "\u200b" not in res.output

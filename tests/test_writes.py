@@ -123,13 +123,17 @@ def test_every_writer_in_the_package_goes_through_write_atomically():
     kbfile.py holds write_atomically itself; report.py's RecordWriter streams the per-scenario
     records under .partial names and renames them when the run is done (its targets are checked
     by output_target like every other: test_records_onto_a_fifo_are_refused_and_the_fifo_stays).
+    bench/attack.py writes no output of qlkb's: only its hostile input files, in a fresh temporary
+    folder of its own.
     """
     pattern = re.compile(r"\.write_text\(|\.write_bytes\(|open\([^)]*['\"][wax]b?['\"]|savefig\((?!buffer)")
     offenders = []
     for path in [*(ROOT / "qlkb").rglob("*.py"), *(ROOT / "bench").rglob("*.py")]:
         for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
             streaming = path.name == "report.py" and '".partial", "w"' in line
-            if pattern.search(line) and not line.lstrip().startswith("#") and path.name != "kbfile.py" and not streaming:
+            inputs = path.name == "attack.py"
+            if pattern.search(line) and not line.lstrip().startswith("#") and path.name != "kbfile.py" and not streaming \
+                    and not inputs:
                 offenders.append(f"{path.relative_to(ROOT)}:{n}: {line.strip()}")
     assert offenders == []
 
