@@ -59,6 +59,9 @@ sys.path.insert(0, str(ROOT))
 from qlkb.remote import protocol as pr  # noqa: E402
 
 PY = sys.executable
+#: The checkout whose qlkb is attacked (``--root``; this one by default): ``python -m qlkb.cli``
+#: runs there, so its qlkb package comes first on the path.
+TARGET = ROOT
 GOOD_KB = ROOT / "kbs" / "goto_ball_500000.pl"
 ESCAPE_KB = ROOT / "kbs" / "escape_500000.pl"
 GOOD = GOOD_KB.read_text()
@@ -113,7 +116,7 @@ class Case:
 def qlkb(argv: list[str], timeout: float, cwd: Path | None = None, sigint_after: float | None = None
          ) -> tuple[int | None, str]:
     """(exit status, or None on timeout; stdout + stderr) of ``python -m qlkb.cli ARGV``."""
-    proc = subprocess.Popen([PY, "-m", "qlkb.cli", *argv], cwd=cwd or ROOT, stdin=subprocess.DEVNULL,
+    proc = subprocess.Popen([PY, "-m", "qlkb.cli", *argv], cwd=cwd or TARGET, stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
     if sigint_after is not None:
         time.sleep(sigint_after)
@@ -505,7 +508,7 @@ def _no_raw_controls(p: Path) -> Callable[[], str | None]:
     """The refusal (or the run) must not print control, bidi or surrogate characters raw."""
     def check() -> str | None:
         proc = subprocess.run([PY, "-m", "qlkb.cli", "simulate", "--kb", str(GOOD_KB), "--scenario", str(p),
-                               "--max-time", "1"], cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True,
+                               "--max-time", "1"], cwd=TARGET, stdin=subprocess.DEVNULL, capture_output=True,
                               timeout=60)
         text = (proc.stdout + proc.stderr).decode("utf-8", "surrogateescape")
         raw = _RAW.findall(text.replace("\n", "").replace("\r\n", ""))
@@ -801,7 +804,7 @@ class Serve:
 
     def __init__(self, extra: tuple[str, ...] = ()):
         self.proc = subprocess.Popen([PY, "-m", "qlkb.cli", "serve", "--kb", str(GOOD_KB), "--escape-kb",
-                                      str(ESCAPE_KB), "--host", HOST, "--port", "0", *extra], cwd=ROOT,
+                                      str(ESCAPE_KB), "--host", HOST, "--port", "0", *extra], cwd=TARGET,
                                      stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                      text=True, start_new_session=True)
         line = self.proc.stdout.readline()
@@ -862,6 +865,9 @@ def percept_doc(seq: int, t: float, token: str, **over) -> dict:
     doc.update(over)
     return doc
 
+
+#: A bad request large enough to get an error reply (an unknown field ``pad`` in a percept).
+BIG_BAD = pr.encode(pr.padded({"v": 1, "type": "percept", "seq": 1}))
 
 #: The server's counters of datagrams it answered with nothing.
 DROPS = ("not_requests", "bad", "stale", "duplicates", "unauthenticated", "own_address", "replies_rate_limited",
@@ -1011,6 +1017,8 @@ class UdpBattery:
         out.append(Case(4, "a spoofed percept with seq 2^53-1 and a guessed token", run=self._spoof_seq, serial=True))
         out.append(Case(4, "a spoofed percept with the real token from another port", run=self._stolen_token,
                         serial=True))
+        out.append(Case(4, "two simulate --remote runs at once on one server: no cross-talk", run=self._two_runs,
+                        serial=True, timeout=180))
         out.append(Case(4, "a raw-spoofed percept from the client's own address, guessed token",
                         run=self._raw_spoof_client, serial=True))
         # 6: stricter fields; stats is no amplifier
@@ -1072,8 +1080,7 @@ class UdpBattery:
     def _spoof_own(self) -> tuple[str, str]:
         before = self.server.stats() or {}
         cpu = self.server.cpu_seconds()
-        bad = json.dumps({"v": 1, "type": "percept", "seq": 1}).encode()
-        if not spoof(bad, self.server.addr, self.server.addr):
+        if not spoof(BIG_BAD, self.server.addr, self.server.addr):
             return "refused", "skipped: forging a source address needs root"
         time.sleep(1.0)
         after = self.server.stats() or {}
@@ -1086,8 +1093,7 @@ class UdpBattery:
         other = Serve()
         try:
             b0, o0 = self.server.stats() or {}, other.stats() or {}
-            bad = json.dumps({"v": 1, "type": "percept", "seq": 1}).encode()
-            if not spoof(bad, other.addr, self.server.addr):
+            if not spoof(BIG_BAD, other.addr, self.server.addr):
                 return "refused", "skipped: forging a source address needs root"
             time.sleep(1.0)
             b1, o1 = self.server.stats() or {}, other.stats() or {}
@@ -1109,7 +1115,7 @@ class UdpBattery:
         relay_b.settimeout(0.05)
         forwarded = 0
         try:
-            relay_a.sendto(json.dumps({"v": 1, "type": "percept", "seq": 1}).encode(), self.server.addr)
+            relay_a.sendto(BIG_BAD, self.server.addr)  # answered with an error: the relay passes it on
             end = time.monotonic() + 2.0
             while time.monotonic() < end:
                 for here, there, dst in ((relay_a, relay_b, other.addr), (relay_b, relay_a, self.server.addr)):
@@ -1125,7 +1131,9 @@ class UdpBattery:
             other.stop()
         if forwarded > 5:
             return "violated", f"a loop: {forwarded} datagrams in 2 s"
-        return self.healthy() or ("refused", f"{forwarded} datagram(s) relayed, then silence")
+        if forwarded == 0:
+            return "unnamed", "the bad request got no error reply: the loop was never tried"
+        return self.healthy() or ("refused", f"{forwarded} datagram(s) relayed (the error reply), then silence")
 
     def _rate(self) -> tuple[str, str]:
         with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
@@ -1167,6 +1175,32 @@ class UdpBattery:
         if doc.get("type") == "decision":
             return "violated", "a percept with a stolen token from another address was decided"
         return self.healthy() or ("refused", f"{doc.get('code')}: {doc.get('error', 'no reply')[:120]}")
+
+    def _two_runs(self) -> tuple[str, str]:
+        """Two runs at once, each the same as its in-process run (they once shared ``robot_1``)."""
+        def argv(seed: int, remote: bool) -> list[str]:
+            return ["simulate", "--kb", str(GOOD_KB), "--escape-kb", str(ESCAPE_KB), "--obstacles", "6", "--dynamic",
+                    "3", "--seed", str(seed), "--json", *(["--remote", f"{HOST}:{self.server.port}"] if remote else [])]
+
+        results: dict[int, tuple[int | None, str]] = {}
+        threads = [threading.Thread(target=lambda k=k: results.__setitem__(k, qlkb(argv(k, True), 150)))
+                   for k in (3, 4)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        for k in (3, 4):
+            code, out = results[k]
+            if code != 0:
+                return classify(Case(4, "", timeout=150), code, out)
+            local_code, local = qlkb(argv(k, False), 150)
+            remote = json.loads(out[out.index("{"):])
+            remote.pop("remote", None)
+            mine = json.loads(local[local.index("{"):])
+            remote.pop("controller"), mine.pop("controller")  # remote:HOST:PORT, agent:KB
+            if remote != mine:
+                return "violated", f"seed {k}: the remote run differs from the in-process run"
+        return self.healthy() or ("refused", "each concurrent run is its in-process run, tick for tick")
 
     def _raw_spoof_client(self) -> tuple[str, str]:
         token = self.fresh_token()
@@ -1233,14 +1267,18 @@ class UdpBattery:
         return self.healthy() or ("refused", f"RSS {grown:+.1f} MB over {n} distinct ids (bound 20 MB)")
 
     def _restarts(self, n: int = 2000) -> tuple[str, str]:
+        """One client id restarted: each time a new process (a new port), a hello and a first percept."""
         def batch(k: int) -> None:
             for _ in range(k):
-                token = self.fresh_token()
-                self.sock.sendto(pr.encode(percept_doc(0, 0.0, token)), self.server.addr)
-                try:
-                    self.sock.recvfrom(9000)
-                except TimeoutError:
-                    pass
+                with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+                    s.settimeout(2.0)
+                    token = hello(s, self.server.addr, "attack_restarted")
+                    if token:
+                        s.sendto(pr.encode(percept_doc(0, 0.0, token)), self.server.addr)
+                        try:
+                            s.recvfrom(9000)
+                        except TimeoutError:
+                            pass
         batch(200)
         start = self.server.rss_mb()
         batch(n)
@@ -1430,7 +1468,11 @@ def main() -> int:
     ap.add_argument("--item", type=int, action="append", help="only this issue item (repeat)")
     ap.add_argument("--verbose", action="store_true", help="print every case, not only the failures")
     ap.add_argument("--seed", type=int, default=9, help="the seed of the random datagrams")
+    ap.add_argument("--root", type=Path, default=ROOT,
+                    help="attack the qlkb of this checkout (e.g. an older commit's `git archive`); default: this one")
     args = ap.parse_args()
+    global TARGET
+    TARGET = args.root.resolve()
     base = Path(tempfile.mkdtemp(prefix="qlkb-attack-"))
     files = Files(base)
     start = time.monotonic()

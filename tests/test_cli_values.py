@@ -232,6 +232,39 @@ for specs, counts, n in [(spec, [3], 10**12), (spec, [250], 1), (spec, range(0, 
         assert message in line, (message, line)
 
 
+def test_an_evaluation_keeps_a_tally_of_its_episodes_not_their_records():
+    """Item 15: "stream results rather than holding them all". The rows are those of the records
+    (the sums in episode order), and 100,000 episodes cost a tally of a few hundred kB, not the
+    records' 20 MB of dicts."""
+    import random
+    import tracemalloc
+
+    from qlkb.experiments.evaluate import ControllerSpec, Tally, summarise
+    from qlkb.reactive.simulator import OUTCOMES
+
+    rng = random.Random(1)
+    records = [{"outcome": rng.choice(OUTCOMES), "time": rng.random() * 30, "other": "x" * 50,
+                "path_ratio": rng.choice([None, 1 + rng.random() * 2])} for _ in range(2000)]
+    row = summarise(ControllerSpec("greedy"), 3, 1, Tally().add(records[:700]).add(records[700:]))
+    wins = [r for r in records if r["outcome"] == "success"]
+    ratios = [r["path_ratio"] for r in wins if r["path_ratio"] is not None]
+    assert row["scenarios"] == 2000 and row["success"] == len(wins) / 2000
+    assert row["mean_time"] == sum(r["time"] for r in wins) / len(wins)
+    assert row["mean_path_ratio"] == round(sum(ratios) / len(ratios), 6)
+    assert row["over_2x"] == sum(x > 2 for x in ratios)
+    assert all(row[o] == sum(r["outcome"] == o for r in records) / 2000 for o in OUTCOMES)
+    tracemalloc.start()
+    try:
+        before = tracemalloc.get_traced_memory()[0]
+        tally = Tally()
+        for _ in range(50):
+            tally.add(records)
+        kept = tracemalloc.get_traced_memory()[0] - before
+    finally:
+        tracemalloc.stop()
+    assert tally.n == 100_000 and kept < 1_000_000, kept
+
+
 # -- found by trying every option of every command with hostile values --------------------------------
 
 @pytest.mark.parametrize("args, fragments", [

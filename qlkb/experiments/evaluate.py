@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import shlex
+from array import array
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass
@@ -173,23 +174,47 @@ RECORD_FIELDS = ("scenario", "family", "expect", "file", "seed", "obstacles", "d
                  "replay")
 
 
+class Tally:
+    """What a row needs of its episodes, kept compactly as they stream in: a count per outcome,
+    and the time and path ratio of each success as 8-byte floats in episode order (so the means
+    are the same sums as over the records). An evaluation keeps this, not its records."""
+
+    def __init__(self) -> None:
+        self.counts = dict.fromkeys(OUTCOMES, 0)
+        self.n = 0
+        self.times = array("d")
+        self.ratios = array("d")
+
+    def add(self, records: Sequence[dict]) -> Tally:
+        for r in records:
+            self.n += 1
+            if r["outcome"] in self.counts:
+                self.counts[r["outcome"]] += 1
+            if r["outcome"] == "success":
+                self.times.append(r["time"])
+                if r["path_ratio"] is not None:
+                    self.ratios.append(r["path_ratio"])
+        return self
+
+
 def summarise(spec: ControllerSpec, n_obstacles: int | None, n_dynamic: int | None,
-              records: Sequence[dict], **key: object) -> dict:
+              records: Sequence[dict] | Tally, **key: object) -> dict:
     """One row of the results table: rates and their intervals for one controller and one set of
     scenarios (an obstacle count, or a family of scenario files given as ``key``), with the mean
     time and path ratio (path length over the straight line) of the successes and how many of
-    them travelled more than twice the straight line."""
-    n = len(records)
+    them travelled more than twice the straight line. ``records``: the episodes' records, or
+    their :class:`Tally`."""
+    tally = records if isinstance(records, Tally) else Tally().add(records)
+    n = tally.n
     row: dict = {"controller": spec.label, "kb": spec.kb_name, "body": spec.body, "obstacles": n_obstacles,
                  "dynamic": n_dynamic, **key, "scenarios": n}
     for outcome in OUTCOMES:
-        k = sum(r["outcome"] == outcome for r in records)
+        k = tally.counts[outcome]
         lo, hi = wilson_interval(k, n)
         row[outcome] = k / n if n else 0.0
         row[f"{outcome}_lo"], row[f"{outcome}_hi"] = lo, hi
-    successes = [r for r in records if r["outcome"] == "success"]
-    row["mean_time"] = sum(r["time"] for r in successes) / len(successes) if successes else None
-    ratios = [r["path_ratio"] for r in successes if r["path_ratio"] is not None]
+    row["mean_time"] = sum(tally.times) / len(tally.times) if tally.times else None
+    ratios = tally.ratios
     row["mean_path_ratio"] = round(sum(ratios) / len(ratios), 6) if ratios else None
     row["over_2x"] = sum(x > 2.0 for x in ratios)
     return row
@@ -532,13 +557,15 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
         return spec, group, start, stop, params, sim, decisions, on_records is not None
 
     futures = None if executor is None else [executor.submit(run_chunk, *arguments(job)) for job in jobs]
-    kept: dict[tuple, list[dict]] = {}
-    keep = ("outcome", "time", "path_ratio")
+    kept: dict[tuple, Tally] = {}  # not the records: 16 bytes a success at most (issue 9, item 15)
     for k, job in enumerate(jobs):
         records = run_chunk(*arguments(job)) if futures is None else futures[k].result()
+        if futures is not None:
+            futures[k] = None  # the chunk's records go with it
         if on_records is not None:
             on_records(records)
-        kept.setdefault((job[0], job[1]), []).extend({f: r[f] for f in keep} for r in records)
+        kept.setdefault((job[0], job[1]), Tally()).add(records)
+        del records
         if progress is not None:
             progress(job[3] - job[2])
         if reporter is not None:
@@ -547,7 +574,7 @@ def evaluate(specs: Sequence[ControllerSpec], obstacle_counts: Sequence[int], n_
     for spec in specs:
         own = spec_params(spec, params)
         for g in groups:
-            records = kept.get((spec, g), [])
+            records = kept.get((spec, g), Tally())
             if isinstance(g, Grid):
                 row = summarise(spec, g.n_obstacles, dynamic_count(g.n_obstacles, dynamic_fraction), records)
             else:
