@@ -14,7 +14,7 @@ KB_EPISODES    := 500000
 KB_CHECKPOINTS := 10000,25000,50000,100000,250000
 KB_SEED        := 1
 
-.PHONY: all demo test lint kbs bench install clean suites suite-files mutate results schemas
+.PHONY: all demo test lint kbs bench attack install clean suites suite-files mutate results schemas
 
 all: test
 
@@ -64,6 +64,14 @@ bench: $(STAMP)
 	$(PY) bench/batch.py --agents 256 --scenarios 1024
 	@echo "== bench/soak.py: $(SOAK_MINUTES) min of good and hostile UDP traffic against qlkb serve (RSS drift, decisions, faults)"
 	$(PY) bench/soak.py --minutes $(SOAK_MINUTES)
+
+# Hostile inputs (docs/testing.md, "Hostile inputs"): the bad inputs of issue 9 rebuilt (KBs through
+# every command, scenario and mission files, CLI values, SIGINT, special files as outputs, UDP floods,
+# fuzz, forged sources, lying servers), each in a child process with a timeout; a table of outcomes by
+# item; fails on any crash, hang, traceback, violated check or refusal that does not name its input.
+# About 4 minutes on 2 cores; not part of `make test` nor of `make bench`.
+attack: $(STAMP)
+	nice -n 10 $(PY) bench/attack.py
 
 # The benchmark suites (docs/results.md, "Hard worlds"): the shipped hard suite regenerated (byte
 # for byte), then the agent, the KB alone and the baselines on it, on the dense grid and on the

@@ -1066,7 +1066,41 @@ class UdpBattery:
         out.append(Case(3, "3,000 distinct client ids: RSS flat", run=self._many_ids, serial=True, timeout=120))
         out.append(Case(3, "2,000 restarts of one client: RSS flat", run=self._restarts, serial=True, timeout=120))
         out.append(Case(1, "a flood of 20,000 hostile datagrams, then a good percept", run=self._flood, serial=True))
+        for c in out:
+            c.run = self._alive_first(c.run)
         return out
+
+    def _alive_first(self, inner: Callable[[], tuple[str, str]]) -> Callable[[], tuple[str, str]]:
+        """A case against a server that has already exited is a crash at once (not a wait)."""
+        def run() -> tuple[str, str]:
+            if not self.server.alive():
+                return "crash", f"the server had exited ({self.server.proc.returncode}) before this case"
+            return inner()
+        return run
+
+    def _sessions(self, n: int, client: Callable[[int], str], seconds: float = 60.0) -> str | None:
+        """N handshakes, each from a new address and followed by a decided percept; a problem or None."""
+        end = time.monotonic() + seconds
+        failed = 0
+        for i in range(n):
+            if time.monotonic() > end:
+                return f"only {i} of {n} sessions in {seconds:g} s"
+            if not self.server.alive():
+                return f"the server exited after {i} sessions"
+            with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+                s.settimeout(1.0)
+                token = hello(s, self.server.addr, client(i))
+                if not token:
+                    failed += 1
+                    if failed >= 5:
+                        return f"no welcome to {failed} hellos (after {i - failed + 1} sessions)"
+                    continue
+                s.sendto(pr.encode(percept_doc(0, 0.0, token)), self.server.addr)
+                try:
+                    s.recvfrom(9000)
+                except TimeoutError:
+                    pass
+        return None
 
     def _any_drop(self, inner: Callable[[], tuple[str, str]]) -> Callable[[], tuple[str, str]]:
         """Fuzz: an error reply or no reply both pass, as long as the server lives and decides."""
@@ -1244,23 +1278,12 @@ class UdpBattery:
         return "refused", f"stats reply {len(reply)} <= request {len(req)} bytes"
 
     def _many_ids(self, n: int = 3000) -> tuple[str, str]:
-        def batch(k: int, tag: str) -> None:
-            with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-                s.settimeout(2.0)
-                for i in range(k):
-                    s2 = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # a new address each
-                    s2.settimeout(2.0)
-                    token = hello(s2, self.server.addr, f"{tag}_{i}")
-                    if token:
-                        s2.sendto(pr.encode(percept_doc(0, 0.0, token)), self.server.addr)
-                        try:
-                            s2.recvfrom(9000)
-                        except TimeoutError:
-                            pass
-                    s2.close()
-        batch(300, "warm")
-        start = self.server.rss_mb()
-        batch(n, "id")
+        """Distinct client ids, each from its own address: the session table evicts, RSS stays flat."""
+        problem = self._sessions(300, lambda i: f"warm_{i}")
+        start = self.server.rss_mb() if self.server.alive() else 0.0
+        problem = problem or self._sessions(n, lambda i: f"id_{i}")
+        if problem:
+            return ("crash" if "exited" in problem else "hang"), problem
         grown = self.server.rss_mb() - start
         if grown > 20:
             return "violated", f"RSS grew {grown:+.1f} MB over {n} ids"
@@ -1268,20 +1291,11 @@ class UdpBattery:
 
     def _restarts(self, n: int = 2000) -> tuple[str, str]:
         """One client id restarted: each time a new process (a new port), a hello and a first percept."""
-        def batch(k: int) -> None:
-            for _ in range(k):
-                with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-                    s.settimeout(2.0)
-                    token = hello(s, self.server.addr, "attack_restarted")
-                    if token:
-                        s.sendto(pr.encode(percept_doc(0, 0.0, token)), self.server.addr)
-                        try:
-                            s.recvfrom(9000)
-                        except TimeoutError:
-                            pass
-        batch(200)
-        start = self.server.rss_mb()
-        batch(n)
+        problem = self._sessions(200, lambda i: "attack_restarted")
+        start = self.server.rss_mb() if self.server.alive() else 0.0
+        problem = problem or self._sessions(n, lambda i: "attack_restarted")
+        if problem:
+            return ("crash" if "exited" in problem else "hang"), problem
         grown = self.server.rss_mb() - start
         if grown > 20:
             return "violated", f"RSS grew {grown:+.1f} MB over {n} restarts"
@@ -1490,12 +1504,19 @@ def main() -> int:
         print(f"attack: {len(cases)} cases (files in {base})", flush=True)
         serial = [c for c in cases if c.serial]
         parallel = [c for c in cases if not c.serial]
-        with ThreadPoolExecutor(max(1, args.jobs)) as pool:
+        pool = ThreadPoolExecutor(max(1, args.jobs))
+        try:
             futures = [pool.submit(run_case, c) for c in parallel]
             for c in serial:  # meanwhile, the UDP cases one at a time
                 run_case(c)
             for f in futures:
                 f.result()
+        except KeyboardInterrupt:  # the cases done so far are reported; the rest are "not run"
+            print("attack: interrupted; the cases not run are left out", file=sys.stderr)
+            pool.shutdown(wait=False, cancel_futures=True)
+            cases = [c for c in cases if c.outcome]
+        else:
+            pool.shutdown()
     finally:
         if server is not None:
             server.stop()

@@ -3,6 +3,7 @@ input, hostile traffic (floods, spoofing, injected replies, loops), lost/duplica
 datagrams, the watchdog, bounded memory, and a server killed and restarted."""
 
 import json
+import os
 import random
 import re
 import secrets
@@ -703,6 +704,34 @@ def test_a_datagram_from_the_servers_own_address_is_recognised():
     assert _is_own(("10.1.2.3", 5800), ("0.0.0.0", 5800)) and _is_own(("::1", 5800, 0, 0), ("::", 5800, 0, 0))
     assert not _is_own(("127.0.0.1", 5801), ("127.0.0.1", 5800))
     assert not _is_own(("127.0.0.2", 5800), ("127.0.0.1", 5800))
+
+
+def forge(payload: bytes, src: tuple[str, int], dst: tuple[str, int]) -> None:
+    """One UDP datagram with a forged source address, through a raw socket (root only)."""
+    import struct
+
+    udp = struct.pack("!HHHH", src[1], dst[1], 8 + len(payload), 0) + payload
+    ip = struct.pack("!BBHHHBBH4s4s", 0x45, 0, 20 + len(udp), 0, 0, 64, socket.IPPROTO_UDP, 0,
+                     socket.inet_aton(src[0]), socket.inet_aton(dst[0]))
+    with socket.socket(socket.AF_INET, socket.SOCK_RAW, socket.IPPROTO_RAW) as raw:
+        raw.sendto(ip + udp, (dst[0], 0))
+
+
+@pytest.mark.skipif(not hasattr(os, "geteuid") or os.geteuid() != 0, reason="forging a source address needs root")
+def test_a_forged_datagram_from_the_servers_own_address_is_dropped_by_the_serving_loop(server):
+    """Issue 9 item 2 end to end (bench/attack.py does the same): a bad request whose source is the
+    server's own address would have it answer itself forever; the loop drops it, counted."""
+    before = server.stats()
+    bad = pr.encode(pr.padded({"v": 1, "type": "percept", "seq": 1}))  # big enough to get an error reply
+    forge(bad, (LOOPBACK, server.port), (LOOPBACK, server.port))
+    after = server.stats()
+    for _ in range(50):  # the forged datagram may still be on its way when the first stats request is answered
+        if after.get("own_address", 0) > before.get("own_address", 0):
+            break
+        after = server.stats()
+    assert after.get("own_address", 0) == before.get("own_address", 0) + 1
+    assert after["datagrams"] - before["datagrams"] <= 52  # the forged one and the stats requests: no loop
+    assert after.get("errors_sent", 0) == before.get("errors_sent", 0)
 
 
 def test_error_replies_are_rate_limited_per_source(mission):
