@@ -874,6 +874,15 @@ DROPS = ("not_requests", "bad", "stale", "duplicates", "unauthenticated", "own_a
          "replies_too_large", "session_errors", "internal_errors")
 
 
+def can_forge() -> bool:
+    """Whether this process may open a raw socket (to forge a datagram's source address)."""
+    try:
+        socket.socket(socket.AF_INET, socket.SOCK_RAW, socket.IPPROTO_RAW).close()
+    except PermissionError:
+        return False
+    return True
+
+
 def spoof(payload: bytes, src: tuple[str, int], dst: tuple[str, int]) -> bool:
     """Send one UDP datagram with a forged source address (a raw socket: root only)."""
     try:
@@ -1009,9 +1018,12 @@ class UdpBattery:
             ("a stats_reply", {"v": 1, "type": "stats_reply", "seq": 1, "stats": {}, "clients": 0}),
         ]:
             out.append(self.datagram_case(2, label, enc(doc), nr, expect="no reply"))
-        out.append(Case(2, "spoofed: a bad request from the server's own address", run=self._spoof_own, serial=True))
+        forged = can_forge()  # the cases that forge a source address need a raw socket (root); else left out
+        if forged:
+            out.append(Case(2, "forged: a bad request from the server's own address", run=self._spoof_own, serial=True))
+            out.append(Case(2, "forged: bad requests from another server's address", run=self._spoof_other,
+                            serial=True))
         out.append(Case(2, "two servers wired into a loop by a relay", run=self._loop, serial=True))
-        out.append(Case(2, "spoofed: bad requests from another server's address", run=self._spoof_other, serial=True))
         out.append(Case(2, "error replies rate-limited per source (300 bad requests)", run=self._rate, serial=True))
         # 4: spoofing
         out.append(Case(4, "a spoofed percept with seq 2^53-1 and a guessed token", run=self._spoof_seq, serial=True))
@@ -1019,8 +1031,11 @@ class UdpBattery:
                         serial=True))
         out.append(Case(4, "two simulate --remote runs at once on one server: no cross-talk", run=self._two_runs,
                         serial=True, timeout=180))
-        out.append(Case(4, "a raw-spoofed percept from the client's own address, guessed token",
-                        run=self._raw_spoof_client, serial=True))
+        if forged:
+            out.append(Case(4, "forged: a percept from the client's own address, guessed token",
+                            run=self._raw_spoof_client, serial=True))
+        else:
+            print("attack: not root: the 3 cases that forge a source address are left out", file=sys.stderr)
         # 6: stricter fields; stats is no amplifier
         pad = lambda d: pr.encode(pr.padded(d))  # noqa: E731
         for label, data, needles in [
@@ -1115,7 +1130,7 @@ class UdpBattery:
         before = self.server.stats() or {}
         cpu = self.server.cpu_seconds()
         if not spoof(BIG_BAD, self.server.addr, self.server.addr):
-            return "refused", "skipped: forging a source address needs root"
+            return "violated", "no raw socket after all"
         time.sleep(1.0)
         after = self.server.stats() or {}
         used = self.server.cpu_seconds() - cpu
@@ -1128,7 +1143,7 @@ class UdpBattery:
         try:
             b0, o0 = self.server.stats() or {}, other.stats() or {}
             if not spoof(BIG_BAD, other.addr, self.server.addr):
-                return "refused", "skipped: forging a source address needs root"
+                return "violated", "no raw socket after all"
             time.sleep(1.0)
             b1, o1 = self.server.stats() or {}, other.stats() or {}
             n = (b1.get("datagrams", 0) - b0.get("datagrams", 0)) + (o1.get("datagrams", 0) - o0.get("datagrams", 0))
@@ -1244,7 +1259,7 @@ class UdpBattery:
         src = self.sock.getsockname()
         wrong = token[:-1] + ("0" if token[-1] != "0" else "1")
         if not spoof(pr.encode(percept_doc(pr.MAX_SEQ, 1.0, wrong)), src, self.server.addr):
-            return "refused", "skipped: forging a source address needs root"
+            return "violated", "no raw socket after all"
         time.sleep(0.1)
         try:  # the server's error reply to the forged datagram arrives here: drain it
             self.sock.settimeout(0.2)
