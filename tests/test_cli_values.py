@@ -232,6 +232,39 @@ for specs, counts, n in [(spec, [3], 10**12), (spec, [250], 1), (spec, range(0, 
         assert message in line, (message, line)
 
 
+def test_an_evaluation_keeps_a_tally_of_its_episodes_not_their_records():
+    """Item 15: "stream results rather than holding them all". The rows are those of the records
+    (the sums in episode order), and 100,000 episodes cost a tally of a few hundred kB, not the
+    records' 20 MB of dicts."""
+    import random
+    import tracemalloc
+
+    from qlkb.experiments.evaluate import ControllerSpec, Tally, summarise
+    from qlkb.reactive.simulator import OUTCOMES
+
+    rng = random.Random(1)
+    records = [{"outcome": rng.choice(OUTCOMES), "time": rng.random() * 30, "other": "x" * 50,
+                "path_ratio": rng.choice([None, 1 + rng.random() * 2])} for _ in range(2000)]
+    row = summarise(ControllerSpec("greedy"), 3, 1, Tally().add(records[:700]).add(records[700:]))
+    wins = [r for r in records if r["outcome"] == "success"]
+    ratios = [r["path_ratio"] for r in wins if r["path_ratio"] is not None]
+    assert row["scenarios"] == 2000 and row["success"] == len(wins) / 2000
+    assert row["mean_time"] == sum(r["time"] for r in wins) / len(wins)
+    assert row["mean_path_ratio"] == round(sum(ratios) / len(ratios), 6)
+    assert row["over_2x"] == sum(x > 2 for x in ratios)
+    assert all(row[o] == sum(r["outcome"] == o for r in records) / 2000 for o in OUTCOMES)
+    tracemalloc.start()
+    try:
+        before = tracemalloc.get_traced_memory()[0]
+        tally = Tally()
+        for _ in range(50):
+            tally.add(records)
+        kept = tracemalloc.get_traced_memory()[0] - before
+    finally:
+        tracemalloc.stop()
+    assert tally.n == 100_000 and kept < 1_000_000, kept
+
+
 # -- found by trying every option of every command with hostile values --------------------------------
 
 @pytest.mark.parametrize("args, fragments", [
@@ -256,3 +289,40 @@ def test_a_file_name_that_is_not_utf8_gets_a_message(command):
     name = os.fsdecode(b"kb\xff.pl")  # what an undecodable argument becomes: a surrogate escape
     res = run(*command, name)
     refused(res, "kb\\udcff.pl", code=1)
+
+
+# -- found by bench/attack.py (the issue's inputs rebuilt, with variants) ---------------------------
+
+@pytest.mark.parametrize("template, why", [
+    ("x{episodes:>99999999}.pl", "a format {episodes:>99999999}: only an integer format of width at most 99"),
+    ("x{episodes:%}.pl", "a format {episodes:%}"),
+    ("x{episodes:099}" + "y" * 200 + ".pl", "the file name would be longer than 255 bytes"),
+])
+def test_train_refuses_a_placeholder_format_that_is_no_short_integer_before_training(tmp_path, template, why):
+    """``{episodes:>99999999}`` made a 100 MB file name (15 s, then an OS error printed whole)."""
+    res = run("train", "--quiet", "--episodes", 20, "--out", tmp_path / template)
+    refused(res, "--out", why)
+    assert len(res.output) < 1000 and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("args, fragments", [
+    (["simulate", "--controller", "greedy", "--max-time", "-1"], ["Invalid value for '--max-time'", "max_time must be > 0"]),
+    ([*EVALUATE, "--max-time", "0"], ["Invalid value for '--max-time'"]),
+    (["simulate", "--controller", "greedy", "--humanoid-max-speed", "-1"], ["Invalid value for '--humanoid-max-speed'"]),
+    (["train", "--out", "never.pl", "--rad-nz", "1e300"], ["Invalid value for '--rad-nz'", "too small for the radii"]),
+    (["train", "--out", "never.pl", "--dt", "-1"], ["Invalid value for '--dt'"]),
+    (["convergence", "--learning-rate", "2"], ["Invalid value for '--learning-rate'"]),
+    (["convergence", "--seeds", ",,"], ["--seeds", "',,' holds no seeds"]),
+    ([*EVALUATE, "--body", ",".join(["omni"] * 10_000)], ["--body", "body 'omni' named 10000 times"]),
+])
+def test_a_parameter_check_names_the_option_it_is_about(args, fragments):
+    """The parameter checks said "max_time must be > 0" without the option; ``--seeds ,,`` ran
+    the default seed; ``--body omni`` 10,000 times ran 10,000 evaluations."""
+    refused(run(*args), *fragments)
+
+
+def test_a_qtable_that_is_no_regular_file_is_named(tmp_path):
+    fifo = tmp_path / "q.json"
+    os.mkfifo(fifo)
+    refused(run("simulate", "--kb", KBS[-1], "--controller", "qtable", "--qtable", fifo),
+            "--qtable", f"{fifo}: is a FIFO; qlkb reads only regular files")
