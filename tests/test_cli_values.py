@@ -151,8 +151,12 @@ def test_sigint_at_any_point_of_start_up_and_work_exits_130_with_one_line():
     """
     args = ["evaluate", "--kbs", str(KBS[0]), "--controllers", "agent", "--baselines", "", "--scenarios", "500",
             "--obstacles", "8", "--decisions", "prolog", "--quiet"]
-    for delay in (0.4, 0.7, 1.0, 1.5, 2.5):
-        code, err = _interrupt(args, delay)
+    from concurrent.futures import ThreadPoolExecutor
+
+    delays = (0.4, 0.7, 1.0, 1.5, 2.5)
+    with ThreadPoolExecutor(len(delays)) as pool:  # the five runs side by side: one run's time, not five
+        results = list(pool.map(lambda delay: _interrupt(args, delay), delays))
+    for delay, (code, err) in zip(delays, results):
         assert code == 130, (delay, code, err)
         assert err.strip() == "qlkb: interrupted", (delay, err)
 
