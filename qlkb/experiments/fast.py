@@ -183,6 +183,32 @@ def _gap(pos, radius, n, rx, ry, robot_r, gap):
 
 
 @njit(cache=True)
+def _execute(a, rx, ry, step, robot_r, length, width, path, claims):
+    """The robot after executing action ``a`` (OmniBody / move_robot): (x, y, path, claims); SUCCESS
+    (a false claim: the world decides) and STOP hold still."""
+    if a == SUCCESS:
+        claims += 1
+    elif a != STOP:
+        nx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
+        ny = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
+        path += math.hypot(nx - rx, ny - ry)
+        rx, ry = nx, ny
+    return rx, ry, path, claims
+
+
+@njit(cache=True)
+def _verdict(pos, radius, n, rx, ry, robot_r, gap, gx, gy, rad_vz):
+    """After a tick's step: (outcome, least gap so far); outcome 1 on contact, 0 when the world says
+    the goal is reached (qlkb.reactive.simulator.goal_reached), -1 to go on."""
+    gap = _gap(pos, radius, n, rx, ry, robot_r, gap)
+    if gap < 0.0:
+        return 1, gap
+    if math.hypot(gx - rx, gy - ry) <= rad_vz:
+        return 0, gap
+    return -1, gap
+
+
+@njit(cache=True)
 def _episode(table, robot0, goal, pos0, vel0, radius, n, paths, path_len, speed, length, width, robot_r, obst_r,
              step, rad_vz, rad_col, rad_nz, dt, max_ticks):
     """(outcome code, ticks, path length, smallest surface gap to an obstacle, false claims of
@@ -218,14 +244,7 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, paths, path_len, speed,
                 d_ro, ox, oy = eff, dx, dy
         z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
         a = table[z, region(gx - rx, gy - ry) - 1, region(ox, oy) - 1, compass(gx - rx, gy - ry)]
-        # execute (OmniBody / move_robot); SUCCESS (a false claim: the world decides) and STOP hold still
-        if a == SUCCESS:
-            claims += 1
-        elif a != STOP:
-            nx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
-            ny = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
-            path += math.hypot(nx - rx, ny - ry)
-            rx, ry = nx, ny
+        rx, ry, path, claims = _execute(a, rx, ry, step, robot_r, length, width, path, claims)
         # obstacles (ObstacleField.step / bounce_walls): along their paths, then the bouncing ones
         for j in range(n):
             m = path_len[j]
@@ -252,12 +271,9 @@ def _episode(table, robot0, goal, pos0, vel0, radius, n, paths, path_len, speed,
                     remaining = 0.0
         step_bouncing(pos, vel, radius, bouncing, length, width, dt)
         tick += 1
-        gap = _gap(pos, radius, n, rx, ry, robot_r, gap)
-        if gap < 0.0:
-            return 1, tick, path, gap, claims
-        # the world decides (qlkb.reactive.simulator.goal_reached)
-        if math.hypot(gx - rx, gy - ry) <= rad_vz:
-            return 0, tick, path, gap, claims
+        outcome, gap = _verdict(pos, radius, n, rx, ry, robot_r, gap, gx, gy, rad_vz)
+        if outcome >= 0:
+            return outcome, tick, path, gap, claims
     return 2, tick, path, gap, claims
 
 
@@ -303,20 +319,12 @@ def _episode_abstraction(table, robot0, goal, pos0, vel0, radius, n, length, wid
                                        with_motion, with_second, threshold)
         s = abstract_state(g, o, k, m, q, n_sectors, n_rings, n_motion, n_second)
         a = table[z, s - 1, compass(gx - rx, gy - ry)]
-        if a == SUCCESS:
-            claims += 1
-        elif a != STOP:
-            nx = min(max(rx + step * ACTION_VECTORS[a, 0], robot_r), length - robot_r)
-            ny = min(max(ry + step * ACTION_VECTORS[a, 1], robot_r), width - robot_r)
-            path += math.hypot(nx - rx, ny - ry)
-            rx, ry = nx, ny
+        rx, ry, path, claims = _execute(a, rx, ry, step, robot_r, length, width, path, claims)
         step_bouncing(pos, vel, radius, bouncing, length, width, dt)
         tick += 1
-        gap = _gap(pos, radius, n, rx, ry, robot_r, gap)
-        if gap < 0.0:
-            return 1, tick, path, gap, claims
-        if math.hypot(gx - rx, gy - ry) <= rad_vz:
-            return 0, tick, path, gap, claims
+        outcome, gap = _verdict(pos, radius, n, rx, ry, robot_r, gap, gx, gy, rad_vz)
+        if outcome >= 0:
+            return outcome, tick, path, gap, claims
     return 2, tick, path, gap, claims
 
 
