@@ -60,9 +60,11 @@ from qlkb.learning.abstraction import (
     compass,
     distance,
     motion,
+    region,
     ring,
     second_sector,
     sector,
+    state_index,
     zone,
 )
 from qlkb.learning.reward import ESCAPE, task_reward
@@ -109,6 +111,17 @@ def greedy_action(q, s):
 
 #: Columns of the obstacle array the compiled loops use: centre, velocity.
 OX, OY, OVX, OVY = range(4)
+
+
+@njit(cache=True)
+def _observe_paper(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz):
+    """:func:`_observe` for the paper's abstraction and episode, one static obstacle at (ox, oy):
+    eq. 1 itself (what abstract_state gives for it), small enough to be compiled into the loop."""
+    d_rg = distance(rx, ry, gx, gy)
+    d_ro = distance(rx, ry, ox, oy)
+    z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
+    s = state_index(region(gx - rx, gy - ry), region(ox - rx, oy - ry)) - 1
+    return d_rg, d_ro, z, s
 
 
 @njit(cache=True)
@@ -247,11 +260,18 @@ def run_episodes(
     hi_x = length - robot_r
     lo_y = robot_r
     hi_y = width - robot_r
+    # the paper's abstraction and episode, one static obstacle: observed by _observe_paper
+    paper = obs.shape[0] == 1 and n_moving == 0 and n_sectors == 4 and n_rings == 1 and n_motion == 1 \
+        and n_second == 1
     for _ in range(n_episodes):
         rx, ry, gx, gy = sample_scenario(g, task, length, width, robot_r, obst_r, rad_vz, rad_col, rad_nz,
                                          obs, n_moving, speed_min, speed_max)
-        d_rg, d_ro, z, s = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings, n_motion,
-                                    n_second, threshold)
+        ox, oy = obs[0, OX], obs[0, OY]
+        if paper:
+            d_rg, d_ro, z, s = _observe_paper(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz)
+        else:
+            d_rg, d_ro, z, s = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings,
+                                        n_motion, n_second, threshold)
         steps = 0
         pending = False
         p_s = 0
@@ -269,10 +289,13 @@ def run_episodes(
                 a = greedy_action(q, s)
             rx = min(max(rx + step * ACTION_VECTORS[a, 0], lo_x), hi_x)
             ry = min(max(ry + step * ACTION_VECTORS[a, 1], lo_y), hi_y)
-            if n_moving > 0:
-                move_obstacles(obs, n_moving, dt, obst_r, length - obst_r, obst_r, width - obst_r)
-            d_rg1, d_ro1, z1, s1 = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings,
-                                            n_motion, n_second, threshold)
+            if paper:
+                d_rg1, d_ro1, z1, s1 = _observe_paper(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz)
+            else:
+                if n_moving > 0:
+                    move_obstacles(obs, n_moving, dt, obst_r, length - obst_r, obst_r, width - obst_r)
+                d_rg1, d_ro1, z1, s1 = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings,
+                                                n_motion, n_second, threshold)
             r = task_reward(task, z, z1, d_ro, d_ro1, d_rg, d_rg1)
             if z == NOT_SAFE:
                 counters[C_NZ_MOVES] += 1
