@@ -75,6 +75,9 @@ bench: $(STAMP)
 	$(PY) bench/training.py
 	@echo "== bench/batch.py: the agent in lockstep batches of 256, the cost of an agent-tick inside Prolog and around it"
 	$(PY) bench/batch.py --agents 256 --scenarios 1024
+	$(PY) bench/batch.py --agents 256 --scenarios 1024 --obstacles 0
+	@echo "== bench/lookups.pl: what the cognitive level's lookups of settings, counters and the agenda cost"
+	swipl bench/lookups.pl
 	@echo "== bench/soak.py: $(SOAK_MINUTES) min of good and hostile UDP traffic against qlkb serve (RSS drift, decisions, faults)"
 	$(PY) bench/soak.py --minutes $(SOAK_MINUTES)
 
