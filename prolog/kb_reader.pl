@@ -981,6 +981,14 @@ zone_structure(not_safe, TKeys, OKeys, _, _, _, key(not_safe, TQ, OQ)) -->
     { first_or_any(TKeys, TQ),
       first_or_any(OKeys, OQ)
     }.
+zone_structure(collision, TKeys, OKeys, _, _, _, key(collision, TQ, OQ)) -->
+    % per state, as not_safe, in a KB that learned its collision band
+    % (kb_meta(collision_band, learn)); collision_shape//2 refuses a
+    % collision rule that tests a state feature in any other KB
+    !,
+    { first_or_any(TKeys, TQ),
+      first_or_any(OKeys, OQ)
+    }.
 zone_structure(Zone, _, _, TQs, OQs, Others, Key) -->
     (   { TQs == [], OQs == [], Others == [] }
     ->  { Key = key(Zone, any, any) }
@@ -1057,16 +1065,79 @@ kb_structure_problems(Strict, Rules, Metas, Problems, Notes) :-
     ->  append(Problems0, AbsProblems, Problems),    % the states are unknown: no coverage
         Notes = []
     ;   phrase(vocabulary_fit(Abs, Rules), FitProblems),
+        kb_collision_band(Metas, Abs, Band, BandProblems),
+        phrase(collision_shape(Band, Rules), ShapeProblems),
         (   Abs == abstraction(4, 1, false, false)
         ->  phrase(strict_shape(Strict, Rules), Problems1),
             findall(State, kb_state(State, _), States)
-        ;   abstraction_coverage(Strict, Abs, Rules, Problems1, Notes1),
-            findall(State, ( kb_state(State, _), State = key(Z, _, _), Z \== not_safe ), States)
+        ;   abstraction_coverage(Strict, Abs, not_safe, Rules, Problems1a, Notes1a),
+            (   Band == learn
+            ->  abstraction_coverage(Strict, Abs, collision, Rules, Problems1b, Notes1b),
+                append(Problems1a, Problems1b, Problems1),
+                append(Notes1a, Notes1b, Notes1),
+                PerState = [not_safe, collision]
+            ;   Problems1 = Problems1a,
+                Notes1 = Notes1a,
+                PerState = [not_safe]
+            ),
+            findall(State, ( kb_state(State, _), State = key(Z, _, _), \+ memberchk(Z, PerState) ), States)
         ),
         foldl(state_coverage(Strict, Rules), States, Problems2-Notes2, []-[]),
-        append([Problems0, FitProblems, Problems1, Problems2], Problems),
+        append([Problems0, FitProblems, BandProblems, ShapeProblems, Problems1, Problems2], Problems),
         (   var(Notes1) -> Notes = Notes2 ; append(Notes1, Notes2, Notes) )
     ).
+
+%   kb_collision_band(+Metas, +Abstraction, -Band, -Problems) is det.
+%
+%   Band is `learn` if the KB records kb_meta(collision_band, learn)
+%   (its collision band is learned: per-state collision rules, like the
+%   not_safe ones), else `stop` (the paper: one collision rule).  The
+%   paper's abstraction keeps its 19 rules: `learn` there is a problem.
+
+kb_collision_band(Metas, Abs, Band, Problems) :-
+    (   memberchk(meta(Line, collision_band, Value), Metas)
+    ->  (   Value == learn
+        ->  (   Abs == abstraction(4, 1, false, false)
+            ->  Band = stop,
+                phrase(line_problem(Line, "kb_meta(collision_band, learn) needs another abstraction than the paper's", []),
+                       Problems)
+            ;   Band = learn,
+                Problems = []
+            )
+        ;   Value == stop
+        ->  Band = stop,
+            Problems = []
+        ;   Band = stop,
+            phrase(line_problem(Line, "kb_meta collision_band must be stop or learn, got ~q", [Value]), Problems)
+        )
+    ;   Band = stop,
+        Problems = []
+    ).
+
+%   collision_shape(+Band, +Rules)//
+%
+%   Unless the collision band is learned, a collision rule must not test
+%   a state feature (quadrants, sectors, rings, motion, second obstacle).
+
+collision_shape(learn, _) -->
+    !,
+    [].
+collision_shape(stop, Rules) -->
+    { findall(Line,
+              ( member(rule(Line, _, Conds, _, _, key(collision, _, _)), Rules),
+                member(C, Conds),
+                \+ C = robot(zone, _),
+                \+ C = target(direction, _)
+              ),
+              Lines0),
+      sort(Lines0, Lines)
+    },
+    collision_shape_lines(Lines).
+
+collision_shape_lines([]) --> [].
+collision_shape_lines([Line|Lines]) -->
+    line_problem(Line, "a collision rule must not test quadrants, sectors, rings, motion or a second obstacle; only not_safe rules are per state (and collision rules in a KB with kb_meta(collision_band, learn))", []),
+    collision_shape_lines(Lines).
 
 
                  /*******************************
@@ -1182,9 +1253,10 @@ abstraction_conditions_text(Abs, Text) :-
             Ts),
     atomic_list_concat(Ts, ', ', Text).
 
-%   abstraction_coverage(+Strict, +Abstraction, +Rules, -Problems, -Notes)
+%   abstraction_coverage(+Strict, +Abstraction, +Zone, +Rules, -Problems, -Notes)
 %
-%   Coverage of the not-safe states of an abstraction other than the
+%   Coverage of the states in Zone (not_safe, or collision in a KB that
+%   learned its collision band) of an abstraction other than the
 %   paper's (whose 16 states state_coverage/5 checks one by one).  A
 %   not_safe rule matches the cube of states that agree with its
 %   conditions on the state features (a feature it does not test is
@@ -1194,21 +1266,22 @@ abstraction_conditions_text(Abs, Text) :-
 %   the cubes do not add up to a partition (so checking a merged KB of
 %   thousands of states stays quick), and the first ones are named.
 
-abstraction_coverage(Strict, Abs, Rules, Problems, Notes) :-
+abstraction_coverage(Strict, Abs, Zone, Rules, Problems, Notes) :-
     findall(F-Vs, abstraction_feature(Abs, F, _, _, Vs), Features),
     findall(cube(Line, Id, Cube),
-            ( member(rule(Line, Id, Conds, _, _, key(not_safe, _, _)), Rules),
+            ( member(rule(Line, Id, Conds, _, _, key(Zone, _, _)), Rules),
               rule_cube(Features, Conds, Cube)
             ),
             Cubes),
     meeting_cubes(Cubes, Overlaps),
+    zone_states_text(Zone, What),
     (   Strict == true
-    ->  phrase(overlap_messages(Overlaps, "not-safe states are matched by more than one rule: ~q (line ~d) and ~q (line ~d) overlap"),
-               OverlapProblems),
+    ->  format(string(F1), "~w states are matched by more than one rule: ~~q (line ~~d) and ~~q (line ~~d) overlap", [What]),
+        phrase(overlap_messages(Overlaps, F1), OverlapProblems),
         Notes = []
     ;   OverlapProblems = [],
-        phrase(overlap_messages(Overlaps, "~q (line ~d) and ~q (line ~d) match some not-safe states both; the engine decides by CF, conditions, file order"),
-               Notes)
+        format(string(F2), "~~q (line ~~d) and ~~q (line ~~d) match some ~w states both; the engine decides by CF, conditions, file order", [What]),
+        phrase(overlap_messages(Overlaps, F2), Notes)
     ),
     foldl(cube_size_sum(Features), Cubes, 0, Covered),
     foldl(feature_count, Features, 1, N),
@@ -1216,9 +1289,12 @@ abstraction_coverage(Strict, Abs, Rules, Problems, Notes) :-
         Covered =:= N
     ->  GapProblems = []
     ;   gap_states(Features, Cubes, Gaps),
-        phrase(gap_message(Gaps, N), GapProblems)
+        phrase(gap_message(Gaps, N, What), GapProblems)
     ),
     append(OverlapProblems, GapProblems, Problems).
+
+zone_states_text(not_safe, "not-safe").
+zone_states_text(collision, "collision-band").
 
 %   meeting_cubes(+Cubes, -Overlaps) is det.
 %
@@ -1325,14 +1401,14 @@ overlap_messages([overlap(L2, I1, L1, I2)|Os], Format, Max) -->
     { Max1 is Max - 1 },
     overlap_messages(Os, Format, Max1).
 
-gap_message([], _) --> !.
-gap_message(Gaps, N) -->
+gap_message([], _, _) --> !.
+gap_message(Gaps, N, What) -->
     { length(Gaps, K),
       first_gaps(Gaps, 3, Show),
       findall(T, ( member(G, Show), atomic_list_concat(G, ' ', T0), format(string(T), "(~w)", [T0]) ), Ts),
       atomic_list_concat(Ts, ', ', Text)
     },
-    line_problem(0, "no rule for ~D of the ~D not-safe states, e.g. ~w", [K, N, Text]).
+    line_problem(0, "no rule for ~D of the ~D ~w states, e.g. ~w", [K, N, What, Text]).
 
 line_problem(Line, Format, Args) -->
     { format(string(Msg), Format, Args) },

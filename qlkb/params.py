@@ -22,6 +22,10 @@ TASKS = ("goto_ball", "escape")
 #: sectors per full turn for the goal and the obstacles, and the most distance rings.
 SECTOR_CHOICES = (4, 8)
 MAX_RINGS = 3
+#: What the robot does in the collision zone (the band rad_col): "stop" (the paper: rule 19,
+#: training episodes end there) or "learn" (training episodes end on contact; the band's states
+#: are learned and written as rules, docs/method.md "Learning the collision band").
+COLLISION_BAND_CHOICES = ("stop", "learn")
 #: The most obstacles a training episode places (``train_obstacles``).
 MAX_TRAIN_OBSTACLES = 32
 
@@ -105,6 +109,12 @@ class Params:
     )
     train_speed_max: float = field(
         default=0.3, metadata={"doc": "fastest moving training obstacle (m/s)", OPTIONAL: True},
+    )
+    collision_band: str = field(
+        default="stop",
+        metadata={"doc": "the collision zone: 'stop' (rule 19, training episodes end there: the paper) or"
+                  " 'learn' (episodes end on contact, the band's states are learned as rules)",
+                  "choices": COLLISION_BAND_CHOICES, OPTIONAL: True},
     )
     episodes: int = field(default=500_000, metadata={"doc": "training episodes"})
     seed: int = field(default=1, metadata={"doc": "random seed; same seed, same bytes"})
@@ -245,6 +255,11 @@ def validate(p: Params) -> list[str]:
                    " (qlkb train --train-obstacles N --train-moving M)")
     if p.second_obstacle and p.train_obstacles < 2:
         out.append("second_obstacle needs at least 2 obstacles in training: set train_obstacles >= 2")
+    if p.collision_band not in COLLISION_BAND_CHOICES:
+        out.append(f"collision_band must be one of {', '.join(COLLISION_BAND_CHOICES)}, not {p.collision_band!r}")
+    elif p.collision_band == "learn" and (p.task != "goto_ball" or p.paper_abstraction):
+        out.append("collision_band 'learn' needs the goto_ball task and another abstraction than the paper's"
+                   " (e.g. --sectors 8): its KB is written as merged rules")
     if (p.train_obstacles > 1 or p.train_moving > 0) and p.task == "escape":
         out.append("the escape task trains with one static obstacle: train_obstacles 1, train_moving 0")
     return out

@@ -94,13 +94,16 @@ def abstraction_table(kb: KnowledgeBase) -> AbstractionTable:
     (:meth:`qlkb.learning.abstraction.Abstraction.facts`), and once for each other zone and
     direction. When no not-safe rule of the KB tests a fixed target direction or concludes the
     target's direction (as in every learned KB), no not-safe decision can depend on the
-    direction, and each state is asked once, for north."""
+    direction, and each state is asked once, for north. A KB that learned its collision band
+    (kb_meta(collision_band, learn)) decides the collision zone per state as well: its rows are
+    asked in the same way."""
     from qlkb.instinctive.engine import engine
 
     e = engine()
     params = Params.from_meta(kb.meta)
     a = Abstraction.of(params)
-    by_direction = any(r.zone == "not_safe" and (r.direction is not None or r.action is None) for r in kb.rules)
+    per_state = ("not_safe", "collision") if params.collision_band == "learn" else ("not_safe",)
+    by_direction = any(r.zone in per_state and (r.direction is not None or r.action is None) for r in kb.rules)
     table = np.full((4, a.n_states, 8), STOP, dtype=np.int8)
 
     def code(facts: list) -> int:
@@ -112,14 +115,14 @@ def abstraction_table(kb: KnowledgeBase) -> AbstractionTable:
         return SUCCESS if decision.action == "success" else STOP
 
     for z, zn in enumerate(ZONE_NAMES):
-        for s in range(1, a.n_states + 1) if zn == "not_safe" else (1,):
+        for s in range(1, a.n_states + 1) if zn in per_state else (1,):
             facts = [("robot", "zone", zn), *a.facts(s)]
-            if zn == "not_safe" and not by_direction:
+            if zn in per_state and not by_direction:
                 table[z, s - 1, :] = code([*facts, ("target", "direction", ACTIONS[0])])
                 continue
             for d, dn in enumerate(ACTIONS):
                 table[z, s - 1, d] = code([*facts, ("target", "direction", dn)])
-        if zn != "not_safe":
+        if zn not in per_state:
             table[z, :, :] = table[z, 0, :]
     return AbstractionTable(table, a, params.motion_threshold)
 

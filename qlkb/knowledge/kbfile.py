@@ -104,7 +104,9 @@ def kb_text(result: TrainingResult) -> str:
         state, least = result.least_visited()
         never = int((result.state_visits() == 0).sum())
         n_not_safe = sum(r.zone == "not_safe" for r in rules)
-        merged = [("states", abstraction.n_states), ("rules_before_merging", abstraction.n_states + 3),
+        band = p.collision_band == "learn"
+        before = 2 * abstraction.n_states + 2 if band else abstraction.n_states + 3
+        merged = [("states", abstraction.n_states), ("rules_before_merging", before),
                   ("rules_after_merging", len(rules)), ("least_visited_state", state),
                   ("least_state_visits", least), ("states_never_visited", never)]
     out = [_comment(
@@ -133,7 +135,19 @@ def kb_text(result: TrainingResult) -> str:
         f"{result.timeouts} timeouts;\n"
         f"{result.not_safe_moves} not-safe moves (learned), {result.safe_moves} safe moves."
     ))
-    if merged:
+    if merged and band:
+        out.append(_comment(
+            f"\nAbstraction: {abstraction_text(abstraction)}: {abstraction.n_states} states, in the not-safe zone\n"
+            "and in the collision band (learned: Q-table rows N+1..2N are the band's states).\n"
+            f"Least-visited row: {state}, {least} updates; {never} rows never visited.\n"
+            f"Rules: the {abstraction.n_states} not-safe states merged into {n_not_safe} rules and the"
+            f" {abstraction.n_states} band states\n"
+            f"into {len(rules) - n_not_safe - 2} rules, each deciding exactly as the per-state table, plus the"
+            " safe and victory\n"
+            f"rules: {before} rules before merging, {len(rules)} after. A merged rule's CF is the normalised\n"
+            "mean reward of its action over all its states' visits."
+        ))
+    elif merged:
         out.append(_comment(
             f"\nAbstraction: {abstraction_text(abstraction)}: {abstraction.n_states} not-safe states.\n"
             f"Least-visited state: {state}, {least} updates; {never} states never visited.\n"

@@ -140,12 +140,15 @@ def _paper_rules(result: TrainingResult) -> list[Rule]:
 
 
 def _zone_rules(result: TrainingResult, first: int) -> list[Rule]:
-    """Rules 17-19 of the paper, numbered from ``first``: safe, victory and collision zones."""
-    return [_safe_rule(result, f"rule_{first}"),
-            Rule(id=f"rule_{first + 1}", zone="victory", action="success", cf=1.0,
-                 note="victory zone (eq. 2): the goal is reached; certain by definition"),
-            Rule(id=f"rule_{first + 2}", zone="collision", action="stop", cf=1.0,
-                 note="collision zone (eq. 2): stop and tell the cognitive level; certain by definition")]
+    """Rules 17-19 of the paper, numbered from ``first``: safe, victory and collision zones (no
+    collision rule when the collision band is learned: its learned rules decide there)."""
+    rules = [_safe_rule(result, f"rule_{first}"),
+             Rule(id=f"rule_{first + 1}", zone="victory", action="success", cf=1.0,
+                  note="victory zone (eq. 2): the goal is reached; certain by definition")]
+    if result.params.collision_band == "learn":
+        return rules
+    return rules + [Rule(id=f"rule_{first + 2}", zone="collision", action="stop", cf=1.0,
+                         note="collision zone (eq. 2): stop and tell the cognitive level; certain by definition")]
 
 
 def _safe_rule(result: TrainingResult, rule_id: str = "rule_17") -> Rule:
@@ -162,10 +165,11 @@ def _safe_rule(result: TrainingResult, rule_id: str = "rule_17") -> Rule:
 
 
 def _state_rule(abstraction: Abstraction, rule_id: str, conditions: tuple[tuple[str, str, str], ...],
-                action: int, states: list[int], result: TrainingResult, what: str) -> Rule:
-    """A not-safe rule over ``states`` concluding ``action``; its CF is the normalised mean reward
-    of that action over all the states' visits (pooled), 0 if it was never tried there."""
-    rows = np.asarray(states) - 1
+                action: int, states: list[int], result: TrainingResult, what: str, zone: str = "not_safe") -> Rule:
+    """A not-safe (or, with ``zone`` 'collision', a collision-band) rule over ``states``
+    concluding ``action``; its CF is the normalised mean reward of that action over all the
+    states' visits (pooled), 0 if it was never tried there."""
+    rows = np.asarray(states) - 1 + (abstraction.n_states if zone == "collision" else 0)
     n = int(result.visits[rows, action].sum())
     row_visits = int(result.visits[rows].sum())
     if row_visits == 0:
@@ -187,8 +191,26 @@ def _state_rule(abstraction: Abstraction, rule_id: str, conditions: tuple[tuple[
             obstacle = value
         else:
             extra.append((obj, attribute, value))
-    return Rule(id=rule_id, zone="not_safe", action=ACTIONS[action], cf=round(cf, 4), target=target,
+    return Rule(id=rule_id, zone=zone, action=ACTIONS[action], cf=round(cf, 4), target=target,
                 obstacle=obstacle, extra=tuple(extra), note=f"{what}: {note}")
+
+
+def table_policy(result: TrainingResult) -> np.ndarray:
+    """The greedy action of each row of the Q-table (:meth:`TrainingResult.greedy_policy`), with,
+    when the collision band is learned, the band's states of a ring other than the nearest taking
+    the nearest ring's action: the band lies below rad_col, where every distance is in ring 1
+    (:func:`qlkb.learning.abstraction.ring`), so those states never occur, and their rules merge
+    with the nearest ring's instead of keeping the tie-break north."""
+    policy = result.greedy_policy()
+    if result.params.collision_band != "learn":
+        return policy
+    abstraction = Abstraction.of(result.params)
+    n = abstraction.n_states
+    for s in range(1, n + 1):
+        values = abstraction.decode(s)
+        if values[2] > 1:
+            policy[n + s - 1] = policy[n + abstraction.encode(values[:2] + (1,) + values[3:]) - 1]
+    return policy
 
 
 def per_state_rules(result: TrainingResult) -> list[Rule]:
@@ -197,10 +219,15 @@ def per_state_rules(result: TrainingResult) -> list[Rule]:
     abstraction = Abstraction.of(result.params)
     if abstraction.is_paper:
         return _paper_rules(result)
-    policy = result.greedy_policy()
+    policy = table_policy(result)
+    n = abstraction.n_states
     rules = [_state_rule(abstraction, f"rule_{s}", abstraction.facts(s), int(policy[s - 1]), [s], result,
                          f"state {s}")
-             for s in range(1, abstraction.n_states + 1)]
+             for s in range(1, n + 1)]
+    if result.params.collision_band == "learn":
+        rules += [_state_rule(abstraction, f"rule_{n + s}", abstraction.facts(s), int(policy[n + s - 1]), [s],
+                              result, f"state {s} in the collision band", zone="collision")
+                  for s in range(1, n + 1)]
     return rules + _zone_rules(result, len(rules) + 1)
 
 
@@ -212,12 +239,20 @@ def merged_rules(result: TrainingResult) -> list[Rule]:
 
     abstraction = Abstraction.of(result.params)
     features = abstraction.features
-    rules = []
-    for k, (cube, action) in enumerate(merge_policy(abstraction, result.greedy_policy()), start=1):
-        conditions = tuple((f.object, f.attribute, f.values[v - 1]) for f, v in zip(features, cube) if v)
-        states = cube_states(abstraction, cube)
-        what = f"state {states[0]}" if len(states) == 1 else f"{len(states)} states ({_state_list(states)})"
-        rules.append(_state_rule(abstraction, f"rule_{k}", conditions, action, states, result, what))
+    policy = table_policy(result)
+    n = abstraction.n_states
+    parts = [("not_safe", policy[:n], "")]
+    if result.params.collision_band == "learn":
+        parts.append(("collision", policy[n:], " in the collision band"))
+    rules: list[Rule] = []
+    for zone, part, where in parts:
+        for cube, action in merge_policy(abstraction, part):
+            conditions = tuple((f.object, f.attribute, f.values[v - 1]) for f, v in zip(features, cube) if v)
+            states = cube_states(abstraction, cube)
+            what = (f"state {states[0]}" if len(states) == 1
+                    else f"{len(states)} states ({_state_list(states)})") + where
+            rules.append(_state_rule(abstraction, f"rule_{len(rules) + 1}", conditions, action, states, result,
+                                     what, zone=zone))
     return rules + _zone_rules(result, len(rules) + 1)
 
 
@@ -263,14 +298,16 @@ def state_percept(abstraction: Abstraction, state: int) -> tuple[str | None, str
     return facts[0][2], facts[1][2], frozenset(facts[2:])
 
 
-def decided_policy(rules: list[Rule], abstraction: Abstraction, direction: str = "north") -> np.ndarray:
+def decided_policy(rules: list[Rule], abstraction: Abstraction, direction: str = "north",
+                   zone: str = "not_safe") -> np.ndarray:
     """The action (index into ACTIONS; −1 where no rule decides or the rule concludes no compass
-    move) that ``rules`` take in each not-safe state 1..N of ``abstraction``, by the engine's
-    choice (:func:`winning_rule`), for the target ``direction``."""
+    move) that ``rules`` take in each state 1..N of ``abstraction`` in ``zone`` (the not-safe
+    zone, or the collision band of a KB that learned it), by the engine's choice
+    (:func:`winning_rule`), for the target ``direction``."""
     out = np.full(abstraction.n_states, -1, dtype=np.int64)
     for s in range(1, abstraction.n_states + 1):
         target, obstacle, facts = state_percept(abstraction, s)
-        rule = winning_rule(rules, "not_safe", target, obstacle, direction, facts)
+        rule = winning_rule(rules, zone, target, obstacle, direction, facts)
         if rule is not None and rule.action in ACTIONS:
             out[s - 1] = ACTIONS.index(rule.action)
     return out

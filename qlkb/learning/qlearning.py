@@ -67,7 +67,7 @@ from qlkb.learning.abstraction import (
     state_index,
     zone,
 )
-from qlkb.learning.reward import ESCAPE, task_reward
+from qlkb.learning.reward import ESCAPE, band_reward, task_reward
 from qlkb.params import TASKS, Params
 
 # counters[] slots
@@ -245,7 +245,7 @@ def move_obstacles(obs, n_moving, dt, lo_x, hi_x, lo_y, hi_y):
 def run_episodes(
     q, visits, reward_sum, safe_stats, counters, g, n_episodes, policy, learn, task,
     length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, gamma, alpha, epsilon, max_steps, carry,
-    obs, n_moving, speed_min, speed_max, dt, n_sectors, n_rings, n_motion, n_second, threshold,
+    obs, n_moving, speed_min, speed_max, dt, n_sectors, n_rings, n_motion, n_second, threshold, band, contact_d,
 ):
     """Run ``n_episodes`` episodes, learning into q/visits/reward_sum when ``learn`` is true.
 
@@ -255,7 +255,13 @@ def run_episodes(
     (one row per training obstacle, :func:`sample_scenario` fills it), the first ``n_moving`` of
     which move each step after the robot (:func:`move_obstacles`); n_sectors .. threshold are
     the abstraction (:func:`_observe`).
+
+    With ``band`` (``collision_band`` = 'learn') the Q-table has 2N rows: row s is not-safe
+    state s, row N + s the same state in the collision band; the robot moves ε-greedily in the
+    band too, the episode ends on contact (the closest centre within ``contact_d``) instead of
+    in the collision zone, and the band's moves are scored by :func:`band_reward`.
     """
+    half = q.shape[0] // 2 if band else 0
     lo_x = robot_r
     hi_x = length - robot_r
     lo_y = robot_r
@@ -272,21 +278,24 @@ def run_episodes(
         else:
             d_rg, d_ro, z, s = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings,
                                         n_motion, n_second, threshold)
+        contact = False
         steps = 0
         pending = False
         p_s = 0
         p_a = 0
         p_ret = 0.0
         p_disc = 1.0
-        while z != VICTORY and z != COLLISION and not (task == ESCAPE and z == SAFE) and steps < max_steps:
+        while z != VICTORY and not (z == COLLISION and (contact or not band)) and not (task == ESCAPE and z == SAFE) \
+                and steps < max_steps:
+            row = s + half if z == COLLISION else s
             if z == SAFE:
                 a = compass(gx - rx, gy - ry)
             elif not learn:
-                a = policy[s]
+                a = policy[row]
             elif epsilon >= 1.0 or _rng.uniform(g) < epsilon:
                 a = _rng.below(g, N_ACTIONS)
             else:
-                a = greedy_action(q, s)
+                a = greedy_action(q, row)
             rx = min(max(rx + step * ACTION_VECTORS[a, 0], lo_x), hi_x)
             ry = min(max(ry + step * ACTION_VECTORS[a, 1], lo_y), hi_y)
             if paper:
@@ -297,26 +306,34 @@ def run_episodes(
                 d_rg1, d_ro1, z1, s1 = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings,
                                                 n_motion, n_second, threshold)
             r = task_reward(task, z, z1, d_ro, d_ro1, d_rg, d_rg1)
-            if z == NOT_SAFE:
+            row1 = s1
+            going_on = z1 == NOT_SAFE
+            if band:
+                contact = d_ro1 <= contact_d
+                r = band_reward(z, z1, contact, d_ro, d_ro1, r)
+                if z1 == COLLISION:
+                    row1 = s1 + half
+                    going_on = not contact
+            if z == NOT_SAFE or z == COLLISION:
                 counters[C_NZ_MOVES] += 1
                 if learn:
-                    reward_sum[s, a] += r
+                    reward_sum[row, a] += r
                     if carry and z1 == SAFE and task != ESCAPE:
                         pending = True
-                        p_s = s
+                        p_s = row
                         p_a = a
                         p_ret = r
                         p_disc = gamma
                     else:
-                        q_update(q, visits, s, a, r, s1, z1 != NOT_SAFE, gamma, alpha)
+                        q_update(q, visits, row, a, r, row1, not going_on, gamma, alpha)
             else:
                 counters[C_SZ_MOVES] += 1
                 safe_stats[0] += 1.0
                 safe_stats[1] += r
                 if pending:
                     p_ret += p_disc * r
-                    if z1 == NOT_SAFE:
-                        q_update(q, visits, p_s, p_a, p_ret, s1, False, p_disc, alpha)
+                    if going_on:
+                        q_update(q, visits, p_s, p_a, p_ret, row1, False, p_disc, alpha)
                         pending = False
                     elif z1 != SAFE:
                         q_update(q, visits, p_s, p_a, p_ret, s1, True, p_disc, alpha)
@@ -327,7 +344,7 @@ def run_episodes(
             steps += 1
         if z == VICTORY or (task == ESCAPE and z == SAFE):
             counters[C_VICTORIES] += 1
-        elif z == COLLISION:
+        elif z == COLLISION and (contact or not band):
             counters[C_COLLISIONS] += 1
         else:
             counters[C_TIMEOUTS] += 1
@@ -382,7 +399,15 @@ def _task_world(p: Params) -> tuple:
     obstacles' motion and the abstraction."""
     _, _, rings, n_motion, n_second = Abstraction.of(p).radices
     return (np.zeros((p.train_obstacles, 4), dtype=np.float64), p.train_moving, p.train_speed_min,
-            p.train_speed_max, p.dt, p.sectors, rings, n_motion, n_second, p.motion_threshold)
+            p.train_speed_max, p.dt, p.sectors, rings, n_motion, n_second, p.motion_threshold,
+            p.collision_band == "learn", p.robot_radius + p.obstacle_radius)
+
+
+def q_rows(p: Params) -> int:
+    """The rows of the Q-table for ``p``: the N states of its abstraction, twice that when the
+    collision band is learned (rows N..2N−1 are the states in the band)."""
+    n = Abstraction.of(p).n_states
+    return 2 * n if p.collision_band == "learn" else n
 
 
 def train(
@@ -399,7 +424,7 @@ def train(
     episodes just run.
     """
     stops = sorted({int(c) for c in checkpoints if 0 < int(c) < params.episodes} | {params.episodes})
-    n_states = Abstraction.of(params).n_states
+    n_states = q_rows(params)
     q = np.zeros((n_states, N_ACTIONS), dtype=np.float64)
     visits = np.zeros((n_states, N_ACTIONS), dtype=np.int64)
     reward_sum = np.zeros((n_states, N_ACTIONS), dtype=np.float64)
@@ -453,7 +478,7 @@ def score_policy(policy: np.ndarray, params: Params, episodes: int, seed: int) -
     This is the learner's own check of a policy; the agent's evaluation with many moving
     obstacles is :mod:`qlkb.experiments`.
     """
-    n_states = Abstraction.of(params).n_states
+    n_states = q_rows(params)
     policy = np.asarray(policy, dtype=np.int64)
     if policy.shape != (n_states,) or policy.min() < 0 or policy.max() >= N_ACTIONS:
         raise ValueError(f"a policy is {n_states} action indices in 0..7")

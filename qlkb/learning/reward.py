@@ -100,3 +100,35 @@ def task_reward(task: int, z0: int, z1: int, d_ro0: float, d_ro1: float, d_rg0: 
     if task == ESCAPE:
         return escape_reward(z0, z1, d_ro0, d_ro1, d_rg0, d_rg1)
     return reward(z0, z1, d_ro0, d_ro1, d_rg0, d_rg1)
+
+
+@njit(cache=True)
+def band_reward(z0: int, z1: int, contact: bool, d_ro0: float, d_ro1: float, r: float) -> float:
+    """The reward of a goto_ball move when the collision band is learned (``collision_band`` =
+    'learn'): the episode then ends on contact, not in the collision zone, and the band's moves
+    are scored by eq. 3's logic (docs/method.md "Learning the collision band"):
+
+    ======================  ===================================  ======
+    transition              condition                            reward
+    ======================  ===================================  ======
+    any → contact           centres within the contact distance  −4
+    NZ or SZ → CZ           entering the band                    −3
+    CZ → CZ                 d_ro fell                            −3
+    CZ → CZ                 d_ro did not fall                    −2
+    CZ → NZ or SZ           leaving the band                     1
+    CZ → VZ                                                      4
+    ======================  ===================================  ======
+
+    Any other move keeps ``r``, eq. 3's reward (:func:`reward`).
+    """
+    if contact:
+        return -4.0
+    if z1 == VICTORY:
+        return 4.0
+    if z1 == COLLISION:
+        if z0 != COLLISION:
+            return -3.0
+        return -3.0 if d_ro1 < d_ro0 else -2.0
+    if z0 == COLLISION:
+        return 1.0
+    return r
