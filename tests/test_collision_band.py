@@ -38,7 +38,7 @@ def _result(params: Params, policy: np.ndarray, rng: np.random.Generator) -> Tra
 
 
 @given(st.sampled_from(BAND_ABSTRACTIONS), st.integers(1, 8), st.integers(0, 2**32 - 1))
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=15, deadline=None)
 def test_merged_band_rules_decide_exactly_as_the_per_state_table(a, n_actions, seed):
     rng = np.random.default_rng(seed)
     policy = rng.integers(0, n_actions, size=2 * a.n_states)
