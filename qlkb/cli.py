@@ -1431,11 +1431,17 @@ def diff(a: str, b: str, as_json: bool) -> None:
         _echo(diff_text(a, b, [], meta))
         raise click.ClickException(f"{a} and {b} are of different state abstractions (kb_meta sectors, rings, "
                                    "motion, second_obstacle): their states cannot be compared")
-    states = state_diffs(ka.rules, kb_b.rules, abstraction)
+    bands = {k.meta.get("collision_band", "stop") for k in (ka, kb_b)}
+    if len(bands) > 1:  # one decides the band state by state, the other stops there
+        _echo(diff_text(a, b, [], meta))
+        raise click.ClickException(f"{a} and {b} treat the collision band differently (kb_meta collision_band): "
+                                   "their band states cannot be compared")
+    band = bands == {"learn"}
+    states = state_diffs(ka.rules, kb_b.rules, abstraction, band)
     if as_json:
         click.echo(json.dumps(diff_json(a, b, states, meta), indent=2, sort_keys=True))
     else:
-        _echo(diff_text(a, b, states, meta, abstraction))
+        _echo(diff_text(a, b, states, meta, abstraction, band))
     if states or meta:
         raise SystemExit(1)
 

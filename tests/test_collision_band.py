@@ -15,6 +15,8 @@ from qlkb.learning.qlearning import TrainingResult, train
 from qlkb.learning.reward import band_reward
 from qlkb.params import Params
 
+from .conftest import ROOT
+
 BAND_ABSTRACTIONS = [Abstraction(8), Abstraction(4, 2, True), Abstraction(8, 3), Abstraction(4, 1, False, True)]
 OPTIONS = ["--sectors", "8", "--rings", "2", "--train-obstacles", "3", "--train-moving", "2",
            "--collision-band", "learn"]
@@ -137,3 +139,33 @@ def test_engine_and_fast_table_decide_the_band_by_its_rules(band_kb, engine):
         assert table[NOT_SAFE, s - 1, 3] == expected[s - 1]
         assert table[COLLISION, s - 1, 5] == expected[a.n_states + s - 1]
     assert "kb_meta(collision_band, learn)" in kb_text(result)
+
+
+def test_the_agent_drives_a_band_kb_batched_as_per_tick(band_kb, tmp_path):
+    """Under the cognitive level a band KB decides in the collision zone by its own rules; the
+    batched lockstep runs give the per-tick reference's records."""
+    out = {}
+    for mode in ("batch", "prolog"):
+        records = tmp_path / f"{mode}.jsonl"
+        res = CliRunner().invoke(main, ["evaluate", "--kbs", str(band_kb), "--controllers", "agent", "--baselines",
+                                        "", "--scenarios", "2", "--obstacles", "12", "--obstacle-speed-max", "0.45",
+                                        "--clearance", "0.2", "--max-time", "6", "--quiet", "--decisions", mode,
+                                        "--records", str(records)])
+        assert res.exit_code == 0, res.output
+        out[mode] = records.read_text()
+    assert out["batch"] == out["prolog"] and out["batch"].count("\n") == 2
+
+
+def test_diff_compares_the_band_states_of_two_band_kbs(band_kb, tmp_path):
+    """Two KBs that learn the band differ state by state in it too; a KB that stops there is not
+    compared with one that learns it."""
+    other = tmp_path / "other.pl"
+    res = CliRunner().invoke(main, ["train", "--episodes", "300", "--seed", "3", "--quiet", *OPTIONS,
+                                    "--out", str(other)])
+    assert res.exit_code == 0, res.output
+    res = CliRunner().invoke(main, ["diff", str(band_kb), str(other)])
+    assert res.exit_code == 1 and "band state " in res.output, res.output
+    assert CliRunner().invoke(main, ["diff", str(band_kb), str(band_kb)]).exit_code == 0
+    stop = ROOT / "kbs" / "abstractions" / "goto_ball_s8_r2_2000000.pl"
+    res = CliRunner().invoke(main, ["diff", str(band_kb), str(stop)])
+    assert res.exit_code != 0 and "treat the collision band differently" in res.output, res.output

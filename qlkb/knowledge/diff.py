@@ -55,9 +55,11 @@ class MetaDiff:
     b: Any
 
 
-def _states(abstraction: Abstraction | None = None) -> list[tuple[str, str, str, str, frozenset]]:
+def _states(abstraction: Abstraction | None = None,
+            band: bool = False) -> list[tuple[str, str, str, str, frozenset]]:
     """(label, zone, target, obstacle, other facts) for each state, in the order of ``qlkb show``:
-    the 16 of the paper's abstraction, or the N not-safe states of another, then the zones."""
+    the 16 of the paper's abstraction, or the N not-safe states of another (and, for KBs that learn
+    the collision band, its N states), then the zones."""
     out = []
     if abstraction is None or abstraction.is_paper:
         for s in range(1, N_STATES + 1):
@@ -70,15 +72,26 @@ def _states(abstraction: Abstraction | None = None) -> list[tuple[str, str, str,
             tq, oq, facts = state_percept(abstraction, s)
             values = ", ".join(f"{f.name} {v}" for f, (_, _, v) in zip(abstraction.features, abstraction.facts(s)))
             out.append((f"state {s} ({values})", "not_safe", tq, oq, facts))
+        if band:
+            for s in range(1, abstraction.n_states + 1):
+                tq, oq, facts = state_percept(abstraction, s)
+                values = ", ".join(f"{f.name} {v}" for f, (_, _, v) in zip(abstraction.features, abstraction.facts(s)))
+                out.append((f"band state {s} ({values})", "collision", tq, oq, facts))
         first = state_percept(abstraction, 1)
     # the zone rules test no state feature: any state's will do
-    out += [(f"zone {z}", z, *first) for z in ZONE_STATES]
+    out += [(f"zone {z}", z, *first) for z in _zones(band)]
     return out
 
 
-def state_count(abstraction: Abstraction | None = None) -> int:
-    """The states :func:`state_diffs` compares: the not-safe states and the 3 zones."""
-    return (N_STATES if abstraction is None else abstraction.n_states) + len(ZONE_STATES)
+def _zones(band: bool) -> tuple[str, ...]:
+    """The zones decided by one rule each: the collision zone too, unless the KBs learn the band."""
+    return tuple(z for z in ZONE_STATES if not (band and z == "collision"))
+
+
+def state_count(abstraction: Abstraction | None = None, band: bool = False) -> int:
+    """The states :func:`state_diffs` compares: the not-safe states (and the band's) and the zones."""
+    n = N_STATES if abstraction is None else abstraction.n_states
+    return n * (2 if band else 1) + len(_zones(band))
 
 
 def _side(rule: Rule | None) -> Side:
@@ -91,20 +104,24 @@ def _decision(rule: Rule | None, direction: str) -> tuple[str, float] | None:
     return None if rule is None else (rule.action or direction, rule.cf)
 
 
-def state_diffs(a_rules: list[Rule], b_rules: list[Rule], abstraction: Abstraction | None = None) -> list[StateDiff]:
+def state_diffs(a_rules: list[Rule], b_rules: list[Rule], abstraction: Abstraction | None = None,
+                band: bool = False) -> list[StateDiff]:
     """The states whose action or CF differ between two rule lists, in state order; the states
-    are those of ``abstraction`` (the paper's if None), which both KBs must share.
+    are those of ``abstraction`` (the paper's if None), which both KBs must share, with the
+    collision band's when both learn it (``band``).
 
-    In another abstraction, a not-safe state whose rules (in both KBs) neither test a fixed target
-    direction nor conclude it is compared for one direction and stands for all eight."""
+    In another abstraction, a not-safe (or band) state whose rules (in both KBs) neither test a
+    fixed target direction nor conclude it is compared for one direction and stands for all eight."""
+    learned = ("not_safe", "collision") if band else ("not_safe",)
+
     def by_direction(rules: list[Rule]) -> bool:
-        return any(r.zone == "not_safe" and (r.direction is not None or r.action is None) for r in rules)
+        return any(r.zone in learned and (r.direction is not None or r.action is None) for r in rules)
 
     one_direction = (abstraction is not None and not abstraction.is_paper
                      and not by_direction(a_rules) and not by_direction(b_rules))
     out = []
-    for label, zone, tq, oq, facts in _states(abstraction):
-        if one_direction and zone == "not_safe":
+    for label, zone, tq, oq, facts in _states(abstraction, band):
+        if one_direction and zone in learned:
             ra, rb = winning_rule(a_rules, zone, tq, oq, "north", facts), winning_rule(b_rules, zone, tq, oq, "north", facts)
             wins = [(d, ra, rb) for d in ACTIONS]
         else:
@@ -132,7 +149,7 @@ def meta_diffs(a_meta: dict[str, Any], b_meta: dict[str, Any]) -> list[MetaDiff]
 
 
 def diff_text(a_path: str, b_path: str, states: list[StateDiff], meta: list[MetaDiff],
-              abstraction: Abstraction | None = None) -> str:
+              abstraction: Abstraction | None = None, band: bool = False) -> str:
     """The report of ``qlkb diff``: the differing states, then the differing metadata."""
     lines = [f"A: {a_path}", f"B: {b_path}"]
     if not states and not meta:
@@ -141,7 +158,7 @@ def diff_text(a_path: str, b_path: str, states: list[StateDiff], meta: list[Meta
     if states:
         width = max(len(s.state) for s in states)
         n_action = sum(s.action_differs for s in states)
-        lines.append(f"{len(states)} of {state_count(abstraction)} states decided differently, "
+        lines.append(f"{len(states)} of {state_count(abstraction, band)} states decided differently, "
                      f"{n_action} of them by the action, the others by the CF alone (action CF rule):")
         side = max(len(s.a.text()) for s in states)
         for s in states:
