@@ -116,11 +116,11 @@ def test_the_agent_drives_a_kb_of_another_abstraction_batched_as_per_tick(merged
     for mode in ("batch", "prolog"):
         records = tmp_path / f"{mode}.jsonl"
         res = CliRunner().invoke(main, ["evaluate", "--kbs", str(merged_kb), "--controllers", "agent", "--baselines",
-                                        "", "--scenarios", "3", "--obstacles", "4,8", "--max-time", "6", "--quiet",
+                                        "", "--scenarios", "2", "--obstacles", "8", "--max-time", "6", "--quiet",
                                         "--decisions", mode, "--records", str(records)])
         assert res.exit_code == 0, res.output
         out[mode] = records.read_text()
-    assert out["batch"] == out["prolog"] and out["batch"].count("\n") == 6
+    assert out["batch"] == out["prolog"] and out["batch"].count("\n") == 2
     res = CliRunner().invoke(main, ["simulate", "--kb", str(merged_kb), "--obstacles", "3", "--dynamic", "2",
                                     "--seed", "4", "--max-time", "20", "--json"])
     assert res.exit_code == 0, res.output

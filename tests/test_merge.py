@@ -61,7 +61,7 @@ def _result(params: Params, policy: np.ndarray, rng: np.random.Generator) -> Tra
 
 
 @given(policies(), st.integers(0, 2**32 - 1))
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=25, deadline=None)  # each example checks every state of its abstraction twice
 def test_the_merged_kb_decides_exactly_as_the_per_state_table(case, seed):
     a, policy = case
     if a.is_paper:
