@@ -629,7 +629,9 @@ def sigint_cases() -> list[Case]:
             return ("crash" if code < 0 else "unnamed"), f"exit {code}: {out.strip()[-300:]}"
         cases.append(Case(14, f"SIGINT after {delay:g} s", run=run, expect=("refused", "accepted")))
     for i, delay in enumerate([0.2, 0.6, 1.0]):
-        argv = ["train", "--quiet", "--episodes", "200000", "--out", f"/tmp/qlkb-attack-never-{os.getpid()}-{i}.pl"]
+        # 10M episodes (about 10 s): training outlasts every delay, so the interrupt lands in it
+        # (200,000 took 0.2 s: after 1 s the KB was written, rightly, before the signal came)
+        argv = ["train", "--quiet", "--episodes", "10000000", "--out", f"/tmp/qlkb-attack-never-{os.getpid()}-{i}.pl"]
 
         def run(argv=argv, delay=delay) -> tuple[str, str]:
             code, out = qlkb(argv, 30, sigint_after=delay)

@@ -349,6 +349,11 @@ class _Group(click.Group):
         finally:
             if previous is not None and not _AS_PROGRAM:  # embedded (CliRunner): give the handler back
                 _set_sigint(previous)
+            elif _AS_PROGRAM:
+                # The work is done and printed: an interrupt from here on has nothing to stop. Python's
+                # shutdown puts back the default action of a signal whose handler is a function, so one
+                # in the last instants would kill the process (status -2, no line); ignored, it cannot.
+                _set_sigint(signal.SIG_IGN)
 
     def invoke(self, ctx: click.Context) -> Any:
         from qlkb.instinctive.engine import EngineError, KBError

@@ -162,6 +162,22 @@ def test_sigint_at_any_point_of_start_up_and_work_exits_130_with_one_line():
 
 
 
+def test_after_its_work_the_program_ignores_sigint_so_shutdown_cannot_be_killed_by_it():
+    """bench/attack.py once saw `simulate` killed by SIGINT (status -2, no line) after printing all its
+    output: Python's shutdown had put the signal's default action back. Run as the program, once the
+    command is done SIGINT is ignored; the process then ends with the command's own status."""
+    code = ("import signal, sys\n"
+            "from qlkb import cli\n"
+            "cli._AS_PROGRAM = True\n"
+            "try:\n"
+            "    cli.main(['lint', sys.argv[1]])\n"
+            "except SystemExit as e:\n"
+            "    print('status', e.code, 'sigint', signal.getsignal(signal.SIGINT) is signal.SIG_IGN)\n")
+    proc = subprocess.run([sys.executable, "-c", code, str(KBS[0])], capture_output=True, text=True, timeout=60,
+                          cwd=ROOT)
+    assert proc.stdout.strip().endswith("status 0 sigint True"), proc.stdout + proc.stderr
+
+
 def test_an_interrupt_ends_child_processes_so_none_writes_after_the_line():
     """CI once printed "ERROR: ... Broken pipe" after the line: pyswip's ``swipl --dump-runtime-variables``,
     its output piped to qlkb, outlived it and wrote to the closed pipe. Here a child does the same."""
