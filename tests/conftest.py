@@ -82,3 +82,20 @@ def in_tmp(tmp_path):
     os.chdir(tmp_path)
     yield tmp_path
     os.chdir(old)
+
+
+def result_with_policy(params, policy, rng):
+    """A TrainingResult of ``params`` whose greedy policy is ``policy`` (one action a Q-table row),
+    with random Q-values, visits and rewards (the merge and collision-band property tests)."""
+    import numpy as np
+
+    from qlkb.learning.qlearning import TrainingResult
+
+    n = len(policy)
+    q = rng.normal(size=(n, 8))
+    q[np.arange(n), policy] = q.max(axis=1) + 1.0
+    visits = rng.integers(0, 5, size=(n, 8))
+    return TrainingResult(params=params, episodes=1, q=q, visits=visits,
+                          reward_sum=rng.uniform(-4, 4, size=(n, 8)) * visits, safe_moves=1,
+                          safe_reward_sum=0.0, victories=1, collisions=0, timeouts=0, not_safe_moves=1,
+                          seconds=0.0)

@@ -11,11 +11,11 @@ from qlkb.cli import main
 from qlkb.knowledge.kbfile import kb_text
 from qlkb.knowledge.rules import decided_policy, merged_rules, per_state_rules, table_policy
 from qlkb.learning.abstraction import ACTIONS, COLLISION, NOT_SAFE, SAFE, VICTORY, Abstraction
-from qlkb.learning.qlearning import TrainingResult, train
+from qlkb.learning.qlearning import train
 from qlkb.learning.reward import band_reward
 from qlkb.params import Params
 
-from .conftest import ROOT
+from .conftest import ROOT, result_with_policy
 
 BAND_ABSTRACTIONS = [Abstraction(8), Abstraction(4, 2, True), Abstraction(8, 3), Abstraction(4, 1, False, True)]
 OPTIONS = ["--sectors", "8", "--rings", "2", "--train-obstacles", "3", "--train-moving", "2",
@@ -27,24 +27,12 @@ def _params(a: Abstraction) -> Params:
                   train_obstacles=2, train_moving=1, collision_band="learn")
 
 
-def _result(params: Params, policy: np.ndarray, rng: np.random.Generator) -> TrainingResult:
-    """A training result over the 2N rows of a band Q-table whose greedy policy is ``policy``."""
-    n = len(policy)
-    q = rng.normal(size=(n, 8))
-    q[np.arange(n), policy] = q.max(axis=1) + 1.0
-    visits = rng.integers(0, 5, size=(n, 8))
-    return TrainingResult(params=params, episodes=1, q=q, visits=visits,
-                          reward_sum=rng.uniform(-4, 4, size=(n, 8)) * visits, safe_moves=1,
-                          safe_reward_sum=0.0, victories=1, collisions=0, timeouts=0, not_safe_moves=1,
-                          seconds=0.0)
-
-
 @given(st.sampled_from(BAND_ABSTRACTIONS), st.integers(1, 8), st.integers(0, 2**32 - 1))
 @settings(max_examples=15, deadline=None)
 def test_merged_band_rules_decide_exactly_as_the_per_state_table(a, n_actions, seed):
     rng = np.random.default_rng(seed)
     policy = rng.integers(0, n_actions, size=2 * a.n_states)
-    result = _result(_params(a), policy, rng)
+    result = result_with_policy(_params(a), policy, rng)
     table, merged = per_state_rules(result), merged_rules(result)
     assert len(table) == 2 * a.n_states + 2 and len(merged) <= len(table)
     assert [r.zone for r in merged[-2:]] == ["safe", "victory"]

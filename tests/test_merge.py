@@ -8,8 +8,10 @@ from qlkb.knowledge.kbfile import kb_text
 from qlkb.knowledge.merge import cube_states, merge_policy
 from qlkb.knowledge.rules import decided_policy, merged_rules, per_state_rules, rules_from_training
 from qlkb.learning.abstraction import Abstraction
-from qlkb.learning.qlearning import TrainingResult, train
+from qlkb.learning.qlearning import train
 from qlkb.params import Params
+
+from .conftest import result_with_policy
 
 SMALL_ABSTRACTIONS = [Abstraction(), Abstraction(8), Abstraction(4, 2, True), Abstraction(4, 1, False, True),
                       Abstraction(8, 3), Abstraction(4, 3, True, True)]
@@ -48,18 +50,6 @@ def test_merged_cubes_partition_the_states_and_keep_every_action(case):
         assert len(cubes) == 1  # one action everywhere: one rule with no state condition
 
 
-def _result(params: Params, policy: np.ndarray, rng: np.random.Generator) -> TrainingResult:
-    """A training result whose greedy policy is ``policy``, with random visits and rewards."""
-    n = len(policy)
-    q = rng.normal(size=(n, 8))
-    q[np.arange(n), policy] = q.max(axis=1) + 1.0
-    visits = rng.integers(0, 5, size=(n, 8))
-    return TrainingResult(params=params, episodes=1, q=q, visits=visits,
-                          reward_sum=rng.uniform(-4, 4, size=(n, 8)) * visits, safe_moves=1,
-                          safe_reward_sum=0.0, victories=1, collisions=0, timeouts=0, not_safe_moves=1,
-                          seconds=0.0)
-
-
 @given(policies(), st.integers(0, 2**32 - 1))
 @settings(max_examples=25, deadline=None)  # each example checks every state of its abstraction twice
 def test_the_merged_kb_decides_exactly_as_the_per_state_table(case, seed):
@@ -68,7 +58,7 @@ def test_the_merged_kb_decides_exactly_as_the_per_state_table(case, seed):
         return  # the paper's KB is written per state (Table 1): nothing is merged
     changes = {"sectors": a.sectors, "rings": a.rings, "motion": a.motion, "second_obstacle": a.second_obstacle,
                "train_obstacles": 2, "train_moving": 1}
-    result = _result(Params(**changes), policy, np.random.default_rng(seed))
+    result = result_with_policy(Params(**changes), policy, np.random.default_rng(seed))
     table = per_state_rules(result)
     merged = merged_rules(result)
     assert len(table) == a.n_states + 3 and len(merged) <= len(table)
