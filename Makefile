@@ -37,8 +37,12 @@ demo: $(STAMP)
 	$(QLKB) simulate --kb kbs/goto_ball_500000.pl --obstacles 8 --dynamic 4 --seed $(DEMO_SEED) \
 		--plot $(OUT)/demo_field.png --timeline $(OUT)/demo_timeline.png
 
+# The suite on TEST_WORKERS processes (pytest-xdist; CI has 2 cores): about 75 s instead of 120 s.
+# TEST_WORKERS=0 runs it in this process, as a plain `pytest` does.
+TEST_WORKERS ?= 2
+
 test: $(STAMP)
-	$(PY) -m pytest
+	$(PY) -m pytest -n $(TEST_WORKERS)
 
 lint: $(STAMP)
 	$(PY) -m ruff check qlkb tests bench

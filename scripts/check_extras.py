@@ -17,7 +17,7 @@ import sys
 #: The modules each part of ``pip install -e '.[test,irsim,dask,orca,video]'`` provides ("" = qlkb itself).
 IMPORTS: dict[str, tuple[str, ...]] = {
     "": ("qlkb", "numpy", "numba", "click", "pyswip", "matplotlib", "gymnasium"),
-    "test": ("pytest", "hypothesis", "ruff", "cosmic_ray", "jsonschema"),
+    "test": ("pytest", "hypothesis", "ruff", "cosmic_ray", "jsonschema", "xdist"),
     "irsim": ("irsim",),
     "dask": ("dask", "distributed", "dask.distributed"),
     "orca": ("pyrvo",),

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 from click.testing import CliRunner
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 
 from qlkb.cli import main
 from qlkb.learning import rng
@@ -117,6 +117,7 @@ def test_the_gymnasium_env_observes_the_state_of_its_abstraction():
        st.lists(st.tuples(st.floats(0, 6), st.floats(0, 4), st.floats(-0.5, 0.5), st.floats(-0.5, 0.5)),
                 min_size=1, max_size=5),
        st.floats(0, 6), st.floats(0, 4), st.floats(0, 6), st.floats(0, 4))
+@example((4, 1, False, False), [(1.0, 2.45653946423213, 0.0, 0.0)], 5.0, 0.6230193975122581, 0.0, 0.0)
 @settings(max_examples=60, deadline=None)
 def test_every_configuration_is_in_exactly_one_state_of_its_abstraction(abstraction, rows, rx, ry, gx, gy):
     """The learner's observation (qlkb.learning.qlearning._observe) of any robot, goal and obstacles
@@ -131,7 +132,9 @@ def test_every_configuration_is_in_exactly_one_state_of_its_abstraction(abstract
     _, d_ro, _, s = _observe(rx, ry, gx, gy, obs, p.rad_vz, p.rad_col, p.rad_nz, a.sectors, rings, n_motion, n_second,
                              0.05)
     assert 0 <= s < a.n_states
-    d = [math.sqrt((x - rx) ** 2 + (y - ry) ** 2) for x, y, _, _ in rows]
+    # dx * dx, not dx ** 2: Python's ** (C's pow) can differ from the product in the last bit
+    # (rx, ry = 5.0, 0.6230193975122581 and an obstacle at (1.0, 2.45653946423213))
+    d = [math.sqrt((x - rx) * (x - rx) + (y - ry) * (y - ry)) for x, y, _, _ in rows]
     order = sorted(range(len(rows)), key=lambda i: (d[i], i))
     k = order[0]
     values = [sector(gx - rx, gy - ry, a.sectors), sector(rows[k][0] - rx, rows[k][1] - ry, a.sectors),
