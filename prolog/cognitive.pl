@@ -14,10 +14,28 @@
 % Arithmetic compiled inline (no is/2 calls): the planner and the geometry are most of a tick.
 :- set_prolog_flag(optimise, true).
 :- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2]).
-:- use_module(library(heaps), [singleton_heap/3, add_to_heap/4, get_from_heap/4]).
 :- use_module(library(apply), [foldl/4, exclude/3]).
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
+
+:- discontiguous goal_expansion/2.
+
+%   memberchk/2 is library(lists)' two calls (memberchk/2, then the C
+%   search '$memberchk'/3, then a test of the tail for a partial list);
+%   a tick makes some 25 of them on its percept and situation.  Here
+%   the search is called directly and the rest is the same goals inline
+%   (memberchk_tail/2 only for a partial list): one call instead of two.
+
+memberchk_tail(X, Tail) :-
+    memberchk(X, Tail).
+
+goal_expansion(memberchk(X, L),
+               ( '$memberchk'(X, L, Tail),
+                 (   nonvar(Tail)
+                 ->  true
+                 ;   Tail = [_|_],
+                     memberchk_tail(X, Tail)
+                 ) )).
 
 /** <module> Cognitive level: meta-rules that switch goals and knowledge bases
 
@@ -1895,8 +1913,7 @@ astar(Grid, c(SI, SJ), c(GI, GJ), Cells) :-
     nb_setarg(SK, Gs, 0.0),
     Ctx = ctx(NX, I0, I1, J0, J1, Blocked, Gs, Parents, Closed, GI, GJ, Res),
     heuristic(GI, GJ, Res, SI, SJ, H0),
-    singleton_heap(Heap, H0, SK),
-    astar_loop(Heap, Ctx, GK),
+    astar_loop(t(SK, H0, []), Ctx, GK),
     path_cells(GK, SK, Parents, NX, [], Cells).
 
 %   The search, written out for speed (it is most of a plan's time): the
@@ -1904,8 +1921,8 @@ astar(Grid, c(SI, SJ), c(GI, GJ), Cells) :-
 %   north, south, then the diagonals), each test inline; the arithmetic
 %   is the same, so the heap sees the same entries in the same order.
 
-astar_loop(Heap0, Ctx, GK) :-
-    get_from_heap(Heap0, _, K, Heap1),
+astar_loop(t(K, _, Sub), Ctx, GK) :-
+    heap_pairing(Sub, Heap1),
     (   K =:= GK
     ->  true
     ;   arg(9, Ctx, Closed),
@@ -1963,8 +1980,42 @@ relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H) :-
         nb_setarg(NK, Parents, K),
         heuristic(GI, GJ, Res, NI, NJ, HN),
         F is NG + HN,
-        add_to_heap(H0, F, NK, H)
+        heap_add(H0, F, NK, H)
     ;   H = H0
+    ).
+
+%   The open set: a pairing heap, t(Key, Priority, SubHeaps) or nil, the
+%   very heap of library(heaps) (its meld and pairing, so the same
+%   entries come out in the same order), without its size count and
+%   wrapper, and its melds written out (the priorities are floats, for
+%   which < is @<).
+
+heap_add(nil, P, X, t(X, P, [])).
+heap_add(t(Y, Py, Sub), P, X, Q) :-
+    (   Py < P
+    ->  Q = t(Y, Py, [t(X, P, [])|Sub])
+    ;   Q = t(X, P, [t(Y, Py, Sub)])
+    ).
+
+heap_pairing([], nil).
+heap_pairing([Q0|Qs], Q) :-
+    heap_pairing_(Qs, Q0, Q).
+
+heap_pairing_([], Q, Q).
+heap_pairing_([Q1|Qs], Q0, Q) :-
+    heap_meld(Q0, Q1, Q2),
+    (   Qs == []
+    ->  Q = Q2
+    ;   heap_pairing(Qs, Q3),
+        heap_meld(Q2, Q3, Q)
+    ).
+
+heap_meld(L, R, Q) :-
+    L = t(X, Px, SubL),
+    R = t(Y, Py, SubR),
+    (   Px < Py
+    ->  Q = t(X, Px, [R|SubL])
+    ;   Q = t(Y, Py, [L|SubR])
     ).
 
 heuristic(GI, GJ, Res, I, J, H) :-

@@ -38,6 +38,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
+:- use_module(library(heaps)).
 :- use_module('../instinctive').
 :- use_module('../cognitive').
 
@@ -2123,6 +2124,50 @@ test(subgoal_percept_of_an_eight_sector_kb, [cleanup(end_mission(t1))]) :-
     P0 = [robot(zone, safe), target(sector, s1), obstacle(sector, s5), target(direction, east)],
     cognitive:target_percept(t1, P0, S, P),
     assertion(P == [robot(zone, safe), target(sector, s4), obstacle(sector, s5), target(direction, northwest)]).
+
+test(planner_heap_pops_what_library_heaps_pops) :-
+    % the planner's open set (heap_add/4, heap_pairing/2) is library(heaps)'
+    % pairing heap written out: on random sequences of adds and pops, with
+    % many equal priorities (ties decide which of two equal routes A* takes),
+    % it gives the same keys in the same order
+    set_random(seed(7)),
+    forall(between(1, 200, _),
+           ( random_between(1, 60, N),
+             findall(Op, ( between(1, N, _), random_op(Op) ), Ops),
+             heap_run_lib(Ops, Lib),
+             heap_run_own(Ops, Own),
+             assertion(Own == Lib) )).
+
+random_op(Op) :-
+    random_between(0, 3, R),
+    (   R == 0
+    ->  Op = pop
+    ;   random_between(0, 5, P0), P is P0 / 2.0,
+        random_between(1, 1000, K),
+        Op = add(P, K)
+    ).
+
+heap_run_lib(Ops, Out) :-
+    empty_heap(H0),
+    foldl(lib_op, Ops, H0-Out, _-[]).
+
+lib_op(add(P, K), H0-O, H-O) :- add_to_heap(H0, P, K, H).
+lib_op(pop, H0-O0, H-O) :-
+    (   get_from_heap(H0, _, K, H)
+    ->  O0 = [K|O]
+    ;   H = H0, O0 = [empty|O]
+    ).
+
+heap_run_own(Ops, Out) :-
+    foldl(own_op, Ops, nil-Out, _-[]).
+
+own_op(add(P, K), H0-O, H-O) :- cognitive:heap_add(H0, P, K, H).
+own_op(pop, H0-O0, H-O) :-
+    (   H0 = t(K, _, Sub)
+    ->  cognitive:heap_pairing(Sub, H),
+        O0 = [K|O]
+    ;   H = H0, O0 = [empty|O]
+    ).
 
 :- end_tests(cognitive_geometry).
 
