@@ -1866,11 +1866,34 @@ mark_disc(grid(NX, Res, I0, I1, J0, J1, B), X, Y, C) :-
     IA is max(I0, floor((X - C) / Res)), IB is min(I1, floor((X + C) / Res)),
     JA is max(J0, floor((Y - C) / Res)), JB is min(J1, floor((Y + C) / Res)),
     C2 is C * C,
-    forall(( between(IA, IB, I), between(JA, JB, J),
-             CX is (I + 0.5) * Res - X, CY is (J + 0.5) * Res - Y,
-             CX * CX + CY * CY < C2
-           ),
-           ( K is J * NX + I + 1, nb_setarg(K, B, 1) )).
+    mark_columns(IA, IB, JA, JB, NX, Res, X, Y, C2, B).
+
+%   The cells (I, J), IA =< I =< IB, JA =< J =< JB, whose centre is
+%   closer than sqrt(C2) to (X, Y), marked: loops written out (no
+%   between/3 and forall/2, whose arithmetic would be called, not
+%   compiled).
+
+mark_columns(I, IB, JA, JB, NX, Res, X, Y, C2, B) :-
+    (   I > IB
+    ->  true
+    ;   CX is (I + 0.5) * Res - X,
+        mark_cells(JA, JB, I, CX, NX, Res, Y, C2, B),
+        I1 is I + 1,
+        mark_columns(I1, IB, JA, JB, NX, Res, X, Y, C2, B)
+    ).
+
+mark_cells(J, JB, I, CX, NX, Res, Y, C2, B) :-
+    (   J > JB
+    ->  true
+    ;   CY is (J + 0.5) * Res - Y,
+        (   CX * CX + CY * CY < C2
+        ->  K is J * NX + I + 1,
+            nb_setarg(K, B, 1)
+        ;   true
+        ),
+        J1 is J + 1,
+        mark_cells(J1, JB, I, CX, NX, Res, Y, C2, B)
+    ).
 
 cell_free(grid(NX, _, I0, I1, J0, J1, B), I, J) :-
     I >= I0, I =< I1, J >= J0, J =< J1,
@@ -1915,35 +1938,6 @@ astar(Grid, c(SI, SJ), c(GI, GJ), Cells) :-
     heuristic(GI, GJ, Res, SI, SJ, H0),
     astar_loop(t(SK, H0, []), Ctx, GK),
     path_cells(GK, SK, Parents, NX, [], Cells).
-
-%   The search, written out for speed (it is most of a plan's time): the
-%   eight neighbours are relaxed in the same order as ever (east, west,
-%   north, south, then the diagonals), each test inline; the arithmetic
-%   is the same, so the heap sees the same entries in the same order.
-
-astar_loop(t(K, _, Sub), Ctx, GK) :-
-    heap_pairing(Sub, Heap1),
-    (   K =:= GK
-    ->  true
-    ;   arg(9, Ctx, Closed),
-        arg(K, Closed, C), nonvar(C)
-    ->  astar_loop(Heap1, Ctx, GK)
-    ;   arg(9, Ctx, Closed),
-        nb_setarg(K, Closed, 1),
-        arg(7, Ctx, Gs),
-        arg(K, Gs, G),
-        arg(1, Ctx, NX),
-        I is (K - 1) mod NX, J is (K - 1) // NX,
-        relax_straight(Ctx, K, I, J, G, 1, 0, Heap1, H1),
-        relax_straight(Ctx, K, I, J, G, -1, 0, H1, H2),
-        relax_straight(Ctx, K, I, J, G, 0, 1, H2, H3),
-        relax_straight(Ctx, K, I, J, G, 0, -1, H3, H4),
-        relax_diagonal(Ctx, K, I, J, G, 1, 1, H4, H5),
-        relax_diagonal(Ctx, K, I, J, G, 1, -1, H5, H6),
-        relax_diagonal(Ctx, K, I, J, G, -1, 1, H6, H7),
-        relax_diagonal(Ctx, K, I, J, G, -1, -1, H7, Heap2),
-        astar_loop(Heap2, Ctx, GK)
-    ).
 
 relax_straight(Ctx, K, I, J, G, DI, DJ, H0, H) :-
     Ctx = ctx(NX, I0, I1, J0, J1, B, Gs, Parents, Closed, GI, GJ, Res),
@@ -1990,11 +1984,13 @@ relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H) :-
 %   wrapper, and its melds written out (the priorities are floats, for
 %   which < is @<).
 
-heap_add(nil, P, X, t(X, P, [])).
-heap_add(t(Y, Py, Sub), P, X, Q) :-
-    (   Py < P
-    ->  Q = t(Y, Py, [t(X, P, [])|Sub])
-    ;   Q = t(X, P, [t(Y, Py, Sub)])
+heap_add(H0, P, X, Q) :-
+    (   H0 = t(Y, Py, Sub)
+    ->  (   Py < P
+        ->  Q = t(Y, Py, [t(X, P, [])|Sub])
+        ;   Q = t(X, P, [H0])
+        )
+    ;   Q = t(X, P, [])                 % H0 is nil
     ).
 
 heap_pairing([], nil).
@@ -2021,6 +2017,66 @@ heap_meld(L, R, Q) :-
 heuristic(GI, GJ, Res, I, J, H) :-
     DX is abs(I - GI), DY is abs(J - GJ),
     H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)).
+
+%   The search, written out for speed (it is most of a plan's time): the
+%   eight neighbours are relaxed in the same order as ever (east, west,
+%   north, south, then the diagonals), each test inline; the arithmetic
+%   is the same, so the heap sees the same entries in the same order.
+%   The one-clause predicates it calls for each neighbour (relax_straight/9,
+%   relax_diagonal/9, relax_cell/12, heuristic/6, heap_add/4, defined
+%   above) are compiled inline: their clause's body in place of the call
+%   (goal_expansion/2 below), the same goals without a call for each of a
+%   node's eight neighbours.
+
+inline_goal(relax_straight(_, _, _, _, _, _, _, _, _)).
+inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _)).
+inline_goal(relax_cell(_, _, _, _, _, _, _, _, _, _, _, _)).
+inline_goal(heuristic(_, _, _, _, _, _)).
+inline_goal(heap_add(_, _, _, _)).
+
+goal_expansion(Goal, Inline) :-
+    inline_goal(Goal),
+    predicate_property(cognitive:Goal, number_of_clauses(1)),
+    functor(Goal, Name, Arity),
+    functor(Head, Name, Arity),
+    clause(cognitive:Head, Body),       % the head may hold the body's first unifications
+    Goal =.. [_|Args],
+    Head =.. [_|Params],
+    inline_args(Args, Params, Body, Inline).
+
+inline_args([], [], Body, Body).
+inline_args([A|As], [P|Ps], Body, Inline) :-
+    (   var(P)
+    ->  P = A,
+        inline_args(As, Ps, Body, Inline)
+    ;   Inline = (A = P, Inline1),
+        inline_args(As, Ps, Body, Inline1)
+    ).
+
+
+astar_loop(t(K, _, Sub), Ctx, GK) :-
+    heap_pairing(Sub, Heap1),
+    (   K =:= GK
+    ->  true
+    ;   arg(9, Ctx, Closed),
+        arg(K, Closed, C), nonvar(C)
+    ->  astar_loop(Heap1, Ctx, GK)
+    ;   arg(9, Ctx, Closed),
+        nb_setarg(K, Closed, 1),
+        arg(7, Ctx, Gs),
+        arg(K, Gs, G),
+        arg(1, Ctx, NX),
+        I is (K - 1) mod NX, J is (K - 1) // NX,
+        relax_straight(Ctx, K, I, J, G, 1, 0, Heap1, H1),
+        relax_straight(Ctx, K, I, J, G, -1, 0, H1, H2),
+        relax_straight(Ctx, K, I, J, G, 0, 1, H2, H3),
+        relax_straight(Ctx, K, I, J, G, 0, -1, H3, H4),
+        relax_diagonal(Ctx, K, I, J, G, 1, 1, H4, H5),
+        relax_diagonal(Ctx, K, I, J, G, 1, -1, H5, H6),
+        relax_diagonal(Ctx, K, I, J, G, -1, 1, H6, H7),
+        relax_diagonal(Ctx, K, I, J, G, -1, -1, H7, Heap2),
+        astar_loop(Heap2, Ctx, GK)
+    ).
 
 path_cells(K, SK, _, NX, Acc, [c(I, J)|Acc]) :-
     K =:= SK,
