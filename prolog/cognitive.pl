@@ -99,7 +99,7 @@ situation is a list of:
     agenda/2,             % Agent, [goal(Name, KB)|...]
     mode/2,               % Agent, Mode
     setting/3,            % Agent, Key, Value
-    mission_store/2,      % Agent, Key of the global variable holding its counters
+    mission_store/2,      % Agent, Key of the global variable holding its counters and settings
     log_entry/4.          % Agent, Tick, MetaRule, What
 
 %!  user_meta_rule(?Priority, ?Name, +Agent, +Percept, +Situation, +Mode,
@@ -232,14 +232,14 @@ start_mission(Agent, Goals, Options) :-
     end_mission(Agent),
     assertz(agenda(Agent, Goals)),
     assertz(mode(Agent, go)),
-    forall(member(K-V, [escape_kb-Escape, surround_quadrants-SQ, stop_patience-SP,
-                        oscillation_window-OW, detour_ticks-DT, world-World1,
-                        statics-Statics, shield-shield(SH, SM),
-                        plan-plan(PR, PM, WR, PB), give_up_ticks-GU,
-                        first_response-FR, efficiency-PE, plan_ahead-PA,
-                        about_turn-AT, final_step_spare-FS]),
-           assertz(setting(Agent, K, V))),
-    new_counters(Agent),
+    Settings = [escape_kb-Escape, surround_quadrants-SQ, stop_patience-SP,
+                oscillation_window-OW, detour_ticks-DT, world-World1,
+                statics-Statics, shield-shield(SH, SM),
+                plan-plan(PR, PM, WR, PB), give_up_ticks-GU,
+                first_response-FR, efficiency-PE, plan_ahead-PA,
+                about_turn-AT, final_step_spare-FS],
+    forall(member(K-V, Settings), assertz(setting(Agent, K, V))),
+    new_counters(Agent, Settings),
     reset_counters(Agent).
 
 must_be_goal(goal(Name, KB)) :-
@@ -307,16 +307,43 @@ counter_slot(failed_side, 13).
 counter_slot(last_zone, 14).
 counter_slot(last_move, 15).
 
-new_counters(Agent) :-
+%   The global variable also holds the mission's settings (setting/3's
+%   facts, which the REPL and user code see), one term settings(...) in
+%   setting_slot/2's order: where the clauses below read a setting by a
+%   name known when they are compiled, they read the store (the
+%   goal_expansion/2 of setting/3), a lookup of the agent's store and
+%   an arg/3, not a search of every agent's setting facts.  The
+%   settings never change during a mission, so both say the same.
+
+setting_slot(escape_kb, 1).
+setting_slot(surround_quadrants, 2).
+setting_slot(stop_patience, 3).
+setting_slot(oscillation_window, 4).
+setting_slot(detour_ticks, 5).
+setting_slot(world, 6).
+setting_slot(statics, 7).
+setting_slot(shield, 8).
+setting_slot(plan, 9).
+setting_slot(give_up_ticks, 10).
+setting_slot(first_response, 11).
+setting_slot(efficiency, 12).
+setting_slot(plan_ahead, 13).
+setting_slot(about_turn, 14).
+setting_slot(final_step_spare, 15).
+
+new_counters(Agent, Settings) :-
     atom_concat('$qlkb_cognitive_counters:', Agent, Key),
-    nb_setval(Key, counters(0, 0, 0, 0, 0, 0, 0, '$unset', '$unset', '$unset', '$unset', '$unset',
-                            [], '$unset', '$unset')),
+    functor(S, settings, 15),
+    forall(member(Name-V, Settings), ( setting_slot(Name, I), nb_setarg(I, S, V) )),
+    nb_setval(Key, mission(counters(0, 0, 0, 0, 0, 0, 0, '$unset', '$unset', '$unset', '$unset', '$unset',
+                                    [], '$unset', '$unset'),
+                           S)),
     assertz(mission_store(Agent, Key)).
 
 counters(Agent, Counters) :-
     mission_store(Agent, Key),
     !,
-    nb_getval(Key, Counters).
+    nb_getval(Key, mission(Counters, _)).
 
 %   counter(+Agent, +Name, ?Value): the counter Name is set, to Value.
 
@@ -369,7 +396,10 @@ goal_expansion(bump_in(C, Name),
                ( arg(I, C, V0), ( V0 == '$unset' -> V = 1 ; V is V0 + 1 ), nb_setarg(I, C, V) )) :-
     atom(Name), counter_slot(Name, I).
 goal_expansion(counters(Agent, Counters),
-               ( mission_store(Agent, Key), nb_getval(Key, Counters) )).
+               ( mission_store(Agent, Key), nb_getval(Key, mission(Counters, _)) )).
+goal_expansion(setting(Agent, Name, Value),
+               ( mission_store(Agent, Key), nb_getval(Key, mission(_, S)), arg(I, S, Value) )) :-
+    atom(Name), setting_slot(Name, I).
 goal_expansion(counter(Agent, Name, Value),
                ( counters(Agent, C), arg(I, C, V), V \== '$unset', Value = V )) :-
     atom(Name), counter_slot(Name, I).
