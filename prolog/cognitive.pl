@@ -543,7 +543,7 @@ tick(Agent, Percept0, Situation, Command) :-
     ;   must_be(list, Percept0),
         must_be(list, Situation)
     ),
-    (   mode(Agent, _)
+    (   mode(Agent, Mode0)
     ->  true
     ;   existence_error(mission, Agent)
     ),
@@ -551,16 +551,15 @@ tick(Agent, Percept0, Situation, Command) :-
     ->  true
     ;   domain_error(percept_with_zone, Percept0)
     ),
-    (   memberchk(tick(T0), Situation), integer(T0)
+    (   memberchk(tick(T), Situation), integer(T)
     ->  true
     ;   domain_error(situation_with_tick, Situation)
     ),
-    mode(Agent, Mode0),
     (   ended(Mode0)
     ->  Command = command(stop, false, none, none, 0.0, Mode0, [])
     ;   target_percept(Agent, Percept0, Situation, Percept),
         update_counters(Agent, Percept, Situation),
-        cycle(Agent, Percept0, Situation, Mode0, 0, [], Fired0, Decision0, Mode, Advance),
+        cycle(Agent, Percept0, Percept, Situation, Mode0, 0, [], Fired0, Decision0, Mode, Advance),
         (   Advance == false, \+ ended(Mode)
         ->  shield(Agent, Situation, Decision0, Decision1, Fired0, Fired1),
             steady(Agent, Situation, Mode, Decision1, Decision, Fired1, Fired)
@@ -569,9 +568,11 @@ tick(Agent, Percept0, Situation, Command) :-
         Decision = decision(Moved, _, _, _),
         set_counter(Agent, last_move, Moved),
         set_mode(Agent, Mode),
-        memberchk(tick(T), Situation),
-        reverse(Fired, Events),
-        forall(member(event(M, W), Events), assertz(log_entry(Agent, T, M, W))),
+        (   Fired == []
+        ->  Events = []
+        ;   reverse(Fired, Events),
+            forall(member(event(M, W), Events), assertz(log_entry(Agent, T, M, W)))
+        ),
         Decision = decision(Action, KB, Rule, CF),
         Command = command(Action, Advance, KB, Rule, CF, Mode, Events)
     ).
@@ -587,18 +588,24 @@ set_mode(Agent, Mode) :-
         assertz(mode(Agent, Mode))
     ).
 
-%   cycle(+Agent, +Percept, +Situation, +Mode0, +Round, +Fired0, -Fired,
-%         -Decision, -Mode, -Advance)
+%   cycle(+Agent, +Percept0, ?Percept, +Situation, +Mode0, +Round, +Fired0,
+%         -Fired, -Decision, -Mode, -Advance)
 %
-%   Ask the instinctive level in Mode0, then fire the first meta-rule
+%   Percept is the percept towards the current target
+%   (target_percept/4), which tick/4 made for the first round (nothing
+%   before it changes the agenda); a later round, after a switch, makes
+%   it again.  Ask the instinctive level in Mode0, then fire the first meta-rule
 %   that applies.  A meta-rule that changes the mode makes the cycle run
 %   again (at most three rounds), so that the behaviour executed comes
 %   from the KB of the new mode.  A meta-rule fires at most once a tick.
 %   A meta-rule that ends the mission (an outcome) ends the cycle with
 %   the robot holding still.
 
-cycle(Agent, Percept0, Situation, Mode0, Round, Fired0, Fired, Decision, Mode, Advance) :-
-    target_percept(Agent, Percept0, Situation, Percept),
+cycle(Agent, Percept0, Percept, Situation, Mode0, Round, Fired0, Fired, Decision, Mode, Advance) :-
+    (   var(Percept)
+    ->  target_percept(Agent, Percept0, Situation, Percept)
+    ;   true
+    ),
     instinct(Agent, Mode0, Percept, Situation, Decision0),
     (   Round < 3,
         any_meta_rule(Name, Agent, Percept, Situation, Mode0, Decision0, Mode1, Effect),
@@ -618,7 +625,7 @@ cycle(Agent, Percept0, Situation, Mode0, Round, Fired0, Fired, Decision, Mode, A
             Decision = decision(stop, KB0, Name, CF0),
             Decision0 = decision(_, KB0, _, CF0)
         ;   Round1 is Round + 1,
-            cycle(Agent, Percept0, Situation, Mode1, Round1, Fired1, Fired, Decision, Mode, Advance)
+            cycle(Agent, Percept0, _, Situation, Mode1, Round1, Fired1, Fired, Decision, Mode, Advance)
         )
     ;   behaviour(Agent, Percept, Situation, Mode0, Decision0, Mode, Decision),
         Fired = Fired0,
