@@ -486,7 +486,10 @@ decide(Facts, Action, CF, RuleId) :-
 %   @error type_error(list, Facts) if Facts is not a proper list.
 
 decide(KB, Facts, Action, CF, RuleId) :-
-    must_be(list, Facts),
+    (   is_list(Facts)                  % every tick: without must_be/2's type dispatch
+    ->  true
+    ;   must_be(list, Facts)
+    ),
     known_kb(KB),
     once(matching_rule(KB, Facts, r(RuleId0, _, Action0, CF0))),
     Action = Action0,
