@@ -1,0 +1,122 @@
+/*  Replay a recorded lockstep run of the cognitive level in plain swipl.
+
+        swipl bench/replay_ticks.pl out/ticks.txt [Repeats]
+
+    The file (written by `.venv/bin/python bench/record_ticks.py`) holds,
+    one term a line, what the reactive level asked of Prolog during a
+    lockstep run of the agent: the KBs it loaded (kb(Name, Path)), then
+    in order every cognitive:start_mission/3, cognitive:goal_reached/3,
+    cognitive:end_mission/1 and batch:tick_all/4 (with its agents,
+    percepts and situations; the commands left unbound).  The replay
+    makes the same calls on the same inputs, Repeats times (3), and
+    prints for each the CPU time and the inferences an agent-tick inside
+    batch:tick_all/4 (the figure of bench/batch.py's "ticks inside
+    Prolog", without Python), and a hash of every command the ticks
+    gave.  The inputs do not depend on the answers (they were recorded),
+    so the hash says whether an edit of the meta-rules changed any
+    decision of the run: the same hash, the same commands.
+
+    The file is data: it is read term by term, and only the five forms
+    above are accepted (anything else stops the replay with its line);
+    nothing in it is run as code.
+*/
+
+:- initialization(main, main).
+
+:- use_module('../prolog/instinctive').
+:- use_module('../prolog/cognitive').
+:- use_module('../prolog/batch').
+:- use_module(library(sha), [sha_hash/3, hash_atom/2]).
+:- use_module(library(apply), [include/3]).
+:- use_module(library(yall)).
+:- use_module(library(aggregate), [aggregate_all/3]).
+
+main :-
+    current_prolog_flag(argv, Argv),
+    (   Argv = [File|Rest], ( Rest == [] -> Repeats = 3 ; Rest = [R0], atom_number(R0, Repeats), integer(Repeats), Repeats > 0 )
+    ->  true
+    ;   format(user_error, "usage: swipl bench/replay_ticks.pl FILE [REPEATS]~n", []),
+        halt(2)
+    ),
+    catch(read_calls(File, Calls), E, (print_message(error, E), halt(1))),
+    include([C]>>(C = tick(As, _, _), As \== []), Calls, Ticks),
+    aggregate_all(sum(N), ( member(tick(As, _, _), Ticks), length(As, N) ), AgentTicks),
+    length(Ticks, NCalls),
+    format("~w: ~D agent-ticks in ~D calls of batch:tick_all/4~n", [File, AgentTicks, NCalls]),
+    forall(between(1, Repeats, I),
+           ( replay(Calls, Seconds, Inferences, Hash),
+             Us is Seconds * 1.0e6 / max(1, AgentTicks),
+             Inf is Inferences / max(1, AgentTicks),
+             format("run ~w: ~2f us and ~1f inferences an agent-tick inside Prolog (CPU); commands hash ~w~n",
+                    [I, Us, Inf, Hash]) )).
+
+%   read_calls(+File, -Calls): the file's terms, checked, as kb/2,
+%   start/3, goal/3, end/1 and tick/3 (KBs loaded as they are read).
+
+read_calls(File, Calls) :-
+    setup_call_cleanup(open(File, read, In),
+                       read_all(In, File, Calls),
+                       close(In)).
+
+read_all(In, File, Calls) :-
+    stream_property(In, position(Pos)),
+    stream_position_data(line_count, Pos, Line),
+    read_term(In, T, [syntax_errors(error)]),
+    (   T == end_of_file
+    ->  Calls = []
+    ;   call_of(T, File, Line, C)
+    ->  ( C = kb(Name, Path) -> load_kb(Name, Path), Calls = Rest ; Calls = [C|Rest] ),
+        read_all(In, File, Rest)
+    ;   format(user_error, "~w:~w: not a recorded call: ~q~n", [File, Line, T]),
+        halt(1)
+    ).
+
+call_of(kb(Name, Path), _, _, kb(Name, Path)) :- atom(Name), atom(Path).
+call_of(cognitive:start_mission(A, G, O), _, _, start(A, G, O)) :- atom(A), ground(G-O).
+call_of(cognitive:goal_reached(A, I, T), _, _, goal(A, I, T)) :- atom(A), integer(I), integer(T).
+call_of(cognitive:end_mission(A), _, _, end(A)) :- atom(A).
+call_of(batch:tick_all(As, Ps, Ss, _), _, _, tick(As, Ps, Ss)) :- ground(As-Ps-Ss).
+
+load_kb(Name, Path) :-
+    instinctive:load_kb_result(Path, Name, Result),
+    (   Result == ok
+    ->  true
+    ;   format(user_error, "loading ~w from ~w: ~q~n", [Name, Path, Result]),
+        halt(1)
+    ).
+
+%   replay(+Calls, -Seconds, -Inferences, -Hash)
+
+replay(Calls, Seconds, Inferences, Hash) :-
+    nb_setval(replay_seconds, 0.0),
+    nb_setval(replay_inferences, 0),
+    nb_setval(replay_hash, 0),
+    forall(member(C, Calls), replay_call(C)),
+    nb_getval(replay_seconds, Seconds),
+    nb_getval(replay_inferences, Inferences),
+    nb_getval(replay_hash, Hash).
+
+replay_call(start(A, G, O)) :- start_mission(A, G, O).
+replay_call(goal(A, I, T)) :- goal_reached(A, I, T).
+replay_call(end(A)) :- end_mission(A).
+replay_call(tick(As, Ps, Ss)) :-
+    garbage_collect,                    % each call starts with the same stacks
+    statistics(inferences, I0),
+    statistics(process_cputime, T0),
+    tick_all(As, Ps, Ss, Commands),
+    statistics(process_cputime, T1),
+    statistics(inferences, I1),
+    add(replay_seconds, T1 - T0),
+    add(replay_inferences, I1 - I0 - 1),
+    variant_sha1(Commands, Sha),
+    nb_getval(replay_hash, H0),
+    (   H0 == 0
+    ->  H = Sha
+    ;   atom_concat(H0, Sha, Both), sha_hash(Both, Bytes, []), hash_atom(Bytes, H)
+    ),
+    nb_setval(replay_hash, H).
+
+add(Key, Delta) :-
+    nb_getval(Key, V0),
+    V is V0 + Delta,
+    nb_setval(Key, V).
