@@ -399,7 +399,8 @@ the_current_kb(Name) :-
 %   Conditions the number of its conditions (its specificity) and Other
 %   the list of its conditions on the other features of the KB's
 %   abstraction, as written (obstacle(ring, near),
-%   obstacle(motion, approaching), obstacle2(sector, s5)).
+%   obstacle(motion, approaching), obstacle2(sector, s5),
+%   obstacle(side, left)).
 
 kb_summary(KB, Meta, Rules) :-
     known_kb(KB),
@@ -436,6 +437,7 @@ other_feature_condition(C) :-
     (   C = obstacle(ring, _)
     ;   C = obstacle(motion, _)
     ;   C = obstacle2(_, _)
+    ;   C = obstacle(side, _)
     ),
     !.
 
@@ -608,7 +610,7 @@ direction_attribute(quadrant).
 direction_attribute(sector).
 
 %   other_features(+Facts): every fact is one of the features that are
-%   not table keys (the ring, the motion, the second obstacle) or the
+%   not table keys (the ring, the motion, the second obstacle, the side) or the
 %   target direction, so no fact of Facts bears on the keys.
 
 other_features([]).
@@ -619,6 +621,7 @@ other_features([F|Fs]) :-
 other_feature(obstacle(ring, _)).
 other_feature(obstacle(motion, _)).
 other_feature(obstacle2(_, _)).
+other_feature(obstacle(side, _)).
 other_feature(target(direction, _)).
 
 direction_key(quadrant, _, Value, Key) :-
@@ -771,6 +774,8 @@ unknown_fact(Fact, Why) :-
     ->  atom(R), \+ kb_reader:ring_name(R), Why = ring
     ;   Fact = obstacle(motion, M)
     ->  atom(M), \+ kb_reader:motion_name(M), Why = motion
+    ;   Fact = obstacle(side, D)
+    ->  atom(D), \+ kb_reader:side_name(D), Why = side
     ;   Fact = obstacle2(quadrant, Q)
     ->  atom(Q), Q \== none, \+ quadrant(Q), Why = quadrant
     ;   Fact = obstacle2(sector, S)
@@ -925,8 +930,10 @@ unknown_fact_hint(ring) -->
     [ 'the rings are near, middle and far' ].
 unknown_fact_hint(motion) -->
     [ 'the motions are approaching, receding and static' ].
+unknown_fact_hint(side) -->
+    [ 'the sides are left and right' ].
 unknown_fact_hint(form) -->
-    [ 'the facts are robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) and target(direction, D), and with other abstractions target(sector, S), obstacle(sector, S), obstacle(ring, R), obstacle(motion, M) and obstacle2(quadrant|sector, V)' ].
+    [ 'the facts are robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) and target(direction, D), and with other abstractions target(sector, S), obstacle(sector, S), obstacle(ring, R), obstacle(motion, M), obstacle2(quadrant|sector, V) and obstacle(side, D)' ].
 
 problem_lines([], _) -->
     [].

@@ -103,7 +103,8 @@ quadrant(r4).
 %   motion, second_obstacle; docs/kb-format.md): eight sectors s1 (east
 %   to north-east) to s8, counted anticlockwise; the rings of the
 %   closest obstacle's distance; its motion; `none` for no second
-%   obstacle within the not-safe radius.
+%   obstacle within the not-safe radius; the side of the goal's
+%   direction the closest obstacle lies on.
 
 sector(s1).
 sector(s2).
@@ -121,6 +122,9 @@ ring_name(far).
 motion_name(approaching).
 motion_name(receding).
 motion_name(static).
+
+side_name(left).
+side_name(right).
 
 compass_action(north).
 compass_action(northeast).
@@ -859,6 +863,9 @@ form_kind(obstacle-ring, R, Kind) :-
 form_kind(obstacle-motion, M, Kind) :-
     !,
     vocabulary_kind(M, motion, motion(M), Kind).
+form_kind(obstacle-side, D, Kind) :-
+    !,
+    vocabulary_kind(D, side, side(D), Kind).
 form_kind(obstacle2-quadrant, Q, Kind) :-
     !,
     vocabulary_kind(Q, quadrant_or_none, second(quadrant, Q), Kind).
@@ -886,6 +893,7 @@ known(direction, D) :- compass_action(D).
 known(sector, S) :- sector(S).
 known(ring, R) :- ring_name(R).
 known(motion, M) :- motion_name(M).
+known(side, D) :- side_name(D).
 known(quadrant_or_none, Q) :- ( Q == none -> true ; quadrant(Q) ).
 known(sector_or_none, S) :- ( S == none -> true ; sector(S) ).
 
@@ -919,10 +927,12 @@ condition_problem(C, VarNames) -->
     ->  problem("unknown ring in condition ~w; rings are ~w", [Text, "near, middle, far"])
     ;   { Form == obstacle-motion }
     ->  problem("unknown motion in condition ~w; motions are ~w", [Text, "approaching, receding, static"])
+    ;   { Form == obstacle-side }
+    ->  problem("unknown side in condition ~w; sides are ~w", [Text, "left, right"])
     ;   { Form == obstacle2-quadrant ; Form == obstacle2-sector }
     ->  problem("unknown second obstacle in condition ~w; it is a quadrant (r1..r4) or a sector (s1..s8) as the KB's sectors, or none",
                 [Text])
-    ;   problem("malformed condition ~w; expected robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) or target(direction, D) (or, in a KB of another abstraction, target(sector, S), obstacle(sector, S), obstacle(ring, R), obstacle(motion, M), obstacle2(quadrant|sector, V))",
+    ;   problem("malformed condition ~w; expected robot(zone, Z), target(quadrant, Q), obstacle(quadrant, Q) or target(direction, D) (or, in a KB of another abstraction, target(sector, S), obstacle(sector, S), obstacle(ring, R), obstacle(motion, M), obstacle2(quadrant|sector, V), obstacle(side, D))",
                 [Text])
     ).
 
@@ -993,7 +1003,7 @@ zone_structure(Zone, _, _, TQs, OQs, Others, Key) -->
     (   { TQs == [], OQs == [], Others == [] }
     ->  { Key = key(Zone, any, any) }
     ;   { Key = none },
-        problem("a ~w rule must not test quadrants, sectors, rings, motion or a second obstacle; only not_safe rules are per state",
+        problem("a ~w rule must not test quadrants, sectors, rings, motion, a second obstacle or a side; only not_safe rules are per state",
                 [Zone])
     ).
 
@@ -1006,6 +1016,7 @@ other_feature_kind(obstacle_sector(_), obstacle).
 other_feature_kind(ring(_), ring).
 other_feature_kind(motion(_), motion).
 other_feature_kind(second(_, _), second).
+other_feature_kind(side(_), side).
 
 other_features_at_most_once(Features) -->
     { msort(Features, Sorted),
@@ -1067,7 +1078,7 @@ kb_structure_problems(Strict, Rules, Metas, Problems, Notes) :-
     ;   phrase(vocabulary_fit(Abs, Rules), FitProblems),
         kb_collision_band(Metas, Abs, Band, BandProblems),
         phrase(collision_shape(Band, Rules), ShapeProblems),
-        (   Abs == abstraction(4, 1, false, false)
+        (   Abs == abstraction(4, 1, false, false, false)
         ->  phrase(strict_shape(Strict, Rules), Problems1),
             findall(State, kb_state(State, _), States)
         ;   abstraction_coverage(Strict, Abs, not_safe, Rules, Problems1a, Notes1a),
@@ -1097,7 +1108,7 @@ kb_structure_problems(Strict, Rules, Metas, Problems, Notes) :-
 kb_collision_band(Metas, Abs, Band, Problems) :-
     (   memberchk(meta(Line, collision_band, Value), Metas)
     ->  (   Value == learn
-        ->  (   Abs == abstraction(4, 1, false, false)
+        ->  (   Abs == abstraction(4, 1, false, false, false)
             ->  Band = stop,
                 phrase(line_problem(Line, "kb_meta(collision_band, learn) needs another abstraction than the paper's", []),
                        Problems)
@@ -1146,18 +1157,20 @@ collision_shape_lines([Line|Lines]) -->
 
 %   kb_abstraction(+Metas, -Abstraction, -Problems) is det.
 %
-%   Abstraction is abstraction(Sectors, Rings, Motion, Second), the
-%   state abstraction a KB records in kb_meta(sectors, 4|8),
-%   kb_meta(rings, 1..3), kb_meta(motion, true|false) and
-%   kb_meta(second_obstacle, true|false); a missing fact is the paper's
-%   value (4, 1, false, false: 16 not-safe states).  Problems are the
+%   Abstraction is abstraction(Sectors, Rings, Motion, Second, Side),
+%   the state abstraction a KB records in kb_meta(sectors, 4|8),
+%   kb_meta(rings, 1..3), kb_meta(motion, true|false),
+%   kb_meta(second_obstacle, true|false) and kb_meta(side, true|false);
+%   a missing fact is the paper's value (4, 1, false, false, false: 16
+%   not-safe states).  Problems are the
 %   values that are none of these, on their lines.
 
-kb_abstraction(Metas, abstraction(Sectors, Rings, Motion, Second), Problems) :-
+kb_abstraction(Metas, abstraction(Sectors, Rings, Motion, Second, Side), Problems) :-
     phrase(( abstraction_meta(Metas, sectors, [4, 8], 4, Sectors),
              abstraction_meta(Metas, rings, [1, 2, 3], 1, Rings),
              abstraction_meta(Metas, motion, [true, false], false, Motion),
-             abstraction_meta(Metas, second_obstacle, [true, false], false, Second)
+             abstraction_meta(Metas, second_obstacle, [true, false], false, Second),
+             abstraction_meta(Metas, side, [true, false], false, Side)
            ),
            Problems).
 
@@ -1180,17 +1193,19 @@ abstraction_meta(Metas, Key, Allowed, Default, Value) -->
 %   Object(Attribute, V) with V in Values.  A feature with one value is
 %   not a feature (no ring with one ring, no motion when it is off).
 
-abstraction_feature(abstraction(S, _, _, _), target, target, A, Vs) :-
+abstraction_feature(abstraction(S, _, _, _, _), target, target, A, Vs) :-
     sector_vocabulary(S, A, Vs).
-abstraction_feature(abstraction(S, _, _, _), obstacle, obstacle, A, Vs) :-
+abstraction_feature(abstraction(S, _, _, _, _), obstacle, obstacle, A, Vs) :-
     sector_vocabulary(S, A, Vs).
-abstraction_feature(abstraction(_, R, _, _), ring, obstacle, ring, Vs) :-
+abstraction_feature(abstraction(_, R, _, _, _), ring, obstacle, ring, Vs) :-
     ring_vocabulary(R, Vs).
-abstraction_feature(abstraction(_, _, true, _), motion, obstacle, motion, Vs) :-
+abstraction_feature(abstraction(_, _, true, _, _), motion, obstacle, motion, Vs) :-
     findall(M, motion_name(M), Vs).
-abstraction_feature(abstraction(S, _, _, true), second, obstacle2, A, Vs) :-
+abstraction_feature(abstraction(S, _, _, true, _), second, obstacle2, A, Vs) :-
     sector_vocabulary(S, A, Vs0),
     append(Vs0, [none], Vs).
+abstraction_feature(abstraction(_, _, _, _, true), side, obstacle, side, Vs) :-
+    findall(D, side_name(D), Vs).
 
 sector_vocabulary(4, quadrant, Qs) :- findall(Q, quadrant(Q), Qs).
 sector_vocabulary(8, sector, Ss) :- findall(S, sector(S), Ss).
@@ -1214,6 +1229,7 @@ condition_feature_(obstacle, quadrant, obstacle).
 condition_feature_(obstacle, sector, obstacle).
 condition_feature_(obstacle, ring, ring).
 condition_feature_(obstacle, motion, motion).
+condition_feature_(obstacle, side, side).
 condition_feature_(obstacle2, quadrant, second).
 condition_feature_(obstacle2, sector, second).
 
@@ -1241,9 +1257,9 @@ vocabulary_fit(Abs, Rules) -->
 
 misfit_problems([], _, _) --> [].
 misfit_problems([Line-C|Misfits], Abs, Allowed) -->
-    { Abs = abstraction(S, R, M, Q) },
-    line_problem(Line, "condition ~W does not fit the KB's abstraction (kb_meta sectors ~w, rings ~w, motion ~w, second_obstacle ~w), whose state conditions are ~w",
-                 [C, [quoted(true), spacing(next_argument)], S, R, M, Q, Allowed]),
+    { Abs = abstraction(S, R, M, Q, D) },
+    line_problem(Line, "condition ~W does not fit the KB's abstraction (kb_meta sectors ~w, rings ~w, motion ~w, second_obstacle ~w, side ~w), whose state conditions are ~w",
+                 [C, [quoted(true), spacing(next_argument)], S, R, M, Q, D, Allowed]),
     misfit_problems(Misfits, Abs, Allowed).
 
 abstraction_conditions_text(Abs, Text) :-

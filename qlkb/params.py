@@ -94,6 +94,11 @@ class Params:
         metadata={"doc": "the state holds the sector of the second-closest obstacle within rad_nz, or none",
                   OPTIONAL: True},
     )
+    side: bool = field(
+        default=False,
+        metadata={"doc": "the state tells on which side of the goal's direction the closest obstacle lies: left"
+                  " (counter-clockwise of it, or on its line) or right", OPTIONAL: True},
+    )
     # -- the training task's episodes (the defaults are the paper's: one static obstacle) --
     train_obstacles: int = field(
         default=1,
@@ -154,7 +159,7 @@ class Params:
     @property
     def paper_abstraction(self) -> bool:
         """Whether the state abstraction is the paper's 16 states (eq. 1)."""
-        return (self.sectors, self.rings, self.motion, self.second_obstacle) == (4, 1, False, False)
+        return (self.sectors, self.rings, self.motion, self.second_obstacle, self.side) == (4, 1, False, False, False)
 
 
 def recorded_fields(p: Params) -> list[Any]:
@@ -255,6 +260,9 @@ def validate(p: Params) -> list[str]:
                    " (qlkb train --train-obstacles N --train-moving M)")
     if p.second_obstacle and p.train_obstacles < 2:
         out.append("second_obstacle needs at least 2 obstacles in training: set train_obstacles >= 2")
+    if p.side and p.rings > 1 and p.motion and p.second_obstacle:
+        out.append("side cannot be combined with rings, motion and second_obstacle all at once: a percept holds at"
+                   " most 7 facts (the zone, the target direction and five state features)")
     if p.collision_band not in COLLISION_BAND_CHOICES:
         out.append(f"collision_band must be one of {', '.join(COLLISION_BAND_CHOICES)}, not {p.collision_band!r}")
     elif p.collision_band == "learn" and (p.task != "goto_ball" or p.paper_abstraction):

@@ -1,5 +1,5 @@
 """Properties of the generalised state abstraction: sectors, rings, motion, the second obstacle,
-and the mixed-radix state number (qlkb.learning.abstraction, docs/method.md "Other abstractions")."""
+the side, and the mixed-radix state number (qlkb.learning.abstraction, docs/method.md "Other abstractions")."""
 
 import math
 
@@ -18,11 +18,13 @@ from qlkb.learning.abstraction import (
     second_sector,
     sector,
     sector8,
+    side,
     state_index,
 )
 
 coord = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False)
-abstractions = st.builds(Abstraction, st.sampled_from([4, 8]), st.integers(1, 3), st.booleans(), st.booleans())
+abstractions = st.builds(Abstraction, st.sampled_from([4, 8]), st.integers(1, 3), st.booleans(), st.booleans(),
+                         st.booleans())
 
 
 @given(coord, coord)
@@ -86,6 +88,23 @@ def test_second_obstacle_inside_rad_nz_only():
     assert second_sector(-1, 1, 0.5000001, 0.5, 8) == 9 and second_sector(0, 0, math.inf, 0.5, 4) == 5
 
 
+@given(coord, coord, coord, coord)
+def test_the_side_is_the_sign_of_the_angle_from_the_goal_to_the_obstacle(gx, gy, ox, oy):
+    d = side(gx, gy, ox, oy)
+    assert d in (1, 2)
+    if math.hypot(gx, gy) > 1e-6 and math.hypot(ox, oy) > 1e-6:
+        turn = math.atan2(oy, ox) - math.atan2(gy, gx)  # from the goal's direction to the obstacle's
+        turn = (turn + math.pi) % (2 * math.pi) - math.pi
+        if 1e-6 < abs(turn) < math.pi - 1e-6:  # away from the goal's line (an independent statement)
+            assert d == (1 if turn > 0 else 2)
+
+
+def test_side_on_the_goal_line_is_left():
+    assert side(1, 0, 0, 1) == 1 and side(1, 0, 0, -1) == 2  # obstacle north / south of an eastward goal
+    assert side(1, 0, 2, 0) == 1 and side(1, 0, -2, 0) == 1  # straight ahead, straight behind
+    assert side(0, 0, 1, 1) == 1 and side(-1, -1, 1, -1) == 1 and side(-1, -1, -1, 1) == 2
+
+
 @given(abstractions, st.data())
 def test_the_state_number_is_a_bijection_onto_one_to_n(a, data):
     state = data.draw(st.integers(1, a.n_states))
@@ -96,7 +115,8 @@ def test_the_state_number_is_a_bijection_onto_one_to_n(a, data):
     assert len(facts) == len(a.features)
 
 
-@pytest.mark.parametrize("a", [Abstraction(), Abstraction(8, 2, True, False), Abstraction(4, 3, False, True)])
+@pytest.mark.parametrize("a", [Abstraction(), Abstraction(8, 2, True, False), Abstraction(4, 3, False, True),
+                               Abstraction(4, 2, False, False, True), Abstraction(8, 1, True, True, True)])
 def test_every_state_is_hit_once_by_the_feature_product(a):
     import itertools
 

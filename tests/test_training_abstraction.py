@@ -113,7 +113,8 @@ def test_the_gymnasium_env_observes_the_state_of_its_abstraction():
     assert len(seen) > 1
 
 
-@given(st.sampled_from([(4, 1, False, False), (8, 2, True, False), (4, 3, True, True), (8, 3, True, True)]),
+@given(st.sampled_from([(4, 1, False, False), (8, 2, True, False), (4, 3, True, True), (8, 3, True, True),
+                        (4, 2, False, False, True), (8, 1, True, True, True)]),
        st.lists(st.tuples(st.floats(0, 6), st.floats(0, 4), st.floats(-0.5, 0.5), st.floats(-0.5, 0.5)),
                 min_size=1, max_size=5),
        st.floats(0, 6), st.floats(0, 4), st.floats(0, 6), st.floats(0, 4))
@@ -126,11 +127,11 @@ def test_every_configuration_is_in_exactly_one_state_of_its_abstraction(abstract
     from qlkb.learning.qlearning import _observe
 
     a = Abstraction(*abstraction)
-    _, _, rings, n_motion, n_second = a.radices
+    _, _, rings, n_motion, n_second, n_side = a.radices
     obs = np.array(rows, dtype=np.float64)
     p = Params()
     _, d_ro, _, s = _observe(rx, ry, gx, gy, obs, p.rad_vz, p.rad_col, p.rad_nz, a.sectors, rings, n_motion, n_second,
-                             0.05)
+                             0.05, n_side)
     assert 0 <= s < a.n_states
     # dx * dx, not dx ** 2: Python's ** (C's pow) can differ from the product in the last bit
     # (rx, ry = 5.0, 0.6230193975122581 and an obstacle at (1.0, 2.45653946423213))
@@ -139,7 +140,10 @@ def test_every_configuration_is_in_exactly_one_state_of_its_abstraction(abstract
     k = order[0]
     values = [sector(gx - rx, gy - ry, a.sectors), sector(rows[k][0] - rx, rows[k][1] - ry, a.sectors),
               ring(d[k], p.rad_col, p.rad_nz, a.rings) if a.rings > 1 else 1,
-              motion(rx, ry, rows[k][0], rows[k][1], rows[k][2], rows[k][3], 0.05) if a.motion else 1, 1]
+              motion(rx, ry, rows[k][0], rows[k][1], rows[k][2], rows[k][3], 0.05) if a.motion else 1, 1, 1]
+    if a.side:  # the sign of the cross product goal x obstacle (0, on the goal's line: left)
+        cross = (gx - rx) * (rows[k][1] - ry) - (gy - ry) * (rows[k][0] - rx)
+        values[5] = 1 if cross >= 0 else 2
     if a.second_obstacle:
         k2 = order[1] if len(rows) > 1 else None
         values[4] = (a.sectors + 1 if k2 is None else

@@ -41,7 +41,7 @@ from qlkb.learning.abstraction import (
     zone,
 )
 from qlkb.params import Params, SimParams
-from qlkb.reactive.sensing import state_features
+from qlkb.reactive.sensing import side_feature, state_features
 
 if TYPE_CHECKING:
     from qlkb.instinctive.engine import KnowledgeBase
@@ -291,7 +291,8 @@ def _batch(table, robots, goals, pos, vel, radius, count, paths, path_len, speed
 
 @njit(cache=True)
 def _episode_abstraction(table, robot0, goal, pos0, vel0, radius, n, length, width, robot_r, obst_r, step, rad_vz,
-                         rad_col, rad_nz, dt, max_ticks, n_sectors, n_rings, with_motion, with_second, threshold):
+                         rad_col, rad_nz, dt, max_ticks, n_sectors, n_rings, with_motion, with_second, threshold,
+                         with_side):
     """:func:`_episode` for a KB of another abstraction (static and bouncing obstacles only): the
     same world, the state of the KB's abstraction sensed as :func:`qlkb.reactive.sensing.
     state_features` senses it, the decision looked up by (zone, state, direction)."""
@@ -304,6 +305,7 @@ def _episode_abstraction(table, robot0, goal, pos0, vel0, radius, n, length, wid
         bouncing[j] = vel[j, 0] != 0.0 or vel[j, 1] != 0.0
     n_motion = N_MOTIONS if with_motion else 1
     n_second = n_sectors + 1 if with_second else 1
+    n_side = 2 if with_side else 1
     tick = 0
     path = 0.0
     claims = 0
@@ -320,7 +322,8 @@ def _episode_abstraction(table, robot0, goal, pos0, vel0, radius, n, length, wid
         z = zone(d_rg, d_ro, rad_vz, rad_col, rad_nz)
         g, o, k, m, q = state_features(rx, ry, gx, gy, pos, radius, vel, obst_r, rad_col, rad_nz, n_sectors, n_rings,
                                        with_motion, with_second, threshold)
-        s = abstract_state(g, o, k, m, q, n_sectors, n_rings, n_motion, n_second)
+        d = side_feature(rx, ry, gx, gy, pos, radius, obst_r) if with_side else 1
+        s = abstract_state(g, o, k, m, q, n_sectors, n_rings, n_motion, n_second, d, n_side)
         a = table[z, s - 1, compass(gx - rx, gy - ry)]
         rx, ry, path, claims = _execute(a, rx, ry, step, robot_r, length, width, path, claims)
         step_bouncing(pos, vel, radius, bouncing, length, width, dt)
@@ -334,11 +337,12 @@ def _episode_abstraction(table, robot0, goal, pos0, vel0, radius, n, length, wid
 @njit(cache=True)
 def _batch_abstraction(table, robots, goals, pos, vel, radius, count, length, width, robot_r, obst_r, step, rad_vz,
                        rad_col, rad_nz, dt, max_ticks, n_sectors, n_rings, with_motion, with_second, threshold,
-                       outcomes, ticks, path_m, gaps, claims):
+                       with_side, outcomes, ticks, path_m, gaps, claims):
     for i in range(robots.shape[0]):
         outcomes[i], ticks[i], path_m[i], gaps[i], claims[i] = _episode_abstraction(
             table, robots[i], goals[i], pos[i], vel[i], radius[i], count[i], length, width, robot_r, obst_r, step,
-            rad_vz, rad_col, rad_nz, dt, max_ticks, n_sectors, n_rings, with_motion, with_second, threshold)
+            rad_vz, rad_col, rad_nz, dt, max_ticks, n_sectors, n_rings, with_motion, with_second, threshold,
+            with_side)
 
 
 def simulate_batch(table: np.ndarray | AbstractionTable, arrays: tuple[np.ndarray, ...], params: Params,
@@ -362,7 +366,7 @@ def simulate_batch(table: np.ndarray | AbstractionTable, arrays: tuple[np.ndarra
         _batch_abstraction(table.table, robots, goals, pos, vel, radius, count, length, width, params.robot_radius,
                            params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz,
                            params.dt, int(round(sim.max_time / params.dt)), a.sectors, a.rings, a.motion,
-                           a.second_obstacle, table.threshold, outcomes, ticks, path_m, gaps, claims)
+                           a.second_obstacle, table.threshold, a.side, outcomes, ticks, path_m, gaps, claims)
         return outcomes, ticks, path_m, gaps, claims
     _batch(table, robots, goals, pos, vel, radius, count, paths, path_len, speed, length, width, params.robot_radius,
            params.obstacle_radius, params.step_length, params.rad_vz, params.rad_col, params.rad_nz, params.dt,

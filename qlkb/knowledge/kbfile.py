@@ -85,6 +85,8 @@ def abstraction_text(abstraction: Abstraction) -> str:
         parts.append("motion (approaching, receding, static)")
     if abstraction.second_obstacle:
         parts.append("second obstacle's sector or none")
+    if abstraction.side:
+        parts.append("the obstacle's side of the goal's direction (left, right)")
     return ", ".join(parts)
 
 

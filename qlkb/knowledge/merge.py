@@ -99,7 +99,7 @@ def merge_policy(abstraction: Abstraction, policy: np.ndarray) -> list[tuple[Cub
     radices = [len(abstraction.all_features[i].values) for i in full]
 
     def state_of(cube: Cube) -> int:
-        values = [1] * 5
+        values = [1] * len(abstraction.all_features)
         for i, v in zip(full, cube):
             values[i] = v
         return abstraction.encode(tuple(values))
@@ -110,7 +110,7 @@ def merge_policy(abstraction: Abstraction, policy: np.ndarray) -> list[tuple[Cub
 
 def cube_states(abstraction: Abstraction, cube: Cube) -> list[int]:
     """The states 1..N a cube matches, in increasing order."""
-    choices = [[1] for _ in range(5)]
+    choices = [[1] for _ in abstraction.all_features]
     full = [i for i, f in enumerate(abstraction.all_features) if len(f.values) > 1]
     for i, v in zip(full, cube):
         choices[i] = [v] if v else list(range(1, len(abstraction.all_features[i].values) + 1))

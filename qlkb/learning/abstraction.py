@@ -135,7 +135,8 @@ def distance(ax: float, ay: float, bx: float, by: float) -> float:
 #   (rad_col, rad_nz] (:func:`ring`);
 # * ``motion``: the closest obstacle approaching, receding or static (:func:`motion`);
 # * ``second_obstacle``: the sector of the second-closest obstacle within rad_nz, or none
-#   (:func:`second_sector`).
+#   (:func:`second_sector`);
+# * ``side``: the closest obstacle left or right of the goal's direction (:func:`side`).
 #
 # The state is their mixed-radix number (:func:`abstract_state`), goal first, so that with the
 # defaults it is eq. 1's 4·(R_g − 1) + R_o.
@@ -151,6 +152,10 @@ STATIC = 3
 N_MOTIONS = 3
 #: The value of the second-obstacle feature when no second obstacle is within rad_nz.
 NO_OBSTACLE = "none"
+SIDE_NAMES = ("left", "right")
+LEFT = 1
+RIGHT = 2
+N_SIDES = 2
 
 
 @njit(cache=True)
@@ -235,19 +240,33 @@ def second_sector(dx: float, dy: float, d: float, rad_nz: float, n_sectors: int)
 
 
 @njit(cache=True)
-def abstract_state(goal_sector: int, obstacle_sector: int, ring_k: int, motion_k: int, second_k: int,
-                   n_sectors: int, n_rings: int, n_motion: int, n_second: int) -> int:
-    """The state 1..N of a generalised abstraction, N = n_sectors² · n_rings · n_motion · n_second.
+def side(gx: float, gy: float, ox: float, oy: float) -> int:
+    """The side feature: whether the obstacle in direction (ox, oy) from the robot lies LEFT (1)
+    or RIGHT (2) of the goal's direction (gx, gy), by the sign of the cross product
+    g × o = gx·oy − gy·ox: left when it is ≥ 0 (counter-clockwise of the goal's direction, or on
+    its line, ahead or behind), right when it is < 0. Exact in floating point: one comparison of
+    two products, no trigonometry."""
+    return LEFT if gx * oy >= gy * ox else RIGHT
 
-    Mixed radix, goal first: ((((g − 1)·S + (o − 1))·R + (ring − 1))·M + (motion − 1))·Q
-    + (second − 1) + 1, every feature numbered from 1. A feature that is off has radix 1 and
-    value 1 (n_motion is 3 with motion, else 1; n_second is S + 1 with the second obstacle, else
-    1), so with the defaults (S = 4, all others 1) it is eq. 1's :func:`state_index`.
+
+@njit(cache=True)
+def abstract_state(goal_sector: int, obstacle_sector: int, ring_k: int, motion_k: int, second_k: int,
+                   n_sectors: int, n_rings: int, n_motion: int, n_second: int, side_k: int = 1,
+                   n_side: int = 1) -> int:
+    """The state 1..N of a generalised abstraction, N = n_sectors² · n_rings · n_motion · n_second
+    · n_side.
+
+    Mixed radix, goal first: (((((g − 1)·S + (o − 1))·R + (ring − 1))·M + (motion − 1))·Q
+    + (second − 1))·D + (side − 1) + 1, every feature numbered from 1. A feature that is off has
+    radix 1 and value 1 (n_motion is 3 with motion, else 1; n_second is S + 1 with the second
+    obstacle, else 1; n_side is 2 with the side, else 1), so with the defaults (S = 4, all others
+    1) it is eq. 1's :func:`state_index`.
     """
     s = (goal_sector - 1) * n_sectors + (obstacle_sector - 1)
     s = s * n_rings + (ring_k - 1)
     s = s * n_motion + (motion_k - 1)
     s = s * n_second + (second_k - 1)
+    s = s * n_side + (side_k - 1)
     return s + 1
 
 
@@ -275,11 +294,12 @@ class Abstraction:
     rings: int = 1
     motion: bool = False
     second_obstacle: bool = False
+    side: bool = False
 
     @classmethod
     def of(cls, params: Any) -> Abstraction:
         """The abstraction of a :class:`qlkb.params.Params`."""
-        return cls(params.sectors, params.rings, params.motion, params.second_obstacle)
+        return cls(params.sectors, params.rings, params.motion, params.second_obstacle, params.side)
 
     @property
     def sector_attribute(self) -> str:
@@ -290,15 +310,15 @@ class Abstraction:
         return REGION_NAMES if self.sectors == 4 else SECTOR8_NAMES
 
     @property
-    def radices(self) -> tuple[int, int, int, int, int]:
-        """(S, S, R, M, Q): the value counts of goal, obstacle, ring, motion, second obstacle."""
+    def radices(self) -> tuple[int, int, int, int, int, int]:
+        """(S, S, R, M, Q, D): the value counts of goal, obstacle, ring, motion, second obstacle, side."""
         return (self.sectors, self.sectors, self.rings, N_MOTIONS if self.motion else 1,
-                self.sectors + 1 if self.second_obstacle else 1)
+                self.sectors + 1 if self.second_obstacle else 1, N_SIDES if self.side else 1)
 
     @property
     def n_states(self) -> int:
-        s, o, r, m, q = self.radices
-        return s * o * r * m * q
+        s, o, r, m, q, d = self.radices
+        return s * o * r * m * q * d
 
     @property
     def is_paper(self) -> bool:
@@ -306,13 +326,14 @@ class Abstraction:
 
     @property
     def all_features(self) -> tuple[Feature, ...]:
-        """The five features in :func:`abstract_state` order, those with one value included."""
+        """The six features in :func:`abstract_state` order, those with one value included."""
         a = self.sector_attribute
         names = self.sector_names
         return (Feature("target", "target", a, names), Feature("obstacle", "obstacle", a, names),
                 Feature("ring", "obstacle", "ring", RING_NAMES[self.rings]),
                 Feature("motion", "obstacle", "motion", MOTION_NAMES if self.motion else ("any",)),
-                Feature("second", "obstacle2", a, names + (NO_OBSTACLE,) if self.second_obstacle else ("any",)))
+                Feature("second", "obstacle2", a, names + (NO_OBSTACLE,) if self.second_obstacle else ("any",)),
+                Feature("side", "obstacle", "side", SIDE_NAMES if self.side else ("any",)))
 
     @property
     def features(self) -> tuple[Feature, ...]:
@@ -320,7 +341,7 @@ class Abstraction:
         return tuple(f for f in self.all_features if len(f.values) > 1)
 
     def decode(self, state: int) -> tuple[int, ...]:
-        """The inverse of :func:`abstract_state`: the five feature values (each from 1) of state 1..N."""
+        """The inverse of :func:`abstract_state`: the six feature values (each from 1) of state 1..N."""
         if not 1 <= state <= self.n_states:
             raise ValueError(f"a state is a number from 1 to {self.n_states}, not {state}")
         rest = state - 1
@@ -331,9 +352,12 @@ class Abstraction:
         return tuple(reversed(out))
 
     def encode(self, values: tuple[int, ...]) -> int:
-        """:func:`abstract_state` of the five feature values (each from 1)."""
-        s, _, r, m, q = self.radices
-        return abstract_state(values[0], values[1], values[2], values[3], values[4], s, r, m, q)
+        """:func:`abstract_state` of the six feature values (each from 1; a sixth, the side, left out is 1)."""
+        s, _, r, m, q, d = self.radices
+        if len(values) < 6 and self.side:
+            raise ValueError(f"a state of an abstraction with the side has six feature values, not {values}")
+        side_k = values[5] if len(values) > 5 else 1
+        return abstract_state(values[0], values[1], values[2], values[3], values[4], s, r, m, q, side_k, d)
 
     def facts(self, state: int) -> tuple[tuple[str, str, str], ...]:
         """The percept facts (object, attribute, value) of a not-safe state, features in order."""

@@ -64,6 +64,7 @@ from qlkb.learning.abstraction import (
     ring,
     second_sector,
     sector,
+    side,
     state_index,
     zone,
 )
@@ -125,11 +126,12 @@ def _observe_paper(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz):
 
 
 @njit(cache=True)
-def _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings, n_motion, n_second, threshold):
+def _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings, n_motion, n_second, threshold,
+             n_side=1):
     """The robot's distances, zone and state (index 0..N−1) among the obstacles ``obs``.
 
     The closest obstacle (the first of least distance) gives d_ro, the zone and the obstacle,
-    ring and motion features; the second-closest (the next of least distance) the
+    ring, motion and side features; the second-closest (the next of least distance) the
     second-obstacle feature.
     """
     d_rg = distance(rx, ry, gx, gy)
@@ -156,7 +158,8 @@ def _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings, n
         q = n_sectors + 1
         if i2 >= 0:
             q = second_sector(obs[i2, OX] - rx, obs[i2, OY] - ry, d2, rad_nz, n_sectors)
-    s = abstract_state(g, o, k, m, q, n_sectors, n_rings, n_motion, n_second) - 1
+    d = side(gx - rx, gy - ry, ox - rx, oy - ry) if n_side > 1 else 1
+    s = abstract_state(g, o, k, m, q, n_sectors, n_rings, n_motion, n_second, d, n_side) - 1
     return d_rg, d_ro, z, s
 
 
@@ -246,6 +249,7 @@ def run_episodes(
     q, visits, reward_sum, safe_stats, counters, g, n_episodes, policy, learn, task,
     length, width, robot_r, obst_r, step, rad_vz, rad_col, rad_nz, gamma, alpha, epsilon, max_steps, carry,
     obs, n_moving, speed_min, speed_max, dt, n_sectors, n_rings, n_motion, n_second, threshold, band, contact_d,
+    n_side=1,
 ):
     """Run ``n_episodes`` episodes, learning into q/visits/reward_sum when ``learn`` is true.
 
@@ -268,7 +272,7 @@ def run_episodes(
     hi_y = width - robot_r
     # the paper's abstraction and episode, one static obstacle: observed by _observe_paper
     paper = obs.shape[0] == 1 and n_moving == 0 and n_sectors == 4 and n_rings == 1 and n_motion == 1 \
-        and n_second == 1
+        and n_second == 1 and n_side == 1
     for _ in range(n_episodes):
         rx, ry, gx, gy = sample_scenario(g, task, length, width, robot_r, obst_r, rad_vz, rad_col, rad_nz,
                                          obs, n_moving, speed_min, speed_max)
@@ -277,7 +281,7 @@ def run_episodes(
             d_rg, d_ro, z, s = _observe_paper(rx, ry, gx, gy, ox, oy, rad_vz, rad_col, rad_nz)
         else:
             d_rg, d_ro, z, s = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings,
-                                        n_motion, n_second, threshold)
+                                        n_motion, n_second, threshold, n_side)
         contact = False
         steps = 0
         pending = False
@@ -304,7 +308,7 @@ def run_episodes(
                 if n_moving > 0:
                     move_obstacles(obs, n_moving, dt, obst_r, length - obst_r, obst_r, width - obst_r)
                 d_rg1, d_ro1, z1, s1 = _observe(rx, ry, gx, gy, obs, rad_vz, rad_col, rad_nz, n_sectors, n_rings,
-                                                n_motion, n_second, threshold)
+                                                n_motion, n_second, threshold, n_side)
             r = task_reward(task, z, z1, d_ro, d_ro1, d_rg, d_rg1)
             row1 = s1
             going_on = z1 == NOT_SAFE
@@ -397,10 +401,10 @@ def _physics(p: Params) -> tuple:
 def _task_world(p: Params) -> tuple:
     """The trailing arguments of :func:`run_episodes`: a fresh obstacle array, the training
     obstacles' motion and the abstraction."""
-    _, _, rings, n_motion, n_second = Abstraction.of(p).radices
+    _, _, rings, n_motion, n_second, n_side = Abstraction.of(p).radices
     return (np.zeros((p.train_obstacles, 4), dtype=np.float64), p.train_moving, p.train_speed_min,
             p.train_speed_max, p.dt, p.sectors, rings, n_motion, n_second, p.motion_threshold,
-            p.collision_band == "learn", p.robot_radius + p.obstacle_radius)
+            p.collision_band == "learn", p.robot_radius + p.obstacle_radius, n_side)
 
 
 def q_rows(p: Params) -> int:

@@ -32,7 +32,7 @@ from qlkb.learning.abstraction import (
 )
 from qlkb.learning.reward import reward
 from qlkb.params import Params, SimParams
-from qlkb.reactive.sensing import Sensed, sense, state_features
+from qlkb.reactive.sensing import Sensed, abstraction_values, sense
 from qlkb.reactive.world import ObstacleField, Scenario, move_robot, random_scenario
 
 #: The id under which :func:`register_envs` registers :class:`NavigationEnv`.
@@ -275,11 +275,8 @@ class NavigationEnv(gymnasium.Env[int, int]):
         if self.abstraction.is_paper:
             return self._sensed.state - 1
         a, obstacles = self.abstraction, self._obstacles
-        values = state_features(float(self._robot[0]), float(self._robot[1]), float(self._goal[0]),
-                                float(self._goal[1]), obstacles.pos, obstacles.radius, obstacles.vel,
-                                self.params.obstacle_radius, self.params.rad_col, self.params.rad_nz, a.sectors,
-                                a.rings, a.motion, a.second_obstacle, self.params.motion_threshold)
-        return a.encode(values) - 1
+        return a.encode(abstraction_values(self._robot, self._goal, obstacles.pos, obstacles.radius, obstacles.vel,
+                                           self.params)) - 1
 
     def _outcome(self) -> str:
         if self._zone == VICTORY:

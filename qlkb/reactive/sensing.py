@@ -25,6 +25,7 @@ from qlkb.learning.abstraction import (
     ring,
     second_sector,
     sector,
+    side,
     zone,
 )
 from qlkb.params import Params
@@ -156,6 +157,35 @@ def state_features(rx: float, ry: float, gx: float, gy: float, pos: np.ndarray, 
     return g, o, r, m, q
 
 
+@njit(cache=True)
+def side_feature(rx: float, ry: float, gx: float, gy: float, pos: np.ndarray, radius: np.ndarray,
+                 obstacle_radius: float) -> int:
+    """The side feature of a KB of an abstraction with ``side`` (:func:`qlkb.learning.abstraction.side`):
+    whether the closest obstacle, chosen as :func:`state_features` chooses it (the first of least
+    distance), lies left (1) or right (2) of the goal's direction. Without obstacles, left (the
+    obstacle at infinity east, as there, would make it depend on the goal)."""
+    k, d1 = -1, math.inf
+    for j in range(pos.shape[0]):
+        eff = np.hypot(pos[j, 0] - rx, pos[j, 1] - ry) - radius[j] + obstacle_radius
+        if eff < d1 or k < 0:
+            k, d1 = j, eff
+    if k < 0:
+        return 1
+    return side(gx - rx, gy - ry, pos[k, 0] - rx, pos[k, 1] - ry)
+
+
+def abstraction_values(robot: np.ndarray, goal: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray,
+                       obs_vel: np.ndarray, params: Params) -> tuple[int, ...]:
+    """The six feature values (each from 1) of the state of a KB of the abstraction of ``params``:
+    :func:`state_features`' five and the side (:func:`side_feature`; 1 when it is off)."""
+    a = Abstraction.of(params)
+    rx, ry, gx, gy = float(robot[0]), float(robot[1]), float(goal[0]), float(goal[1])
+    values = state_features(rx, ry, gx, gy, obs_pos, obs_radius, obs_vel, params.obstacle_radius, params.rad_col,
+                            params.rad_nz, a.sectors, a.rings, a.motion, a.second_obstacle, params.motion_threshold)
+    d = side_feature(rx, ry, gx, gy, obs_pos, obs_radius, params.obstacle_radius) if a.side else 1
+    return (*values, d)
+
+
 def abstraction_facts(robot: np.ndarray, goal: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray,
                       obs_vel: np.ndarray, params: Params) -> tuple[tuple[str, str, str], ...]:
     """The percept facts (object, attribute, value) of the state features of the abstraction of
@@ -163,10 +193,7 @@ def abstraction_facts(robot: np.ndarray, goal: np.ndarray, obs_pos: np.ndarray, 
     the learner's order. With the paper's abstraction, the two quadrant facts of
     :meth:`Sensed.facts`. The zone and the target direction are :func:`sense`'s."""
     a = Abstraction.of(params)
-    values = state_features(float(robot[0]), float(robot[1]), float(goal[0]), float(goal[1]), obs_pos, obs_radius,
-                            obs_vel, params.obstacle_radius, params.rad_col, params.rad_nz, a.sectors, a.rings,
-                            a.motion, a.second_obstacle, params.motion_threshold)
-    return a.facts(a.encode(values))
+    return a.facts(a.encode(abstraction_values(robot, goal, obs_pos, obs_radius, obs_vel, params)))
 
 
 def escape_point(robot: np.ndarray, obs_pos: np.ndarray, obs_radius: np.ndarray, obs_vel: np.ndarray,
