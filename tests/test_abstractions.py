@@ -87,14 +87,17 @@ def shipped(engine):
 
 def test_each_shipped_abstraction_kb_has_one_rule_for_every_state_of_its_abstraction(shipped):
     """The whole state space: every not-safe state matched by exactly one rule (a partition)."""
-    assert len(shipped) == 4
+    assert len(shipped) == 5
     for kb, abstraction in shipped:
         assert abstraction.n_states == int(kb.meta["states"]) > 16
         assert len(kb.rules) == int(kb.meta["rules_after_merging"]) <= int(kb.meta["rules_before_merging"])
-        for s in range(1, abstraction.n_states + 1):
-            target, obstacle, facts = state_percept(abstraction, s)
-            matching = [r for r in kb.rules if r.matches("not_safe", target, obstacle, "north", facts)]
-            assert len(matching) == 1 and matching[0].action in ACTIONS, (kb.name, s)
+        # a KB that learned its collision band has a rule per band state too
+        zones = ("not_safe", "collision") if kb.meta.get("collision_band") == "learn" else ("not_safe",)
+        for zone in zones:
+            for s in range(1, abstraction.n_states + 1):
+                target, obstacle, facts = state_percept(abstraction, s)
+                matching = [r for r in kb.rules if r.matches(zone, target, obstacle, "north", facts)]
+                assert len(matching) == 1 and matching[0].action in ACTIONS, (kb.name, zone, s)
 
 
 @given(st.data())
@@ -109,7 +112,9 @@ def test_the_engine_decides_every_state_of_a_shipped_abstraction_kb_by_its_one_r
     target, obstacle, facts = state_percept(abstraction, s)
     rule, = [r for r in kb.rules if r.matches(zone, target, obstacle, direction, facts)]
     assert decision is not None and decision.rule == rule.id
-    assert decision.action == {"safe": direction, "victory": "success", "collision": "stop"}.get(zone, rule.action)
+    band = kb.meta.get("collision_band") == "learn"  # its band rules decide per state, as not_safe ones
+    assert decision.action == {"safe": direction, "victory": "success",
+                               "collision": rule.action if band else "stop"}.get(zone, rule.action)
 
 
 def test_the_shipped_abstraction_kbs_pass_strict_lint():
