@@ -99,6 +99,20 @@ def test_the_side_is_the_sign_of_the_angle_from_the_goal_to_the_obstacle(gx, gy,
             assert d == (1 if turn > 0 else 2)
 
 
+@given(st.sampled_from([4, 8]), coord, coord, coord, coord)
+def test_a_side_the_sectors_rule_out_never_occurs(n, gx, gy, ox, oy):
+    """Abstraction.only_side: where the goal's and the obstacle's sectors leave one side, side() gives it."""
+    only = Abstraction(n, side=True).only_side(sector(gx, gy, n), sector(ox, oy, n))
+    if only:
+        assert side(gx, gy, ox, oy) == only
+
+
+def test_only_side_of_quadrants_and_sectors():
+    a4, a8 = Abstraction(4, side=True), Abstraction(8, side=True)
+    assert [a4.only_side(1, o) for o in (1, 2, 3, 4)] == [0, 1, 0, 2]
+    assert [a8.only_side(8, o) for o in range(1, 9)] == [1, 1, 1, 0, 2, 2, 2, 0]
+
+
 def test_side_on_the_goal_line_is_left():
     assert side(1, 0, 0, 1) == 1 and side(1, 0, 0, -1) == 2  # obstacle north / south of an eastward goal
     assert side(1, 0, 2, 0) == 1 and side(1, 0, -2, 0) == 1  # straight ahead, straight behind

@@ -109,6 +109,32 @@ def test_the_memoised_fast_path_of_a_merged_kb_equals_the_per_tick_simulator(mer
     assert [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)] == per_tick
 
 
+def test_the_fast_path_of_the_side_kb_equals_the_per_tick_simulator(engine):
+    """The shipped KB with the side feature and a learned band: the compiled path (the side sensed
+    by sensing.side_feature in compiled code, the band decided per state) gives the per-tick
+    simulator's outcomes, where every decision is Prolog's decide/5 on the sensed facts."""
+    from qlkb.experiments.evaluate import ControllerSpec, build_controller, evaluation_scenario
+    from qlkb.experiments.fast import OUTCOME_NAMES, abstraction_table, scenario_arrays, simulate_batch
+    from qlkb.params import SimParams
+    from qlkb.reactive.simulator import run_episode
+
+    path = ROOT / "kbs" / "abstractions" / "goto_ball_side_band_2000000.pl"
+    sim = SimParams(max_time=20.0, obstacle_speed_max=0.45, clearance=0.2)
+    kb = engine.load_kb(path)
+    params = Params.from_meta(kb.meta)
+    assert params.side and params.collision_band == "learn"
+    controller = build_controller(ControllerSpec("kb", str(path)))
+    scenarios = [evaluation_scenario(5, n, i, 0.5, params, sim) for n in (12, 20) for i in range(4)]
+    episodes = [run_episode(s, controller, params, sim) for s in scenarios]
+    table = abstraction_table(kb)
+    assert table.table.shape == (4, 32, 8)
+    codes, ticks, *_ = simulate_batch(table, scenario_arrays(scenarios), params, sim, params.field_length,
+                                      params.field_width)
+    assert [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)] == [(e.outcome, e.ticks) for e in episodes]
+    fired = {r for e in episodes for r in e.rules if r}
+    assert any(kb_rule.zone == "collision" for kb_rule in kb.rules if kb_rule.id in fired)  # the band decided
+
+
 def test_the_agent_drives_a_kb_of_another_abstraction_batched_as_per_tick(merged_kb, tmp_path):
     """The cognitive level asks the KB with its own percept (the sectors, ring and motion facts):
     batched lockstep runs give the per-tick reference's records, and the rules fired are the KB's."""

@@ -6,7 +6,7 @@ from hypothesis import given, settings, strategies as st
 
 from qlkb.knowledge.kbfile import kb_text
 from qlkb.knowledge.merge import cube_states, merge_policy
-from qlkb.knowledge.rules import decided_policy, merged_rules, per_state_rules, rules_from_training
+from qlkb.knowledge.rules import decided_policy, merged_rules, per_state_rules, rules_from_training, table_policy
 from qlkb.learning.abstraction import Abstraction
 from qlkb.learning.qlearning import train
 from qlkb.params import Params
@@ -14,7 +14,8 @@ from qlkb.params import Params
 from .conftest import result_with_policy
 
 SMALL_ABSTRACTIONS = [Abstraction(), Abstraction(8), Abstraction(4, 2, True), Abstraction(4, 1, False, True),
-                      Abstraction(8, 3), Abstraction(4, 3, True, True)]
+                      Abstraction(8, 3), Abstraction(4, 3, True, True), Abstraction(4, side=True),
+                      Abstraction(8, 2, side=True)]
 
 
 @st.composite
@@ -26,7 +27,7 @@ def policies(draw):
     if draw(st.booleans()):
         policy = draw(st.lists(st.integers(0, n_actions - 1), min_size=a.n_states, max_size=a.n_states))
     else:
-        used = draw(st.sets(st.integers(0, 4), max_size=3))
+        used = draw(st.sets(st.integers(0, 5), max_size=3))
         table = draw(st.lists(st.integers(0, n_actions - 1), min_size=64, max_size=64))
         policy = [table[sum(a.decode(s)[f] * 7 ** f for f in used) % 64] for s in range(1, a.n_states + 1)]
         for i in draw(st.lists(st.integers(0, a.n_states - 1), max_size=5)):
@@ -57,7 +58,7 @@ def test_the_merged_kb_decides_exactly_as_the_per_state_table(case, seed):
     if a.is_paper:
         return  # the paper's KB is written per state (Table 1): nothing is merged
     changes = {"sectors": a.sectors, "rings": a.rings, "motion": a.motion, "second_obstacle": a.second_obstacle,
-               "train_obstacles": 2, "train_moving": 1}
+               "side": a.side, "train_obstacles": 2, "train_moving": 1}
     result = result_with_policy(Params(**changes), policy, np.random.default_rng(seed))
     table = per_state_rules(result)
     merged = merged_rules(result)
@@ -65,7 +66,13 @@ def test_the_merged_kb_decides_exactly_as_the_per_state_table(case, seed):
     for direction in ("north", "southwest"):
         decided = decided_policy(merged, a, direction)
         assert np.array_equal(decided, decided_policy(table, a, direction))
-        assert np.array_equal(decided, result.greedy_policy())
+        assert np.array_equal(decided, table_policy(result))
+    expected, greedy = table_policy(result), result.greedy_policy()
+    for s in range(1, a.n_states + 1):  # the greedy action, except in a state whose side never occurs
+        values = a.decode(s)
+        only = a.only_side(values[0], values[1]) if a.side else 0
+        twin = a.encode(values[:5] + (only,)) if only and values[5] != only else s
+        assert expected[s - 1] == greedy[twin - 1]
     assert [r.zone for r in merged[-3:]] == ["safe", "victory", "collision"]
     assert all(0.0 <= r.cf <= 1.0 for r in merged)
 

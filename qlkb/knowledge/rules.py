@@ -196,16 +196,27 @@ def _state_rule(abstraction: Abstraction, rule_id: str, conditions: tuple[tuple[
 
 
 def table_policy(result: TrainingResult) -> np.ndarray:
-    """The greedy action of each row of the Q-table (:meth:`TrainingResult.greedy_policy`), with,
-    when the collision band is learned, the band's states of a ring other than the nearest taking
-    the nearest ring's action: the band lies below rad_col, where every distance is in ring 1
-    (:func:`qlkb.learning.abstraction.ring`), so those states never occur, and their rules merge
-    with the nearest ring's instead of keeping the tie-break north."""
+    """The greedy action of each row of the Q-table (:meth:`TrainingResult.greedy_policy`), with
+    the rows of states that never occur taking the action of the state they stand beside, so that
+    their rules merge with its rule instead of keeping the tie-break north:
+
+    * with the side feature, a state whose side the goal's and the obstacle's sectors rule out
+      (:meth:`qlkb.learning.abstraction.Abstraction.only_side`) takes the other side's action;
+    * when the collision band is learned, the band's states of a ring other than the nearest take
+      the nearest ring's action: the band lies below rad_col, where every distance is in ring 1
+      (:func:`qlkb.learning.abstraction.ring`)."""
     policy = result.greedy_policy()
-    if result.params.collision_band != "learn":
-        return policy
     abstraction = Abstraction.of(result.params)
     n = abstraction.n_states
+    if abstraction.side:
+        for half in range(len(policy) // n):
+            for s in range(1, n + 1):
+                values = abstraction.decode(s)
+                only = abstraction.only_side(values[0], values[1])
+                if only and values[5] != only:
+                    policy[half * n + s - 1] = policy[half * n + abstraction.encode(values[:5] + (only,)) - 1]
+    if result.params.collision_band != "learn":
+        return policy
     for s in range(1, n + 1):
         values = abstraction.decode(s)
         if values[2] > 1:

@@ -340,6 +340,19 @@ class Abstraction:
         """The features a state is made of (those with more than one value)."""
         return tuple(f for f in self.all_features if len(f.values) > 1)
 
+    def only_side(self, goal_sector: int, obstacle_sector: int) -> int:
+        """The one side (LEFT or RIGHT) an obstacle in ``obstacle_sector`` can lie on of a goal in
+        ``goal_sector``, or 0 if it can lie on either: with k = (o − g) mod S, an obstacle 1 to
+        S/2 − 1 sectors counter-clockwise of the goal's is between 0° and 180° from it (exclusive),
+        so left; S/2 + 1 to S − 1 sectors, right; in the goal's own sector or the opposite one,
+        either. The states of the other side never occur (:func:`side`)."""
+        k = (obstacle_sector - goal_sector) % self.sectors
+        if 0 < k < self.sectors // 2:
+            return LEFT
+        if k > self.sectors // 2:
+            return RIGHT
+        return 0
+
     def decode(self, state: int) -> tuple[int, ...]:
         """The inverse of :func:`abstract_state`: the six feature values (each from 1) of state 1..N."""
         if not 1 <= state <= self.n_states:
