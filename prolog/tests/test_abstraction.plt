@@ -94,6 +94,51 @@ test(unknown_values_of_the_new_facts_are_named) :-
     assertion(has_problem(Problems, 1, "unknown sector in condition target(sector, s9)")),
     assertion(has_problem(Problems, 1, "unknown second obstacle in condition obstacle2(sector, r1)")).
 
+test(a_side_kb_is_checked_and_decided_by_the_side) :-
+    % quadrants and the side (kb_meta(side, true)): 32 not-safe states, each side a cube
+    tmp_file_stream(text, Path, Out),
+    format(Out, "kb_meta(format, 1).~nkb_meta(goal, goto_ball).~nkb_meta(side, true).~n", []),
+    format(Out, "rule(l, [robot(zone, not_safe), obstacle(side, left)], robot(action, southeast), 0.5).~n", []),
+    format(Out, "rule(r, [robot(zone, not_safe), obstacle(side, right)], robot(action, northeast), 0.5).~n", []),
+    format(Out, "rule(s, [robot(zone, safe), target(direction, X)], robot(action, X), 0.4).~n", []),
+    format(Out, "rule(v, [robot(zone, victory)], robot(action, success), 1).~n", []),
+    format(Out, "rule(c, [robot(zone, collision)], robot(action, stop), 1).~n", []),
+    close(Out),
+    lint_kb(Path, [strict(true)], Problems, Notes, _),
+    assertion(Problems == []),
+    assertion(Notes == []),
+    file_base_name(Path, Base),
+    file_name_extension(Name, _, Base),
+    load_kb(Path),
+    decide(Name, [robot(zone, not_safe), target(quadrant, r1), obstacle(quadrant, r1), obstacle(side, right),
+                  target(direction, east)], Action, _, Rule),
+    unload_kb(Name),
+    delete_file(Path),
+    assertion(Action-Rule == northeast-r).
+
+test(side_conditions_are_checked) :-
+    % a gap (no right rule), an unknown side, and the side in a KB without it
+    tmp_file_stream(text, Path, Out),
+    format(Out, "kb_meta(format, 1).~nkb_meta(goal, goto_ball).~nkb_meta(side, true).~n", []),
+    format(Out, "rule(l, [robot(zone, not_safe), obstacle(side, left)], robot(action, southeast), 0.5).~n", []),
+    format(Out, "rule(u, [robot(zone, not_safe), obstacle(side, up)], robot(action, north), 0.5).~n", []),
+    format(Out, "rule(s, [robot(zone, safe), target(direction, X)], robot(action, X), 0.4).~n", []),
+    format(Out, "rule(v, [robot(zone, victory)], robot(action, success), 1).~n", []),
+    format(Out, "rule(c, [robot(zone, collision), obstacle(side, left)], robot(action, stop), 1).~n", []),
+    close(Out),
+    check_kb(Path, Problems),
+    delete_file(Path),
+    assertion(has_problem(Problems, 5, "unknown side in condition obstacle(side, up); sides are left, right")),
+    assertion(has_problem(Problems, 0, "no rule for 16 of the 32 not-safe states")),
+    assertion(has_problem(Problems, 8, "a collision rule must not test")),
+    tmp_file_stream(text, Path2, Out2),
+    format(Out2, "kb_meta(format, 1).~nkb_meta(goal, goto_ball).~nkb_meta(sectors, 8).~n", []),
+    format(Out2, "rule(a, [robot(zone, not_safe), obstacle(side, left)], robot(action, north), 0.5).~n", []),
+    close(Out2),
+    check_kb(Path2, Problems2),
+    delete_file(Path2),
+    assertion(has_problem(Problems2, 4, "condition obstacle(side, left) does not fit the KB's abstraction")).
+
 :- end_tests(abstraction_reader).
 
 :- begin_tests(abstraction_decisions, [setup(load_abstraction_kb), cleanup(unload_kb(abstraction))]).
