@@ -1435,7 +1435,7 @@ def diff(a: str, b: str, as_json: bool) -> None:
     if kb_abstraction(kb_b) != abstraction:  # their states are not the same states
         _echo(diff_text(a, b, [], meta))
         raise click.ClickException(f"{a} and {b} are of different state abstractions (kb_meta sectors, rings, "
-                                   "motion, second_obstacle): their states cannot be compared")
+                                   "motion, second_obstacle, side): their states cannot be compared")
     bands = {k.meta.get("collision_band", "stop") for k in (ka, kb_b)}
     if len(bands) > 1:  # one decides the band state by state, the other stops there
         _echo(diff_text(a, b, [], meta))

@@ -95,7 +95,7 @@ def check_goal_kbs(kbs: list[KnowledgeBase]) -> None:
     the goal's KB (the escape KB's percept is sensed apart, with its own)."""
     if len({_abstraction_key(k) for k in kbs}) > 1:
         raise ValueError("the goal KBs of one agent must share a state abstraction (kb_meta sectors, rings, "
-                         f"motion, motion_threshold, second_obstacle): {', '.join(sorted({k.name for k in kbs}))} "
+                         f"motion, motion_threshold, second_obstacle, side): {', '.join(sorted({k.name for k in kbs}))} "
                          "do not")
 
 
