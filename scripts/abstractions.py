@@ -170,7 +170,8 @@ def evaluate(kbs: Sequence[str], grid: list[str], workers: int, out: Path) -> tu
 def collisions_in_the_band(records: Sequence[Mapping], kb_path: str, kb: str, sim: Mapping[str, object]) -> dict:
     """Why the KB alone collides on a grid: each of its collisions replayed (the records' seeds),
     counted by the zone of the rule that decided the robot's last move. The paper's collision-zone
-    rule (``stop``, CF 1) is not learned: a robot stopped there is hit by a mover."""
+    rule (``stop``, CF 1) is not learned: a robot stopped there is hit by a mover. A KB that learned
+    its collision band (``collision_band`` 'learn') decides there by its learned band rules."""
     import qlkb
 
     rules = {r.id: r.zone for r in qlkb.load_kb(kb_path).rules}
@@ -332,7 +333,8 @@ def render(doc: dict, seconds: Mapping[str, float], run_seconds: float) -> str:
     if doc.get("dense_collisions"):
         lines += ["", "Why the KB alone collides on the dense grid: each of its collisions replayed, by the zone "
                   "of the rule that decided its last move:", "",
-                  "| KB | collisions | replayed | last rule: collision zone (`stop`) | last rule: not safe | other |",
+                  "| KB | collisions | replayed | last rule: collision zone (`stop`, or a learned band rule) "
+                  "| last rule: not safe | other |",
                   "|---|---:|---:|---:|---:|---:|"]
         for kb, c in doc["dense_collisions"].items():
             lines.append(f"| {kb} | {c['collisions']} | {c['replayed']} | {c['last_rule_collision_zone']} "
