@@ -53,13 +53,14 @@ PAPER_NAME = "paper"
 @dataclass(frozen=True)
 class Abstraction:
     """One row of the comparison: a name, the shipped KB it remakes (or "" if none is shipped),
-    the training episodes and the Params fields that differ from the defaults."""
+    the training episodes, the Params fields that differ from the defaults and the seed."""
 
     name: str
     shipped: str
     episodes: int
     options: Mapping[str, object] = field(default_factory=dict)
     note: str = ""
+    seed: int = 1
 
     @property
     def stem(self) -> str:
@@ -67,7 +68,7 @@ class Abstraction:
 
     def train_command(self, out: str = "FILE") -> str:
         """The `qlkb train` command that makes this KB (the one in its header and in `make kbs`)."""
-        args = [f"--episodes {self.episodes}", "--seed 1"]
+        args = [f"--episodes {self.episodes}", f"--seed {self.seed}"]
         for key, value in self.options.items():
             flag = "--" + key.replace("_", "-")
             args.append(flag if value is True else f"{flag} {value}")
@@ -92,6 +93,11 @@ ABSTRACTIONS = (
                  "collision_band": "learn"},
                 "quadrants, the obstacle's side of the goal's direction, the collision band learned (the best of at"
                 " most 150 rules found)"),
+    Abstraction("side_second_band", "kbs/abstractions/goto_ball_side_q2_band_3000000.pl", 3_000_000,
+                {"epsilon": 0.5, "side": True, "second_obstacle": True, "train_obstacles": 12, "train_moving": 6,
+                 "train_speed_max": 0.45, "collision_band": "learn"},
+                "quadrants, the side, the second obstacle's quadrant, the collision band learned (the closest"
+                " to the paper-grid target of at most 150 rules found)", seed=2),
     Abstraction("everything", "", 3_000_000,
                 {"sectors": 8, "rings": 3, "motion": True, "second_obstacle": True, **MOVERS},
                 "8 sectors, 3 rings, motion, the second obstacle (not shipped: 0.9 MB)"),
@@ -106,7 +112,7 @@ def train(abstraction: Abstraction, kb_dir: Path, episodes: int | None) -> dict:
 
     budget = abstraction.episodes if episodes is None else episodes
     start = time.perf_counter()
-    run = qlkb.train(budget, seed=1, **abstraction.options)
+    run = qlkb.train(budget, seed=abstraction.seed, **abstraction.options)
     seconds = time.perf_counter() - start
     path = kb_dir / f"{abstraction.stem}.pl"
     run.save(path)
@@ -293,7 +299,7 @@ def render(doc: dict, seconds: Mapping[str, float], run_seconds: float) -> str:
     abstractions = doc["abstractions"]
     rules = {a["kb"]: a["rules_after_merging"] for a in abstractions}
     lines = [BEGIN, "", "#### The abstractions", "",
-             "| abstraction | `qlkb train --seed 1 ...` | states | rules after merging | training time "
+             "| abstraction | `qlkb train ...` (seed 1 unless given) | states | rules after merging | training time "
              "| least-visited state (visits) | shipped, same bytes |",
              "|---|---|---:|---:|---:|---|---|"]
     for a in abstractions:

@@ -87,7 +87,7 @@ def shipped(engine):
 
 def test_each_shipped_abstraction_kb_has_one_rule_for_every_state_of_its_abstraction(shipped):
     """The whole state space: every not-safe state matched by exactly one rule (a partition)."""
-    assert len(shipped) == 5
+    assert len(shipped) == 6
     for kb, abstraction in shipped:
         assert abstraction.n_states == int(kb.meta["states"]) > 16
         assert len(kb.rules) == int(kb.meta["rules_after_merging"]) <= int(kb.meta["rules_before_merging"])
