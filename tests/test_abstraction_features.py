@@ -101,9 +101,12 @@ def test_the_side_is_the_sign_of_the_angle_from_the_goal_to_the_obstacle(gx, gy,
 
 @given(st.sampled_from([4, 8]), coord, coord, coord, coord)
 def test_a_side_the_sectors_rule_out_never_occurs(n, gx, gy, ox, oy):
-    """Abstraction.only_side: where the goal's and the obstacle's sectors leave one side, side() gives it."""
+    """Abstraction.only_side: where the goal's and the obstacle's sectors leave one side, side() gives
+    it (for vectors away from zero: the zero vector, in sector 1 by convention, is on every line,
+    and so, when their products underflow, are vectors of 1e-160 m; the robot is then at the
+    goal, in the victory zone, or at an obstacle's centre, past contact)."""
     only = Abstraction(n, side=True).only_side(sector(gx, gy, n), sector(ox, oy, n))
-    if only:
+    if only and math.hypot(gx, gy) > 1e-100 and math.hypot(ox, oy) > 1e-100:
         assert side(gx, gy, ox, oy) == only
 
 

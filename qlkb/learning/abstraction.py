@@ -345,7 +345,10 @@ class Abstraction:
         ``goal_sector``, or 0 if it can lie on either: with k = (o − g) mod S, an obstacle 1 to
         S/2 − 1 sectors counter-clockwise of the goal's is between 0° and 180° from it (exclusive),
         so left; S/2 + 1 to S − 1 sectors, right; in the goal's own sector or the opposite one,
-        either. The states of the other side never occur (:func:`side`)."""
+        either. The states of the other side never occur (:func:`side`), but for a zero vector
+        (in sector 1 by convention, on every line) or one so short that the cross product
+        underflows: the robot at the goal (the victory zone) or at an obstacle's centre (past
+        contact)."""
         k = (obstacle_sector - goal_sector) % self.sectors
         if 0 < k < self.sectors // 2:
             return LEFT
