@@ -53,13 +53,14 @@ PAPER_NAME = "paper"
 @dataclass(frozen=True)
 class Abstraction:
     """One row of the comparison: a name, the shipped KB it remakes (or "" if none is shipped),
-    the training episodes and the Params fields that differ from the defaults."""
+    the training episodes, the Params fields that differ from the defaults and the seed."""
 
     name: str
     shipped: str
     episodes: int
     options: Mapping[str, object] = field(default_factory=dict)
     note: str = ""
+    seed: int = 1
 
     @property
     def stem(self) -> str:
@@ -67,7 +68,7 @@ class Abstraction:
 
     def train_command(self, out: str = "FILE") -> str:
         """The `qlkb train` command that makes this KB (the one in its header and in `make kbs`)."""
-        args = [f"--episodes {self.episodes}", "--seed 1"]
+        args = [f"--episodes {self.episodes}", f"--seed {self.seed}"]
         for key, value in self.options.items():
             flag = "--" + key.replace("_", "-")
             args.append(flag if value is True else f"{flag} {value}")
@@ -84,9 +85,19 @@ ABSTRACTIONS = (
                 {"rings": 2, "motion": True, **MOVERS}, "quadrants, 2 rings, the obstacle's motion"),
     Abstraction("sectors8_rings2", "kbs/abstractions/goto_ball_s8_r2_2000000.pl", 2_000_000,
                 {"epsilon": 0.5, "sectors": 8, "rings": 2, **MOVERS},
-                "8 sectors, 2 rings (the best of at most 150 rules found)"),
+                "8 sectors, 2 rings (the best of at most 150 rules without the side or the learned band)"),
     Abstraction("sectors8_rings2_motion", "kbs/abstractions/goto_ball_s8_r2_motion_3000000.pl", 3_000_000,
                 {"sectors": 8, "rings": 2, "motion": True, **MOVERS}, "8 sectors, 2 rings, motion"),
+    Abstraction("side_band", "kbs/abstractions/goto_ball_side_band_2000000.pl", 2_000_000,
+                {"epsilon": 0.5, "side": True, "train_obstacles": 12, "train_moving": 6, "train_speed_max": 0.45,
+                 "collision_band": "learn"},
+                "quadrants, the obstacle's side of the goal's direction, the collision band learned (the best of at"
+                " most 150 rules found)"),
+    Abstraction("side_second_band", "kbs/abstractions/goto_ball_side_q2_band_3000000.pl", 3_000_000,
+                {"epsilon": 0.5, "side": True, "second_obstacle": True, "train_obstacles": 12, "train_moving": 6,
+                 "train_speed_max": 0.45, "collision_band": "learn"},
+                "quadrants, the side, the second obstacle's quadrant, the collision band learned (the closest"
+                " to the paper-grid target of at most 150 rules found)", seed=2),
     Abstraction("everything", "", 3_000_000,
                 {"sectors": 8, "rings": 3, "motion": True, "second_obstacle": True, **MOVERS},
                 "8 sectors, 3 rings, motion, the second obstacle (not shipped: 0.9 MB)"),
@@ -101,7 +112,7 @@ def train(abstraction: Abstraction, kb_dir: Path, episodes: int | None) -> dict:
 
     budget = abstraction.episodes if episodes is None else episodes
     start = time.perf_counter()
-    run = qlkb.train(budget, seed=1, **abstraction.options)
+    run = qlkb.train(budget, seed=abstraction.seed, **abstraction.options)
     seconds = time.perf_counter() - start
     path = kb_dir / f"{abstraction.stem}.pl"
     run.save(path)
@@ -165,7 +176,8 @@ def evaluate(kbs: Sequence[str], grid: list[str], workers: int, out: Path) -> tu
 def collisions_in_the_band(records: Sequence[Mapping], kb_path: str, kb: str, sim: Mapping[str, object]) -> dict:
     """Why the KB alone collides on a grid: each of its collisions replayed (the records' seeds),
     counted by the zone of the rule that decided the robot's last move. The paper's collision-zone
-    rule (``stop``, CF 1) is not learned: a robot stopped there is hit by a mover."""
+    rule (``stop``, CF 1) is not learned: a robot stopped there is hit by a mover. A KB that learned
+    its collision band (``collision_band`` 'learn') decides there by its learned band rules."""
     import qlkb
 
     rules = {r.id: r.zone for r in qlkb.load_kb(kb_path).rules}
@@ -287,7 +299,7 @@ def render(doc: dict, seconds: Mapping[str, float], run_seconds: float) -> str:
     abstractions = doc["abstractions"]
     rules = {a["kb"]: a["rules_after_merging"] for a in abstractions}
     lines = [BEGIN, "", "#### The abstractions", "",
-             "| abstraction | `qlkb train --seed 1 ...` | states | rules after merging | training time "
+             "| abstraction | `qlkb train ...` (seed 1 unless given) | states | rules after merging | training time "
              "| least-visited state (visits) | shipped, same bytes |",
              "|---|---|---:|---:|---:|---|---|"]
     for a in abstractions:
@@ -327,7 +339,8 @@ def render(doc: dict, seconds: Mapping[str, float], run_seconds: float) -> str:
     if doc.get("dense_collisions"):
         lines += ["", "Why the KB alone collides on the dense grid: each of its collisions replayed, by the zone "
                   "of the rule that decided its last move:", "",
-                  "| KB | collisions | replayed | last rule: collision zone (`stop`) | last rule: not safe | other |",
+                  "| KB | collisions | replayed | last rule: collision zone (`stop`, or a learned band rule) "
+                  "| last rule: not safe | other |",
                   "|---|---:|---:|---:|---:|---:|"]
         for kb, c in doc["dense_collisions"].items():
             lines.append(f"| {kb} | {c['collisions']} | {c['replayed']} | {c['last_rule_collision_zone']} "
