@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -123,27 +124,72 @@ class EpisodeRun:
 
 
 def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], params: Params, sim: SimParams,
-                 done: Callable[[int, EpisodeRun], None], width: int | None = None,
+                 done: Callable[[int, Any], None], width: int | None = None,
                  timing: dict[str, float] | None = None) -> int:
     """Run every scenario with the agents, ``len(agents)`` (or ``width``, if smaller) at once, in
     lockstep: one ``batch:tick_all/4`` call per tick for all the episodes in flight. Each episode,
-    as it ends, is given to ``done`` with its scenario's index. Returns how many calls into
-    ``tick_all`` were made.
+    as it ends, is given to ``done`` with its scenario's index: an :class:`EpisodeRun`, or a
+    :class:`qlkb.experiments.lockstep.Finished` (its ``outcome``, ``tick``, ``events`` and
+    ``reason`` are the same; :func:`episode_metrics` gives the path and clearance of either).
+    Returns how many calls into ``tick_all`` were made.
+
+    The scenarios the compiled loop can run (:func:`qlkb.experiments.lockstep.compiled_ok`: one
+    still goal, obstacles that stand or bounce), with agents it can run
+    (:func:`~qlkb.experiments.lockstep.agent_ok`), run there (:func:`~qlkb.experiments.lockstep.
+    run_compiled`); the others then run with :class:`EpisodeRun`, one batch after the other.
 
     With a ``timing`` dict, adds to it the CPU seconds of the process (``time.process_time``;
     Prolog runs in this thread) of each part: ``start``
     (joining episodes), ``prepare`` (sensing, percepts and situations), ``call`` (the call into
     Prolog, crossing included), ``prolog`` (the ticks' CPU time inside Prolog), ``apply``
     (executing, stepping the worlds, ending episodes), and ``agent_ticks``."""
+    from qlkb.experiments.lockstep import agent_ok, compiled_ok, run_compiled
+
+    width = len(agents) if width is None else min(width, len(agents))
+    if width < 1:
+        raise ValueError("a lockstep batch needs at least one agent")
+    agents = agents[:width]
+    jobs = list(enumerate(scenarios))
+    fast = all(agent_ok(a) for a in agents)
+    compiled = [(i, s) for i, s in jobs if fast and compiled_ok(s)]
+    others = [(i, s) for i, s in jobs if not (fast and compiled_ok(s))]
+    calls = run_compiled(agents, compiled, params, sim, done, timing) if compiled else 0
+    return calls + (run_episodes(agents, others, params, sim, done, timing) if others else 0)
+
+
+def episode_start(scenario: Scenario, agent: KBAgent, params: Params, sim: SimParams
+                  ) -> tuple[str, int, list[tuple[int, str, str]], str, float, float] | None:
+    """Start ``agent``'s mission in ``scenario`` as :class:`EpisodeRun` does; if the episode ends
+    before its first tick (the goal reached at the start, or no time), its (outcome, ticks,
+    events, reason, path length, least clearance), else None: the agent has then taken its
+    first view of the world, as :meth:`KBAgent.inputs` does on the first tick."""
+    agent.reset(scenario, params, sim)
+    obstacles = ObstacleField(scenario)
+    goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
+    robot = np.array(scenario.robot, dtype=np.float64)
+    events: list[tuple[int, str, str]] = []
+    outcome = "success" if advance_reached(scenario, goals, 0, robot, params, 0, events) == len(goals) else "timeout"
+    if outcome == "timeout" and int(round(sim.max_time / params.dt)) > 0:
+        if agent.deliberate and agent._first:
+            agent._world_from_view(obstacles)
+        return None
+    radii = np.array([o.radius for o in scenario.obstacles])
+    from qlkb.experiments.evaluate import _metrics
+
+    path, gap = _metrics(robot[None, :], obstacles.pos[None, :, :], radii, params.robot_radius)
+    return outcome, 0, events, "", path, (gap if radii.size else math.inf)
+
+
+def run_episodes(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]], params: Params, sim: SimParams,
+                 done: Callable[[int, Any], None], timing: dict[str, float] | None = None) -> int:
+    """:func:`run_lockstep` with an :class:`EpisodeRun` for each episode (any scenario, any
+    agent): the scenarios of ``jobs`` ((index, scenario)), ``len(agents)`` at once."""
     from time import process_time
 
     clock = process_time if timing is not None else None
     e = engine()
-    width = len(agents) if width is None else min(width, len(agents))
-    if width < 1:
-        raise ValueError("a lockstep batch needs at least one agent")
-    free = deque(agents[:width])
-    queue = deque(enumerate(scenarios))
+    free = deque(agents)
+    queue = deque(jobs)
     active: list[tuple[int, EpisodeRun]] = []
     calls = 0
     while queue or active:
@@ -199,10 +245,13 @@ def agent_pool(kb_path: str, escape_path: str, n: int) -> list[KBAgent]:
     return pool[:n]
 
 
-def episode_metrics(run: EpisodeRun) -> tuple[float, float]:
-    """Path length and smallest surface gap of a finished run, as the evaluation computes them."""
+def episode_metrics(run: Any) -> tuple[float, float]:
+    """Path length and smallest surface gap of a finished run (an :class:`EpisodeRun` or a
+    :class:`qlkb.experiments.lockstep.Finished`), as the evaluation computes them."""
     from qlkb.experiments.evaluate import _metrics
 
+    if not isinstance(run, EpisodeRun):  # the compiled loop kept them as it went
+        return run.path, run.gap
     robot, obstacles = run.trajectories()
     radii = np.array([o.radius for o in run.scenario.obstacles])
     path, gap = _metrics(robot, obstacles, radii, run.params.robot_radius)

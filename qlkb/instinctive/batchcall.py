@@ -173,6 +173,11 @@ class BatchBuilder:
         self._percepts: dict[tuple, tuple[tuple[int, ...], int]] = {}
         self._tuples: dict[tuple[str, str, str, str], tuple[int, int, int, int]] = {}
 
+    @property
+    def handles(self) -> np.ndarray:
+        """The handles of :data:`_NAMES` (functors and atoms of the situations), in that order."""
+        return self._handles
+
     def _percept(self, p: tuple) -> tuple[tuple[int, ...], int]:
         """The flat handles (functor, attribute, value a fact) of percept ``p`` (the paper's four
         atoms or facts (object, attribute, value)) and its count of facts."""
@@ -296,6 +301,52 @@ def command_reader(pl: fc.FastProlog, n: int) -> Any:
             else:
                 out.append(_command(pl.get(refs + i)))
         return out
+
+    return read
+
+
+def build_batch(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, counts: np.ndarray,
+                ints: np.ndarray, atoms: np.ndarray, where: np.ndarray, has_where: np.ndarray, offsets: np.ndarray,
+                near: np.ndarray, escapes: np.ndarray, escape_counts: np.ndarray) -> None:
+    """Term refs t, t + 1, t + 2 = the lists Agents, Percepts, Situations of a batch laid out in
+    arrays, as :meth:`BatchBuilder.fill` lays them out (qlkb.experiments.lockstep fills them in
+    compiled code): for agent i of ``agents`` (atom handles), its percept's ``counts[i]`` facts
+    in ``percepts[i]`` (3 handles a fact: functor f/2, attribute, value), ``ints[i]`` = (tick,
+    danger quadrants), ``atoms[i]`` = the handles of (closest, approaching, progress, obstacle
+    direction), with ``has_where[i]`` the robot and goal (``where[i]``) and the sensed obstacles
+    ``near[offsets[i]:offsets[i + 1]]`` (rows x, y, r, vx, vy), and an escape percept of
+    ``escape_counts[i]`` facts (none if 0). ``F`` is :attr:`BatchBuilder.handles`."""
+    _build(t, F, agents, percepts, counts, ints, atoms, where, has_where, offsets, near, escapes, escape_counts)
+
+
+def array_reader(pl: fc.FastProlog, n: int, pick: Any) -> Any:
+    """A function that reads term ref t, the list of the batch's n command/7 answers, into arrays:
+    ``read(t)`` gives (atoms, picked, commands): the handles of each command's Action, Advance,
+    KB, Rule and Mode (rows of ``atoms``, uint64 (n, 5)), the indices ``picked`` that
+    ``pick(atoms, simple)`` chooses (``simple[i]``: command i is of atoms, with a float CF and no
+    events; it must choose every command that is not), and, for each of those, its
+    :class:`~qlkb.instinctive.engine.CognitiveCommand` as :func:`command_reader` reads it."""
+    from qlkb.instinctive.engine import ENDING_MODES, CognitiveCommand, _command
+
+    def read(t: int) -> tuple[np.ndarray, np.ndarray, list]:
+        refs = fc.PL_new_term_refs(max(n, 1))
+        atoms = np.zeros((n, 5), dtype=np.uint64)
+        cfs = np.zeros(n, dtype=np.float64)
+        simple = np.zeros(n, dtype=np.bool_)
+        count = _read(t, refs, n, atoms, cfs, simple, np.zeros(1, dtype=np.uint64), np.zeros(1))
+        if count != n:
+            raise ValueError(f"batch tick_all/4 answered {count} commands for {n} agents")
+        picked = pick(atoms, simple)
+        name, known = pl._name, pl._names.get
+        out = []
+        for i in picked.tolist():
+            if simple[i]:
+                action, advance, kb, rule, mode = (known(a) or name(a) for a in atoms[i].tolist())
+                out.append(CognitiveCommand(action, advance == "true", kb, rule, float(cfs[i]), mode, [],
+                                            mode if mode in ENDING_MODES else ""))
+            else:
+                out.append(_command(pl.get(refs + i)))
+        return atoms, picked, out
 
     return read
 

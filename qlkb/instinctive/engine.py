@@ -21,7 +21,7 @@ import os
 import re
 import stat
 import threading
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -318,18 +318,35 @@ class Engine:
         from qlkb.instinctive.batchcall import command_reader
 
         put = self._batch.fill(agents, inputs)
+        return self.cognitive_tick_built(len(agents), put, command_reader(self._pl, len(agents)), timed)
+
+    def batch_handles(self) -> Any:
+        """The handles of the functors and atoms the batches' situations are made of (the array
+        :func:`qlkb.instinctive.batchcall.build_batch` takes), and this engine's FastProlog."""
+        if self._batch is None:
+            from qlkb.instinctive.batchcall import BatchBuilder
+
+            self._batch = BatchBuilder(self._pl)
+        return self._batch.handles, self._pl
+
+    def cognitive_tick_built(self, n: int, put: Callable[[int], None], read: Callable[[int], Any],
+                             timed: bool = False) -> tuple[Any, float]:
+        """``batch:tick_all/4`` (``tick_all_timed/5`` when ``timed``) for a batch of ``n`` agents
+        whose three lists ``put(t)`` builds in term refs t, t + 1, t + 2, its answer read by
+        ``read(t)`` (qlkb.instinctive.batchcall); returns what ``read`` gives and the CPU seconds
+        of the ticks inside Prolog when ``timed`` (else 0.0)."""
         name, n_out = ("tick_all_timed", 2) if timed else ("tick_all", 1)
         with self._lock:
             if threading.get_ident() != self._thread:
                 raise EngineError("the Prolog engine may only be used from the thread that started it")
             try:
-                out = self._pl.call_built("batch", name, 3, put, n_out, read=command_reader(self._pl, len(agents)))
+                out = self._pl.call_built("batch", name, 3, put, n_out, read=read)
             except self._call_error as err:
                 raise EngineError(f"Prolog raised {err} in batch:{name}") from None
             except ValueError as err:
                 raise EngineError(str(err)) from None
         if out is None:
-            raise EngineError(f"batch {name} failed for a batch of {len(agents)} agents")
+            raise EngineError(f"batch {name} failed for a batch of {n} agents")
         return out[0], (float(out[1]) if timed else 0.0)
 
     def goal_reached(self, agent: str, goal_index: int, tick: int) -> None:

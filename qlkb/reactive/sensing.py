@@ -250,3 +250,79 @@ def near_obstacles(rx: float, ry: float, pos: np.ndarray, radius: np.ndarray, ve
             out[i, 0], out[i, 1], out[i, 2], out[i, 3], out[i, 4] = pos[j, 0], pos[j, 1], radius[j], vel[j, 0], vel[j, 1]
             i += 1
     return out
+
+
+#: Veltkamp's splitting constant, 2**27 + 1 (CPython's T27).
+_T27 = 134217729.0
+
+
+@njit(cache=True)
+def py_hypot(a: float, b: float) -> float:
+    """``math.hypot(a, b)`` of CPython 3.11, bit for bit, in compiled code.
+
+    CPython computes hypot itself (``vector_norm`` in Modules/mathmodule.c: lossless scaling by a
+    power of two, the squares split by Veltkamp-Dekker and summed with three compensating
+    accumulators, one differential correction of the square root), not with the C library's
+    ``hypot``, which numba's ``math.hypot`` and numpy's ``np.hypot`` call: the two differ in the
+    last bit for about one pair in 170 of the field's distances. The per-tick path measures the
+    robot-goal distance (:func:`sense`) and tests the goal (``simulator.goal_reached``) with
+    Python's; compiled code that must give the same decisions uses this one (the same operations
+    in the same order; ``tests/test_lockstep.py`` checks it against ``math.hypot``).
+    """
+    x0, x1 = abs(a), abs(b)
+    if math.isnan(x0) or math.isnan(x1):
+        if math.isinf(x0) or math.isinf(x1):
+            return math.inf
+        return math.nan
+    biggest = 0.0
+    if x0 > biggest:
+        biggest = x0
+    if x1 > biggest:
+        biggest = x1
+    if math.isinf(biggest):
+        return biggest
+    if biggest == 0.0:
+        return biggest
+    max_e = math.frexp(biggest)[1]
+    csum, frac1, frac2, frac3 = 1.0, 0.0, 0.0, 0.0
+    if max_e < -1023:  # ldexp(1.0, -max_e) would overflow: divide by the largest instead
+        for x in (x0, x1):
+            x = x / biggest
+            x = x * x
+            old = csum
+            csum += x
+            frac1 += (old - csum) + x
+        return biggest * math.sqrt(csum - 1.0 + frac1)
+    scale = math.ldexp(1.0, -max_e)
+    for x in (x0, x1):
+        x = x * scale
+        t = x * _T27
+        hi = t - (t - x)
+        lo = x - hi
+        q = hi * hi
+        old = csum
+        csum += q
+        frac1 += (old - csum) + q
+        q = 2.0 * hi * lo
+        old = csum
+        csum += q
+        frac2 += (old - csum) + q
+        frac3 += lo * lo
+    h = math.sqrt(csum - 1.0 + (frac1 + frac2 + frac3))
+    t = h * _T27
+    hi = t - (t - h)
+    lo = h - hi
+    q = -hi * hi
+    old = csum
+    csum += q
+    frac1 += (old - csum) + q
+    q = -2.0 * hi * lo
+    old = csum
+    csum += q
+    frac2 += (old - csum) + q
+    q = -lo * lo
+    old = csum
+    csum += q
+    frac3 += (old - csum) + q
+    x = csum - 1.0 + (frac1 + frac2 + frac3)
+    return (h + x / (2.0 * h)) / scale

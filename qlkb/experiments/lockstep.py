@@ -1,0 +1,437 @@
+"""The lockstep batches' loop in compiled code: the agents' worlds in arrays, three calls a tick.
+
+:mod:`qlkb.experiments.batch` runs the agent's episodes of a chunk side by side, one call into
+Prolog per tick for all of them. Stepping each episode with its own Python objects
+(:class:`~qlkb.experiments.batch.EpisodeRun`: sensing, :meth:`KBAgent.inputs`, the percept's and
+situation's values, then :meth:`KBAgent.finish`, the body, the obstacles) costs about 25 µs an
+agent-tick, as much as the cognitive tick itself. Here the batch's worlds are arrays, one slot an
+episode in flight (robot, goal, obstacles' positions, velocities, radii and bouncing flags, the
+agent's counters the percept needs), and a tick is:
+
+1. :func:`sense_all`, one compiled call: every in-flight episode senses and writes the arrays
+   that :func:`qlkb.instinctive.batchcall.build_batch` makes the batch's terms from, the very
+   facts :meth:`KBAgent.inputs` gives (the percept, the situation, the geometry the shield sees,
+   the escape percept where it is sent);
+2. the one call into Prolog (``batch:tick_all/4``), its answers read into arrays
+   (:func:`qlkb.instinctive.batchcall.array_reader`); :func:`classify` picks the few answers
+   that need Python (events, a claim of success, an ending mode, a compound mode), which are
+   handled as :meth:`EpisodeRun.apply` handles them;
+3. :func:`apply_all`, one compiled call: every command is executed on the omnidirectional body,
+   the obstacles step and bounce, the world tests contact and the goal, and what the records
+   need (path length, least clearance) is kept.
+
+The operations are the per-tick path's, in the same order, with the same functions where they
+are compiled already (``_percept``, ``_escape_point``, ``step_bouncing``, ``_move``); where the
+per-tick path uses Python's ``math.hypot`` (the distance to the goal, the world's goal test),
+this code uses :func:`qlkb.reactive.sensing.py_hypot`, CPython's algorithm, bit for bit (numba's
+``math.hypot`` is the C library's, which differs in the last bit now and then). So the records are
+the per-tick reference's exactly (``tests/test_batch.py`` and ``tests/test_lockstep.py`` check
+it). The loop runs the scenarios with one still goal whose obstacles stand or bounce (the
+evaluation's random grid; the hard suite but its obstacles on paths of waypoints), for agents
+whose KB and escape KB sense the paper's percept; :func:`compiled_ok` says which, and
+:func:`qlkb.experiments.batch.run_lockstep` runs the others with :class:`EpisodeRun`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any, NamedTuple
+
+import numpy as np
+
+from qlkb._jit import njit
+from qlkb.experiments.fast import _gap, step_bouncing_touch
+from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, SAFE, STOP, ZONE_NAMES
+from qlkb.params import Params, SimParams
+from qlkb.reactive.sensing import _escape_point, _percept, py_hypot
+from qlkb.reactive.simulator import abandon_reason, advance_reached, claim_events
+from qlkb.reactive.world import ObstacleField, Scenario, _move
+
+if TYPE_CHECKING:
+    from qlkb.cognitive.agent import KBAgent
+
+# The atoms and functors the compiled code writes or compares, in the order of the handle array H.
+_HANDLE_NAMES: tuple[tuple[str, int], ...] = (
+    *((z, 0) for z in ZONE_NAMES), *((r, 0) for r in REGION_NAMES), *((a, 0) for a in ACTIONS),
+    ("robot", 2), ("target", 2), ("obstacle", 2), ("zone", 0), ("quadrant", 0), ("direction", 0),
+    ("moving", 0), ("static", 0), ("true", 0), ("false", 0), ("stop", 0), ("escape", 0), ("unreachable", 0),
+    ("gave_up", 0),
+)
+H_ZONE, H_REGION, H_ACTION = 0, 4, 8
+(H_F_ROBOT, H_F_TARGET, H_F_OBSTACLE, H_ZONE_ATOM, H_QUADRANT, H_DIRECTION, H_MOVING, H_STATIC, H_TRUE, H_FALSE,
+ H_STOP, H_ESCAPE, H_UNREACHABLE, H_GAVE_UP) = range(16, 30)
+
+# The constants array C of sense_all and apply_all.
+(C_OBSTACLE_RADIUS, C_ROBOT_RADIUS, C_RAD_VZ, C_RAD_COL, C_RAD_NZ, C_STEP, C_DT) = range(7)
+# The columns of a slot's reach (the shield's sensing reach, KBAgent.reset).
+R_STATIC, R_MOVING, R_HORIZON, R_ANY = range(4)
+# apply_all's verdicts for a row.
+GO_ON, SUCCESS, COLLISION, TIMEOUT, ABANDONED = range(5)
+
+
+def handles(pl: Any) -> np.ndarray:
+    """The handles of :data:`_HANDLE_NAMES` in this process's Prolog (FastProlog ``pl``)."""
+    return np.array([pl._functor(name, arity) if arity else pl.atom(name) for name, arity in _HANDLE_NAMES],
+                    dtype=np.uint64)
+
+
+@njit(cache=True)
+def _put_percept(row: np.ndarray, H: np.ndarray, z: int, target_region: int, obstacle_region: int,
+                 direction: int) -> None:
+    """The paper's percept, [robot(zone, Z), target(quadrant, T), obstacle(quadrant, O),
+    target(direction, D)] (Sensed.facts through TickInputs.terms), as 12 handles in ``row``."""
+    row[0], row[1], row[2] = H[H_F_ROBOT], H[H_ZONE_ATOM], H[H_ZONE + z]
+    row[3], row[4], row[5] = H[H_F_TARGET], H[H_QUADRANT], H[H_REGION + target_region - 1]
+    row[6], row[7], row[8] = H[H_F_OBSTACLE], H[H_QUADRANT], H[H_REGION + obstacle_region - 1]
+    row[9], row[10], row[11] = H[H_F_TARGET], H[H_DIRECTION], H[H_ACTION + direction]
+
+
+@njit(cache=True)
+def sense_all(rows, robot, goal, pos, vel, radius, moving, nobs, field, tick, best, escape_mode, has_escape, reach,
+              agent_h, H, C, deliberate, d_rg, agents, percepts, counts, ints, atoms, where, has_where, offsets, near,
+              escapes, escape_counts):
+    """Sense for every slot of ``rows`` (in order) and lay out its percept and situation as
+    :meth:`BatchBuilder.fill` does for :meth:`KBAgent.inputs`' values: row i of the outputs is
+    slot ``rows[i]``'s. Also keeps the slot's distance to its goal (``d_rg``) and its best one so
+    far (``best``, for the situation's progress), as the agent does. Returns the sensed obstacles
+    written to ``near``."""
+    obstacle_radius, robot_radius = C[C_OBSTACLE_RADIUS], C[C_ROBOT_RADIUS]
+    rad_vz, rad_col, rad_nz = C[C_RAD_VZ], C[C_RAD_COL], C[C_RAD_NZ]
+    offsets[0] = 0
+    for i in range(rows.shape[0]):
+        s = rows[i]
+        n = nobs[s]
+        P, V, R, Mv = pos[s, :n], vel[s, :n], radius[s, :n], moving[s, :n]
+        rx, ry = robot[s, 0], robot[s, 1]
+        gx, gy = goal[s, 0], goal[s, 1]
+        # sensing.sense: Python's hypot for the distance to the goal, then the compiled percept
+        d = py_hypot(gx - rx, gy - ry)
+        d_rg[s] = d
+        z, target_region, obstacle_region, direction, d_ro, _, obstacle_direction, danger, is_moving, approaching = \
+            _percept(d, rx, ry, gx, gy, P, R, V, Mv, obstacle_radius, rad_vz, rad_col, rad_nz)
+        # KBAgent.inputs
+        progress = d < best[s] - 1e-9
+        if d < best[s]:  # min(best, d)
+            best[s] = d
+        agents[i] = agent_h[s]
+        _put_percept(percepts[i], H, z, target_region, obstacle_region, direction)
+        counts[i] = 4
+        ints[i, 0] = tick[s]
+        ints[i, 1] = danger
+        atoms[i, 0] = H[H_MOVING] if is_moving else H[H_STATIC]
+        atoms[i, 1] = H[H_TRUE] if approaching else H[H_FALSE]
+        atoms[i, 2] = H[H_TRUE] if progress else H[H_FALSE]
+        atoms[i, 3] = H[H_ACTION + obstacle_direction]
+        count = 0
+        has_where[i] = deliberate
+        if deliberate:
+            where[i, 0], where[i, 1], where[i, 2], where[i, 3] = rx, ry, gx, gy
+            if n and d_ro - obstacle_radius - robot_radius <= reach[s, R_ANY]:
+                # sensing.near_obstacles, written straight into the batch's rows
+                k = offsets[i]
+                for j in range(n):
+                    gap = np.hypot(P[j, 0] - rx, P[j, 1] - ry) - R[j] - robot_radius
+                    speed = np.hypot(V[j, 0], V[j, 1])
+                    within = reach[s, R_MOVING] + reach[s, R_HORIZON] * speed if speed > 0 else reach[s, R_STATIC]
+                    if gap <= within:
+                        near[k + count, 0], near[k + count, 1], near[k + count, 2] = P[j, 0], P[j, 1], R[j]
+                        near[k + count, 3], near[k + count, 4] = V[j, 0], V[j, 1]
+                        count += 1
+        offsets[i + 1] = offsets[i] + count
+        escape_counts[i] = 0
+        if has_escape[s] and n and (z != SAFE or escape_mode[s]):
+            ex, ey = _escape_point(rx, ry, P, R, V, robot_radius, field[s, 0], field[s, 1], 1.0, 1.0, 1.0)
+            de = py_hypot(ex - rx, ey - ry)
+            ze, te, oe, de_dir, _, _, _, _, _, _ = _percept(de, rx, ry, ex, ey, P, R, V, Mv, obstacle_radius, rad_vz,
+                                                            rad_col, rad_nz)
+            _put_percept(escapes[i], H, ze, te, oe, de_dir)
+            escape_counts[i] = 4
+    return offsets[rows.shape[0]]
+
+
+@njit(cache=True)
+def classify(rows, atoms, simple, H, action, escape_mode):
+    """For each answer (row i of ``atoms``: the handles of Action, Advance, KB, Rule, Mode) of a
+    simple command (``simple[i]``) that carries on with a compass move or ``stop``, no claim of
+    success and no ending mode: its action index into ``action[i]`` and whether its mode is
+    ``escape`` into ``escape_mode`` of slot ``rows[i]`` (what KBAgent.finish keeps). Returns the
+    indices of the others, which Python handles."""
+    n = rows.shape[0]
+    picked = np.empty(n, dtype=np.int64)
+    m = 0
+    for i in range(n):
+        a = -2
+        if simple[i] and atoms[i, 1] != H[H_TRUE] and atoms[i, 4] != H[H_UNREACHABLE] \
+                and atoms[i, 4] != H[H_GAVE_UP]:
+            if atoms[i, 0] == H[H_STOP]:
+                a = STOP
+            else:
+                for k in range(8):
+                    if atoms[i, 0] == H[H_ACTION + k]:
+                        a = k
+                        break
+        if a == -2:
+            picked[m] = i
+            m += 1
+        else:
+            action[i] = a
+            escape_mode[rows[i]] = atoms[i, 4] == H[H_ESCAPE]
+    return picked[:m]
+
+
+@njit(cache=True)
+def apply_all(rows, action, skip, robot, goal, pos, vel, radius, moving, contact, nobs, field, tick, path, gap, C,
+              max_ticks, status):
+    """Execute every row's ``action`` (but those in ``skip``, which ended this tick) for slot
+    ``rows[i]``, as EpisodeRun.apply does: the omnidirectional body's move, the obstacles' step and
+    the contact test (fast.step_bouncing_touch), the tick, the world's goal test (Python's hypot);
+    with the path length and the least surface gap the record computes from the trajectories.
+    ``status[i]``: GO_ON, SUCCESS, COLLISION, TIMEOUT (the episode's time is up), or ABANDONED."""
+    robot_radius, step, dt, rad_vz = C[C_ROBOT_RADIUS], C[C_STEP], C[C_DT], C[C_RAD_VZ]
+    for i in range(rows.shape[0]):
+        if skip[i]:
+            status[i] = ABANDONED
+            continue
+        s = rows[i]
+        a = action[i]
+        rx, ry = robot[s, 0], robot[s, 1]
+        length, width = field[s, 0], field[s, 1]
+        nx, ny = rx, ry
+        if a != STOP:
+            nx, ny = _move(rx, ry, ACTION_VECTORS[a, 0], ACTION_VECTORS[a, 1], step, robot_radius, length, width)
+        path[s] += np.hypot(nx - rx, ny - ry)
+        robot[s, 0], robot[s, 1] = nx, ny
+        n = nobs[s]
+        touch = False
+        if n:
+            touch = step_bouncing_touch(pos[s, :n], vel[s, :n], radius[s, :n], moving[s, :n], length, width, dt, nx,
+                                        ny, contact[s, :n])
+            gap[s] = _gap(pos[s], radius[s], n, nx, ny, robot_radius, gap[s])
+        tick[s] += 1
+        if touch:
+            status[i] = COLLISION
+        elif py_hypot(goal[s, 0] - nx, goal[s, 1] - ny) <= rad_vz:
+            status[i] = SUCCESS
+        elif tick[s] >= max_ticks:
+            status[i] = TIMEOUT
+        else:
+            status[i] = GO_ON
+
+
+class Finished(NamedTuple):
+    """An episode the compiled loop ran, as its record needs it (what EpisodeRun gives)."""
+
+    scenario: Scenario
+    agent: KBAgent
+    outcome: str
+    tick: int
+    events: list[tuple[int, str, str]]
+    reason: str
+    path: float
+    gap: float
+
+
+def agent_ok(agent: KBAgent) -> bool:
+    """Whether the compiled loop can run ``agent``: its KB and escape KB sense the paper's
+    percept, and it has one KB for every goal."""
+    return agent._percept_params is None and agent._escape_params is None and not agent.goal_kbs
+
+
+def compiled_ok(scenario: Scenario) -> bool:
+    """Whether the compiled loop can run ``scenario``: one goal, which stands still, and
+    obstacles that stand still or bounce (none on a path of waypoints)."""
+    return (len(scenario.goals) == 1 and not (scenario.goals[0].vx or scenario.goals[0].vy)
+            and not any(o.waypoints and o.speed > 0 for o in scenario.obstacles))
+
+
+class _Slots:
+    """The arrays of a batch's episodes in flight, one slot an episode, and the output buffers."""
+
+    def __init__(self, width: int, obstacles: int):
+        w, m = width, max(obstacles, 1)
+        self.robot = np.zeros((w, 2))
+        self.goal = np.zeros((w, 2))
+        self.pos = np.zeros((w, m, 2))
+        self.vel = np.zeros((w, m, 2))
+        self.radius = np.zeros((w, m))
+        self.moving = np.zeros((w, m), dtype=np.bool_)
+        self.contact = np.zeros((w, m))
+        self.nobs = np.zeros(w, dtype=np.int64)
+        self.field = np.zeros((w, 2))
+        self.tick = np.zeros(w, dtype=np.int64)
+        self.best = np.zeros(w)
+        self.escape_mode = np.zeros(w, dtype=np.bool_)
+        self.has_escape = np.zeros(w, dtype=np.bool_)
+        self.reach = np.zeros((w, 4))
+        self.agent_h = np.zeros(w, dtype=np.uint64)
+        self.path = np.zeros(w)
+        self.gap = np.zeros(w)
+        self.d_rg = np.zeros(w)
+        # the batch's rows (BatchBuilder.fill's arrays) and the answers' actions and verdicts
+        self.agents = np.zeros(w, dtype=np.uint64)
+        self.percepts = np.zeros((w, 21), dtype=np.uint64)
+        self.counts = np.zeros(w, dtype=np.int64)
+        self.ints = np.zeros((w, 2), dtype=np.int64)
+        self.atoms = np.zeros((w, 4), dtype=np.uint64)
+        self.where = np.zeros((w, 4))
+        self.has_where = np.zeros(w, dtype=np.bool_)
+        self.offsets = np.zeros(w + 1, dtype=np.int64)
+        self.near = np.zeros((w * m, 5))
+        self.escapes = np.zeros((w, 21), dtype=np.uint64)
+        self.escape_counts = np.zeros(w, dtype=np.int64)
+        self.action = np.zeros(w, dtype=np.int64)
+        self.skip = np.zeros(w, dtype=np.bool_)
+        self.status = np.zeros(w, dtype=np.int64)
+
+
+def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]], params: Params, sim: SimParams,
+                 done: Callable[[int, Finished], None], timing: dict[str, float] | None = None) -> int:
+    """Run the scenarios of ``jobs`` ((index, scenario), each :func:`compiled_ok`) with the
+    agents (each :func:`agent_ok`), ``len(agents)`` at once, in lockstep, as
+    :func:`qlkb.experiments.batch.run_lockstep` does (the same arguments and timing keys); each
+    ended episode is given to ``done`` as a :class:`Finished`. Returns the calls into Prolog."""
+    from time import process_time
+
+    from qlkb.experiments.batch import episode_start
+    from qlkb.instinctive.batchcall import array_reader, build_batch
+    from qlkb.instinctive.engine import engine
+
+    clock = process_time if timing is not None else None
+    e = engine()
+    F, pl = e.batch_handles()
+    H = handles(pl)
+    width = min(len(agents), len(jobs))
+    if width < 1:
+        return 0
+    st = _Slots(width, max(len(s.obstacles) for _, s in jobs))
+    C = np.array([params.obstacle_radius, params.robot_radius, params.rad_vz, params.rad_col, params.rad_nz,
+                  params.step_length, params.dt])
+    max_ticks = int(round(sim.max_time / params.dt))
+    deliberate = bool(sim.deliberate)
+    free_agents = deque(agents[:width])
+    free_slots = list(range(width - 1, -1, -1))
+    slot_agent: list[Any] = [None] * width
+    slot_job: list[Any] = [None] * width
+    slot_events: list[list[tuple[int, str, str]]] = [[] for _ in range(width)]
+    slot_end: list[tuple[str, str]] = [("", "")] * width
+    queue = deque(jobs)
+    active: list[int] = []
+    calls = 0
+    while queue or active:
+        t0 = clock() if clock else 0.0
+        while queue and free_slots:
+            index, scenario = queue.popleft()
+            agent = free_agents.popleft()
+            start = episode_start(scenario, agent, params, sim)
+            if start is not None:  # it ended before its first tick
+                free_agents.append(agent)
+                done(index, Finished(scenario, agent, *start))
+                continue
+            s = free_slots.pop()
+            _join(st, s, scenario, agent, params, pl)
+            slot_agent[s], slot_job[s], slot_events[s] = agent, (index, scenario), []
+            active.append(s)
+        if not active:
+            continue
+        t1 = clock() if clock else 0.0
+        n = len(active)
+        rows = np.array(active, dtype=np.int64)
+        sense_all(rows, st.robot, st.goal, st.pos, st.vel, st.radius, st.moving, st.nobs, st.field, st.tick, st.best,
+                  st.escape_mode, st.has_escape, st.reach, st.agent_h, H, C, deliberate, st.d_rg, st.agents,
+                  st.percepts, st.counts, st.ints, st.atoms, st.where, st.has_where, st.offsets, st.near,
+                  st.escapes, st.escape_counts)
+        t2 = clock() if clock else 0.0
+
+        def put(t: int, n: int = n) -> None:
+            build_batch(t, F, st.agents[:n], st.percepts[:n], st.counts[:n], st.ints[:n], st.atoms[:n], st.where[:n],
+                        st.has_where[:n], st.offsets[:n + 1], st.near, st.escapes[:n], st.escape_counts[:n])
+
+        def pick(atoms: np.ndarray, simple: np.ndarray, rows: np.ndarray = rows, n: int = n) -> np.ndarray:
+            return classify(rows, atoms, simple, H, st.action[:n], st.escape_mode)
+
+        (_, picked, commands), inside = e.cognitive_tick_built(n, put, array_reader(pl, n, pick),
+                                                               timed=timing is not None)
+        t3 = clock() if clock else 0.0
+        calls += 1
+        skip = st.skip[:n]
+        skip[:] = False
+        for i, c in zip(picked.tolist(), commands):
+            s = active[i]
+            agent = slot_agent[s]
+            cmd = agent.finish(c)  # as EpisodeRun.apply, from here on
+            st.escape_mode[s] = cmd.mode == "escape"
+            if c.advance:  # the agent's best distance starts again (KBAgent.finish, then inputs)
+                st.best[s] = math.inf
+                cmd = cmd._replace(events=cmd.events + claim_events(cmd, float(st.d_rg[s]), agent.name))
+            if cmd.events:
+                slot_events[s].extend((int(st.tick[s]), m, w) for m, w in cmd.events)
+            if cmd.outcome:
+                slot_end[s] = (cmd.outcome, abandon_reason(cmd))
+                st.tick[s] += 1
+                skip[i] = True
+            else:
+                st.action[i] = cmd.action
+        apply_all(rows, st.action[:n], skip, st.robot, st.goal, st.pos, st.vel, st.radius, st.moving, st.contact,
+                  st.nobs, st.field, st.tick, st.path, st.gap, C, max_ticks, st.status[:n])
+        status = st.status[:n]
+        if status.any():
+            still = []
+            for s, verdict in zip(active, status.tolist()):
+                if verdict == GO_ON:
+                    still.append(s)
+                    continue
+                index, scenario = slot_job[s]
+                events = slot_events[s]
+                tick = int(st.tick[s])
+                outcome, reason = "", ""
+                if verdict == SUCCESS:
+                    outcome = "success"
+                    robot, goal = st.robot[s].copy(), st.goal[s].copy()
+                    advance_reached(scenario, [goal], 0, robot, params, tick, events)
+                elif verdict == COLLISION:
+                    outcome = "collision"
+                elif verdict == TIMEOUT:
+                    outcome = "timeout"
+                else:
+                    outcome, reason = slot_end[s]
+                agent = slot_agent[s]
+                slot_agent[s] = slot_job[s] = None
+                free_slots.append(s)
+                free_agents.append(agent)
+                done(index, Finished(scenario, agent, outcome, tick, events, reason, float(st.path[s]),
+                                     float(st.gap[s])))
+            active = still
+        if timing is not None:
+            timing["prolog"] = timing.get("prolog", 0.0) + inside
+            timing["agent_ticks"] = timing.get("agent_ticks", 0) + n
+            t4 = clock()
+            for key, seconds in (("start", t1 - t0), ("prepare", t2 - t1), ("call", t3 - t2), ("apply", t4 - t3)):
+                timing[key] = timing.get(key, 0.0) + seconds
+    return calls
+
+
+def _join(st: _Slots, s: int, scenario: Scenario, agent: KBAgent, params: Params, pl: Any) -> None:
+    """Put ``scenario``'s world, its mission started (:func:`episode_start`), in slot ``s``."""
+    obstacles = ObstacleField(scenario)
+    n = len(obstacles.pos)
+    st.robot[s] = scenario.robot
+    st.goal[s] = (scenario.goals[0].x, scenario.goals[0].y)
+    st.pos[s, :n] = obstacles.pos
+    st.vel[s, :n] = obstacles.vel
+    st.radius[s, :n] = obstacles.radius
+    st.moving[s, :n] = obstacles.moving
+    st.contact[s, :n] = params.robot_radius + obstacles.radius
+    st.nobs[s] = n
+    st.field[s] = (scenario.field_length, scenario.field_width)
+    st.tick[s] = 0
+    st.best[s] = math.inf
+    st.escape_mode[s] = False
+    st.has_escape[s] = agent.escape_kb is not None
+    if agent.deliberate:
+        st.reach[s] = (agent._reach_static, agent._reach_moving, agent._horizon, agent._reach_any)
+    st.agent_h[s] = pl.atom(agent.agent_id)
+    st.path[s] = 0.0
+    st.gap[s] = _gap(obstacles.pos, obstacles.radius, n, float(st.robot[s, 0]), float(st.robot[s, 1]),
+                     params.robot_radius, math.inf)
