@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -134,7 +135,11 @@ class KBAgent:
         self.engine = engine()
         self.agent_id = f"robot_{next(_agent_ids)}"
 
-    def reset(self, scenario: Scenario, params: Params, sim: SimParams) -> None:
+    def reset(self, scenario: Scenario, params: Params, sim: SimParams,
+              start: Callable[[str, list[tuple[str, str]], dict], None] | None = None) -> None:
+        """Start the mission of ``scenario``; ``start(agent_id, goals, options)`` starts it in
+        Prolog (default: the engine's ``start_mission``; the lockstep batches pass one that
+        builds the same terms faster, qlkb.instinctive.batchcall.MissionStarter)."""
         self.scenario, self.params, self.sim = scenario, params, sim
         goals = [(g.name if g.name else f"goal_{i}", self.goal_kbs.get(i, self.kb).name)
                  for i, g in enumerate(scenario.goals)]
@@ -168,7 +173,7 @@ class KBAgent:
             # Beyond this surface gap from the closest obstacle, none can matter to the shield.
             self._reach_any = max(self._reach_static, self._reach_moving + self._horizon * fastest)
             self._first = True
-        self.engine.start_mission(self.agent_id, [(n, k) for n, k in goals], options)
+        (start or self.engine.start_mission)(self.agent_id, [(n, k) for n, k in goals], options)
         self.best = math.inf
         self.goal_index = 0
         self.mode = "go"

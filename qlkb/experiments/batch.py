@@ -157,13 +157,15 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
     return calls + (run_episodes(agents, others, params, sim, done, timing) if others else 0)
 
 
-def episode_start(scenario: Scenario, agent: KBAgent, params: Params, sim: SimParams
+def episode_start(scenario: Scenario, agent: KBAgent, params: Params, sim: SimParams,
+                  start: Callable[[str, list[tuple[str, str]], dict], None] | None = None
                   ) -> tuple[str, int, list[tuple[int, str, str]], str, float, float] | None:
     """Start ``agent``'s mission in ``scenario`` as :class:`EpisodeRun` does; if the episode ends
     before its first tick (the goal reached at the start, or no time), its (outcome, ticks,
     events, reason, path length, least clearance), else None: the agent has then taken its
-    first view of the world, as :meth:`KBAgent.inputs` does on the first tick."""
-    agent.reset(scenario, params, sim)
+    first view of the world, as :meth:`KBAgent.inputs` does on the first tick. ``start``: how
+    the mission is started (:meth:`KBAgent.reset`)."""
+    agent.reset(scenario, params, sim, start)
     obstacles = ObstacleField(scenario)
     goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
     robot = np.array(scenario.robot, dtype=np.float64)

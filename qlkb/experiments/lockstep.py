@@ -295,13 +295,14 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
     from time import process_time
 
     from qlkb.experiments.batch import episode_start
-    from qlkb.instinctive.batchcall import array_reader, build_batch
+    from qlkb.instinctive.batchcall import MissionStarter, array_reader, build_batch
     from qlkb.instinctive.engine import engine
 
     clock = process_time if timing is not None else None
     e = engine()
     F, pl = e.batch_handles()
     H = handles(pl)
+    starter = MissionStarter(e)
     width = min(len(agents), len(jobs))
     if width < 1:
         return 0
@@ -324,7 +325,7 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
         while queue and free_slots:
             index, scenario = queue.popleft()
             agent = free_agents.popleft()
-            start = episode_start(scenario, agent, params, sim)
+            start = episode_start(scenario, agent, params, sim, starter)
             if start is not None:  # it ended before its first tick
                 free_agents.append(agent)
                 done(index, Finished(scenario, agent, *start))

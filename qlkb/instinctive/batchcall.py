@@ -51,6 +51,10 @@ def _with_pointer(name: str) -> Any:
 
 
 _get_atom = _with_pointer("PL_get_atom")
+# PL_recorded(record_t, term_t), the record passed as an integer (a pointer in the C ABI)
+_recorded = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_size_t, fc._term)(
+    ctypes.cast(fc._lib.PL_recorded, ctypes.c_void_p).value)
+_unify = fc._fn("PL_unify", ctypes.c_int, fc._term, fc._term)
 _get_float = _with_pointer("PL_get_float")
 _ATOM, _FLOAT, _NIL = int(_core.PL_ATOM), int(_core.PL_FLOAT), int(_core.PL_NIL)
 
@@ -349,6 +353,101 @@ def array_reader(pl: fc.FastProlog, n: int, pick: Any) -> Any:
         return atoms, picked, out
 
     return read
+
+
+@njit(cache=False)
+def _mission(t: int, agent: int, goals: int, options: int, index: int, statics: np.ndarray, f_o: int) -> int:
+    """Term refs t, t + 1, t + 2 = the arguments of ``start_mission/3``: the atom ``agent``, a
+    copy of the recorded goals and one of the recorded options whose element ``index`` is
+    ``static_obstacles(V)``, V then unified with the list of ``o(X, Y, R)`` of the rows of
+    ``statics`` (floats, in order). Returns PL_unify's result."""
+    _put_atom(t, agent)
+    _recorded(goals, t + 1)
+    _recorded(options, t + 2)
+    rest = _new_ref()
+    head = _new_ref()
+    v = _new_ref()
+    items = _new_ref()
+    h = _new_ref()
+    _put_term(rest, t + 2)
+    for _ in range(index + 1):
+        _get_list(rest, head, rest)
+    _get_arg(1, head, v)
+    _put_nil(items)
+    for k in range(statics.shape[0] - 1, -1, -1):
+        a = _new_refs(3)
+        for j in range(3):
+            _put_float(a + j, statics[k, j])
+        _cons(h, f_o, a)
+        _cons_list(items, h, items)
+    return _unify(v, items)
+
+
+#: How many distinct goal lists and option lists a MissionStarter keeps recorded.
+MAX_MISSION_RECORDS = 64
+
+
+class MissionStarter:
+    """Builds the arguments of ``cognitive:start_mission/3`` for the episodes of one lockstep
+    run: the goals and the options but the static obstacles are the same episode after episode,
+    so their terms are recorded once (``PL_record``) and copied (``PL_recorded``, one C call
+    each), and the static obstacles are put in compiled code. The terms are those that
+    :meth:`FastProlog.put` makes of ``Engine.start_mission``'s lists (``tests/test_lockstep.py``
+    checks it).
+
+    The recorded options are found by their values with their types, ``==`` on floats: a
+    starter serves the episodes of one run, made with one Params and one SimParams, in which
+    only the scenario's field and the escape KB's name can vary (``KBAgent.reset``), never a
+    zero's sign. Options without ``static_obstacles`` (no deliberation), or more distinct lists
+    than :data:`MAX_MISSION_RECORDS`, are put as ``Engine.start_mission`` puts them."""
+
+    def __init__(self, engine: Any):
+        self._engine = engine
+        self._pl: fc.FastProlog = engine._pl
+        self._goals: dict[tuple, int] = {}
+        self._options: dict[tuple, tuple[int, int]] = {}
+        self._f_o = self._pl._functor("o", 3)
+
+    def _record(self, value: list) -> int:
+        fid = fc.PL_open_foreign_frame()
+        try:
+            t = fc.PL_new_term_ref()
+            self._pl.put(t, value)
+            return int(fc.PL_record(t))
+        finally:
+            fc.PL_discard_foreign_frame(fid)
+
+    def __call__(self, agent: str, goals: list[tuple[str, str]], options: dict[str, Any]) -> None:
+        """Start ``agent``'s mission, as ``Engine.start_mission(agent, goals, options)`` does."""
+        items = list(options.items())
+        index = next((i for i, (k, _) in enumerate(items) if k == "static_obstacles"), -1)
+        key = tuple((k, type(v), v) for k, v in items if k != "static_obstacles")
+        goal_key = tuple(goals)
+        rec = self._options.get(key)
+        goals_rec = self._goals.get(goal_key)
+        if index >= 0 and (rec is None or goals_rec is None) and len(self._options) + len(self._goals) < \
+                MAX_MISSION_RECORDS:
+            with self._engine._lock:
+                if rec is None:
+                    rec = self._options[key] = (self._record([(k, fc.VAR if i == index else v)
+                                                              for i, (k, v) in enumerate(items)]), index)
+                if goals_rec is None:
+                    goals_rec = self._goals[goal_key] = self._record([("goal", n, k) for n, k in goals])
+        if index < 0 or rec is None or goals_rec is None:
+            self._engine.start_mission(agent, goals, options)
+            return
+        if any(len(o) != 4 or o[0] != "o" or any(type(x) is not float for x in o[1:])
+               for o in options["static_obstacles"]):
+            self._engine.start_mission(agent, goals, options)
+            return
+        statics = np.array([o[1:] for o in options["static_obstacles"]], dtype=np.float64).reshape(-1, 3)
+        handle, f_o = self._pl.atom(agent), self._f_o
+
+        def put(t: int) -> None:
+            if not _mission(t, handle, goals_rec, rec[0], rec[1], statics, f_o):
+                raise ValueError("start_mission/3: the static obstacles did not fit the recorded options")
+
+        self._engine.call_built("cognitive", "start_mission", 3, put, 0, f"start_mission/3 failed for {agent}")
 
 
 def warm_up(pl: fc.FastProlog) -> None:

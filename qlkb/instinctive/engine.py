@@ -336,18 +336,26 @@ class Engine:
         ``read(t)`` (qlkb.instinctive.batchcall); returns what ``read`` gives and the CPU seconds
         of the ticks inside Prolog when ``timed`` (else 0.0)."""
         name, n_out = ("tick_all_timed", 2) if timed else ("tick_all", 1)
+        out = self.call_built("batch", name, 3, put, n_out, f"batch {name} failed for a batch of {n} agents", read)
+        return out[0], (float(out[1]) if timed else 0.0)
+
+    def call_built(self, module: str, name: str, n_inputs: int, put: Callable[[int], None], n_outputs: int,
+                   failed: str, read: Callable[[int], Any] | None = None) -> list[Any]:
+        """module:name(inputs..., outputs...) once, under the lock, its inputs built by ``put(t)``
+        in term refs t .. t + n_inputs - 1 and its first output read by ``read`` if given
+        (:meth:`FastProlog.call_built`); EngineError with ``failed`` if it fails."""
         with self._lock:
             if threading.get_ident() != self._thread:
                 raise EngineError("the Prolog engine may only be used from the thread that started it")
             try:
-                out = self._pl.call_built("batch", name, 3, put, n_out, read=read)
+                out = self._pl.call_built(module, name, n_inputs, put, n_outputs, read=read)
             except self._call_error as err:
-                raise EngineError(f"Prolog raised {err} in batch:{name}") from None
+                raise EngineError(f"Prolog raised {err} in {module}:{name}") from None
             except ValueError as err:
                 raise EngineError(str(err)) from None
         if out is None:
-            raise EngineError(f"batch {name} failed for a batch of {n} agents")
-        return out[0], (float(out[1]) if timed else 0.0)
+            raise EngineError(failed)
+        return out
 
     def goal_reached(self, agent: str, goal_index: int, tick: int) -> None:
         """Tell the cognitive level the world says ``agent`` now pursues goal ``goal_index``."""
