@@ -417,37 +417,45 @@ class MissionStarter:
         finally:
             fc.PL_discard_foreign_frame(fid)
 
-    def __call__(self, agent: str, goals: list[tuple[str, str]], options: dict[str, Any]) -> None:
-        """Start ``agent``'s mission, as ``Engine.start_mission(agent, goals, options)`` does."""
+    def put_args(self, agent: str, goals: list[tuple[str, str]], options: dict[str, Any]) -> Any:
+        """A function that puts the three arguments of ``start_mission/3`` for these values into
+        term refs t, t + 1, t + 2 (the terms ``Engine.start_mission`` would put), or None where the
+        options are put as ``Engine.start_mission`` puts them (see the class docstring)."""
         items = list(options.items())
         index = next((i for i, (k, _) in enumerate(items) if k == "static_obstacles"), -1)
+        if index < 0 or any(type(o) is not tuple or len(o) != 4 or o[0] != "o" or any(type(x) is not float
+                                                                                     for x in o[1:])
+                            for o in items[index][1]):
+            return None
         key = tuple((k, type(v), v) for k, v in items if k != "static_obstacles")
         goal_key = tuple(goals)
         rec = self._options.get(key)
         goals_rec = self._goals.get(goal_key)
-        if index >= 0 and (rec is None or goals_rec is None) and len(self._options) + len(self._goals) < \
-                MAX_MISSION_RECORDS:
+        if rec is None or goals_rec is None:
+            if len(self._options) + len(self._goals) + 2 > MAX_MISSION_RECORDS:
+                return None
             with self._engine._lock:
                 if rec is None:
                     rec = self._options[key] = (self._record([(k, fc.VAR if i == index else v)
                                                               for i, (k, v) in enumerate(items)]), index)
                 if goals_rec is None:
                     goals_rec = self._goals[goal_key] = self._record([("goal", n, k) for n, k in goals])
-        if index < 0 or rec is None or goals_rec is None:
-            self._engine.start_mission(agent, goals, options)
-            return
-        if any(len(o) != 4 or o[0] != "o" or any(type(x) is not float for x in o[1:])
-               for o in options["static_obstacles"]):
-            self._engine.start_mission(agent, goals, options)
-            return
-        statics = np.array([o[1:] for o in options["static_obstacles"]], dtype=np.float64).reshape(-1, 3)
-        handle, f_o = self._pl.atom(agent), self._f_o
+        statics = np.array([o[1:] for o in items[index][1]], dtype=np.float64).reshape(-1, 3)
+        handle, f_o, (options_rec, at) = self._pl.atom(agent), self._f_o, rec
 
         def put(t: int) -> None:
-            if not _mission(t, handle, goals_rec, rec[0], rec[1], statics, f_o):
+            if not _mission(t, handle, goals_rec, options_rec, at, statics, f_o):
                 raise ValueError("start_mission/3: the static obstacles did not fit the recorded options")
 
-        self._engine.call_built("cognitive", "start_mission", 3, put, 0, f"start_mission/3 failed for {agent}")
+        return put
+
+    def __call__(self, agent: str, goals: list[tuple[str, str]], options: dict[str, Any]) -> None:
+        """Start ``agent``'s mission, as ``Engine.start_mission(agent, goals, options)`` does."""
+        put = self.put_args(agent, goals, options)
+        if put is None:
+            self._engine.start_mission(agent, goals, options)
+        else:
+            self._engine.call_built("cognitive", "start_mission", 3, put, 0, f"start_mission/3 failed for {agent}")
 
 
 def warm_up(pl: fc.FastProlog) -> None:

@@ -1,0 +1,170 @@
+"""The lockstep batches' compiled loop (qlkb.experiments.lockstep) gives, scenario by scenario,
+what EpisodeRun (the per-tick agent's own code) gives: outcome, ticks, events, reason, path
+length and clearance; CPython's hypot in compiled code (sensing.py_hypot) is math.hypot bit for
+bit; the missions started from recorded terms (batchcall.MissionStarter) get the same terms."""
+
+from __future__ import annotations
+
+import math
+import struct
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from qlkb.experiments.batch import agent_pool, episode_metrics, run_episodes, run_lockstep
+from qlkb.experiments.evaluate import Grid
+from qlkb.experiments.lockstep import compiled_ok, run_compiled
+from qlkb.instinctive.engine import engine
+from qlkb.params import Params, SimParams
+from qlkb.reactive.scenario_file import load_scenario
+from qlkb.reactive.world import Goal, Obstacle, Scenario
+
+ROOT = Path(__file__).resolve().parent.parent
+KB = str(ROOT / "kbs" / "goto_ball_500000.pl")
+ESCAPE = str(ROOT / "kbs" / "escape_500000.pl")
+P = Params()
+SIM = SimParams(max_time=25.0)
+HARD = sorted(str(p) for p in (ROOT / "suites" / "hard").glob("*.json"))
+
+
+def _bits(x: float) -> bytes:
+    return struct.pack("<d", x)
+
+
+@settings(max_examples=3000)
+@given(st.floats(allow_nan=True, allow_infinity=True), st.floats(allow_nan=True, allow_infinity=True))
+def test_py_hypot_is_pythons_hypot_bit_for_bit(a, b):
+    """Any two floats (subnormal, huge, infinite, NaN, signed zeros): the same bits as math.hypot."""
+    from qlkb.reactive.sensing import py_hypot
+
+    want, got = math.hypot(a, b), py_hypot(a, b)
+    assert (math.isnan(want) and math.isnan(got)) or _bits(got) == _bits(want)
+
+
+def test_py_hypot_is_pythons_hypot_on_the_fields_distances_where_the_c_librarys_is_not():
+    """300,000 draws of bench/hypot.py's distribution (bench/hypot.py runs tens of millions):
+    no difference from math.hypot, whereas numba's math.hypot (the C library's) differs on some."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("bench_hypot", ROOT / "bench" / "hypot.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    rng = np.random.default_rng(3)
+    libm_differ = 0
+    for kind in range(3):
+        a, b = bench.draws(rng, kind, 100_000)
+        ours, libm = np.empty_like(a), np.empty_like(a)
+        bench._both(a, b, ours, libm)
+        python = np.array([math.hypot(x, y) for x, y in zip(a.tolist(), b.tolist())])
+        assert (ours.view(np.int64) == python.view(np.int64)).all()
+        libm_differ += int((libm.view(np.int64) != python.view(np.int64)).sum())
+    assert libm_differ > 0  # what the port is for
+
+
+def _results(run, agents, scenarios, sim):
+    out = {}
+    calls = run(agents, list(enumerate(scenarios)), P, sim,
+                lambda i, r: out.__setitem__(i, (r.outcome, r.tick, list(r.events), r.reason, episode_metrics(r))))
+    assert sorted(out) == list(range(len(scenarios)))
+    return out, calls
+
+
+def _compare(scenarios, sim=SIM, escape=ESCAPE, width=6):
+    assert all(compiled_ok(s) for s in scenarios)
+    agents = agent_pool(KB, escape, width)
+    reference, ref_calls = _results(run_episodes, agents, scenarios, sim)
+    compiled, calls = _results(run_compiled, agents, scenarios, sim)
+    for i in range(len(scenarios)):
+        assert compiled[i] == reference[i], scenarios[i].name
+    assert calls == ref_calls
+    return reference
+
+
+@pytest.mark.parametrize("sim", [SIM, SimParams(max_time=25.0, deliberate=False), SimParams(max_time=1.0)],
+                         ids=["deliberate", "no-geometry", "timeouts"])
+def test_compiled_loop_gives_the_episode_runs_results_on_the_random_grid(sim):
+    scenarios = [s for n in (0, 4, 9) for s, _ in Grid(n, 5, 0.5).scenarios(0, 5, P, sim)]
+    results = _compare(scenarios, sim)
+    if sim.max_time < 3:
+        assert "timeout" in {r[0] for r in results.values()}
+    else:
+        assert sum(1 for r in results.values() if r[2]) >= 3  # episodes with switches of the meta-rules
+
+
+def test_compiled_loop_without_the_escape_kb_gives_the_episode_runs_results():
+    _compare([s for s, _ in Grid(8, 2, 1.0).scenarios(0, 6, P, SIM)], escape="")
+
+
+def test_compiled_loop_on_the_hard_suite_without_paths_gives_the_episode_runs_results():
+    """Mixed radii, a smaller field, the shield, subgoals, the escape KB, and the agent ending
+    episodes itself (unreachable, gave_up: the answers Python handles)."""
+    files = [s for s in (load_scenario(p, P, SIM) for p in HARD[::9]) if compiled_ok(s)]
+    results = _compare(files, width=8)
+    outcomes = {r[0] for r in results.values()}
+    assert "success" in outcomes and outcomes & {"unreachable", "gave_up"}
+
+
+def test_episodes_that_end_at_the_start_are_given_back_as_the_episode_run_gives_them():
+    at_goal = Scenario(6.05, 4.05, (1.0, 1.0), (Goal(1.05, 1.0),), (Obstacle(1.3, 1.0), Obstacle(3.0, 2.0, 0.2)),
+                       name="at_goal")
+    open_field = Scenario(6.05, 4.05, (0.5, 0.5), (Goal(5.0, 3.0, name="far"),), (), name="open")
+    results = _compare([at_goal, open_field, at_goal])
+    assert results[0][:2] == ("success", 0) and results[0][2][0][1] == "goal_reached"
+    assert _compare([open_field], sim=SimParams(max_time=0.04))[0][:2] == ("timeout", 0)
+
+
+def test_run_lockstep_runs_paths_of_waypoints_apart_with_the_same_results():
+    """Scenarios with obstacles on paths (the hard suite's crossing and head_on) go to EpisodeRun,
+    the others to the compiled loop, in one run_lockstep: every index once, each as alone."""
+    scenarios = [load_scenario(p, P, SIM) for p in HARD[40:140:10]]
+    assert 0 < sum(compiled_ok(s) for s in scenarios) < len(scenarios)
+    agents = agent_pool(KB, ESCAPE, 4)
+    mixed: dict[int, tuple] = {}
+    run_lockstep(agents, scenarios, P, SIM, lambda i, r: mixed.__setitem__(
+        i, (r.outcome, r.tick, list(r.events), r.reason, episode_metrics(r))))
+    alone, _ = _results(run_episodes, agents, scenarios, SIM)
+    assert mixed == alone
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.integers(0, 9), st.integers(0, 10**6), st.sampled_from([0.0, 0.5, 1.0]))
+def test_compiled_loop_gives_the_episode_runs_results_on_any_random_scenario(n, seed, dynamic):
+    _compare([s for s, _ in Grid(n, seed, dynamic).scenarios(0, 2, P, SIM)], width=2)
+
+
+_OPTION_FLOATS = st.floats(allow_nan=False, width=64)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(_OPTION_FLOATS, _OPTION_FLOATS, _OPTION_FLOATS), max_size=6),
+       st.sampled_from(["ball", "goal_0", "a goal's name"]), _OPTION_FLOATS)
+def test_mission_starter_puts_the_terms_start_mission_puts(statics, goal, margin):
+    """The arguments built from recorded goals and options and compiled static obstacles are
+    the terms FastProlog.put makes of Engine.start_mission's lists, float for float (-0.0 too)."""
+    from qlkb.instinctive import fastcall as fc
+    from qlkb.instinctive.batchcall import MissionStarter
+
+    e = engine()
+    pl = e._pl
+    goals = [(goal, "goto_ball_500000")]
+    options = {"surround_quadrants": 3, "escape_kb": "escape_500000", "world": ("world", 6.05, 4.05, 0.09),
+               "static_obstacles": [("o", *o) for o in statics], "shield_margin": margin, "plan_ahead": "true"}
+    starter = MissionStarter(e)
+    for _ in range(2):  # recorded the first time, copied the second
+        put = starter.put_args("robot_t", goals, options)
+        fid = fc.PL_open_foreign_frame()
+        try:
+            t = fc.PL_new_term_refs(3)
+            put(t)
+            built = [pl.get(t), pl.get(t + 1), pl.get(t + 2)]
+            u = fc.PL_new_term_refs(3)
+            pl.put(u, "robot_t")
+            pl.put(u + 1, [("goal", n, k) for n, k in goals])
+            pl.put(u + 2, [(k, v) for k, v in options.items()])
+            generic = [pl.get(u), pl.get(u + 1), pl.get(u + 2)]
+        finally:
+            fc.PL_discard_foreign_frame(fid)
+        assert repr(built) == repr(generic)
+    assert starter.put_args("robot_t", goals, {"surround_quadrants": 3}) is None  # no geometry: put as ever
