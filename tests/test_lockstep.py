@@ -168,3 +168,36 @@ def test_mission_starter_puts_the_terms_start_mission_puts(statics, goal, margin
             fc.PL_discard_foreign_frame(fid)
         assert repr(built) == repr(generic)
     assert starter.put_args("robot_t", goals, {"surround_quadrants": 3}) is None  # no geometry: put as ever
+
+
+def test_compiled_loop_gives_the_episode_runs_collisions():
+    """The KB alone (no geometry, no escape KB) among fast movers: contacts end episodes, as in EpisodeRun."""
+    sim = SimParams(max_time=25.0, deliberate=False)
+    scenarios = [s for s, _ in Grid(9, 4, 1.0).scenarios(0, 40, P, sim)]
+    results = _compare([scenarios[i] for i in (0, 1, 2, 33)], sim, escape="")
+    assert [r[0] for r in results.values()].count("collision") == 2
+
+
+def test_classify_leaves_to_python_every_answer_it_cannot_carry_out_itself():
+    """Compass moves and stop of simple answers are taken (and their escape mode kept); a claim
+    of success, an ending mode, an unknown action or an answer that is not simple is picked."""
+    from qlkb.experiments.lockstep import H_ACTION, H_ESCAPE, H_FALSE, H_GAVE_UP, H_STOP, H_TRUE, H_UNREACHABLE, \
+        classify, handles
+
+    H = handles(engine()._pl)
+    go = engine()._pl.atom("go")
+    kb, rule = engine()._pl.atom("kb"), engine()._pl.atom("rule_1")
+    rows = np.array([5, 3, 0, 1, 2, 4, 6], dtype=np.int64)
+    atoms = np.array([[H[H_ACTION + 2], H[H_FALSE], kb, rule, go],        # east: taken
+                      [H[H_STOP], H[H_FALSE], kb, rule, H[H_ESCAPE]],      # stop, escaping: taken
+                      [H[H_ACTION], H[H_TRUE], kb, rule, go],              # a claim of success
+                      [H[H_ACTION], H[H_FALSE], kb, rule, H[H_UNREACHABLE]],
+                      [H[H_ACTION], H[H_FALSE], kb, rule, H[H_GAVE_UP]],
+                      [go, H[H_FALSE], kb, rule, go],                      # not an action
+                      [H[H_ACTION + 7], H[H_FALSE], kb, rule, go]], dtype=np.uint64)  # not simple
+    simple = np.array([True] * 6 + [False])
+    action = np.full(7, 99, dtype=np.int64)
+    escape_mode = np.zeros(7, dtype=np.bool_)
+    picked = classify(rows, atoms, simple, H, action, escape_mode)
+    assert picked.tolist() == [2, 3, 4, 5, 6]
+    assert action[:2].tolist() == [2, -1] and escape_mode[3] and not escape_mode[5]
