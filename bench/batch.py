@@ -4,10 +4,12 @@
 
 Runs the agent (goto_ball_500000 with the escape KB) on the evaluation's random scenarios
 (seed 1), ``--agents`` episodes at once in lockstep (qlkb.experiments.batch: one call into
-Prolog per tick for the whole batch, ``batch:tick_all_timed/5``), and prints per agent-tick the
-CPU time of the ticks inside Prolog, the CPU time of the call (the crossing: building the terms
-in Python, reading the answers back), of sensing and building the percepts and situations, and of
-executing and stepping the worlds; with the process's CPU time (user + sys) and its peak memory.
+Prolog per tick for the whole batch, ``batch:tick_all_timed/5``; the batch's worlds stepped by
+the compiled loop of qlkb.experiments.lockstep), and prints per agent-tick the CPU time of the
+ticks inside Prolog, the CPU time of the call (the crossing: building the terms in compiled code,
+reading the answers back), of sensing and laying out the percepts and situations, of executing
+and stepping the worlds, of the episodes joining (their missions started in Prolog), and what is
+left (the loop's Python); with the process's CPU time (user + sys) and its peak memory.
 ``--compare N`` checks instead that batched and per-tick runs give identical rows and records.
 """
 
@@ -25,6 +27,7 @@ sys.path.insert(0, str(ROOT))
 
 from qlkb.experiments.batch import agent_pool, run_lockstep  # noqa: E402
 from qlkb.experiments.evaluate import Grid  # noqa: E402
+from qlkb.instinctive.engine import engine  # noqa: E402
 from qlkb.params import Params, SimParams  # noqa: E402
 
 KB = str(ROOT / "kbs" / "goto_ball_500000.pl")
@@ -71,6 +74,7 @@ def main() -> None:
     per = -(-args.scenarios // len(counts))
     scenarios = [s for n in counts for s, _ in Grid(n, 1, 0.5).scenarios(0, per, p, sim)][:args.scenarios]
     agents = agent_pool(KB, ESCAPE, args.agents)
+    engine().warm_up_batches()  # the compiled builders and readers (compiled in each process)
     run_lockstep(agents[:8], scenarios[:8], p, sim, lambda i, r: None)  # warm up (KBs loaded, code paths run)
     print(f"batch: {len(scenarios)} agent episodes, {args.agents} at once ...", file=sys.stderr, flush=True)
     timing: dict[str, float] = {}
@@ -90,9 +94,14 @@ def main() -> None:
     rows = [("ticks inside Prolog (CPU, batch:tick_all_timed/5)", timing["prolog"]),
             ("the call, crossing included (CPU)", timing["call"]),
             ("  of which the crossing (call - inside Prolog)", timing["call"] - timing["prolog"]),
-            ("sensing, percepts and situations (CPU)", timing["prepare"]),
-            ("executing and stepping the worlds (CPU)", timing["apply"]),
+            ("    building the terms (compiled)", timing.get("build", 0.0)),
+            ("    reading the answers", timing.get("read", 0.0)),
+            ("sensing, percepts and situations (CPU, compiled)", timing["prepare"]),
+            ("executing and stepping the worlds (CPU, compiled)", timing["apply"]),
             ("episodes joining (mission start) (CPU)", timing["start"]),
+            ("  of which start_mission/3 (the call, Prolog)", timing.get("mission", 0.0)),
+            ("the rest (the loop, Python)", cpu - timing["call"] - timing["prepare"] - timing["apply"]
+             - timing["start"]),
             ("all (CPU, user+sys of the process)", cpu)]
     for name, seconds in rows:
         print(f"{name:<52} {1e6 * seconds / n:>8.1f}")

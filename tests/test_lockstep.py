@@ -181,8 +181,17 @@ def test_compiled_loop_gives_the_episode_runs_collisions():
 def test_classify_leaves_to_python_every_answer_it_cannot_carry_out_itself():
     """Compass moves and stop of simple answers are taken (and their escape mode kept); a claim
     of success, an ending mode, an unknown action or an answer that is not simple is picked."""
-    from qlkb.experiments.lockstep import H_ACTION, H_ESCAPE, H_FALSE, H_GAVE_UP, H_STOP, H_TRUE, H_UNREACHABLE, \
-        classify, handles
+    from qlkb.experiments.lockstep import (
+        H_ACTION,
+        H_ESCAPE,
+        H_FALSE,
+        H_GAVE_UP,
+        H_STOP,
+        H_TRUE,
+        H_UNREACHABLE,
+        classify,
+        handles,
+    )
 
     H = handles(engine()._pl)
     go = engine()._pl.atom("go")
@@ -201,3 +210,45 @@ def test_classify_leaves_to_python_every_answer_it_cannot_carry_out_itself():
     picked = classify(rows, atoms, simple, H, action, escape_mode)
     assert picked.tolist() == [2, 3, 4, 5, 6]
     assert action[:2].tolist() == [2, -1] and escape_mode[3] and not escape_mode[5]
+
+
+_WORDS = st.sampled_from(["east", "stop", "go", "escape", "goto_ball_500000", "shield", "rule_7", "true", "false",
+                          "vetoed north: an obstacle within the margin in 0.4 s, a text longer than forty characters"])
+_COMMAND_TERMS = st.tuples(
+    st.just("command"), _WORDS, st.sampled_from(["true", "false"]), _WORDS,
+    st.one_of(_WORDS, st.integers(0, 30)), st.one_of(st.floats(allow_nan=False, width=64), st.integers(0, 1)),
+    st.one_of(_WORDS, st.tuples(st.just("detour"), st.sampled_from(["left", "right"]), st.integers(0, 40))),
+    st.one_of(st.lists(st.tuples(st.just("event"), _WORDS, st.one_of(_WORDS, st.integers(0, 9))), max_size=20),
+              st.lists(st.tuples(st.sampled_from(["event", "other"]), _WORDS, _WORDS), max_size=3)))
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(_COMMAND_TERMS, max_size=8), st.randoms(use_true_random=False))
+def test_array_reader_reads_the_answers_it_is_asked_for_as_the_generic_reader_does(commands, rnd):
+    """The lockstep loop's reader: the atoms of every answer into arrays, and the answers picked
+    (all those that are not simple, and any others) as the CognitiveCommands _command(get(...))
+    gives: events of atoms read in compiled code, any other shape by FastProlog.get."""
+    from qlkb.instinctive import fastcall as fc
+    from qlkb.instinctive.batchcall import array_reader
+    from qlkb.instinctive.engine import _command
+
+    pl = engine()._pl
+    chosen: list[int] = []
+
+    def pick(atoms, simple):
+        chosen[:] = sorted({i for i in range(len(simple)) if not simple[i] or rnd.random() < 0.5})
+        return np.array(chosen, dtype=np.int64)
+
+    fid = fc.PL_open_foreign_frame()
+    try:
+        t = fc.PL_new_term_ref()
+        pl.put(t, list(commands))
+        want = [_command(c) for c in pl.get(t)]
+        atoms, picked, got = array_reader(pl, len(commands), pick)(t)
+    finally:
+        fc.PL_discard_foreign_frame(fid)
+    assert picked.tolist() == chosen
+    assert repr(got) == repr([want[i] for i in chosen])
+    for i, c in enumerate(want):  # every answer's action, advance and mode handles, where they are atoms
+        if isinstance(commands[i][6], str) and isinstance(commands[i][4], str):
+            assert [pl._name(a) for a in atoms[i, [0, 1, 4]].tolist()] == [c.action, commands[i][2], c.mode]

@@ -142,7 +142,9 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
     Prolog runs in this thread) of each part: ``start``
     (joining episodes), ``prepare`` (sensing, percepts and situations), ``call`` (the call into
     Prolog, crossing included), ``prolog`` (the ticks' CPU time inside Prolog), ``apply``
-    (executing, stepping the worlds, ending episodes), and ``agent_ticks``."""
+    (executing, stepping the worlds, ending episodes), and ``agent_ticks``; the compiled loop
+    also ``build`` and ``read`` (building the batch's terms, reading its answers: parts of
+    ``call``) and ``mission`` (the calls of ``start_mission/3``, part of ``start``)."""
     from qlkb.experiments.lockstep import agent_ok, compiled_ok, run_compiled
 
     width = len(agents) if width is None else min(width, len(agents))
@@ -158,15 +160,17 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
 
 
 def episode_start(scenario: Scenario, agent: KBAgent, params: Params, sim: SimParams,
-                  start: Callable[[str, list[tuple[str, str]], dict], None] | None = None
+                  start: Callable[[str, list[tuple[str, str]], dict], None] | None = None,
+                  obstacles: ObstacleField | None = None
                   ) -> tuple[str, int, list[tuple[int, str, str]], str, float, float] | None:
     """Start ``agent``'s mission in ``scenario`` as :class:`EpisodeRun` does; if the episode ends
     before its first tick (the goal reached at the start, or no time), its (outcome, ticks,
     events, reason, path length, least clearance), else None: the agent has then taken its
     first view of the world, as :meth:`KBAgent.inputs` does on the first tick. ``start``: how
-    the mission is started (:meth:`KBAgent.reset`)."""
+    the mission is started (:meth:`KBAgent.reset`); ``obstacles``: the scenario's ObstacleField
+    at the start, if made already (it is not changed)."""
     agent.reset(scenario, params, sim, start)
-    obstacles = ObstacleField(scenario)
+    obstacles = ObstacleField(scenario) if obstacles is None else obstacles
     goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
     robot = np.array(scenario.robot, dtype=np.float64)
     events: list[tuple[int, str, str]] = []

@@ -302,7 +302,9 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
     e = engine()
     F, pl = e.batch_handles()
     H = handles(pl)
-    starter = MissionStarter(e)
+    starter: Callable[[str, list[tuple[str, str]], dict], None] = MissionStarter(e)
+    if timing is not None:
+        starter = _timed(starter, timing, "mission")
     width = min(len(agents), len(jobs))
     if width < 1:
         return 0
@@ -325,13 +327,14 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
         while queue and free_slots:
             index, scenario = queue.popleft()
             agent = free_agents.popleft()
-            start = episode_start(scenario, agent, params, sim, starter)
+            obstacles = ObstacleField(scenario)
+            start = episode_start(scenario, agent, params, sim, starter, obstacles)
             if start is not None:  # it ended before its first tick
                 free_agents.append(agent)
                 done(index, Finished(scenario, agent, *start))
                 continue
             s = free_slots.pop()
-            _join(st, s, scenario, agent, params, pl)
+            _join(st, s, scenario, obstacles, agent, params, pl)
             slot_agent[s], slot_job[s], slot_events[s] = agent, (index, scenario), []
             active.append(s)
         if not active:
@@ -352,8 +355,10 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
         def pick(atoms: np.ndarray, simple: np.ndarray, rows: np.ndarray = rows, n: int = n) -> np.ndarray:
             return classify(rows, atoms, simple, H, st.action[:n], st.escape_mode)
 
-        (_, picked, commands), inside = e.cognitive_tick_built(n, put, array_reader(pl, n, pick),
-                                                               timed=timing is not None)
+        read = array_reader(pl, n, pick)
+        if timing is not None:
+            put, read = _timed(put, timing, "build"), _timed(read, timing, "read")
+        (_, picked, commands), inside = e.cognitive_tick_built(n, put, read, timed=timing is not None)
         t3 = clock() if clock else 0.0
         calls += 1
         skip = st.skip[:n]
@@ -413,9 +418,24 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
     return calls
 
 
-def _join(st: _Slots, s: int, scenario: Scenario, agent: KBAgent, params: Params, pl: Any) -> None:
-    """Put ``scenario``'s world, its mission started (:func:`episode_start`), in slot ``s``."""
-    obstacles = ObstacleField(scenario)
+def _timed(f: Callable[..., Any], timing: dict[str, float], key: str) -> Callable[..., Any]:
+    """``f``, adding the CPU seconds of each call to ``timing[key]``."""
+    from time import process_time
+
+    def timed(*args: Any) -> Any:
+        t0 = process_time()
+        try:
+            return f(*args)
+        finally:
+            timing[key] = timing.get(key, 0.0) + process_time() - t0
+
+    return timed
+
+
+def _join(st: _Slots, s: int, scenario: Scenario, obstacles: ObstacleField, agent: KBAgent, params: Params,
+          pl: Any) -> None:
+    """Put ``scenario``'s world (its obstacles at the start), its mission started
+    (:func:`episode_start`), in slot ``s``."""
     n = len(obstacles.pos)
     st.robot[s] = scenario.robot
     st.goal[s] = (scenario.goals[0].x, scenario.goals[0].y)

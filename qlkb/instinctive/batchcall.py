@@ -55,6 +55,7 @@ _get_atom = _with_pointer("PL_get_atom")
 _recorded = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_size_t, fc._term)(
     ctypes.cast(fc._lib.PL_recorded, ctypes.c_void_p).value)
 _unify = fc._fn("PL_unify", ctypes.c_int, fc._term, fc._term)
+_is_functor = fc._fn("PL_is_functor", ctypes.c_int, fc._term, fc._functor)
 _get_float = _with_pointer("PL_get_float")
 _ATOM, _FLOAT, _NIL = int(_core.PL_ATOM), int(_core.PL_FLOAT), int(_core.PL_NIL)
 
@@ -282,6 +283,56 @@ def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, 
     return n
 
 
+#: The most events of one answer that :func:`_read_events` reads into arrays (more: read by FastProlog.get).
+MAX_EVENTS = 16
+
+
+@njit(cache=False)
+def _read_events(refs: int, rows: np.ndarray, f_event: int, atoms: np.ndarray, cfs: np.ndarray, events: np.ndarray,
+                 counts: np.ndarray, handle: np.ndarray, value: np.ndarray) -> None:
+    """For each answer refs + rows[k] whose Action, Advance, KB, Rule and Mode are atoms, whose CF
+    is a float and whose Events are a list of at most MAX_EVENTS ``event(Name, What)`` (functor
+    ``f_event``) of two atoms: its atoms and CF into row rows[k] of ``atoms`` and ``cfs``, its
+    events' handles into ``events[k]`` (Name, What, Name, What ...) and their count into
+    ``counts[k]``; -1 for the others."""
+    arg = _new_ref()
+    rest = _new_ref()
+    item = _new_ref()
+    part = _new_ref()
+    for k in range(rows.shape[0]):
+        i = rows[k]
+        c = refs + i
+        counts[k] = -1
+        ok = True
+        for j in range(5):
+            if not _get_arg(_COMMAND_ATOMS[j], c, arg) or _term_type(arg) != _ATOM:
+                ok = False
+                break
+            _get_atom(arg, handle.ctypes)
+            atoms[i, j] = handle[0]
+        if not ok or not _get_arg(5, c, arg) or _term_type(arg) != _FLOAT:
+            continue
+        _get_float(arg, value.ctypes)
+        cfs[i] = value[0]
+        if not _get_arg(7, c, arg):
+            continue
+        _put_term(rest, arg)
+        m = 0
+        while ok and _get_list(rest, item, rest):
+            if m == MAX_EVENTS or not _is_functor(item, f_event):
+                ok = False
+                break
+            for j in range(2):
+                if not _get_arg(j + 1, item, part) or _term_type(part) != _ATOM:
+                    ok = False
+                    break
+                _get_atom(part, handle.ctypes)
+                events[k, 2 * m + j] = handle[0]
+            m += 1
+        if ok and _term_type(rest) == _NIL:
+            counts[k] = m
+
+
 def command_reader(pl: fc.FastProlog, n: int) -> Any:
     """A function that reads term ref t, the list of the batch's n command/7 answers, as
     :class:`~qlkb.instinctive.engine.CognitiveCommand` (what ``_command(pl.get(...))`` gives)."""
@@ -329,8 +380,11 @@ def array_reader(pl: fc.FastProlog, n: int, pick: Any) -> Any:
     KB, Rule and Mode (rows of ``atoms``, uint64 (n, 5)), the indices ``picked`` that
     ``pick(atoms, simple)`` chooses (``simple[i]``: command i is of atoms, with a float CF and no
     events; it must choose every command that is not), and, for each of those, its
-    :class:`~qlkb.instinctive.engine.CognitiveCommand` as :func:`command_reader` reads it."""
+    :class:`~qlkb.instinctive.engine.CognitiveCommand` as :func:`command_reader` reads it (those
+    with events of atoms through :func:`_read_events`, the others by FastProlog.get)."""
     from qlkb.instinctive.engine import ENDING_MODES, CognitiveCommand, _command
+
+    f_event = pl._functor("event", 2)
 
     def read(t: int) -> tuple[np.ndarray, np.ndarray, list]:
         refs = fc.PL_new_term_refs(max(n, 1))
@@ -341,15 +395,23 @@ def array_reader(pl: fc.FastProlog, n: int, pick: Any) -> Any:
         if count != n:
             raise ValueError(f"batch tick_all/4 answered {count} commands for {n} agents")
         picked = pick(atoms, simple)
+        rich = picked[~simple[picked]]
+        events = np.zeros((len(rich), 2 * MAX_EVENTS), dtype=np.uint64)
+        counts = np.zeros(len(rich), dtype=np.int64)
+        if len(rich):  # the answers with events, read into arrays where they are of atoms
+            _read_events(refs, rich, f_event, atoms, cfs, events, counts, np.zeros(1, dtype=np.uint64), np.zeros(1))
+        of_rich = dict(zip(rich.tolist(), zip(counts.tolist(), events.tolist())))
         name, known = pl._name, pl._names.get
         out = []
         for i in picked.tolist():
-            if simple[i]:
-                action, advance, kb, rule, mode = (known(a) or name(a) for a in atoms[i].tolist())
-                out.append(CognitiveCommand(action, advance == "true", kb, rule, float(cfs[i]), mode, [],
-                                            mode if mode in ENDING_MODES else ""))
-            else:
+            count, handles = of_rich.get(i, (0, ()))
+            if count < 0:
                 out.append(_command(pl.get(refs + i)))
+                continue
+            action, advance, kb, rule, mode = (known(a) or name(a) for a in atoms[i].tolist())
+            said = [(known(handles[2 * m]) or name(handles[2 * m]), name(handles[2 * m + 1])) for m in range(count)]
+            out.append(CognitiveCommand(action, advance == "true", kb, rule, float(cfs[i]), mode, said,
+                                        mode if mode in ENDING_MODES else ""))
         return atoms, picked, out
 
     return read
@@ -459,8 +521,9 @@ class MissionStarter:
 
 
 def warm_up(pl: fc.FastProlog) -> None:
-    """Compile the builder and the reader now (about half a second), on a batch of one that is
-    thrown away: a server then answers its first datagram as fast as the others."""
+    """Compile the builder and the readers now (about half a second), on a batch of one that is
+    thrown away: a server then answers its first datagram as fast as the others, and a measured
+    lockstep run compiles nothing."""
     from qlkb.cognitive.agent import TickInputs
 
     builder = BatchBuilder(pl)
@@ -472,5 +535,8 @@ def warm_up(pl: fc.FastProlog) -> None:
         builder.fill(["warm_up"], [inputs])(t)
         pl.put(t, [("command", "north", "false", "kb", "rule_17", 0.9, "go", [])])
         command_reader(pl, 1)(t)
+        # the lockstep loop's reader, on an answer with events
+        pl.put(t, [("command", "north", "false", "kb", "rule_17", 0.9, "go", [("event", "shield", "warm up")])])
+        array_reader(pl, 1, lambda atoms, simple: np.flatnonzero(~simple))(t)
     finally:
         fc.PL_discard_foreign_frame(fid)
