@@ -252,3 +252,13 @@ def test_array_reader_reads_the_answers_it_is_asked_for_as_the_generic_reader_do
     for i, c in enumerate(want):  # every answer's action, advance and mode handles, where they are atoms
         if isinstance(commands[i][6], str) and isinstance(commands[i][4], str):
             assert [pl._name(a) for a in atoms[i, [0, 1, 4]].tolist()] == [c.action, commands[i][2], c.mode]
+
+
+def test_a_closed_mission_starter_puts_missions_as_start_mission_does():
+    from qlkb.instinctive.batchcall import MissionStarter
+
+    starter = MissionStarter(engine())
+    options = {"world": ("world", 6.05, 4.05), "static_obstacles": [("o", 1.0, 2.0, 0.09)]}
+    assert starter.put_args("robot_c", [("ball", "kb")], options) is not None
+    starter.close()
+    assert starter.put_args("robot_c", [("ball", "kb")], options) is None

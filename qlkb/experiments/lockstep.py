@@ -295,20 +295,21 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
     from time import process_time
 
     from qlkb.experiments.batch import episode_start
-    from qlkb.instinctive.batchcall import MissionStarter, array_reader, build_batch
+    from qlkb.instinctive.batchcall import array_reader, build_batch, mission_starter, reader_buffers
     from qlkb.instinctive.engine import engine
 
     clock = process_time if timing is not None else None
     e = engine()
     F, pl = e.batch_handles()
     H = handles(pl)
-    starter: Callable[[str, list[tuple[str, str]], dict], None] = MissionStarter(e)
+    starter: Callable[[str, list[tuple[str, str]], dict], None] = mission_starter(e, params, sim)
     if timing is not None:
         starter = _timed(starter, timing, "mission")
     width = min(len(agents), len(jobs))
     if width < 1:
         return 0
     st = _Slots(width, max(len(s.obstacles) for _, s in jobs))
+    buffers = reader_buffers(width)
     C = np.array([params.obstacle_radius, params.robot_radius, params.rad_vz, params.rad_col, params.rad_nz,
                   params.step_length, params.dt])
     max_ticks = int(round(sim.max_time / params.dt))
@@ -355,7 +356,7 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
         def pick(atoms: np.ndarray, simple: np.ndarray, rows: np.ndarray = rows, n: int = n) -> np.ndarray:
             return classify(rows, atoms, simple, H, st.action[:n], st.escape_mode)
 
-        read = array_reader(pl, n, pick)
+        read = array_reader(pl, n, pick, buffers)
         if timing is not None:
             put, read = _timed(put, timing, "build"), _timed(read, timing, "read")
         (_, picked, commands), inside = e.cognitive_tick_built(n, put, read, timed=timing is not None)

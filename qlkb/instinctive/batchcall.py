@@ -56,6 +56,7 @@ _recorded = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_size_t, fc._term)(
     ctypes.cast(fc._lib.PL_recorded, ctypes.c_void_p).value)
 _unify = fc._fn("PL_unify", ctypes.c_int, fc._term, fc._term)
 _is_functor = fc._fn("PL_is_functor", ctypes.c_int, fc._term, fc._functor)
+_erase = fc._fn("PL_erase", None, ctypes.c_void_p)
 _get_float = _with_pointer("PL_get_float")
 _ATOM, _FLOAT, _NIL = int(_core.PL_ATOM), int(_core.PL_FLOAT), int(_core.PL_NIL)
 
@@ -374,33 +375,46 @@ def build_batch(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray,
     _build(t, F, agents, percepts, counts, ints, atoms, where, has_where, offsets, near, escapes, escape_counts)
 
 
-def array_reader(pl: fc.FastProlog, n: int, pick: Any) -> Any:
+def reader_buffers(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Arrays for :func:`array_reader` to read the answers of up to n agents into."""
+    return np.zeros((n, 5), dtype=np.uint64), np.zeros(n, dtype=np.float64), np.zeros(n, dtype=np.bool_)
+
+
+def array_reader(pl: fc.FastProlog, n: int, pick: Any,
+                 buffers: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> Any:
     """A function that reads term ref t, the list of the batch's n command/7 answers, into arrays:
     ``read(t)`` gives (atoms, picked, commands): the handles of each command's Action, Advance,
     KB, Rule and Mode (rows of ``atoms``, uint64 (n, 5)), the indices ``picked`` that
     ``pick(atoms, simple)`` chooses (``simple[i]``: command i is of atoms, with a float CF and no
     events; it must choose every command that is not), and, for each of those, its
     :class:`~qlkb.instinctive.engine.CognitiveCommand` as :func:`command_reader` reads it (those
-    with events of atoms through :func:`_read_events`, the others by FastProlog.get)."""
+    with events of atoms through :func:`_read_events`, the others by FastProlog.get). The arrays
+    are read into ``buffers`` (:func:`reader_buffers`, of at least n rows) if given: ``atoms``
+    is then a view of the first, valid until the next read into them."""
     from qlkb.instinctive.engine import ENDING_MODES, CognitiveCommand, _command
 
     f_event = pl._functor("event", 2)
+    if buffers is None or len(buffers[0]) < n:
+        buffers = reader_buffers(n)
+    atoms_all, cfs_all, simple_all = buffers
+    handle, value = np.zeros(1, dtype=np.uint64), np.zeros(1)
 
     def read(t: int) -> tuple[np.ndarray, np.ndarray, list]:
         refs = fc.PL_new_term_refs(max(n, 1))
-        atoms = np.zeros((n, 5), dtype=np.uint64)
-        cfs = np.zeros(n, dtype=np.float64)
-        simple = np.zeros(n, dtype=np.bool_)
-        count = _read(t, refs, n, atoms, cfs, simple, np.zeros(1, dtype=np.uint64), np.zeros(1))
+        atoms, cfs, simple = atoms_all[:n], cfs_all[:n], simple_all[:n]
+        count = _read(t, refs, n, atoms, cfs, simple, handle, value)
         if count != n:
             raise ValueError(f"batch tick_all/4 answered {count} commands for {n} agents")
         picked = pick(atoms, simple)
+        if not len(picked):
+            return atoms, picked, []
         rich = picked[~simple[picked]]
-        events = np.zeros((len(rich), 2 * MAX_EVENTS), dtype=np.uint64)
-        counts = np.zeros(len(rich), dtype=np.int64)
+        of_rich: dict[int, tuple[int, list[int]]] = {}
         if len(rich):  # the answers with events, read into arrays where they are of atoms
-            _read_events(refs, rich, f_event, atoms, cfs, events, counts, np.zeros(1, dtype=np.uint64), np.zeros(1))
-        of_rich = dict(zip(rich.tolist(), zip(counts.tolist(), events.tolist())))
+            events = np.zeros((len(rich), 2 * MAX_EVENTS), dtype=np.uint64)
+            counts = np.zeros(len(rich), dtype=np.int64)
+            _read_events(refs, rich, f_event, atoms, cfs, events, counts, handle, value)
+            of_rich = dict(zip(rich.tolist(), zip(counts.tolist(), events.tolist())))
         name, known = pl._name, pl._names.get
         out = []
         for i in picked.tolist():
@@ -458,9 +472,9 @@ class MissionStarter:
     checks it).
 
     The recorded options are found by their values with their types, ``==`` on floats: a
-    starter serves the episodes of one run, made with one Params and one SimParams, in which
-    only the scenario's field and the escape KB's name can vary (``KBAgent.reset``), never a
-    zero's sign. Options without ``static_obstacles`` (no deliberation), or more distinct lists
+    starter serves the episodes of one Params and one SimParams (:func:`mission_starter`), in
+    which only the scenario's field and the escape KB's name can vary (``KBAgent.reset``), never
+    a zero's sign. Options without ``static_obstacles`` (no deliberation), or more distinct lists
     than :data:`MAX_MISSION_RECORDS`, are put as ``Engine.start_mission`` puts them."""
 
     def __init__(self, engine: Any):
@@ -469,6 +483,16 @@ class MissionStarter:
         self._goals: dict[tuple, int] = {}
         self._options: dict[tuple, tuple[int, int]] = {}
         self._f_o = self._pl._functor("o", 3)
+        self._closed = False
+
+    def close(self) -> None:
+        """Erase the recorded terms (the starter puts every mission as Engine.start_mission then)."""
+        with self._engine._lock:
+            for rec in [*self._goals.values(), *(r for r, _ in self._options.values())]:
+                _erase(rec)
+            self._goals.clear()
+            self._options.clear()
+            self._closed = True
 
     def _record(self, value: list) -> int:
         fid = fc.PL_open_foreign_frame()
@@ -494,7 +518,7 @@ class MissionStarter:
         rec = self._options.get(key)
         goals_rec = self._goals.get(goal_key)
         if rec is None or goals_rec is None:
-            if len(self._options) + len(self._goals) + 2 > MAX_MISSION_RECORDS:
+            if self._closed or len(self._options) + len(self._goals) + 2 > MAX_MISSION_RECORDS:
                 return None
             with self._engine._lock:
                 if rec is None:
@@ -518,6 +542,24 @@ class MissionStarter:
             self._engine.start_mission(agent, goals, options)
         else:
             self._engine.call_built("cognitive", "start_mission", 3, put, 0, f"start_mission/3 failed for {agent}")
+
+
+#: How many MissionStarters (one for each Params and SimParams) :func:`mission_starter` keeps.
+MAX_STARTERS = 8
+_STARTERS: dict[tuple[int, str, str], MissionStarter] = {}
+
+
+def mission_starter(engine: Any, params: Any, sim: Any) -> MissionStarter:
+    """The process's :class:`MissionStarter` for the missions of ``params`` and ``sim`` (told apart
+    by their repr, which tells -0.0 from 0.0), kept for later runs; beyond :data:`MAX_STARTERS`
+    the oldest is closed (its records erased)."""
+    key = (id(engine), repr(params), repr(sim))
+    starter = _STARTERS.get(key)
+    if starter is None:
+        while len(_STARTERS) >= MAX_STARTERS:
+            _STARTERS.pop(next(iter(_STARTERS))).close()
+        starter = _STARTERS[key] = MissionStarter(engine)
+    return starter
 
 
 def warm_up(pl: fc.FastProlog) -> None:
