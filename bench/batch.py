@@ -27,6 +27,7 @@ sys.path.insert(0, str(ROOT))
 
 from qlkb.experiments.batch import agent_pool, run_lockstep  # noqa: E402
 from qlkb.experiments.evaluate import Grid  # noqa: E402
+from qlkb.instinctive.batchcall import warm_up_lockstep  # noqa: E402
 from qlkb.instinctive.engine import engine  # noqa: E402
 from qlkb.params import Params, SimParams  # noqa: E402
 
@@ -75,6 +76,7 @@ def main() -> None:
     scenarios = [s for n in counts for s, _ in Grid(n, 1, 0.5).scenarios(0, per, p, sim)][:args.scenarios]
     agents = agent_pool(KB, ESCAPE, args.agents)
     engine().warm_up_batches()  # the compiled builders and readers (compiled in each process)
+    warm_up_lockstep(engine()._pl)
     run_lockstep(agents[:8], scenarios[:8], p, sim, lambda i, r: None)  # warm up (KBs loaded, code paths run)
     print(f"batch: {len(scenarios)} agent episodes, {args.agents} at once ...", file=sys.stderr, flush=True)
     timing: dict[str, float] = {}

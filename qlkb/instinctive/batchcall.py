@@ -563,9 +563,8 @@ def mission_starter(engine: Any, params: Any, sim: Any) -> MissionStarter:
 
 
 def warm_up(pl: fc.FastProlog) -> None:
-    """Compile the builder and the readers now (about half a second), on a batch of one that is
-    thrown away: a server then answers its first datagram as fast as the others, and a measured
-    lockstep run compiles nothing."""
+    """Compile the builder and the reader now (about half a second), on a batch of one that is
+    thrown away: a server then answers its first datagram as fast as the others."""
     from qlkb.cognitive.agent import TickInputs
 
     builder = BatchBuilder(pl)
@@ -577,7 +576,17 @@ def warm_up(pl: fc.FastProlog) -> None:
         builder.fill(["warm_up"], [inputs])(t)
         pl.put(t, [("command", "north", "false", "kb", "rule_17", 0.9, "go", [])])
         command_reader(pl, 1)(t)
-        # the lockstep loop's reader, on an answer with events
+    finally:
+        fc.PL_discard_foreign_frame(fid)
+
+
+def warm_up_lockstep(pl: fc.FastProlog) -> None:
+    """Compile what the compiled lockstep loop (qlkb.experiments.lockstep) uses besides
+    :func:`warm_up`'s builder: :func:`array_reader`'s reading of answers with events (about a
+    quarter of a second; a run compiles it on first use otherwise)."""
+    fid = fc.PL_open_foreign_frame()
+    try:
+        t = fc.PL_new_term_refs(1)
         pl.put(t, [("command", "north", "false", "kb", "rule_17", 0.9, "go", [("event", "shield", "warm up")])])
         array_reader(pl, 1, lambda atoms, simple: np.flatnonzero(~simple))(t)
     finally:
