@@ -97,10 +97,10 @@ def test_compiled_loop_without_the_escape_kb_gives_the_episode_runs_results():
     _compare([s for s, _ in Grid(8, 2, 1.0).scenarios(0, 6, P, SIM)], escape="")
 
 
-def test_compiled_loop_on_the_hard_suite_without_paths_gives_the_episode_runs_results():
+def test_compiled_loop_on_the_hard_suite_gives_the_episode_runs_results():
     """Mixed radii, a smaller field, the shield, subgoals, the escape KB, and the agent ending
     episodes itself (unreachable, gave_up: the answers Python handles)."""
-    files = [s for s in (load_scenario(p, P, SIM) for p in HARD[::9]) if compiled_ok(s)]
+    files = [load_scenario(p, P, SIM) for p in HARD[::9]]
     results = _compare(files, width=8)
     outcomes = {r[0] for r in results.values()}
     assert "success" in outcomes and outcomes & {"unreachable", "gave_up"}
@@ -115,17 +115,27 @@ def test_episodes_that_end_at_the_start_are_given_back_as_the_episode_run_gives_
     assert _compare([open_field], sim=SimParams(max_time=0.04))[0][:2] == ("timeout", 0)
 
 
-def test_run_lockstep_runs_paths_of_waypoints_apart_with_the_same_results():
-    """Scenarios with obstacles on paths (the hard suite's crossing and head_on) go to EpisodeRun,
-    the others to the compiled loop, in one run_lockstep: every index once, each as alone."""
-    scenarios = [load_scenario(p, P, SIM) for p in HARD[40:140:10]]
-    assert 0 < sum(compiled_ok(s) for s in scenarios) < len(scenarios)
+def test_run_lockstep_runs_what_the_compiled_loop_cannot_apart_with_the_same_results():
+    """Several goals and a rolling ball go to EpisodeRun, the others (paths of waypoints
+    included) to the compiled loop, in one run_lockstep: every index once, each as alone."""
+    files = [load_scenario(p, P, SIM) for p in HARD[40:140:20]]  # crossing and head_on: obstacles on paths
+    assert any(o.waypoints for s in files for o in s.obstacles)
+    two_goals = Scenario(6.05, 4.05, (0.5, 0.5), (Goal(2.0, 1.0, name="first"), Goal(4.0, 3.0, name="second")),
+                         (Obstacle(3.0, 2.0, 0.1, 0.2, -0.1),), name="two_goals")
+    rolling = Scenario(6.05, 4.05, (0.5, 3.5), (Goal(4.0, 1.0, 0.1, 0.05),), (Obstacle(2.0, 2.0),), name="rolling")
+    scenarios = [two_goals, *files[:2], rolling, *files[2:]]
+    assert [compiled_ok(s) for s in scenarios].count(False) == 2
     agents = agent_pool(KB, ESCAPE, 4)
     mixed: dict[int, tuple] = {}
     run_lockstep(agents, scenarios, P, SIM, lambda i, r: mixed.__setitem__(
         i, (r.outcome, r.tick, list(r.events), r.reason, episode_metrics(r))))
     alone, _ = _results(run_episodes, agents, scenarios, SIM)
     assert mixed == alone
+    assert [m for _, m, _ in mixed[0][2]].count("goal_reached") >= 1
+
+
+def test_compiled_loop_on_the_hard_suites_paths_of_waypoints_gives_the_episode_runs_results():
+    _compare([load_scenario(p, P, SIM) for p in HARD[50:150:8]], width=6)
 
 
 @settings(max_examples=12, deadline=None)

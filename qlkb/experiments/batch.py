@@ -134,7 +134,7 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
     Returns how many calls into ``tick_all`` were made.
 
     The scenarios the compiled loop can run (:func:`qlkb.experiments.lockstep.compiled_ok`: one
-    still goal, obstacles that stand or bounce), with agents it can run
+    still goal), with agents it can run
     (:func:`~qlkb.experiments.lockstep.agent_ok`), run there (:func:`~qlkb.experiments.lockstep.
     run_compiled`); the others then run with :class:`EpisodeRun`, one batch after the other.
 

@@ -26,10 +26,11 @@ per-tick path uses Python's ``math.hypot`` (the distance to the goal, the world'
 this code uses :func:`qlkb.reactive.sensing.py_hypot`, CPython's algorithm, bit for bit (numba's
 ``math.hypot`` is the C library's, which differs in the last bit now and then). So the records are
 the per-tick reference's exactly (``tests/test_batch.py`` and ``tests/test_lockstep.py`` check
-it). The loop runs the scenarios with one still goal whose obstacles stand or bounce (the
-evaluation's random grid; the hard suite but its obstacles on paths of waypoints), for agents
-whose KB and escape KB sense the paper's percept; :func:`compiled_ok` says which, and
-:func:`qlkb.experiments.batch.run_lockstep` runs the others with :class:`EpisodeRun`.
+it). The loop runs the scenarios with one still goal, whose obstacles stand, bounce or follow
+paths of waypoints (the evaluation's random grid, the hard suite), for agents whose KB and escape
+KB sense the paper's percept; :func:`compiled_ok` and :func:`agent_ok` say which, and
+:func:`qlkb.experiments.batch.run_lockstep` runs the others (several goals, a rolling ball, a KB
+of another abstraction) with :class:`EpisodeRun`.
 """
 
 from __future__ import annotations
@@ -182,11 +183,12 @@ def classify(rows, atoms, simple, H, action, escape_mode):
 
 
 @njit(cache=True)
-def apply_all(rows, action, skip, robot, goal, pos, vel, radius, moving, contact, nobs, field, tick, path, gap, C,
-              max_ticks, status):
+def apply_all(rows, action, skip, robot, goal, pos, vel, radius, bouncing, contact, nobs, field, tick, path, gap,
+              waypoints, path_len, speed, next_wp, parked, has_paths, C, max_ticks, status):
     """Execute every row's ``action`` (but those in ``skip``, which ended this tick) for slot
-    ``rows[i]``, as EpisodeRun.apply does: the omnidirectional body's move, the obstacles' step and
-    the contact test (fast.step_bouncing_touch), the tick, the world's goal test (Python's hypot);
+    ``rows[i]``, as EpisodeRun.apply does: the omnidirectional body's move, the obstacles' step
+    (along their paths, :func:`step_paths`, then the bouncing ones) and the contact test
+    (fast.step_bouncing_touch), the tick, the world's goal test (Python's hypot);
     with the path length and the least surface gap the record computes from the trajectories.
     ``status[i]``: GO_ON, SUCCESS, COLLISION, TIMEOUT (the episode's time is up), or ABANDONED."""
     robot_radius, step, dt, rad_vz = C[C_ROBOT_RADIUS], C[C_STEP], C[C_DT], C[C_RAD_VZ]
@@ -206,7 +208,9 @@ def apply_all(rows, action, skip, robot, goal, pos, vel, radius, moving, contact
         n = nobs[s]
         touch = False
         if n:
-            touch = step_bouncing_touch(pos[s, :n], vel[s, :n], radius[s, :n], moving[s, :n], length, width, dt, nx,
+            if has_paths[s]:
+                step_paths(pos[s], vel[s], waypoints[s], path_len[s], speed[s], next_wp[s], parked[s], n, dt)
+            touch = step_bouncing_touch(pos[s, :n], vel[s, :n], radius[s, :n], bouncing[s, :n], length, width, dt, nx,
                                         ny, contact[s, :n])
             gap[s] = _gap(pos[s], radius[s], n, nx, ny, robot_radius, gap[s])
         tick[s] += 1
@@ -218,6 +222,46 @@ def apply_all(rows, action, skip, robot, goal, pos, vel, radius, moving, contact
             status[i] = TIMEOUT
         else:
             status[i] = GO_ON
+
+
+@njit(cache=True)
+def step_paths(pos, vel, waypoints, path_len, speed, next_wp, parked, n, dt):
+    """The obstacles on closed paths of waypoints (``path_len[j]`` > 0) of ObstacleField.step, in
+    place, the same operations in the same order: each goes ``speed[j] * dt`` along its path
+    towards waypoint ``next_wp[j]`` (one that is a single point, repeated, parks on it: ``parked``),
+    and its velocity is then towards its next waypoint (``ObstacleField._towards``); the
+    distances are Python's hypot, as there."""
+    for j in range(n):
+        m = path_len[j]
+        if m == 0:
+            continue
+        if parked[j] and pos[j, 0] == waypoints[j, 0, 0] and pos[j, 1] == waypoints[j, 0, 1]:
+            continue  # parked on it
+        remaining = speed[j] * dt
+        while remaining > 1e-12:
+            w = next_wp[j]
+            dx = waypoints[j, w, 0] - pos[j, 0]
+            dy = waypoints[j, w, 1] - pos[j, 1]
+            dist = py_hypot(dx, dy)
+            if dist <= remaining:
+                pos[j, 0] = waypoints[j, w, 0]
+                pos[j, 1] = waypoints[j, w, 1]
+                remaining -= dist
+                next_wp[j] = (w + 1) % m
+                if parked[j] and dist == 0:
+                    break
+            else:
+                pos[j, 0] += dx / dist * remaining
+                pos[j, 1] += dy / dist * remaining
+                remaining = 0.0
+        w = next_wp[j]
+        dx = waypoints[j, w, 0] - pos[j, 0]
+        dy = waypoints[j, w, 1] - pos[j, 1]
+        norm = py_hypot(dx, dy)
+        if norm == 0:
+            vel[j, 0], vel[j, 1] = 0.0, 0.0
+        else:
+            vel[j, 0], vel[j, 1] = dx / norm * speed[j], dy / norm * speed[j]
 
 
 class Finished(NamedTuple):
@@ -240,23 +284,29 @@ def agent_ok(agent: KBAgent) -> bool:
 
 
 def compiled_ok(scenario: Scenario) -> bool:
-    """Whether the compiled loop can run ``scenario``: one goal, which stands still, and
-    obstacles that stand still or bounce (none on a path of waypoints)."""
-    return (len(scenario.goals) == 1 and not (scenario.goals[0].vx or scenario.goals[0].vy)
-            and not any(o.waypoints and o.speed > 0 for o in scenario.obstacles))
+    """Whether the compiled loop can run ``scenario``: one goal, which stands still (its obstacles
+    may stand, bounce or follow paths of waypoints)."""
+    return len(scenario.goals) == 1 and not (scenario.goals[0].vx or scenario.goals[0].vy)
 
 
 class _Slots:
     """The arrays of a batch's episodes in flight, one slot an episode, and the output buffers."""
 
-    def __init__(self, width: int, obstacles: int):
-        w, m = width, max(obstacles, 1)
+    def __init__(self, width: int, obstacles: int, waypoints: int):
+        w, m, k = width, max(obstacles, 1), max(waypoints, 1)
         self.robot = np.zeros((w, 2))
         self.goal = np.zeros((w, 2))
         self.pos = np.zeros((w, m, 2))
         self.vel = np.zeros((w, m, 2))
         self.radius = np.zeros((w, m))
         self.moving = np.zeros((w, m), dtype=np.bool_)
+        self.bouncing = np.zeros((w, m), dtype=np.bool_)
+        self.waypoints = np.zeros((w, m, k, 2))
+        self.path_len = np.zeros((w, m), dtype=np.int64)
+        self.speed = np.zeros((w, m))
+        self.next_wp = np.zeros((w, m), dtype=np.int64)
+        self.parked = np.zeros((w, m), dtype=np.bool_)
+        self.has_paths = np.zeros(w, dtype=np.bool_)
         self.contact = np.zeros((w, m))
         self.nobs = np.zeros(w, dtype=np.int64)
         self.field = np.zeros((w, 2))
@@ -308,7 +358,8 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
     width = min(len(agents), len(jobs))
     if width < 1:
         return 0
-    st = _Slots(width, max(len(s.obstacles) for _, s in jobs))
+    st = _Slots(width, max(len(s.obstacles) for _, s in jobs),
+                max((len(o.waypoints) for _, s in jobs for o in s.obstacles), default=0))
     buffers = reader_buffers(width)
     C = np.array([params.obstacle_radius, params.robot_radius, params.rad_vz, params.rad_col, params.rad_nz,
                   params.step_length, params.dt])
@@ -380,8 +431,9 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
                 skip[i] = True
             else:
                 st.action[i] = cmd.action
-        apply_all(rows, st.action[:n], skip, st.robot, st.goal, st.pos, st.vel, st.radius, st.moving, st.contact,
-                  st.nobs, st.field, st.tick, st.path, st.gap, C, max_ticks, st.status[:n])
+        apply_all(rows, st.action[:n], skip, st.robot, st.goal, st.pos, st.vel, st.radius, st.bouncing, st.contact,
+                  st.nobs, st.field, st.tick, st.path, st.gap, st.waypoints, st.path_len, st.speed, st.next_wp,
+                  st.parked, st.has_paths, C, max_ticks, st.status[:n])
         status = st.status[:n]
         if status.any():
             still = []
@@ -444,6 +496,15 @@ def _join(st: _Slots, s: int, scenario: Scenario, obstacles: ObstacleField, agen
     st.vel[s, :n] = obstacles.vel
     st.radius[s, :n] = obstacles.radius
     st.moving[s, :n] = obstacles.moving
+    st.bouncing[s, :n] = obstacles.bouncing
+    st.path_len[s], st.next_wp[s], st.parked[s] = 0, 0, False
+    st.has_paths[s] = any(obstacles.paths)
+    for j, way in enumerate(obstacles.paths):
+        if way:
+            st.waypoints[s, j, :len(way)] = way
+            st.path_len[s, j] = len(way)
+            st.speed[s, j] = obstacles.speeds[j]
+            st.parked[s, j] = all(tuple(w) == tuple(way[0]) for w in way)
     st.contact[s, :n] = params.robot_radius + obstacles.radius
     st.nobs[s] = n
     st.field[s] = (scenario.field_length, scenario.field_width)
