@@ -448,7 +448,8 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
                 if verdict == SUCCESS:
                     outcome = "success"
                     robot, goal = st.robot[s].copy(), st.goal[s].copy()
-                    advance_reached(scenario, [goal], 0, robot, params, tick, events)
+                    if advance_reached(scenario, [goal], 0, robot, params, tick, events) != 1:  # its event
+                        raise RuntimeError(f"{scenario.name}: the compiled goal test and the world's disagree")
                 elif verdict == COLLISION:
                     outcome = "collision"
                 elif verdict == TIMEOUT:
