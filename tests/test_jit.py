@@ -39,7 +39,7 @@ def test_the_compiled_modules_are_the_learner_the_senses_the_fast_path_and_the_b
     names = {p.relative_to(PACKAGE).as_posix() for p in COMPILED}
     assert names == {"learning/abstraction.py", "learning/qlearning.py", "learning/reward.py", "learning/rng.py",
                      "reactive/sensing.py", "reactive/world.py", "experiments/fast.py", "experiments/baselines.py",
-                     "instinctive/batchcall.py"}
+                     "instinctive/batchcall.py", "experiments/lockstep.py"}
 
 
 def test_the_cache_key_changes_when_a_callee_in_another_file_changes(tmp_path):
