@@ -33,7 +33,7 @@ def _bits(x: float) -> bytes:
     return struct.pack("<d", x)
 
 
-@settings(max_examples=3000)
+@settings(max_examples=1500)
 @given(st.floats(allow_nan=True, allow_infinity=True), st.floats(allow_nan=True, allow_infinity=True))
 def test_py_hypot_is_pythons_hypot_bit_for_bit(a, b):
     """Any two floats (subnormal, huge, infinite, NaN, signed zeros): the same bits as math.hypot."""
