@@ -31,8 +31,8 @@ def _copy_package(dest: Path) -> Path:
     return dest / "qlkb"
 
 
-#: Compiled but never cached on disk: its functions hold this process's libswipl addresses.
-UNCACHED = {"instinctive/batchcall.py"}
+#: Compiled but never cached on disk (none now: batchcall's functions call libswipl by name).
+UNCACHED: set[str] = set()
 
 
 def test_the_compiled_modules_are_the_learner_the_senses_the_fast_path_and_the_batch_terms():

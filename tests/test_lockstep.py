@@ -272,3 +272,41 @@ def test_a_closed_mission_starter_puts_missions_as_start_mission_does():
     assert starter.put_args("robot_c", [("ball", "kb")], options) is not None
     starter.close()
     assert starter.put_args("robot_c", [("ball", "kb")], options) is None
+
+
+def test_the_batch_terms_code_cached_by_one_process_builds_and_reads_right_in_another():
+    """Regression for caching batchcall's compiled code: it calls libswipl by name, never by an
+    address of the process that compiled it, so another process loads it from the cache (no
+    compiling) and builds and reads the same terms with its own libswipl."""
+    import subprocess
+    import sys
+
+    from qlkb.instinctive.batchcall import warm_up_lockstep
+
+    engine().warm_up_batches()
+    warm_up_lockstep(engine()._pl)  # compiled (or loaded) here, so cached for the child
+    child = r"""
+import numpy as np
+from qlkb.cognitive.agent import TickInputs
+from qlkb.instinctive import batchcall, fastcall as fc
+from qlkb.instinctive.engine import engine
+e = engine(); pl = e._pl
+e.warm_up_batches(); batchcall.warm_up_lockstep(pl)
+x = TickInputs(("not_safe", "r2", "r3", "west"), 7, 2, "moving", "true", "false", "south",
+               (1.25, -0.0, 3.5, 2.0, np.array([[1.0, 2.0, 0.09, -0.1, 0.0]])), ("safe", "r1", "r4", "east"))
+fid = fc.PL_open_foreign_frame()
+t = fc.PL_new_term_refs(3)
+batchcall.BatchBuilder(pl).fill(["robot_x"], [x])(t)
+got = [pl.get(t), pl.get(t + 1), pl.get(t + 2)]
+p, s = x.terms()
+assert repr(got) == repr([["robot_x"], [p], [s]]), got
+pl.put(t, [("command", "east", "false", "kb", "rule_3", 0.5, "go", [("event", "shield", "vetoed")])])
+_, picked, commands = batchcall.array_reader(pl, 1, lambda a, simple: np.flatnonzero(~simple))(t)
+assert commands[0].events == [("shield", "vetoed")] and commands[0].action == "east", commands
+fc.PL_discard_foreign_frame(fid)
+missed = sum(sum(f.stats.cache_misses.values()) for f in (batchcall._build, batchcall._read, batchcall._read_events))
+print("misses", missed)
+"""
+    out = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "misses 0" in out.stdout

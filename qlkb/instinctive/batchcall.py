@@ -12,10 +12,11 @@ The answers, a list of ``command/7``, are read back the same way: the atoms' han
 of each command into arrays, in one compiled call; a command whose mode is a compound or that
 carries events (a switch: a few in a hundred) is read by :meth:`FastProlog.get` as before.
 
-The compiled function holds the addresses of this process's ``libswipl`` functions, so it is
-compiled in each process (once, about half a second) and never cached on disk: a cache would
-carry one process's addresses into another. It runs under the engine's lock, from the thread that
-started Prolog, as every call does.
+The compiled functions call ``libswipl`` by the functions' names (numba's ``ExternalFunction``,
+the library made visible to its JIT), so they are cached on disk like the package's other
+compiled code: a process loads them in a few milliseconds instead of compiling them (about a
+second, which each worker of an evaluation paid). They run under the engine's lock, from the
+thread that started Prolog, as every call does.
 """
 
 from __future__ import annotations
@@ -24,40 +25,45 @@ import ctypes
 from collections.abc import Sequence
 from typing import Any
 
+import llvmlite.binding as _llvm
 import numpy as np
+from numba import types as _nt
 from pyswip import core as _core
 
 from qlkb._jit import njit
 from qlkb.instinctive import fastcall as fc
 
-_new_refs = fc.PL_new_term_refs
-_new_ref = fc.PL_new_term_ref
-_put_atom = fc.PL_put_atom
-_put_int = fc.PL_put_int64
-_put_float = fc.PL_put_float
-_put_nil = fc.PL_put_nil
-_cons_list = fc.PL_cons_list
-_cons = fc.PL_cons_functor_v
-_put_term = fc._fn("PL_put_term", ctypes.c_int, fc._term, fc._term)
-_term_type = fc.PL_term_type
-_get_arg = fc.PL_get_arg
-_get_list = fc.PL_get_list
+# The compiled code calls libswipl's functions by their names: the library pyswip loaded is made
+# visible to numba's JIT, whose linker binds the names when the code is compiled or loaded from the
+# cache (so the cache holds no address of this process). Types as fastcall declares them: term_t,
+# atom_t, functor_t and record_t are uintptr_t; a pointer to an array's buffer is passed as one too.
+_llvm.load_library_permanently(fc._lib._name)
+_U, _INT = _nt.uintp, _nt.intc
 
 
-def _with_pointer(name: str) -> Any:
-    """libswipl's ``name(term_t, void *)``, typed so that compiled code can pass an array's buffer."""
-    address = ctypes.cast(getattr(fc._lib, name), ctypes.c_void_p).value
-    return ctypes.CFUNCTYPE(ctypes.c_int, fc._term, ctypes.c_void_p)(address)
+def _c(name: str, restype: Any, *argtypes: Any) -> Any:
+    """libswipl's ``name`` for compiled code, bound by name."""
+    return _nt.ExternalFunction(name, restype(*argtypes))
 
 
-_get_atom = _with_pointer("PL_get_atom")
-# PL_recorded(record_t, term_t), the record passed as an integer (a pointer in the C ABI)
-_recorded = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_size_t, fc._term)(
-    ctypes.cast(fc._lib.PL_recorded, ctypes.c_void_p).value)
-_unify = fc._fn("PL_unify", ctypes.c_int, fc._term, fc._term)
-_is_functor = fc._fn("PL_is_functor", ctypes.c_int, fc._term, fc._functor)
-_erase = fc._fn("PL_erase", None, ctypes.c_void_p)
-_get_float = _with_pointer("PL_get_float")
+_new_refs = _c("PL_new_term_refs", _U, _INT)
+_new_ref = _c("PL_new_term_ref", _U)
+_put_atom = _c("PL_put_atom", _INT, _U, _U)
+_put_int = _c("PL_put_int64", _INT, _U, _nt.int64)
+_put_float = _c("PL_put_float", _INT, _U, _nt.float64)
+_put_nil = _c("PL_put_nil", _INT, _U)
+_cons_list = _c("PL_cons_list", _INT, _U, _U, _U)
+_cons = _c("PL_cons_functor_v", _INT, _U, _U, _U)
+_put_term = _c("PL_put_term", _INT, _U, _U)
+_term_type = _c("PL_term_type", _INT, _U)
+_get_arg = _c("PL_get_arg_sz", _INT, _U, _U, _U)
+_get_list = _c("PL_get_list", _INT, _U, _U, _U)
+_get_atom = _c("PL_get_atom", _INT, _U, _U)  # (term_t, atom_t *)
+_get_float = _c("PL_get_float", _INT, _U, _U)  # (term_t, double *)
+_recorded = _c("PL_recorded", _INT, _U, _U)  # (record_t, term_t)
+_unify = _c("PL_unify", _INT, _U, _U)
+_is_functor = _c("PL_is_functor", _INT, _U, _U)
+_erase = fc._fn("PL_erase", None, ctypes.c_void_p)  # called from Python
 _ATOM, _FLOAT, _NIL = int(_core.PL_ATOM), int(_core.PL_FLOAT), int(_core.PL_NIL)
 
 # The functors and atoms the situation's terms are made of, in the order of the handle array F (a
@@ -70,7 +76,7 @@ _NAMES: tuple[tuple[str, int], ...] = (
  F_ESCAPE, A_DIRECTION) = range(len(_NAMES))
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _fact(h: int, functor: int, a1: int, a2: int) -> None:
     """h = functor(a1, a2), two atoms."""
     a = _new_refs(2)
@@ -79,7 +85,7 @@ def _fact(h: int, functor: int, a1: int, a2: int) -> None:
     _cons(h, functor, a)
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _one(h: int, functor: int, atom: int) -> None:
     """h = functor(atom)."""
     a = _new_refs(1)
@@ -92,7 +98,7 @@ def _one(h: int, functor: int, atom: int) -> None:
 MAX_FACTS = 7
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _percept(t: int, h: int, facts: np.ndarray, count: int) -> None:
     """t = the list of ``count`` facts f(a, v), each three handles (functor f/2, atoms a and v)
     in a row of ``facts`` (flat: 3 handles a fact)."""
@@ -102,7 +108,7 @@ def _percept(t: int, h: int, facts: np.ndarray, count: int) -> None:
         _cons_list(t, h, t)
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _build(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, counts: np.ndarray, ints: np.ndarray,
            atoms: np.ndarray, where: np.ndarray, has_where: np.ndarray, offsets: np.ndarray,
            near: np.ndarray, escapes: np.ndarray, escape_counts: np.ndarray) -> None:
@@ -252,7 +258,7 @@ class BatchBuilder:
 _COMMAND_ATOMS = np.array([1, 2, 3, 4, 6], dtype=np.int64)
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, simple: np.ndarray,
           handle: np.ndarray, value: np.ndarray) -> int:
     """Walk the list ``commands``: the i-th element into term ref refs + i; where it is a
@@ -270,11 +276,11 @@ def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, 
             if not _get_arg(_COMMAND_ATOMS[k], c, arg) or _term_type(arg) != _ATOM:
                 ok = False
                 break
-            _get_atom(arg, handle.ctypes)
+            _get_atom(arg, handle.ctypes.data)
             atoms[i, k] = handle[0]
         if ok:
             if _get_arg(5, c, arg) and _term_type(arg) == _FLOAT:
-                _get_float(arg, value.ctypes)
+                _get_float(arg, value.ctypes.data)
                 cfs[i] = value[0]
             else:
                 ok = False
@@ -288,7 +294,7 @@ def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, 
 MAX_EVENTS = 16
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _read_events(refs: int, rows: np.ndarray, f_event: int, atoms: np.ndarray, cfs: np.ndarray, events: np.ndarray,
                  counts: np.ndarray, handle: np.ndarray, value: np.ndarray) -> None:
     """For each answer refs + rows[k] whose Action, Advance, KB, Rule and Mode are atoms, whose CF
@@ -309,11 +315,11 @@ def _read_events(refs: int, rows: np.ndarray, f_event: int, atoms: np.ndarray, c
             if not _get_arg(_COMMAND_ATOMS[j], c, arg) or _term_type(arg) != _ATOM:
                 ok = False
                 break
-            _get_atom(arg, handle.ctypes)
+            _get_atom(arg, handle.ctypes.data)
             atoms[i, j] = handle[0]
         if not ok or not _get_arg(5, c, arg) or _term_type(arg) != _FLOAT:
             continue
-        _get_float(arg, value.ctypes)
+        _get_float(arg, value.ctypes.data)
         cfs[i] = value[0]
         if not _get_arg(7, c, arg):
             continue
@@ -327,7 +333,7 @@ def _read_events(refs: int, rows: np.ndarray, f_event: int, atoms: np.ndarray, c
                 if not _get_arg(j + 1, item, part) or _term_type(part) != _ATOM:
                     ok = False
                     break
-                _get_atom(part, handle.ctypes)
+                _get_atom(part, handle.ctypes.data)
                 events[k, 2 * m + j] = handle[0]
             m += 1
         if ok and _term_type(rest) == _NIL:
@@ -431,7 +437,7 @@ def array_reader(pl: fc.FastProlog, n: int, pick: Any,
     return read
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _mission(t: int, agent: int, goals: int, options: int, index: int, statics: np.ndarray, f_o: int) -> int:
     """Term refs t, t + 1, t + 2 = the arguments of ``start_mission/3``: the atom ``agent``, a
     copy of the recorded goals and one of the recorded options whose element ``index`` is
