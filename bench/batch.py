@@ -75,7 +75,7 @@ def main() -> None:
     per = -(-args.scenarios // len(counts))
     scenarios = [s for n in counts for s, _ in Grid(n, 1, 0.5).scenarios(0, per, p, sim)][:args.scenarios]
     agents = agent_pool(KB, ESCAPE, args.agents)
-    engine().warm_up_batches()  # the compiled builders and readers (compiled in each process)
+    engine().warm_up_batches()  # the compiled builders and readers (loaded from the cache, or compiled)
     warm_up_lockstep(engine()._pl)
     run_lockstep(agents[:8], scenarios[:8], p, sim, lambda i, r: None)  # warm up (KBs loaded, code paths run)
     print(f"batch: {len(scenarios)} agent episodes, {args.agents} at once ...", file=sys.stderr, flush=True)

@@ -569,7 +569,7 @@ def mission_starter(engine: Any, params: Any, sim: Any) -> MissionStarter:
 
 
 def warm_up(pl: fc.FastProlog) -> None:
-    """Compile the builder and the reader now (about half a second), on a batch of one that is
+    """Compile (or load from the cache) the builder and the reader now, on a batch of one that is
     thrown away: a server then answers its first datagram as fast as the others."""
     from qlkb.cognitive.agent import TickInputs
 
@@ -587,9 +587,9 @@ def warm_up(pl: fc.FastProlog) -> None:
 
 
 def warm_up_lockstep(pl: fc.FastProlog) -> None:
-    """Compile what the compiled lockstep loop (qlkb.experiments.lockstep) uses besides
-    :func:`warm_up`'s builder: :func:`array_reader`'s reading of answers with events (about a
-    quarter of a second; a run compiles it on first use otherwise)."""
+    """Compile (or load from the cache) what the compiled lockstep loop (qlkb.experiments.lockstep)
+    uses besides :func:`warm_up`'s builder: :func:`array_reader`'s reading of answers with events
+    (a run does it on first use otherwise)."""
     fid = fc.PL_open_foreign_frame()
     try:
         t = fc.PL_new_term_refs(1)
