@@ -310,3 +310,38 @@ print("misses", missed)
     out = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, cwd=ROOT, timeout=120)
     assert out.returncode == 0, out.stderr
     assert "misses 0" in out.stdout
+
+
+_COORD = st.floats(0.1, 0.9)
+
+
+@st.composite
+def _worlds(draw):
+    """A scenario of any field, radii and obstacles that stand, bounce, or follow paths of
+    waypoints (one point, repeated points, any speed), one still goal."""
+    length, width = draw(st.floats(3.0, 8.0)), draw(st.floats(2.5, 6.0))
+
+    def point():
+        return (draw(_COORD) * length, draw(_COORD) * width)
+
+    obstacles = []
+    for _ in range(draw(st.integers(0, 6))):
+        x, y = point()
+        radius = draw(st.floats(0.05, 0.3))
+        kind = draw(st.sampled_from(["static", "bouncing", "path"]))
+        if kind == "bouncing":
+            obstacles.append(Obstacle(x, y, radius, draw(st.floats(-0.4, 0.4)), draw(st.floats(-0.4, 0.4))))
+        elif kind == "path":
+            way = [point() for _ in range(draw(st.integers(1, 3)))]
+            if draw(st.booleans()):
+                way = [way[0]] * len(way) if draw(st.booleans()) else [way[0], way[0], *way]  # parked, repeated
+            obstacles.append(Obstacle(x, y, radius, waypoints=tuple(way), speed=draw(st.sampled_from([0.0, 0.1, 0.35]))))
+        else:
+            obstacles.append(Obstacle(x, y, radius))
+    return Scenario(length, width, point(), (Goal(*point()),), tuple(obstacles), name="drawn")
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.lists(_worlds(), min_size=1, max_size=3))
+def test_compiled_loop_gives_the_episode_runs_results_in_any_world(worlds):
+    _compare(worlds, sim=SimParams(max_time=6.0), width=2)
