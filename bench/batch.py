@@ -102,7 +102,7 @@ def main() -> None:
             ("executing and stepping the worlds (CPU, compiled)", timing["apply"]),
             ("episodes joining (mission start) (CPU)", timing["start"]),
             ("  of which start_mission/3 (the call, Prolog)", timing.get("mission", 0.0)),
-            ("the rest (the loop, Python)", cpu - timing["call"] - timing["prepare"] - timing["apply"]
+            ("outside the parts above", cpu - timing["call"] - timing["prepare"] - timing["apply"]
              - timing["start"]),
             ("all (CPU, user+sys of the process)", cpu)]
     for name, seconds in rows:
