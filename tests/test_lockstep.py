@@ -71,9 +71,9 @@ def _results(run, agents, scenarios, sim):
     return out, calls
 
 
-def _compare(scenarios, sim=SIM, escape=ESCAPE, width=6):
+def _compare(scenarios, sim=SIM, escape=ESCAPE, width=6, kb=KB):
     assert all(compiled_ok(s) for s in scenarios)
-    agents = agent_pool(KB, escape, width)
+    agents = agent_pool(kb, escape, width)
     reference, ref_calls = _results(run_episodes, agents, scenarios, sim)
     compiled, calls = _results(run_compiled, agents, scenarios, sim)
     for i in range(len(scenarios)):
@@ -345,3 +345,16 @@ def _worlds(draw):
 @given(st.lists(_worlds(), min_size=1, max_size=3))
 def test_compiled_loop_gives_the_episode_runs_results_in_any_world(worlds):
     _compare(worlds, sim=SimParams(max_time=6.0), width=2)
+
+
+ABSTRACTIONS = ROOT / "kbs" / "abstractions"
+
+
+@pytest.mark.parametrize("kb, escape", [(ABSTRACTIONS / "goto_ball_s8_r2_motion_3000000.pl", ESCAPE),
+                                        (KB, ABSTRACTIONS / "goto_ball_r2_motion_2000000.pl")],
+                         ids=["kb-of-another-abstraction", "escape-kb-of-another-abstraction"])
+def test_compiled_loop_senses_the_percepts_of_kbs_of_other_abstractions_as_the_agent_does(kb, escape):
+    """The state features (sectors, rings, motion) sensed with the KB's own radii and threshold,
+    its facts, for the goal KB or the escape KB: EpisodeRun's results (KBAgent.percept_of)."""
+    scenarios = [s for n in (4, 9) for s, _ in Grid(n, 6, 0.5).scenarios(0, 4, P, SIM)]
+    _compare(scenarios, kb=str(kb), escape=str(escape))

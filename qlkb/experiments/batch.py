@@ -9,14 +9,17 @@ the per-tick agent runs), then ONE call, ``batch:tick_all/4`` (prolog/batch.pl, 
 (:meth:`KBAgent.finish`) and steps its world. Episodes that end drop out; the next scenarios of
 the chunk join in their place, up to ``width`` at once.
 
-Each episode is stepped by :class:`EpisodeRun`, the loop of
-:func:`qlkb.reactive.simulator.run_episode` for the omnidirectional body, split at the
-controller's decision, with the same operations in the same order (the simulator's own
-functions: sensing, the body, the obstacle field, the world's goal test; obstacles without
-paths of waypoints are stepped by compiled code that does what ObstacleField.step does for
-them, as :mod:`qlkb.experiments.fast` does), so batched runs give
-the per-tick reference's records exactly (``tests/test_batch.py`` checks it, scenario by
-scenario).
+Most episodes (one still goal: the evaluation's random grid, the hard suite) run in the compiled
+loop of :mod:`qlkb.experiments.lockstep`: the batch's worlds in arrays, one compiled call a tick
+that senses for every episode and lays out the terms' values, the one call into Prolog, one
+compiled call that executes every answer and steps every world. The others are each stepped by
+:class:`EpisodeRun`, the loop of :func:`qlkb.reactive.simulator.run_episode` for the
+omnidirectional body, split at the controller's decision, with the same operations in the same
+order (the simulator's own functions: sensing, the body, the obstacle field, the world's goal
+test; obstacles without paths of waypoints are stepped by compiled code that does what
+ObstacleField.step does for them, as :mod:`qlkb.experiments.fast` does). Either way batched runs
+give the per-tick reference's records exactly (``tests/test_batch.py`` and
+``tests/test_lockstep.py`` check it, scenario by scenario).
 """
 
 from __future__ import annotations
@@ -134,9 +137,10 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
     Returns how many calls into ``tick_all`` were made.
 
     The scenarios the compiled loop can run (:func:`qlkb.experiments.lockstep.compiled_ok`: one
-    still goal), with agents it can run
-    (:func:`~qlkb.experiments.lockstep.agent_ok`), run there (:func:`~qlkb.experiments.lockstep.
-    run_compiled`); the others then run with :class:`EpisodeRun`, one batch after the other.
+    still goal), with agents it can run (:func:`~qlkb.experiments.lockstep.agent_ok` and
+    :func:`~qlkb.experiments.lockstep.senses_alike`), run there
+    (:func:`~qlkb.experiments.lockstep.run_compiled`); the others then run with
+    :class:`EpisodeRun`, one batch after the other.
 
     With a ``timing`` dict, adds to it the CPU seconds of the process (``time.process_time``;
     Prolog runs in this thread) of each part: ``start``
@@ -145,14 +149,14 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
     (executing, stepping the worlds, ending episodes), and ``agent_ticks``; the compiled loop
     also ``build`` and ``read`` (building the batch's terms, reading its answers: parts of
     ``call``) and ``mission`` (the calls of ``start_mission/3``, part of ``start``)."""
-    from qlkb.experiments.lockstep import agent_ok, compiled_ok, run_compiled
+    from qlkb.experiments.lockstep import agent_ok, compiled_ok, run_compiled, senses_alike
 
     width = len(agents) if width is None else min(width, len(agents))
     if width < 1:
         raise ValueError("a lockstep batch needs at least one agent")
     agents = agents[:width]
     jobs = list(enumerate(scenarios))
-    fast = all(agent_ok(a) for a in agents)
+    fast = all(agent_ok(a) for a in agents) and senses_alike(agents)
     compiled = [(i, s) for i, s in jobs if fast and compiled_ok(s)]
     others = [(i, s) for i, s in jobs if not (fast and compiled_ok(s))]
     calls = run_compiled(agents, compiled, params, sim, done, timing) if compiled else 0

@@ -27,10 +27,11 @@ this code uses :func:`qlkb.reactive.sensing.py_hypot`, CPython's algorithm, bit 
 ``math.hypot`` is the C library's, which differs in the last bit now and then). So the records are
 the per-tick reference's exactly (``tests/test_batch.py`` and ``tests/test_lockstep.py`` check
 it). The loop runs the scenarios with one still goal, whose obstacles stand, bounce or follow
-paths of waypoints (the evaluation's random grid, the hard suite), for agents whose KB and escape
-KB sense the paper's percept; :func:`compiled_ok` and :func:`agent_ok` say which, and
-:func:`qlkb.experiments.batch.run_lockstep` runs the others (several goals, a rolling ball, a KB
-of another abstraction) with :class:`EpisodeRun`.
+paths of waypoints (the evaluation's random grid, the hard suite), for agents with one KB for
+every goal, whose KB and escape KB sense the paper's percept or that of another abstraction
+(:func:`percept_spec`); :func:`compiled_ok`, :func:`agent_ok` and :func:`senses_alike` say which,
+and :func:`qlkb.experiments.batch.run_lockstep` runs the others (several goals, a rolling ball)
+with :class:`EpisodeRun`.
 """
 
 from __future__ import annotations
@@ -44,9 +45,9 @@ import numpy as np
 
 from qlkb._jit import njit
 from qlkb.experiments.fast import _gap, step_bouncing_touch
-from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, SAFE, STOP, ZONE_NAMES
+from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, SAFE, STOP, ZONE_NAMES, abstract_state
 from qlkb.params import Params, SimParams
-from qlkb.reactive.sensing import _escape_point, _percept, py_hypot
+from qlkb.reactive.sensing import _escape_point, _percept, py_hypot, state_features
 from qlkb.reactive.simulator import abandon_reason, advance_reached, claim_events
 from qlkb.reactive.world import ObstacleField, Scenario, _move
 
@@ -89,15 +90,68 @@ def _put_percept(row: np.ndarray, H: np.ndarray, z: int, target_region: int, obs
     row[9], row[10], row[11] = H[H_F_TARGET], H[H_DIRECTION], H[H_ACTION + direction]
 
 
+# The columns of a percept spec's integers (spec_i) and floats (spec_f), see percept_spec.
+S_KIND, S_SECTORS, S_RINGS, S_MOTION, S_SECOND, S_RADIX_S, S_RADIX_R, S_RADIX_M, S_RADIX_Q = range(9)
+SF_OBSTACLE_RADIUS, SF_RAD_COL, SF_RAD_NZ, SF_THRESHOLD = range(4)
+
+
+def percept_spec(pl: Any, params: Params | None, states: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """How :func:`sense_all` lays out a percept: the paper's (``params`` None: kind 0), or that
+    of a KB of another abstraction (``params``, the KB's: kind 1): its abstraction's numbers, the
+    KB's radii and motion threshold its state is sensed with (:func:`sensing.state_features`),
+    and the handles of each state's facts (:meth:`Abstraction.facts`, row = state, up to
+    ``states``) with their counts."""
+    from qlkb.learning.abstraction import Abstraction
+
+    ints = np.zeros(9, dtype=np.int64)
+    floats = np.zeros(4)
+    table = np.zeros((states + 1, 15), dtype=np.uint64)
+    count = np.zeros(states + 1, dtype=np.int64)
+    if params is not None:
+        a = Abstraction.of(params)
+        ints[:] = (1, a.sectors, a.rings, a.motion, a.second_obstacle, *(a.radices[i] for i in (0, 2, 3, 4)))
+        floats[:] = (params.obstacle_radius, params.rad_col, params.rad_nz, params.motion_threshold)
+        for state in range(1, a.n_states + 1):
+            facts = a.facts(state)
+            count[state] = len(facts)
+            table[state, :3 * len(facts)] = [h for f, at, v in facts for h in (pl._functor(f, 2), pl.atom(at), pl.atom(v))]
+    return floats, ints, table, count
+
+
+def abstraction_states(params: Params | None) -> int:
+    """The states of the abstraction of ``params`` (0 for the paper's, None)."""
+    from qlkb.learning.abstraction import Abstraction
+
+    return 0 if params is None else Abstraction.of(params).n_states
+
+
+@njit(cache=True)
+def _put_features(row, H, z, direction, rx, ry, gx, gy, P, R, V, f, k, table, count):
+    """The percept of a KB of another abstraction (agent.percept_of): robot(zone, Z), the facts of
+    the state sensed with the KB's radii and threshold (abstraction_facts), target(direction, D),
+    as handles in ``row``; returns its count of facts."""
+    g, o, r, m, q = state_features(rx, ry, gx, gy, P, R, V, f[SF_OBSTACLE_RADIUS], f[SF_RAD_COL], f[SF_RAD_NZ],
+                                   k[S_SECTORS], k[S_RINGS], k[S_MOTION] != 0, k[S_SECOND] != 0, f[SF_THRESHOLD])
+    state = abstract_state(g, o, r, m, q, k[S_RADIX_S], k[S_RADIX_R], k[S_RADIX_M], k[S_RADIX_Q])
+    row[0], row[1], row[2] = H[H_F_ROBOT], H[H_ZONE_ATOM], H[H_ZONE + z]
+    n = count[state]
+    for j in range(3 * n):
+        row[3 + j] = table[state, j]
+    b = 3 + 3 * n
+    row[b], row[b + 1], row[b + 2] = H[H_F_TARGET], H[H_DIRECTION], H[H_ACTION + direction]
+    return n + 2
+
+
 @njit(cache=True)
 def sense_all(rows, robot, goal, pos, vel, radius, moving, nobs, field, tick, best, escape_mode, has_escape, reach,
-              agent_h, H, C, deliberate, d_rg, agents, percepts, counts, ints, atoms, where, has_where, offsets, near,
-              escapes, escape_counts):
+              agent_h, H, C, deliberate, spec_f, spec_i, spec_h, spec_n, d_rg, agents, percepts, counts, ints, atoms,
+              where, has_where, offsets, near, escapes, escape_counts):
     """Sense for every slot of ``rows`` (in order) and lay out its percept and situation as
     :meth:`BatchBuilder.fill` does for :meth:`KBAgent.inputs`' values: row i of the outputs is
     slot ``rows[i]``'s. Also keeps the slot's distance to its goal (``d_rg``) and its best one so
     far (``best``, for the situation's progress), as the agent does. Returns the sensed obstacles
-    written to ``near``."""
+    written to ``near``. The percept (spec row 0) and the escape percept (row 1) are the paper's
+    or those of a KB of another abstraction (:func:`percept_spec`)."""
     obstacle_radius, robot_radius = C[C_OBSTACLE_RADIUS], C[C_ROBOT_RADIUS]
     rad_vz, rad_col, rad_nz = C[C_RAD_VZ], C[C_RAD_COL], C[C_RAD_NZ]
     offsets[0] = 0
@@ -117,8 +171,12 @@ def sense_all(rows, robot, goal, pos, vel, radius, moving, nobs, field, tick, be
         if d < best[s]:  # min(best, d)
             best[s] = d
         agents[i] = agent_h[s]
-        _put_percept(percepts[i], H, z, target_region, obstacle_region, direction)
-        counts[i] = 4
+        if spec_i[0, S_KIND]:
+            counts[i] = _put_features(percepts[i], H, z, direction, rx, ry, gx, gy, P, R, V, spec_f[0], spec_i[0],
+                                      spec_h[0], spec_n[0])
+        else:
+            _put_percept(percepts[i], H, z, target_region, obstacle_region, direction)
+            counts[i] = 4
         ints[i, 0] = tick[s]
         ints[i, 1] = danger
         atoms[i, 0] = H[H_MOVING] if is_moving else H[H_STATIC]
@@ -147,8 +205,12 @@ def sense_all(rows, robot, goal, pos, vel, radius, moving, nobs, field, tick, be
             de = py_hypot(ex - rx, ey - ry)
             ze, te, oe, de_dir, _, _, _, _, _, _ = _percept(de, rx, ry, ex, ey, P, R, V, Mv, obstacle_radius, rad_vz,
                                                             rad_col, rad_nz)
-            _put_percept(escapes[i], H, ze, te, oe, de_dir)
-            escape_counts[i] = 4
+            if spec_i[1, S_KIND]:
+                escape_counts[i] = _put_features(escapes[i], H, ze, de_dir, rx, ry, ex, ey, P, R, V, spec_f[1],
+                                                 spec_i[1], spec_h[1], spec_n[1])
+            else:
+                _put_percept(escapes[i], H, ze, te, oe, de_dir)
+                escape_counts[i] = 4
     return offsets[rows.shape[0]]
 
 
@@ -278,9 +340,15 @@ class Finished(NamedTuple):
 
 
 def agent_ok(agent: KBAgent) -> bool:
-    """Whether the compiled loop can run ``agent``: its KB and escape KB sense the paper's
-    percept, and it has one KB for every goal."""
-    return agent._percept_params is None and agent._escape_params is None and not agent.goal_kbs
+    """Whether the compiled loop can run ``agent``: it has one KB for every goal (its KB and
+    escape KB may sense the paper's percept or that of another abstraction)."""
+    return not agent.goal_kbs
+
+
+def senses_alike(agents: Sequence[KBAgent]) -> bool:
+    """Whether the agents' KBs and escape KBs all sense their percepts alike (one compiled batch
+    lays them out with one :func:`percept_spec` each)."""
+    return len({(repr(a._percept_params), repr(a._escape_params)) for a in agents}) <= 1
 
 
 def compiled_ok(scenario: Scenario) -> bool:
@@ -339,7 +407,7 @@ class _Slots:
 def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]], params: Params, sim: SimParams,
                  done: Callable[[int, Finished], None], timing: dict[str, float] | None = None) -> int:
     """Run the scenarios of ``jobs`` ((index, scenario), each :func:`compiled_ok`) with the
-    agents (each :func:`agent_ok`), ``len(agents)`` at once, in lockstep, as
+    agents (each :func:`agent_ok`, all :func:`senses_alike`), ``len(agents)`` at once, in lockstep, as
     :func:`qlkb.experiments.batch.run_lockstep` does (the same arguments and timing keys); each
     ended episode is given to ``done`` as a :class:`Finished`. Returns the calls into Prolog."""
     from time import process_time
@@ -365,6 +433,10 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
                   params.step_length, params.dt])
     max_ticks = int(round(sim.max_time / params.dt))
     deliberate = bool(sim.deliberate)
+    first = agents[0]
+    states = max(abstraction_states(first._percept_params), abstraction_states(first._escape_params))
+    specs = [percept_spec(pl, first._percept_params, states), percept_spec(pl, first._escape_params, states)]
+    spec_f, spec_i, spec_h, spec_n = (np.ascontiguousarray(np.stack([a, b])) for a, b in zip(*specs))
     free_agents = deque(agents[:width])
     free_slots = list(range(width - 1, -1, -1))
     slot_agent: list[Any] = [None] * width
@@ -395,7 +467,8 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
         n = len(active)
         rows = np.array(active, dtype=np.int64)
         sense_all(rows, st.robot, st.goal, st.pos, st.vel, st.radius, st.moving, st.nobs, st.field, st.tick, st.best,
-                  st.escape_mode, st.has_escape, st.reach, st.agent_h, H, C, deliberate, st.d_rg, st.agents,
+                  st.escape_mode, st.has_escape, st.reach, st.agent_h, H, C, deliberate, spec_f, spec_i, spec_h, spec_n,
+                  st.d_rg, st.agents,
                   st.percepts, st.counts, st.ints, st.atoms, st.where, st.has_where, st.offsets, st.near,
                   st.escapes, st.escape_counts)
         t2 = clock() if clock else 0.0
