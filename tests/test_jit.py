@@ -31,15 +31,15 @@ def _copy_package(dest: Path) -> Path:
     return dest / "qlkb"
 
 
-#: Compiled but never cached on disk: its functions hold this process's libswipl addresses.
-UNCACHED = {"instinctive/batchcall.py"}
+#: Compiled but never cached on disk (none now: batchcall's functions call libswipl by name).
+UNCACHED: set[str] = set()
 
 
 def test_the_compiled_modules_are_the_learner_the_senses_the_fast_path_and_the_batch_terms():
     names = {p.relative_to(PACKAGE).as_posix() for p in COMPILED}
     assert names == {"learning/abstraction.py", "learning/qlearning.py", "learning/reward.py", "learning/rng.py",
                      "reactive/sensing.py", "reactive/world.py", "experiments/fast.py", "experiments/baselines.py",
-                     "instinctive/batchcall.py"}
+                     "instinctive/batchcall.py", "experiments/lockstep.py"}
 
 
 def test_the_cache_key_changes_when_a_callee_in_another_file_changes(tmp_path):

@@ -12,10 +12,11 @@ The answers, a list of ``command/7``, are read back the same way: the atoms' han
 of each command into arrays, in one compiled call; a command whose mode is a compound or that
 carries events (a switch: a few in a hundred) is read by :meth:`FastProlog.get` as before.
 
-The compiled function holds the addresses of this process's ``libswipl`` functions, so it is
-compiled in each process (once, about half a second) and never cached on disk: a cache would
-carry one process's addresses into another. It runs under the engine's lock, from the thread that
-started Prolog, as every call does.
+The compiled functions call ``libswipl`` by the functions' names (numba's ``ExternalFunction``,
+the library made visible to its JIT), so they are cached on disk like the package's other
+compiled code: a process loads them in a few milliseconds instead of compiling them (about a
+second, which each worker of an evaluation paid). They run under the engine's lock, from the
+thread that started Prolog, as every call does.
 """
 
 from __future__ import annotations
@@ -24,34 +25,45 @@ import ctypes
 from collections.abc import Sequence
 from typing import Any
 
+import llvmlite.binding as _llvm
 import numpy as np
+from numba import types as _nt
 from pyswip import core as _core
 
 from qlkb._jit import njit
 from qlkb.instinctive import fastcall as fc
 
-_new_refs = fc.PL_new_term_refs
-_new_ref = fc.PL_new_term_ref
-_put_atom = fc.PL_put_atom
-_put_int = fc.PL_put_int64
-_put_float = fc.PL_put_float
-_put_nil = fc.PL_put_nil
-_cons_list = fc.PL_cons_list
-_cons = fc.PL_cons_functor_v
-_put_term = fc._fn("PL_put_term", ctypes.c_int, fc._term, fc._term)
-_term_type = fc.PL_term_type
-_get_arg = fc.PL_get_arg
-_get_list = fc.PL_get_list
+# The compiled code calls libswipl's functions by their names: the library pyswip loaded is made
+# visible to numba's JIT, whose linker binds the names when the code is compiled or loaded from the
+# cache (so the cache holds no address of this process). Types as fastcall declares them: term_t,
+# atom_t, functor_t and record_t are uintptr_t; a pointer to an array's buffer is passed as one too.
+_llvm.load_library_permanently(fc._lib._name)
+_U, _INT = _nt.uintp, _nt.intc
 
 
-def _with_pointer(name: str) -> Any:
-    """libswipl's ``name(term_t, void *)``, typed so that compiled code can pass an array's buffer."""
-    address = ctypes.cast(getattr(fc._lib, name), ctypes.c_void_p).value
-    return ctypes.CFUNCTYPE(ctypes.c_int, fc._term, ctypes.c_void_p)(address)
+def _c(name: str, restype: Any, *argtypes: Any) -> Any:
+    """libswipl's ``name`` for compiled code, bound by name."""
+    return _nt.ExternalFunction(name, restype(*argtypes))
 
 
-_get_atom = _with_pointer("PL_get_atom")
-_get_float = _with_pointer("PL_get_float")
+_new_refs = _c("PL_new_term_refs", _U, _INT)
+_new_ref = _c("PL_new_term_ref", _U)
+_put_atom = _c("PL_put_atom", _INT, _U, _U)
+_put_int = _c("PL_put_int64", _INT, _U, _nt.int64)
+_put_float = _c("PL_put_float", _INT, _U, _nt.float64)
+_put_nil = _c("PL_put_nil", _INT, _U)
+_cons_list = _c("PL_cons_list", _INT, _U, _U, _U)
+_cons = _c("PL_cons_functor_v", _INT, _U, _U, _U)
+_put_term = _c("PL_put_term", _INT, _U, _U)
+_term_type = _c("PL_term_type", _INT, _U)
+_get_arg = _c("PL_get_arg_sz", _INT, _U, _U, _U)
+_get_list = _c("PL_get_list", _INT, _U, _U, _U)
+_get_atom = _c("PL_get_atom", _INT, _U, _U)  # (term_t, atom_t *)
+_get_float = _c("PL_get_float", _INT, _U, _U)  # (term_t, double *)
+_recorded = _c("PL_recorded", _INT, _U, _U)  # (record_t, term_t)
+_unify = _c("PL_unify", _INT, _U, _U)
+_is_functor = _c("PL_is_functor", _INT, _U, _U)
+_erase = fc._fn("PL_erase", None, ctypes.c_void_p)  # called from Python
 _ATOM, _FLOAT, _NIL = int(_core.PL_ATOM), int(_core.PL_FLOAT), int(_core.PL_NIL)
 
 # The functors and atoms the situation's terms are made of, in the order of the handle array F (a
@@ -64,7 +76,7 @@ _NAMES: tuple[tuple[str, int], ...] = (
  F_ESCAPE, A_DIRECTION) = range(len(_NAMES))
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _fact(h: int, functor: int, a1: int, a2: int) -> None:
     """h = functor(a1, a2), two atoms."""
     a = _new_refs(2)
@@ -73,7 +85,7 @@ def _fact(h: int, functor: int, a1: int, a2: int) -> None:
     _cons(h, functor, a)
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _one(h: int, functor: int, atom: int) -> None:
     """h = functor(atom)."""
     a = _new_refs(1)
@@ -86,7 +98,7 @@ def _one(h: int, functor: int, atom: int) -> None:
 MAX_FACTS = 7
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _percept(t: int, h: int, facts: np.ndarray, count: int) -> None:
     """t = the list of ``count`` facts f(a, v), each three handles (functor f/2, atoms a and v)
     in a row of ``facts`` (flat: 3 handles a fact)."""
@@ -96,7 +108,7 @@ def _percept(t: int, h: int, facts: np.ndarray, count: int) -> None:
         _cons_list(t, h, t)
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _build(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, counts: np.ndarray, ints: np.ndarray,
            atoms: np.ndarray, where: np.ndarray, has_where: np.ndarray, offsets: np.ndarray,
            near: np.ndarray, escapes: np.ndarray, escape_counts: np.ndarray) -> None:
@@ -173,6 +185,11 @@ class BatchBuilder:
         self._percepts: dict[tuple, tuple[tuple[int, ...], int]] = {}
         self._tuples: dict[tuple[str, str, str, str], tuple[int, int, int, int]] = {}
 
+    @property
+    def handles(self) -> np.ndarray:
+        """The handles of :data:`_NAMES` (functors and atoms of the situations), in that order."""
+        return self._handles
+
     def _percept(self, p: tuple) -> tuple[tuple[int, ...], int]:
         """The flat handles (functor, attribute, value a fact) of percept ``p`` (the paper's four
         atoms or facts (object, attribute, value)) and its count of facts."""
@@ -241,7 +258,7 @@ class BatchBuilder:
 _COMMAND_ATOMS = np.array([1, 2, 3, 4, 6], dtype=np.int64)
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, simple: np.ndarray,
           handle: np.ndarray, value: np.ndarray) -> int:
     """Walk the list ``commands``: the i-th element into term ref refs + i; where it is a
@@ -259,11 +276,11 @@ def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, 
             if not _get_arg(_COMMAND_ATOMS[k], c, arg) or _term_type(arg) != _ATOM:
                 ok = False
                 break
-            _get_atom(arg, handle.ctypes)
+            _get_atom(arg, handle.ctypes.data)
             atoms[i, k] = handle[0]
         if ok:
             if _get_arg(5, c, arg) and _term_type(arg) == _FLOAT:
-                _get_float(arg, value.ctypes)
+                _get_float(arg, value.ctypes.data)
                 cfs[i] = value[0]
             else:
                 ok = False
@@ -271,6 +288,56 @@ def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, 
             ok = _get_arg(7, c, arg) != 0 and _term_type(arg) == _NIL
         simple[i] = ok
     return n
+
+
+#: The most events of one answer that :func:`_read_events` reads into arrays (more: read by FastProlog.get).
+MAX_EVENTS = 16
+
+
+@njit(cache=True)
+def _read_events(refs: int, rows: np.ndarray, f_event: int, atoms: np.ndarray, cfs: np.ndarray, events: np.ndarray,
+                 counts: np.ndarray, handle: np.ndarray, value: np.ndarray) -> None:
+    """For each answer refs + rows[k] whose Action, Advance, KB, Rule and Mode are atoms, whose CF
+    is a float and whose Events are a list of at most MAX_EVENTS ``event(Name, What)`` (functor
+    ``f_event``) of two atoms: its atoms and CF into row rows[k] of ``atoms`` and ``cfs``, its
+    events' handles into ``events[k]`` (Name, What, Name, What ...) and their count into
+    ``counts[k]``; -1 for the others."""
+    arg = _new_ref()
+    rest = _new_ref()
+    item = _new_ref()
+    part = _new_ref()
+    for k in range(rows.shape[0]):
+        i = rows[k]
+        c = refs + i
+        counts[k] = -1
+        ok = True
+        for j in range(5):
+            if not _get_arg(_COMMAND_ATOMS[j], c, arg) or _term_type(arg) != _ATOM:
+                ok = False
+                break
+            _get_atom(arg, handle.ctypes.data)
+            atoms[i, j] = handle[0]
+        if not ok or not _get_arg(5, c, arg) or _term_type(arg) != _FLOAT:
+            continue
+        _get_float(arg, value.ctypes.data)
+        cfs[i] = value[0]
+        if not _get_arg(7, c, arg):
+            continue
+        _put_term(rest, arg)
+        m = 0
+        while ok and _get_list(rest, item, rest):
+            if m == MAX_EVENTS or not _is_functor(item, f_event):
+                ok = False
+                break
+            for j in range(2):
+                if not _get_arg(j + 1, item, part) or _term_type(part) != _ATOM:
+                    ok = False
+                    break
+                _get_atom(part, handle.ctypes.data)
+                events[k, 2 * m + j] = handle[0]
+            m += 1
+        if ok and _term_type(rest) == _NIL:
+            counts[k] = m
 
 
 def command_reader(pl: fc.FastProlog, n: int) -> Any:
@@ -300,8 +367,209 @@ def command_reader(pl: fc.FastProlog, n: int) -> Any:
     return read
 
 
+def build_batch(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, counts: np.ndarray,
+                ints: np.ndarray, atoms: np.ndarray, where: np.ndarray, has_where: np.ndarray, offsets: np.ndarray,
+                near: np.ndarray, escapes: np.ndarray, escape_counts: np.ndarray) -> None:
+    """Term refs t, t + 1, t + 2 = the lists Agents, Percepts, Situations of a batch laid out in
+    arrays, as :meth:`BatchBuilder.fill` lays them out (qlkb.experiments.lockstep fills them in
+    compiled code): for agent i of ``agents`` (atom handles), its percept's ``counts[i]`` facts
+    in ``percepts[i]`` (3 handles a fact: functor f/2, attribute, value), ``ints[i]`` = (tick,
+    danger quadrants), ``atoms[i]`` = the handles of (closest, approaching, progress, obstacle
+    direction), with ``has_where[i]`` the robot and goal (``where[i]``) and the sensed obstacles
+    ``near[offsets[i]:offsets[i + 1]]`` (rows x, y, r, vx, vy), and an escape percept of
+    ``escape_counts[i]`` facts (none if 0). ``F`` is :attr:`BatchBuilder.handles`."""
+    _build(t, F, agents, percepts, counts, ints, atoms, where, has_where, offsets, near, escapes, escape_counts)
+
+
+def reader_buffers(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Arrays for :func:`array_reader` to read the answers of up to n agents into."""
+    return np.zeros((n, 5), dtype=np.uint64), np.zeros(n, dtype=np.float64), np.zeros(n, dtype=np.bool_)
+
+
+def array_reader(pl: fc.FastProlog, n: int, pick: Any,
+                 buffers: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> Any:
+    """A function that reads term ref t, the list of the batch's n command/7 answers, into arrays:
+    ``read(t)`` gives (atoms, picked, commands): the handles of each command's Action, Advance,
+    KB, Rule and Mode (rows of ``atoms``, uint64 (n, 5)), the indices ``picked`` that
+    ``pick(atoms, simple)`` chooses (``simple[i]``: command i is of atoms, with a float CF and no
+    events; it must choose every command that is not), and, for each of those, its
+    :class:`~qlkb.instinctive.engine.CognitiveCommand` as :func:`command_reader` reads it (those
+    with events of atoms through :func:`_read_events`, the others by FastProlog.get). The arrays
+    are read into ``buffers`` (:func:`reader_buffers`, of at least n rows) if given: ``atoms``
+    is then a view of the first, valid until the next read into them."""
+    from qlkb.instinctive.engine import ENDING_MODES, CognitiveCommand, _command
+
+    f_event = pl._functor("event", 2)
+    if buffers is None or len(buffers[0]) < n:
+        buffers = reader_buffers(n)
+    atoms_all, cfs_all, simple_all = buffers
+    handle, value = np.zeros(1, dtype=np.uint64), np.zeros(1)
+
+    def read(t: int) -> tuple[np.ndarray, np.ndarray, list]:
+        refs = fc.PL_new_term_refs(max(n, 1))
+        atoms, cfs, simple = atoms_all[:n], cfs_all[:n], simple_all[:n]
+        count = _read(t, refs, n, atoms, cfs, simple, handle, value)
+        if count != n:
+            raise ValueError(f"batch tick_all/4 answered {count} commands for {n} agents")
+        picked = pick(atoms, simple)
+        if not len(picked):
+            return atoms, picked, []
+        rich = picked[~simple[picked]]
+        of_rich: dict[int, tuple[int, list[int]]] = {}
+        if len(rich):  # the answers with events, read into arrays where they are of atoms
+            events = np.zeros((len(rich), 2 * MAX_EVENTS), dtype=np.uint64)
+            counts = np.zeros(len(rich), dtype=np.int64)
+            _read_events(refs, rich, f_event, atoms, cfs, events, counts, handle, value)
+            of_rich = dict(zip(rich.tolist(), zip(counts.tolist(), events.tolist())))
+        name, known = pl._name, pl._names.get
+        out = []
+        for i in picked.tolist():
+            count, handles = of_rich.get(i, (0, ()))
+            if count < 0:
+                out.append(_command(pl.get(refs + i)))
+                continue
+            action, advance, kb, rule, mode = (known(a) or name(a) for a in atoms[i].tolist())
+            said = [(known(handles[2 * m]) or name(handles[2 * m]), name(handles[2 * m + 1])) for m in range(count)]
+            out.append(CognitiveCommand(action, advance == "true", kb, rule, float(cfs[i]), mode, said,
+                                        mode if mode in ENDING_MODES else ""))
+        return atoms, picked, out
+
+    return read
+
+
+@njit(cache=True)
+def _mission(t: int, agent: int, goals: int, options: int, index: int, statics: np.ndarray, f_o: int) -> int:
+    """Term refs t, t + 1, t + 2 = the arguments of ``start_mission/3``: the atom ``agent``, a
+    copy of the recorded goals and one of the recorded options whose element ``index`` is
+    ``static_obstacles(V)``, V then unified with the list of ``o(X, Y, R)`` of the rows of
+    ``statics`` (floats, in order). Returns PL_unify's result."""
+    _put_atom(t, agent)
+    _recorded(goals, t + 1)
+    _recorded(options, t + 2)
+    rest = _new_ref()
+    head = _new_ref()
+    v = _new_ref()
+    items = _new_ref()
+    h = _new_ref()
+    _put_term(rest, t + 2)
+    for _ in range(index + 1):
+        _get_list(rest, head, rest)
+    _get_arg(1, head, v)
+    _put_nil(items)
+    for k in range(statics.shape[0] - 1, -1, -1):
+        a = _new_refs(3)
+        for j in range(3):
+            _put_float(a + j, statics[k, j])
+        _cons(h, f_o, a)
+        _cons_list(items, h, items)
+    return _unify(v, items)
+
+
+#: How many distinct goal lists and option lists a MissionStarter keeps recorded.
+MAX_MISSION_RECORDS = 64
+
+
+class MissionStarter:
+    """Builds the arguments of ``cognitive:start_mission/3`` for the episodes of one lockstep
+    run: the goals and the options but the static obstacles are the same episode after episode,
+    so their terms are recorded once (``PL_record``) and copied (``PL_recorded``, one C call
+    each), and the static obstacles are put in compiled code. The terms are those that
+    :meth:`FastProlog.put` makes of ``Engine.start_mission``'s lists (``tests/test_lockstep.py``
+    checks it).
+
+    The recorded options are found by their values with their types, ``==`` on floats: a
+    starter serves the episodes of one Params and one SimParams (:func:`mission_starter`), in
+    which only the scenario's field and the escape KB's name can vary (``KBAgent.reset``), never
+    a zero's sign. Options without ``static_obstacles`` (no deliberation), or more distinct lists
+    than :data:`MAX_MISSION_RECORDS`, are put as ``Engine.start_mission`` puts them."""
+
+    def __init__(self, engine: Any):
+        self._engine = engine
+        self._pl: fc.FastProlog = engine._pl
+        self._goals: dict[tuple, int] = {}
+        self._options: dict[tuple, tuple[int, int]] = {}
+        self._f_o = self._pl._functor("o", 3)
+        self._closed = False
+
+    def close(self) -> None:
+        """Erase the recorded terms (the starter puts every mission as Engine.start_mission then)."""
+        with self._engine._lock:
+            for rec in [*self._goals.values(), *(r for r, _ in self._options.values())]:
+                _erase(rec)
+            self._goals.clear()
+            self._options.clear()
+            self._closed = True
+
+    def _record(self, value: list) -> int:
+        fid = fc.PL_open_foreign_frame()
+        try:
+            t = fc.PL_new_term_ref()
+            self._pl.put(t, value)
+            return int(fc.PL_record(t))
+        finally:
+            fc.PL_discard_foreign_frame(fid)
+
+    def put_args(self, agent: str, goals: list[tuple[str, str]], options: dict[str, Any]) -> Any:
+        """A function that puts the three arguments of ``start_mission/3`` for these values into
+        term refs t, t + 1, t + 2 (the terms ``Engine.start_mission`` would put), or None where the
+        options are put as ``Engine.start_mission`` puts them (see the class docstring)."""
+        items = list(options.items())
+        index = next((i for i, (k, _) in enumerate(items) if k == "static_obstacles"), -1)
+        if index < 0 or any(type(o) is not tuple or len(o) != 4 or o[0] != "o" or any(type(x) is not float
+                                                                                     for x in o[1:])
+                            for o in items[index][1]):
+            return None
+        key = tuple((k, type(v), v) for k, v in items if k != "static_obstacles")
+        goal_key = tuple(goals)
+        rec = self._options.get(key)
+        goals_rec = self._goals.get(goal_key)
+        if rec is None or goals_rec is None:
+            if self._closed or len(self._options) + len(self._goals) + 2 > MAX_MISSION_RECORDS:
+                return None
+            with self._engine._lock:
+                if rec is None:
+                    rec = self._options[key] = (self._record([(k, fc.VAR if i == index else v)
+                                                              for i, (k, v) in enumerate(items)]), index)
+                if goals_rec is None:
+                    goals_rec = self._goals[goal_key] = self._record([("goal", n, k) for n, k in goals])
+        statics = np.array([o[1:] for o in items[index][1]], dtype=np.float64).reshape(-1, 3)
+        handle, f_o, (options_rec, at) = self._pl.atom(agent), self._f_o, rec
+
+        def put(t: int) -> None:
+            if not _mission(t, handle, goals_rec, options_rec, at, statics, f_o):
+                raise ValueError("start_mission/3: the static obstacles did not fit the recorded options")
+
+        return put
+
+    def __call__(self, agent: str, goals: list[tuple[str, str]], options: dict[str, Any]) -> None:
+        """Start ``agent``'s mission, as ``Engine.start_mission(agent, goals, options)`` does."""
+        put = self.put_args(agent, goals, options)
+        if put is None:
+            self._engine.start_mission(agent, goals, options)
+        else:
+            self._engine.call_built("cognitive", "start_mission", 3, put, 0, f"start_mission/3 failed for {agent}")
+
+
+#: How many MissionStarters (one for each Params and SimParams) :func:`mission_starter` keeps.
+MAX_STARTERS = 8
+_STARTERS: dict[tuple[int, str, str], MissionStarter] = {}
+
+
+def mission_starter(engine: Any, params: Any, sim: Any) -> MissionStarter:
+    """The process's :class:`MissionStarter` for the missions of ``params`` and ``sim`` (told apart
+    by their repr, which tells -0.0 from 0.0), kept for later runs; beyond :data:`MAX_STARTERS`
+    the oldest is closed (its records erased)."""
+    key = (id(engine), repr(params), repr(sim))
+    starter = _STARTERS.get(key)
+    if starter is None:
+        while len(_STARTERS) >= MAX_STARTERS:
+            _STARTERS.pop(next(iter(_STARTERS))).close()
+        starter = _STARTERS[key] = MissionStarter(engine)
+    return starter
+
+
 def warm_up(pl: fc.FastProlog) -> None:
-    """Compile the builder and the reader now (about half a second), on a batch of one that is
+    """Compile (or load from the cache) the builder and the reader now, on a batch of one that is
     thrown away: a server then answers its first datagram as fast as the others."""
     from qlkb.cognitive.agent import TickInputs
 
@@ -314,5 +582,18 @@ def warm_up(pl: fc.FastProlog) -> None:
         builder.fill(["warm_up"], [inputs])(t)
         pl.put(t, [("command", "north", "false", "kb", "rule_17", 0.9, "go", [])])
         command_reader(pl, 1)(t)
+    finally:
+        fc.PL_discard_foreign_frame(fid)
+
+
+def warm_up_lockstep(pl: fc.FastProlog) -> None:
+    """Compile (or load from the cache) what the compiled lockstep loop (qlkb.experiments.lockstep)
+    uses besides :func:`warm_up`'s builder: :func:`array_reader`'s reading of answers with events
+    (a run does it on first use otherwise)."""
+    fid = fc.PL_open_foreign_frame()
+    try:
+        t = fc.PL_new_term_refs(1)
+        pl.put(t, [("command", "north", "false", "kb", "rule_17", 0.9, "go", [("event", "shield", "warm up")])])
+        array_reader(pl, 1, lambda atoms, simple: np.flatnonzero(~simple))(t)
     finally:
         fc.PL_discard_foreign_frame(fid)
