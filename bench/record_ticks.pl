@@ -44,9 +44,8 @@ noted(Note, _, Wrapped) :-
     call_cleanup(Wrapped, nb_setval(record_ticks_depth, D)).
 
 record_dump(File, KBs) :-
-    forall(member(M:H, [cognitive:start_mission(_, _, _), cognitive:goal_reached(_, _, _),
-                        cognitive:end_mission(_), batch:tick_all(_, _, _, _)]),
-           unwrap_predicate(M:H, record_ticks)),
+    nb_setval(record_ticks_depth, 1),   % recording off (the wrappers stay: unwrapping them
+                                        % upsets SWI-Prolog 9.0's atom counts)
     setup_call_cleanup(open(File, write, Out),
                        ( forall(member(Name-Path, KBs), write_call(Out, kb(Name, Path))),
                          forall(recorded(T), write_call(Out, T)) ),

@@ -44,12 +44,12 @@ def main() -> None:
     agents = agent_pool(str(KB), str(ESCAPE), args.agents)
     e = engine()
     e._call("user", "use_module", [str(ROOT / "bench" / "record_ticks.pl")], 0)
-    e._call("record_ticks", "record_on", [], 0)
+    e._call("user", "record_on", [], 0)
     run_lockstep(agents, scenarios, p, sim, lambda i, r: None)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     part = args.out.with_name(args.out.name + ".part")
     kbs = [(a.kb.name, str(a.kb.path)) for a in agents[:1]] + [(agents[0].escape_kb.name, str(agents[0].escape_kb.path))]
-    e._call("record_ticks", "record_dump", [str(part), [("-", n, path) for n, path in kbs]], 0)
+    e._call("user", "record_dump", [str(part), [("-", n, path) for n, path in kbs]], 0)
     part.replace(args.out)
     print(f"{len(scenarios)} episodes recorded in {args.out}; replay: swipl bench/replay_ticks.pl {args.out}")
 

@@ -47,8 +47,10 @@ main :-
            ( replay(Calls, Seconds, Inferences, Hash),
              Us is Seconds * 1.0e6 / max(1, AgentTicks),
              Inf is Inferences / max(1, AgentTicks),
-             format("run ~w: ~2f us and ~1f inferences an agent-tick inside Prolog (CPU); commands hash ~w~n",
-                    [I, Us, Inf, Hash]) )).
+             nb_getval(replay_start_seconds, SS), nb_getval(replay_starts, NS),
+             Start is SS * 1.0e6 / max(1, NS),
+             format("run ~w: ~2f us and ~1f inferences an agent-tick inside Prolog (CPU), ~1f us a mission start; commands hash ~w~n",
+                    [I, Us, Inf, Start, Hash]) )).
 
 %   read_calls(+File, -Calls): the file's terms, checked, as kb/2,
 %   start/3, goal/3, end/1 and tick/3 (KBs loaded as they are read).
@@ -91,12 +93,19 @@ replay(Calls, Seconds, Inferences, Hash) :-
     nb_setval(replay_seconds, 0.0),
     nb_setval(replay_inferences, 0),
     nb_setval(replay_hash, 0),
+    nb_setval(replay_start_seconds, 0.0),
+    nb_setval(replay_starts, 0),
     forall(member(C, Calls), replay_call(C)),
     nb_getval(replay_seconds, Seconds),
     nb_getval(replay_inferences, Inferences),
     nb_getval(replay_hash, Hash).
 
-replay_call(start(A, G, O)) :- start_mission(A, G, O).
+replay_call(start(A, G, O)) :-
+    statistics(process_cputime, T0),
+    start_mission(A, G, O),
+    statistics(process_cputime, T1),
+    add(replay_start_seconds, T1 - T0),
+    add(replay_starts, 1).
 replay_call(goal(A, I, T)) :- goal_reached(A, I, T).
 replay_call(end(A)) :- end_mission(A).
 replay_call(tick(As, Ps, Ss)) :-
