@@ -175,7 +175,12 @@ situation is a list of:
 %     - give_up_ticks(T): give up after T ticks without getting closer
 %       to the goal than ever before (450).
 
-start_mission(Agent, Goals, Options) :-
+start_mission(Agent, Goals, Options0) :-
+    (   is_dict(Options0)                % as library(option) takes them
+    ->  dict_pairs(Options0, _, Pairs),
+        findall(K = V, member(K-V, Pairs), Options)
+    ;   Options = Options0
+    ),
     must_be(atom, Agent),
     must_be(list, Goals),
     (   Goals == []
@@ -183,33 +188,33 @@ start_mission(Agent, Goals, Options) :-
     ;   true
     ),
     forall(member(G, Goals), must_be_goal(G)),
-    option(escape_kb(Escape), Options, none),
-    option(surround_quadrants(SQ), Options, 3),
-    option(stop_patience(SP), Options, 15),
-    option(oscillation_window(OW), Options, 24),
-    option(detour_ticks(DT), Options, 40),
-    option(world(World), Options, none),
+    opt(escape_kb, Options, none, Escape),
+    opt(surround_quadrants, Options, 3, SQ),
+    opt(stop_patience, Options, 15, SP),
+    opt(oscillation_window, Options, 24, OW),
+    opt(detour_ticks, Options, 40, DT),
+    opt(world, Options, none, World),
     (   option(world(L, W, R, OR, Step, Tick, VZ, Col, NZ), Options)
     ->  World1 = world(L, W, R, OR, Step, Tick, VZ, Col, NZ),
         forall(member(X, [L, W, R, OR, Step, Tick, VZ, Col, NZ]), must_be_positive(X))
     ;   World1 = World
     ),
-    option(static_obstacles(Statics), Options, []),
-    option(shield_horizon(SH), Options, 0.6),
-    option(shield_margin(SM), Options, 0.03),
-    option(plan_resolution(PR), Options, 0.1),
-    option(plan_margin(PM), Options, 0.08),
-    option(waypoint_reach(WR), Options, 0.15),
-    option(plan_budget(PB), Options, 4),
-    option(give_up_ticks(GU), Options, 450),
-    option(first_response(FR), Options, plan),
-    option(plan_ahead(PA), Options, true),
+    opt(static_obstacles, Options, [], Statics),
+    opt(shield_horizon, Options, 0.6, SH),
+    opt(shield_margin, Options, 0.03, SM),
+    opt(plan_resolution, Options, 0.1, PR),
+    opt(plan_margin, Options, 0.08, PM),
+    opt(waypoint_reach, Options, 0.15, WR),
+    opt(plan_budget, Options, 4, PB),
+    opt(give_up_ticks, Options, 450, GU),
+    opt(first_response, Options, plan, FR),
+    opt(plan_ahead, Options, true, PA),
     must_be(boolean, PA),
-    option(progress_efficiency(PE), Options, 0.65),
+    opt(progress_efficiency, Options, 0.65, PE),
     must_be_nonneg_number(PE),
-    option(about_turn(AT), Options, 135.0),
+    opt(about_turn, Options, 135.0, AT),
     must_be_positive(AT),
-    option(final_step_spare(FS), Options, 0.005),
+    opt(final_step_spare, Options, 0.005, FS),
     must_be_nonneg_number(FS),
     must_be(oneof([plan, detour]), FR),
     must_be(between(1, 4), SQ),
@@ -239,8 +244,20 @@ start_mission(Agent, Goals, Options) :-
                 first_response-FR, efficiency-PE, plan_ahead-PA,
                 about_turn-AT, final_step_spare-FS],
     forall(member(K-V, Settings), assertz(setting(Agent, K, V))),
-    new_counters(Agent, Settings),
-    reset_counters(Agent).
+    new_counters(Agent, Settings).      % as reset_counters/1 leaves them, goal_index 0
+
+%   opt(+Name, +Options, +Default, -Value): option/3 for Name(Value)
+%   (the first Name(V) of Options, else the first Name = V, else
+%   Default), without its generality: a mission starts every episode.
+
+opt(Name, Options, Default, Value) :-
+    functor(Gen, Name, 1),
+    (   memberchk(Gen, Options)
+    ->  arg(1, Gen, Value)
+    ;   memberchk(Name = V, Options)
+    ->  Value = V
+    ;   Value = Default
+    ).
 
 must_be_goal(goal(Name, KB)) :-
     atom(Name), atom(KB),
