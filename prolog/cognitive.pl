@@ -405,6 +405,19 @@ bump_in(C, Name) :-
     (   V0 == '$unset' -> V = 1 ; V is V0 + 1 ),
     nb_setarg(I, C, V).
 
+%   mission_terms(+Agent, -Counters, -Settings): the agent's store looked
+%   up once, for a clause that reads several counters and settings
+%   (counter_in/3, setting_in/3).
+
+mission_terms(Agent, Counters, Settings) :-
+    mission_store(Agent, Key),
+    !,
+    nb_getval(Key, mission(Counters, Settings)).
+setting_in(S, Name, Value) :-
+    setting_slot(Name, I), arg(I, S, Value).
+
+goal_expansion(setting_in(S, Name, Value), arg(I, S, Value)) :-
+    atom(Name), setting_slot(Name, I).
 goal_expansion(counter_in(C, Name, Value), ( arg(I, C, V), V \== '$unset', Value = V )) :-
     atom(Name), counter_slot(Name, I).
 goal_expansion(set_counter_in(C, Name, Value), nb_setarg(I, C, Value)) :-
@@ -1518,8 +1531,9 @@ holds_robot(RX, RY, Zone, o(X, Y, R)) :-
 %   slow_progress meta-rule.  The window is one fact, window(N, Best0, Best).
 
 watch_efficiency(Agent, Situation) :-
-    setting(Agent, efficiency, E), E > 0,
-    setting(Agent, world, world(_, _, _, _, Step, _, _, _, _)),
+    mission_terms(Agent, C, S),          % the store, looked up once for the watch
+    setting_in(S, efficiency, E), E > 0,
+    setting_in(S, world, world(_, _, _, _, Step, _, _, _, _)),
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX0, GY0), Situation),
     !,
@@ -1528,20 +1542,20 @@ watch_efficiency(Agent, Situation) :-
     ;   GX = GX0, GY = GY0
     ),
     distance(RX, RY, GX, GY, D),
-    (   counter(Agent, window, window(N0, B0, Best0))
+    (   counter_in(C, window, window(N0, B0, Best0))
     ->  true
     ;   N0 = 0, B0 = D, Best0 = D
     ),
     Best is min(Best0, D),
     N is N0 + 1,
-    setting(Agent, oscillation_window, W),
+    setting_in(S, oscillation_window, W),
     (   N >= W
     ->  (   B0 - Best < E * W * Step
-        ->  set_counter(Agent, slow, true)
-        ;   clear_counter(Agent, slow)
+        ->  set_counter_in(C, slow, true)
+        ;   set_counter_in(C, slow, '$unset')     % clear_counter/2
         ),
-        set_counter(Agent, window, window(0, Best, Best))
-    ;   set_counter(Agent, window, window(N, B0, Best))
+        set_counter_in(C, window, window(0, Best, Best))
+    ;   set_counter_in(C, window, window(N, B0, Best))
     ).
 watch_efficiency(_, _).
 
