@@ -86,6 +86,9 @@ bench: $(STAMP)
 	@echo "== bench/batch.py: the agent in lockstep batches of 256, the cost of an agent-tick inside Prolog and around it"
 	$(PY) bench/batch.py --agents 256 --scenarios 1024
 	$(PY) bench/batch.py --agents 256 --scenarios 1024 --obstacles 0
+	@echo "== bench/record_ticks.py, bench/replay_ticks.pl: the same batches' ticks replayed in plain swipl (no Python), with a hash of their commands"
+	$(PY) bench/record_ticks.py --agents 256 --scenarios 1024 --out $(OUT)/ticks.txt
+	swipl bench/replay_ticks.pl $(OUT)/ticks.txt
 	@echo "== bench/lookups.pl: what the cognitive level's lookups of settings, counters and the agenda cost"
 	swipl bench/lookups.pl
 	@echo "== bench/soak.py: $(SOAK_MINUTES) min of good and hostile UDP traffic against qlkb serve (RSS drift, decisions, faults)"

@@ -61,13 +61,12 @@ read_calls(File, Calls) :-
                        close(In)).
 
 read_all(In, File, Calls) :-
-    stream_property(In, position(Pos)),
+    read_term(In, T, [syntax_errors(error), term_position(Pos)]),
     stream_position_data(line_count, Pos, Line),
-    read_term(In, T, [syntax_errors(error)]),
     (   T == end_of_file
     ->  Calls = []
     ;   call_of(T, File, Line, C)
-    ->  ( C = kb(Name, Path) -> load_kb(Name, Path), Calls = Rest ; Calls = [C|Rest] ),
+    ->  ( C = kb(Name, Path) -> replay_load_kb(Name, Path), Calls = Rest ; Calls = [C|Rest] ),
         read_all(In, File, Rest)
     ;   format(user_error, "~w:~w: not a recorded call: ~q~n", [File, Line, T]),
         halt(1)
@@ -79,7 +78,7 @@ call_of(cognitive:goal_reached(A, I, T), _, _, goal(A, I, T)) :- atom(A), intege
 call_of(cognitive:end_mission(A), _, _, end(A)) :- atom(A).
 call_of(batch:tick_all(As, Ps, Ss, _), _, _, tick(As, Ps, Ss)) :- ground(As-Ps-Ss).
 
-load_kb(Name, Path) :-
+replay_load_kb(Name, Path) :-
     instinctive:load_kb_result(Path, Name, Result),
     (   Result == ok
     ->  true

@@ -1,0 +1,57 @@
+"""bench/record_ticks.py and bench/replay_ticks.pl: a lockstep run of the cognitive level recorded in
+the process and replayed in plain swipl, with the same commands (a hash of them), and the
+replayer treats its file as data."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _replay(path: Path, repeats: int = 2) -> subprocess.CompletedProcess:
+    return subprocess.run(["swipl", str(ROOT / "bench" / "replay_ticks.pl"), str(path), str(repeats)],
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_a_recorded_run_replays_with_the_same_commands_each_time_and_a_changed_input_changes_the_hash(tmp_path):
+    ticks = tmp_path / "ticks.txt"
+    rec = subprocess.run([sys.executable, str(ROOT / "bench" / "record_ticks.py"), "--agents", "6",
+                          "--scenarios", "12", "--obstacles", "5", "--out", str(ticks)],
+                         capture_output=True, text=True, timeout=300)
+    assert rec.returncode == 0, rec.stderr
+    text = ticks.read_text()
+    assert text.startswith("kb(goto_ball_500000,") and text.count("start_mission(") == 12
+    assert not list(tmp_path.glob("*.part"))
+    out = _replay(ticks)
+    assert out.returncode == 0, out.stderr
+    ticks_line = re.search(r"([\d,]+) agent-ticks in ([\d,]+) calls", out.stdout)
+    assert ticks_line and int(ticks_line.group(1).replace(",", "")) > 12
+    hashes = re.findall(r"commands hash (\w+)", out.stdout)
+    assert len(hashes) == 2 and hashes[0] == hashes[1]
+    # another robot position in one situation: another command somewhere, so another hash
+    changed = tmp_path / "changed.txt"
+    changed.write_text(re.sub(r"robot\((\d+)\.(\d)", lambda m: f"robot({int(m.group(1)) + 1}.{m.group(2)}", text,
+                              count=40))
+    other = _replay(changed, 1)
+    assert other.returncode == 0, other.stderr
+    assert re.findall(r"commands hash (\w+)", other.stdout)[0] != hashes[0]
+
+
+def test_the_replayer_runs_nothing_from_its_file_and_names_the_line_it_refuses(tmp_path):
+    marker = tmp_path / "ran"
+    bad = tmp_path / "bad.txt"
+    bad.write_text("cognitive:end_mission(a).\n"
+                   f"shell('touch {marker}').\n")
+    out = _replay(bad, 1)
+    assert out.returncode == 1
+    assert f"{bad}:2: not a recorded call" in out.stderr
+    assert not marker.exists()
+    broken = tmp_path / "broken.txt"
+    broken.write_text("cognitive:end_mission(a).\ncognitive:end_mission(\n")
+    out = _replay(broken, 1)
+    assert out.returncode == 1 and "Traceback" not in out.stderr
+    assert str(broken) in out.stderr
