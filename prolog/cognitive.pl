@@ -98,7 +98,6 @@ situation is a list of:
 :- dynamic
     agenda/2,             % Agent, [goal(Name, KB)|...]
     mode/2,               % Agent, Mode
-    setting/3,            % Agent, Key, Value
     mission_store/2,      % Agent, Key of the global variable holding its counters and settings
     log_entry/4.          % Agent, Tick, MetaRule, What
 
@@ -243,7 +242,6 @@ start_mission(Agent, Goals, Options0) :-
                 plan-plan(PR, PM, WR, PB), give_up_ticks-GU,
                 first_response-FR, efficiency-PE, plan_ahead-PA,
                 about_turn-AT, final_step_spare-FS],
-    forall(member(K-V, Settings), assertz(setting(Agent, K, V))),
     new_counters(Agent, Settings).      % as reset_counters/1 leaves them, goal_index 0
 
 %   opt(+Name, +Options, +Default, -Value): option/3 for Name(Value)
@@ -292,7 +290,6 @@ must_be_static(O) :-
 end_mission(Agent) :-
     retractall(agenda(Agent, _)),
     retractall(mode(Agent, _)),
-    retractall(setting(Agent, _, _)),
     forall(retract(mission_store(Agent, Key)), nb_delete(Key)),
     retractall(log_entry(Agent, _, _, _)).
 
@@ -324,13 +321,13 @@ counter_slot(failed_side, 13).
 counter_slot(last_zone, 14).
 counter_slot(last_move, 15).
 
-%   The global variable also holds the mission's settings (setting/3's
-%   facts, which the REPL and user code see), one term settings(...) in
-%   setting_slot/2's order: where the clauses below read a setting by a
-%   name known when they are compiled, they read the store (the
-%   goal_expansion/2 of setting/3), a lookup of the agent's store and
-%   an arg/3, not a search of every agent's setting facts.  The
-%   settings never change during a mission, so both say the same.
+%   The global variable also holds the mission's settings, one term
+%   settings(...) in setting_slot/2's order, which never change during a
+%   mission: setting/3 reads them (by name, or each in that order), and
+%   where a clause below reads one by a name known when it is compiled,
+%   the lookup is compiled inline (the goal_expansion/2 of setting/3):
+%   the agent's store and an arg/3.  A mission start asserts no fact
+%   per setting, and its end retracts none.
 
 setting_slot(escape_kb, 1).
 setting_slot(surround_quadrants, 2).
@@ -347,6 +344,18 @@ setting_slot(efficiency, 12).
 setting_slot(plan_ahead, 13).
 setting_slot(about_turn, 14).
 setting_slot(final_step_spare, 15).
+
+%   setting(?Agent, ?Name, ?Value): the mission of Agent has the setting
+%   Name = Value.
+
+setting(Agent, Name, Value) :-
+    (   var(Agent)
+    ->  mission_store(Agent, _)
+    ;   true
+    ),
+    mission_terms(Agent, _, S),
+    setting_slot(Name, I),
+    arg(I, S, Value).
 
 new_counters(Agent, Settings) :-
     atom_concat('$qlkb_cognitive_counters:', Agent, Key),
