@@ -351,10 +351,15 @@ ABSTRACTIONS = ROOT / "kbs" / "abstractions"
 
 
 @pytest.mark.parametrize("kb, escape", [(ABSTRACTIONS / "goto_ball_s8_r2_motion_3000000.pl", ESCAPE),
-                                        (KB, ABSTRACTIONS / "goto_ball_r2_motion_2000000.pl")],
-                         ids=["kb-of-another-abstraction", "escape-kb-of-another-abstraction"])
+                                        (KB, ABSTRACTIONS / "goto_ball_r2_motion_2000000.pl"),
+                                        (ABSTRACTIONS / "goto_ball_side_band_2000000.pl", ESCAPE),
+                                        (ABSTRACTIONS / "goto_ball_side_q2_band_3000000.pl", ESCAPE)],
+                         ids=["kb-of-another-abstraction", "escape-kb-of-another-abstraction",
+                              "kb-with-the-obstacle-side", "kb-with-the-side-and-the-second-obstacle"])
 def test_compiled_loop_senses_the_percepts_of_kbs_of_other_abstractions_as_the_agent_does(kb, escape):
-    """The state features (sectors, rings, motion) sensed with the KB's own radii and threshold,
-    its facts, for the goal KB or the escape KB: EpisodeRun's results (KBAgent.percept_of)."""
+    """The state features (sectors, rings, motion, the second obstacle, the side) sensed with the
+    KB's own radii and threshold, its facts, for the goal KB or the escape KB: EpisodeRun's results
+    (KBAgent.percept_of). The side KBs were merged after the compiled loop was written: their
+    batched agent first sensed no side (every state taken as `left`), which this case catches."""
     scenarios = [s for n in (4, 9) for s, _ in Grid(n, 6, 0.5).scenarios(0, 4, P, SIM)]
     _compare(scenarios, kb=str(kb), escape=str(escape))

@@ -47,7 +47,7 @@ from qlkb._jit import njit
 from qlkb.experiments.fast import _gap, step_bouncing_touch
 from qlkb.learning.abstraction import ACTION_VECTORS, ACTIONS, REGION_NAMES, SAFE, STOP, ZONE_NAMES, abstract_state
 from qlkb.params import Params, SimParams
-from qlkb.reactive.sensing import _escape_point, _percept, py_hypot, state_features
+from qlkb.reactive.sensing import _escape_point, _percept, py_hypot, side_feature, state_features
 from qlkb.reactive.simulator import abandon_reason, advance_reached, claim_events
 from qlkb.reactive.world import ObstacleField, Scenario, _move
 
@@ -91,7 +91,7 @@ def _put_percept(row: np.ndarray, H: np.ndarray, z: int, target_region: int, obs
 
 
 # The columns of a percept spec's integers (spec_i) and floats (spec_f), see percept_spec.
-S_KIND, S_SECTORS, S_RINGS, S_MOTION, S_SECOND, S_RADIX_S, S_RADIX_R, S_RADIX_M, S_RADIX_Q = range(9)
+S_KIND, S_SECTORS, S_RINGS, S_MOTION, S_SECOND, S_RADIX_S, S_RADIX_R, S_RADIX_M, S_RADIX_Q, S_SIDE, S_RADIX_D = range(11)
 SF_OBSTACLE_RADIUS, SF_RAD_COL, SF_RAD_NZ, SF_THRESHOLD = range(4)
 
 
@@ -103,13 +103,14 @@ def percept_spec(pl: Any, params: Params | None, states: int) -> tuple[np.ndarra
     ``states``) with their counts."""
     from qlkb.learning.abstraction import Abstraction
 
-    ints = np.zeros(9, dtype=np.int64)
+    ints = np.zeros(11, dtype=np.int64)
     floats = np.zeros(4)
     table = np.zeros((states + 1, 15), dtype=np.uint64)
     count = np.zeros(states + 1, dtype=np.int64)
     if params is not None:
         a = Abstraction.of(params)
-        ints[:] = (1, a.sectors, a.rings, a.motion, a.second_obstacle, *(a.radices[i] for i in (0, 2, 3, 4)))
+        ints[:] = (1, a.sectors, a.rings, a.motion, a.second_obstacle, *(a.radices[i] for i in (0, 2, 3, 4)), a.side,
+                   a.radices[5])
         floats[:] = (params.obstacle_radius, params.rad_col, params.rad_nz, params.motion_threshold)
         for state in range(1, a.n_states + 1):
             facts = a.facts(state)
@@ -132,7 +133,8 @@ def _put_features(row, H, z, direction, rx, ry, gx, gy, P, R, V, f, k, table, co
     as handles in ``row``; returns its count of facts."""
     g, o, r, m, q = state_features(rx, ry, gx, gy, P, R, V, f[SF_OBSTACLE_RADIUS], f[SF_RAD_COL], f[SF_RAD_NZ],
                                    k[S_SECTORS], k[S_RINGS], k[S_MOTION] != 0, k[S_SECOND] != 0, f[SF_THRESHOLD])
-    state = abstract_state(g, o, r, m, q, k[S_RADIX_S], k[S_RADIX_R], k[S_RADIX_M], k[S_RADIX_Q])
+    d = side_feature(rx, ry, gx, gy, P, R, f[SF_OBSTACLE_RADIUS]) if k[S_SIDE] != 0 else 1  # abstraction_values
+    state = abstract_state(g, o, r, m, q, k[S_RADIX_S], k[S_RADIX_R], k[S_RADIX_M], k[S_RADIX_Q], d, k[S_RADIX_D])
     row[0], row[1], row[2] = H[H_F_ROBOT], H[H_ZONE_ATOM], H[H_ZONE + z]
     n = count[state]
     for j in range(3 * n):
