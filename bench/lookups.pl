@@ -2,15 +2,14 @@
 
         swipl bench/lookups.pl
 
-    With the mission facts of 256 agents asserted as prolog/cognitive.pl
-    keeps them (one setting/3 fact per setting, for the REPL; the store of
-    counters and settings, mission(Counters, Settings), in the global
-    variable named by mission_store/2; the agenda), times one lookup of
+    With the missions of 256 agents kept as prolog/cognitive.pl keeps
+    them (the store of counters and settings, mission(Counters, Settings),
+    in the global variable named by mission_store/2; the agenda), times one lookup of
     each as a tick makes it, less the loop's own cost (a call of true/0),
     over a million calls: docs/performance.md, "What is left".
 */
 
-:- dynamic setting/3, mission_store/2, agenda/2.
+:- dynamic mission_store/2, agenda/2.
 
 settings([escape_kb, surround_quadrants, stop_patience, oscillation_window, detour_ticks, world,
           statics, shield, plan, give_up_ticks, first_response, efficiency, plan_ahead, about_turn,
@@ -20,7 +19,6 @@ setup :-
     settings(Keys),
     forall(between(1, 256, I),
            ( atom_concat(robot_, I, A),
-             forall(member(K, Keys), assertz(setting(A, K, value(K)))),
              atom_concat('$qlkb_cognitive_counters:', A, Key),
              findall(value(K), member(K, Keys), Vs), S =.. [settings|Vs],
              nb_setval(Key, mission(counters(0, 0, 0, 0, 0, 0, 0, u, u, u, u, u, [], u, u), S)),
@@ -29,7 +27,6 @@ setup :-
            )).
 
 none.
-a_setting_fact :- setting(robot_77, world, _).
 a_setting :- mission_store(robot_77, Key), nb_getval(Key, mission(_, S)), arg(6, S, _).
 a_counter :- mission_store(robot_77, Key), nb_getval(Key, mission(C, _)), arg(3, C, _).
 the_agenda :- agenda(robot_77, _).
@@ -47,7 +44,6 @@ main :-
     N = 1000000,
     per_call(none, N, Loop),
     forall(member(Goal-What, [a_setting-'a setting (mission_store/2, nb_getval/2, arg/3)',
-                              a_setting_fact-'a setting fact (setting/3, 256 agents x 15 facts)',
                               a_counter-'a counter (mission_store/2, nb_getval/2, arg/3)',
                               the_agenda-'the agenda (agenda/2)']),
            ( per_call(Goal, N, T),
