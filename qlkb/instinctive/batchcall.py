@@ -259,6 +259,23 @@ _COMMAND_ATOMS = np.array([1, 2, 3, 4, 6], dtype=np.int64)
 
 
 @njit(cache=True)
+def _read_head(c: int, i: int, arg: int, atoms: np.ndarray, cfs: np.ndarray, handle: np.ndarray,
+               value: np.ndarray) -> bool:
+    """Whether the answer ``c``'s Action, Advance, KB, Rule and Mode are atoms and its CF a float;
+    if so they are read into row i of ``atoms`` and ``cfs`` (``arg``: a scratch term ref)."""
+    for k in range(5):
+        if not _get_arg(_COMMAND_ATOMS[k], c, arg) or _term_type(arg) != _ATOM:
+            return False
+        _get_atom(arg, handle.ctypes.data)
+        atoms[i, k] = handle[0]
+    if not _get_arg(5, c, arg) or _term_type(arg) != _FLOAT:
+        return False
+    _get_float(arg, value.ctypes.data)
+    cfs[i] = value[0]
+    return True
+
+
+@njit(cache=True)
 def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, simple: np.ndarray,
           handle: np.ndarray, value: np.ndarray) -> int:
     """Walk the list ``commands``: the i-th element into term ref refs + i; where it is a
@@ -271,19 +288,7 @@ def _read(commands: int, refs: int, n: int, atoms: np.ndarray, cfs: np.ndarray, 
         c = refs + i
         if not _get_list(rest, c, rest):
             return i
-        ok = True
-        for k in range(5):
-            if not _get_arg(_COMMAND_ATOMS[k], c, arg) or _term_type(arg) != _ATOM:
-                ok = False
-                break
-            _get_atom(arg, handle.ctypes.data)
-            atoms[i, k] = handle[0]
-        if ok:
-            if _get_arg(5, c, arg) and _term_type(arg) == _FLOAT:
-                _get_float(arg, value.ctypes.data)
-                cfs[i] = value[0]
-            else:
-                ok = False
+        ok = _read_head(c, i, arg, atoms, cfs, handle, value)
         if ok:
             ok = _get_arg(7, c, arg) != 0 and _term_type(arg) == _NIL
         simple[i] = ok
@@ -310,17 +315,9 @@ def _read_events(refs: int, rows: np.ndarray, f_event: int, atoms: np.ndarray, c
         i = rows[k]
         c = refs + i
         counts[k] = -1
-        ok = True
-        for j in range(5):
-            if not _get_arg(_COMMAND_ATOMS[j], c, arg) or _term_type(arg) != _ATOM:
-                ok = False
-                break
-            _get_atom(arg, handle.ctypes.data)
-            atoms[i, j] = handle[0]
-        if not ok or not _get_arg(5, c, arg) or _term_type(arg) != _FLOAT:
+        if not _read_head(c, i, arg, atoms, cfs, handle, value):
             continue
-        _get_float(arg, value.ctypes.data)
-        cfs[i] = value[0]
+        ok = True
         if not _get_arg(7, c, arg):
             continue
         _put_term(rest, arg)
