@@ -48,8 +48,8 @@ def main() -> None:
     run_lockstep(agents, scenarios, p, sim, lambda i, r: None)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     part = args.out.with_name(args.out.name + ".part")
-    kbs = [(a.kb.name, str(a.kb.path)) for a in agents[:1]] + [(agents[0].escape_kb.name, str(agents[0].escape_kb.path))]
-    e._call("user", "record_dump", [str(part), [("-", n, path) for n, path in kbs]], 0)
+    kbs = [("-", kb.name, str(kb.path)) for kb in (agents[0].kb, agents[0].escape_kb)]
+    e._call("user", "record_dump", [str(part), kbs], 0)
     part.replace(args.out)
     print(f"{len(scenarios)} episodes recorded in {args.out}; replay: swipl bench/replay_ticks.pl {args.out}")
 

@@ -84,6 +84,19 @@ def in_tmp(tmp_path):
     os.chdir(old)
 
 
+def train_cli(out, episodes, seed, *options):
+    """``qlkb train --episodes N --seed S --quiet OPTIONS --out OUT`` in process; the KB's path (the
+    abstraction, merge and collision-band tests' small KBs)."""
+    from click.testing import CliRunner
+
+    from qlkb.cli import main
+
+    res = CliRunner().invoke(main, ["train", "--episodes", str(episodes), "--seed", str(seed), "--quiet", *options,
+                                    "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    return out
+
+
 def result_with_policy(params, policy, rng):
     """A TrainingResult of ``params`` whose greedy policy is ``policy`` (one action a Q-table row),
     with random Q-values, visits and rewards (the merge and collision-band property tests)."""

@@ -13,18 +13,14 @@ from qlkb.learning.abstraction import Abstraction
 from qlkb.learning.qlearning import train
 from qlkb.params import Params
 
-from .conftest import ROOT
+from .conftest import ROOT, train_cli
 
 OPTIONS = ["--sectors", "8", "--rings", "2", "--motion", "--train-obstacles", "3", "--train-moving", "1"]
 
 
 @pytest.fixture(scope="module")
 def merged_kb(tmp_path_factory):
-    out = tmp_path_factory.mktemp("abstraction") / "merged.pl"
-    res = CliRunner().invoke(main, ["train", "--episodes", "400", "--seed", "2", "--quiet", *OPTIONS,
-                                    "--out", str(out)])
-    assert res.exit_code == 0, res.output
-    return out
+    return train_cli(tmp_path_factory.mktemp("abstraction") / "merged.pl", 400, 2, *OPTIONS)
 
 
 def test_a_merged_kb_passes_strict_lint(merged_kb):
@@ -170,10 +166,7 @@ def test_diff_compares_the_states_of_a_shared_abstraction_and_refuses_others(mer
 
     same = CliRunner().invoke(main, ["diff", str(merged_kb), str(merged_kb)])
     assert same.exit_code == 0 and "no difference" in same.output, same.output
-    other = tmp_path / "other.pl"
-    res = CliRunner().invoke(main, ["train", "--episodes", "300", "--seed", "9", "--quiet", *OPTIONS,
-                                    "--out", str(other)])
-    assert res.exit_code == 0, res.output
+    other = train_cli(tmp_path / "other.pl", 300, 9, *OPTIONS)
     res = CliRunner().invoke(main, ["diff", str(merged_kb), str(other)])
     assert res.exit_code == 1 and " of 387 states decided differently" in res.output, res.output
     assert "(target s" in res.output and "ring " in res.output and "motion " in res.output

@@ -72,11 +72,9 @@ def test_collision_band_learn_is_refused_for_the_paper_abstraction_and_escape():
 
 @pytest.fixture(scope="module")
 def band_kb(tmp_path_factory):
-    out = tmp_path_factory.mktemp("band") / "band.pl"
-    res = CliRunner().invoke(main, ["train", "--episodes", "300", "--seed", "2", "--quiet", *OPTIONS,
-                                    "--out", str(out)])
-    assert res.exit_code == 0, res.output
-    return out
+    from .conftest import train_cli
+
+    return train_cli(tmp_path_factory.mktemp("band") / "band.pl", 300, 2, *OPTIONS)
 
 
 def test_a_band_kb_records_it_and_passes_strict_lint(band_kb):
