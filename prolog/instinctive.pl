@@ -74,6 +74,8 @@ file as arguments of the program: give options such as `-g Goal` and
     kb_ranked_/5,                       % Name, Zone, TQ, OQ, r(Id,Conds,Action,CF)
     kb_candidates_/5,                   % Name, Zone, TQKey, OQKey, [r(...)]
     kb_sector_key_/2,                   % Name, Sector: a key of kb_candidates_/5
+    kb_number_/2,                       % Name, N: the KB's part of kb_decision_/2's keys
+    kb_decision_/2,                     % Key, r(Id, Action, CF) or none
     current_kb_/1.                      % Name
 
 :- multifile
@@ -225,6 +227,7 @@ store_kb_(Name, Abs, Rules, Metas, Ranked, Table) :-
            assertz(kb_candidates_(Name, Zone, TQ, OQ, Rules1))),
     forall(( member(candidates(not_safe, S, none, _), Table), kb_reader:sector(S) ),
            assertz(kb_sector_key_(Name, S))),
+    store_decisions(Name),
     retractall(current_kb_(_)),
     assertz(current_kb_(Name)).
 
@@ -236,7 +239,76 @@ remove_kb(Name) :-
     retractall(kb_ranked_(Name, _, _, _, _)),
     retractall(kb_candidates_(Name, _, _, _, _)),
     retractall(kb_sector_key_(Name, _)),
+    (   retract(kb_number_(Name, N))
+    ->  decision_key_range(N, Lo, Hi),
+        forall(between(Lo, Hi, K), retractall(kb_decision_(K, _)))
+    ;   true
+    ),
     retractall(current_kb_(Name)).
+
+%   The decision table
+%
+%   The percept the reactive level sends every tick for a KB of the
+%   paper's abstraction (and for the escape KB) is always the same four
+%   facts, [robot(zone, Z), target(quadrant, T), obstacle(quadrant, O),
+%   target(direction, D)], of 4 x 4 x 4 x 8 = 512 possible values.  At
+%   load time, store_decisions/1 asks matching_rule/3 (the decision)
+%   once for each of them and stores the answer under one integer key:
+%   decide/5 then finds it with one first-argument lookup
+%   (kb_decision_/2) instead of matching rules.  A key for a percept no
+%   rule matches holds `none`, so that decide/5 fails as it would have;
+%   any other percept (other facts, values or order) is decided by
+%   matching rules as ever.  Each KB stored gets a fresh number
+%   (kb_number_/2), the first part of its keys, so that a reloaded KB
+%   never meets its predecessor's answers.  The table is checked against
+%   the rules for every percept of it (prolog/tests/instinctive.plt).
+
+store_decisions(Name) :-
+    flag(instinctive_kb_number, N0, N0 + 1),
+    N is N0 + 1,
+    assertz(kb_number_(Name, N)),
+    forall(( zone_index(Z, _), quadrant_index(T, _), quadrant_index(O, _), direction_index(D, _) ),
+           ( decision_key(Name, Z, T, O, D, Key),
+             (   once(matching_rule(Name, [robot(zone, Z), target(quadrant, T), obstacle(quadrant, O),
+                                           target(direction, D)],
+                                    r(Id, _, Action, CF)))
+             ->  Answer = r(Id, Action, CF)
+             ;   Answer = none
+             ),
+             assertz(kb_decision_(Key, Answer))
+           )).
+
+decision_key_range(N, Lo, Hi) :-
+    Lo is N * 512, Hi is Lo + 511.
+
+%   decision_key(+KB, +Zone, +TQ, +OQ, +Direction, -Key) is semidet:
+%   the key of the percept's answer; fails if KB has no table or a value
+%   is not one the table holds.
+
+decision_key(KB, Z, T, O, D, Key) :-
+    atom(Z), atom(T), atom(O), atom(D),
+    kb_number_(KB, N),
+    zone_index(Z, A), quadrant_index(T, B), quadrant_index(O, C), direction_index(D, E),
+    Key is (((N * 4 + A) * 4 + B) * 4 + C) * 8 + E.
+
+zone_index(safe, 0).
+zone_index(not_safe, 1).
+zone_index(victory, 2).
+zone_index(collision, 3).
+
+quadrant_index(r1, 0).
+quadrant_index(r2, 1).
+quadrant_index(r3, 2).
+quadrant_index(r4, 3).
+
+direction_index(north, 0).
+direction_index(northeast, 1).
+direction_index(east, 2).
+direction_index(southeast, 3).
+direction_index(south, 4).
+direction_index(southwest, 5).
+direction_index(west, 6).
+direction_index(northwest, 7).
 
 %   kb_index(+Rules, -Ranked, -Table) is det.
 %
@@ -488,12 +560,16 @@ decide(Facts, Action, CF, RuleId) :-
 %   @error type_error(list, Facts) if Facts is not a proper list.
 
 decide(KB, Facts, Action, CF, RuleId) :-
-    (   is_list(Facts)                  % every tick: without must_be/2's type dispatch
-    ->  true
-    ;   must_be(list, Facts)
+    (   Facts = [robot(zone, Z), target(quadrant, T), obstacle(quadrant, O), target(direction, D)],
+        decision_key(KB, Z, T, O, D, Key)   % the percept of every tick: its answer stored at load
+    ->  kb_decision_(Key, r(RuleId0, Action0, CF0))
+    ;   (   is_list(Facts)              % without must_be/2's type dispatch
+        ->  true
+        ;   must_be(list, Facts)
+        ),
+        known_kb(KB),
+        once(matching_rule(KB, Facts, r(RuleId0, _, Action0, CF0)))
     ),
-    known_kb(KB),
-    once(matching_rule(KB, Facts, r(RuleId0, _, Action0, CF0))),
     Action = Action0,
     CF = CF0,
     RuleId = RuleId0.

@@ -398,6 +398,99 @@ test(no_current_kb, [setup(unload_all_kbs), error(no_current_kb)]) :-
 
 
                  /*******************************
+                 *        DECISION TABLE        *
+                 *******************************/
+
+%   decide/5 answers the percept of every tick, [robot(zone, Z),
+%   target(quadrant, T), obstacle(quadrant, O), target(direction, D)],
+%   from the table store_decisions/1 fills at load time.  These tests
+%   check the table against the rules themselves (matching_rule/3, the
+%   decision) for each of its 512 percepts: the same rule, action and
+%   CF, and a failure where no rule matches.
+
+table_percept([robot(zone, Z), target(quadrant, T), obstacle(quadrant, O), target(direction, D)]) :-
+    member(Z, [safe, not_safe, victory, collision]),
+    member(T, [r1, r2, r3, r4]),
+    member(O, [r1, r2, r3, r4]),
+    member(D, [north, northeast, east, southeast, south, southwest, west, northwest]).
+
+by_rules(KB, Facts, Answer) :-
+    (   once(instinctive:matching_rule(KB, Facts, r(Id, _, A, CF)))
+    ->  Answer = r(Id, A, CF)
+    ;   Answer = none
+    ).
+
+by_decide(KB, Facts, Answer) :-
+    (   decide(KB, Facts, A, CF, Id)
+    ->  Answer = r(Id, A, CF)
+    ;   Answer = none
+    ).
+
+%   table_differences(+KB, -Diffs): the percepts where decide/5 and the
+%   rules differ, with both answers (none expected).
+
+table_differences(KB, Diffs) :-
+    findall(P-(Table/Rules),
+            ( table_percept(P), by_decide(KB, P, Table), by_rules(KB, P, Rules), Table \== Rules ),
+            Diffs).
+
+shipped_kb(Path) :-
+    test_dir(Dir),
+    atomic_list_concat([Dir, '/../../kbs/*.pl'], Pattern),
+    expand_file_name(Pattern, Paths),
+    member(Path, Paths).
+
+:- begin_tests(decision_table, [cleanup(unload_all_kbs)]).
+
+test(fixtures_table_is_the_rules, [setup(unload_all_kbs), forall(member(F, [valid, tie_order, overlap])),
+                                   true(Diffs == [])]) :-
+    fixture(F, Path),
+    load_kb(Path, kb),
+    table_differences(kb, Diffs).
+
+test(shipped_kbs_table_is_the_rules, [setup(unload_all_kbs), true(Diffs == [])]) :-
+    findall(Path, shipped_kb(Path), Paths),
+    assertion(Paths = [_, _|_]),
+    findall(Path-D,
+            ( member(Path, Paths), load_kb(Path, kb), table_differences(kb, D), D \== [] ),
+            Diffs).
+
+test(no_rule_fails, [setup(unload_all_kbs), fail]) :-
+    % overlap.pl has no rule for some percepts of the table: decide fails there
+    fixture(overlap, Path),
+    load_kb(Path, kb),
+    table_percept(P),
+    by_rules(kb, P, none),
+    !,
+    decide(kb, P, _, _, _).
+
+test(reload_answers_from_new_rules, [setup(unload_all_kbs), true(Diffs == [])]) :-
+    % the same name, another file: no answer of the first file's table is left
+    fixture(valid, Valid),
+    fixture(tie_order, Tie),
+    load_kb(Valid, kb),
+    load_kb(Tie, kb),
+    table_differences(kb, Diffs).
+
+test(unloaded_kb_is_an_error, [setup(unload_all_kbs),
+                               error(existence_error(knowledge_base, kb))]) :-
+    fixture(valid, Path),
+    load_kb(Path, kb),
+    unload_kb(kb),
+    decide(kb, [robot(zone, safe), target(quadrant, r1), obstacle(quadrant, r2), target(direction, east)],
+           _, _, _).
+
+test(other_percepts_match_rules, [setup(unload_all_kbs), true(A-Id == west-rule_17)]) :-
+    % the facts in another order are not the table's percept: the rules decide
+    fixture(valid, Path),
+    load_kb(Path, kb),
+    decide(kb, [target(direction, west), robot(zone, safe), target(quadrant, r2), obstacle(quadrant, r1)],
+           A, _, Id).
+
+:- end_tests(decision_table).
+
+
+                 /*******************************
                  *     CONFLICT RESOLUTION      *
                  *******************************/
 
