@@ -37,6 +37,34 @@ goal_expansion(memberchk(X, L),
                      memberchk_tail(X, Tail)
                  ) )).
 
+%   inline_goal(?Goal): a call of Goal, a predicate of one clause defined
+%   above the call, is compiled as that clause's body (its head's
+%   unifications, then its goals) in place of the call: for the loops
+%   that call a small predicate for each element (a node's neighbours in
+%   the planner, the sensed obstacles in the shield).  The same goals
+%   run, without a call each.
+
+:- discontiguous inline_goal/1.
+
+goal_expansion(Goal, Inline) :-
+    inline_goal(Goal),
+    predicate_property(cognitive:Goal, number_of_clauses(1)),
+    functor(Goal, Name, Arity),
+    functor(Head, Name, Arity),
+    clause(cognitive:Head, Body),       % the head may hold the body's first unifications
+    Goal =.. [_|Args],
+    Head =.. [_|Params],
+    inline_args(Args, Params, Body, Inline).
+
+inline_args([], [], Body, Body).
+inline_args([A|As], [P|Ps], Body, Inline) :-
+    (   var(P)
+    ->  P = A,
+        inline_args(As, Ps, Body, Inline)
+    ;   Inline = (A = P, Inline1),
+        inline_args(As, Ps, Body, Inline1)
+    ).
+
 /** <module> Cognitive level: meta-rules that switch goals and knowledge bases
 
 The cognitive level of the paper's Concurrent Autonomous Agent.  Each tick
@@ -357,6 +385,58 @@ setting(Agent, Name, Value) :-
     setting_slot(Name, I),
     arg(I, S, Value).
 
+%   The mission's handle
+%
+%   A tick looks the agent's store up once and passes the handle
+%   '$mission'(Agent, Counters, Settings) where the predicates below it
+%   take the agent: every counter and setting they read or change is
+%   then an arg/3 of the handle, with no lookup.  Everything that takes
+%   the agent takes either its name or its handle (counters/2,
+%   mission_terms/3, agent_name/2 and the accesses compiled inline below
+%   tell the two apart); the facts (agenda/2, mode/2, log_entry/4) and
+%   the user's meta-rules always have the name.
+
+mission_handle(Agent, '$mission'(Agent, Counters, Settings)) :-
+    mission_store(Agent, Key),
+    !,
+    nb_getval(Key, mission(Counters, Settings)).
+
+%   agent_name(+Agent, -Name): the name of the agent or of its handle.
+
+agent_name(Agent, Name) :-
+    (   nonvar(Agent), Agent = '$mission'(Name0, _, _)
+    ->  Name = Name0
+    ;   Name = Agent
+    ).
+
+agenda_of(Agent, Goals) :-
+    agent_name(Agent, Name),
+    agenda(Name, Goals).
+
+mode_of(Agent, Mode) :-
+    agent_name(Agent, Name),
+    mode(Name, Mode).
+
+goal_expansion(agent_name(Agent, Name),
+               (   nonvar(Agent), Agent = '$mission'(Name0, _, _)
+               ->  Name = Name0
+               ;   Name = Agent
+               )).
+goal_expansion(agenda_of(Agent, Goals),
+               (   (   nonvar(Agent), Agent = '$mission'(Name, _, _)
+                   ->  true
+                   ;   Name = Agent
+                   ),
+                   agenda(Name, Goals)
+               )).
+goal_expansion(mode_of(Agent, Mode),
+               (   (   nonvar(Agent), Agent = '$mission'(Name, _, _)
+                   ->  true
+                   ;   Name = Agent
+                   ),
+                   mode(Name, Mode)
+               )).
+
 new_counters(Agent, Settings) :-
     atom_concat('$qlkb_cognitive_counters:', Agent, Key),
     functor(S, settings, 15),
@@ -367,9 +447,11 @@ new_counters(Agent, Settings) :-
     assertz(mission_store(Agent, Key)).
 
 counters(Agent, Counters) :-
-    mission_store(Agent, Key),
-    !,
-    nb_getval(Key, mission(Counters, _)).
+    (   nonvar(Agent), Agent = '$mission'(_, Counters0, _)
+    ->  Counters = Counters0
+    ;   mission_store(Agent, Key)
+    ->  nb_getval(Key, mission(Counters, _))
+    ).
 
 %   counter(+Agent, +Name, ?Value): the counter Name is set, to Value.
 
@@ -419,9 +501,11 @@ bump_in(C, Name) :-
 %   (counter_in/3, setting_in/3).
 
 mission_terms(Agent, Counters, Settings) :-
-    mission_store(Agent, Key),
-    !,
-    nb_getval(Key, mission(Counters, Settings)).
+    (   nonvar(Agent), Agent = '$mission'(_, Counters0, Settings0)
+    ->  Counters = Counters0, Settings = Settings0
+    ;   mission_store(Agent, Key)
+    ->  nb_getval(Key, mission(Counters, Settings))
+    ).
 setting_in(S, Name, Value) :-
     setting_slot(Name, I), arg(I, S, Value).
 
@@ -435,9 +519,19 @@ goal_expansion(bump_in(C, Name),
                ( arg(I, C, V0), ( V0 == '$unset' -> V = 1 ; V is V0 + 1 ), nb_setarg(I, C, V) )) :-
     atom(Name), counter_slot(Name, I).
 goal_expansion(counters(Agent, Counters),
-               ( mission_store(Agent, Key), nb_getval(Key, mission(Counters, _)) )).
+               (   nonvar(Agent), Agent = '$mission'(_, Counters, _)
+               ->  true
+               ;   mission_store(Agent, Key),
+                   nb_getval(Key, mission(Counters, _))
+               )).
+goal_expansion(mission_terms(Agent, Counters, Settings),
+               (   nonvar(Agent), Agent = '$mission'(_, Counters, Settings)
+               ->  true
+               ;   mission_store(Agent, Key),
+                   nb_getval(Key, mission(Counters, Settings))
+               )).
 goal_expansion(setting(Agent, Name, Value),
-               ( mission_store(Agent, Key), nb_getval(Key, mission(_, S)), arg(I, S, Value) )) :-
+               ( mission_terms(Agent, _, S), arg(I, S, Value) )) :-
     atom(Name), setting_slot(Name, I).
 goal_expansion(counter(Agent, Name, Value),
                ( counters(Agent, C), arg(I, C, V), V \== '$unset', Value = V )) :-
@@ -596,17 +690,18 @@ tick(Agent, Percept0, Situation, Command) :-
     ),
     (   ended(Mode0)
     ->  Command = command(stop, false, none, none, 0.0, Mode0, [])
-    ;   target_percept(Agent, Percept0, Situation, Percept),
-        update_counters(Agent, Percept, Situation),
-        cycle(Agent, Percept0, Percept, Situation, Mode0, 0, [], Fired0, Decision0, Mode, Advance),
+    ;   mission_handle(Agent, H),           % the store looked up once for the tick
+        target_percept(H, Percept0, Situation, Percept),
+        update_counters(H, Percept, Situation),
+        cycle(H, Percept0, Percept, Situation, Mode0, 0, [], Fired0, Decision0, Mode, Advance),
         (   Advance == false, \+ ended(Mode)
-        ->  shield(Agent, Situation, Decision0, Decision1, Fired0, Fired1),
-            steady(Agent, Situation, Mode, Decision1, Decision, Fired1, Fired)
+        ->  shield(H, Situation, Decision0, Decision1, Fired0, Fired1),
+            steady(H, Situation, Mode, Decision1, Decision, Fired1, Fired)
         ;   Decision = Decision0, Fired = Fired0
         ),
         Decision = decision(Moved, _, _, _),
-        set_counter(Agent, last_move, Moved),
-        set_mode(Agent, Mode),
+        set_counter(H, last_move, Moved),
+        set_mode(H, Mode),
         (   Fired == []
         ->  Events = []
         ;   reverse(Fired, Events),
@@ -621,10 +716,10 @@ ended(unreachable).
 ended(gave_up).
 
 set_mode(Agent, Mode) :-
-    (   mode(Agent, Mode0), Mode0 == Mode
+    (   mode_of(Agent, Mode0), Mode0 == Mode
     ->  true
-    ;   retractall(mode(Agent, _)),
-        assertz(mode(Agent, Mode))
+    ;   agent_name(Agent, Name), retractall(mode(Name, _)),
+        assertz(mode(Name, Mode))
     ).
 
 %   cycle(+Agent, +Percept0, ?Percept, +Situation, +Mode0, +Round, +Fired0,
@@ -680,10 +775,11 @@ cycle(Agent, Percept0, Percept, Situation, Mode0, Round, Fired0, Fired, Decision
 %   error naming it, not a silent failure.
 
 any_meta_rule(Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect) :-
-    (   user_meta_rule(first, Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect),
+    agent_name(Agent, AgentName),       % the user's meta-rules see the robot's name
+    (   user_meta_rule(first, Name, AgentName, Percept, Situation, Mode, Decision, NewMode, Effect),
         user_effect_checked(Name, NewMode, Effect)
     ;   meta_rule(Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect)
-    ;   user_meta_rule(last, Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect),
+    ;   user_meta_rule(last, Name, AgentName, Percept, Situation, Mode, Decision, NewMode, Effect),
         user_effect_checked(Name, NewMode, Effect)
     ).
 
@@ -718,7 +814,7 @@ user_effect(outcome(_, Reason), Mode) :- atom(Reason), ended(Mode).
 %   reached (victory), which only the goal's percept can say.
 
 target_percept(Agent, P0, Situation, P) :-
-    agenda(Agent, [subgoal(X, Y)|_]),
+    agenda_of(Agent, [subgoal(X, Y)|_]),
     \+ memberchk(robot(zone, victory), P0),
     memberchk(robot(RX, RY), Situation),
     !,
@@ -771,7 +867,7 @@ collision_as_not_safe(P0, P) :-
     ).
 
 current_goal(Agent, Goal) :-
-    agenda(Agent, Goals),
+    agenda_of(Agent, Goals),
     strip_subgoals(Goals, [Goal|_]).
 
 %   behaviour(+Agent, +Percept, +Situation, +Mode0, +Decision0, -Mode, -Decision)
@@ -1043,7 +1139,7 @@ meta_rule_doc(world_goal_reached,
 meta_rule(goal_reached, Agent, Percept, _, Mode, decision(success, KB, _, _), NewMode, advance(KB)) :-
     Mode \== escape,
     memberchk(robot(zone, victory), Percept),
-    (   agenda(Agent, Gs), strip_subgoals(Gs, [_, _|_])
+    (   agenda_of(Agent, Gs), strip_subgoals(Gs, [_, _|_])
     ->  NewMode = go
     ;   NewMode = done
     ).
@@ -1064,7 +1160,7 @@ meta_rule(escape_done, Agent, _, _, escape, decision(success, KB, _, _), Mode,
     current_goal(Agent, goal(_, GoalKB)),
     pursue_mode(Agent, Mode).
 meta_rule(subgoal_reached, Agent, _, Situation, Mode, _, NewMode, pop_subgoal) :-
-    agenda(Agent, [subgoal(X, Y), Next|_]),
+    agenda_of(Agent, [subgoal(X, Y), Next|_]),
     memberchk(robot(RX, RY), Situation),
     setting(Agent, plan, plan(_, _, Reach0, _)),
     memberchk(goal(GX, GY), Situation),
@@ -1086,7 +1182,7 @@ meta_rule(subgoal_reached, Agent, _, Situation, Mode, _, NewMode, pop_subgoal) :
     ;   NewMode = Mode
     ).
 meta_rule(subgoal_blocked, Agent, _, Situation, Mode, _, NewMode, replace(WPs)) :-
-    agenda(Agent, [subgoal(X, Y)|_]),
+    agenda_of(Agent, [subgoal(X, Y)|_]),
     memberchk(goal(GX, GY), Situation),
     \+ (X =:= GX, Y =:= GY),                % the goal itself is not moved round a mover
     memberchk(obstacles(Sensed), Situation),
@@ -1209,7 +1305,7 @@ shielded(Agent, Situation) :-
 %   pursue_mode(+Agent, -Mode): subgoal while a subgoal heads the agenda, else go.
 
 pursue_mode(Agent, Mode) :-
-    (   agenda(Agent, [subgoal(_, _)|_])
+    (   agenda_of(Agent, [subgoal(_, _)|_])
     ->  Mode = subgoal
     ;   Mode = go
     ).
@@ -1390,9 +1486,9 @@ other_side(right, left).
 %   apply_effect(+Effect, +Agent, -What, -Advance)
 
 apply_effect(advance(KB), Agent, What, true) :-
-    retract(agenda(Agent, Goals)),
+    agent_name(Agent, AgentName), retract(agenda(AgentName, Goals)),
     strip_subgoals(Goals, [goal(Name, _)|Rest]),
-    assertz(agenda(Agent, Rest)),
+    assertz(agenda(AgentName, Rest)),
     counter(Agent, goal_index, I0),
     I1 is I0 + 1,
     set_counter(Agent, goal_index, I1),
@@ -1418,8 +1514,8 @@ apply_effect(escalate(Response), Agent, What, false) :-
 apply_effect(push_ahead(WPs), Agent, What, false) :-
     respond(push(WPs), Agent, What).
 apply_effect(pop_subgoal, Agent, What, false) :-
-    retract(agenda(Agent, [subgoal(X, Y)|Rest])),
-    assertz(agenda(Agent, Rest)),
+    agent_name(Agent, AgentName), retract(agenda(AgentName, [subgoal(X, Y)|Rest])),
+    assertz(agenda(AgentName, Rest)),
     restart_watch(Agent),
     clear_counter(Agent, best_wp),
     format(atom(What), 'subgoal (~2f, ~2f) reached', [X, Y]).
@@ -1443,10 +1539,10 @@ respond(outcome(_, Reason), _Agent, Reason).
 %   watch of progress towards a waypoint starts afresh.
 
 set_route(Agent, WPs) :-
-    retract(agenda(Agent, Goals)),
+    agent_name(Agent, AgentName), retract(agenda(AgentName, Goals)),
     strip_subgoals(Goals, Rest),
     subgoals(WPs, Rest, Agenda),
-    assertz(agenda(Agent, Agenda)),
+    assertz(agenda(AgentName, Agenda)),
     clear_counter(Agent, best_wp).
 
 subgoals(WPs, Rest, Agenda) :-
@@ -1546,7 +1642,7 @@ watch_efficiency(Agent, Situation) :-
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX0, GY0), Situation),
     !,
-    (   agenda(Agent, [subgoal(GX, GY)|_])
+    (   agenda_of(Agent, [subgoal(GX, GY)|_])
     ->  true
     ;   GX = GX0, GY = GY0
     ),
@@ -1574,7 +1670,7 @@ watch_efficiency(_, _).
 %   agenda than ever since it became the target, else to the goal.
 
 target_progress(Agent, Situation, GoalProgress) :-
-    (   agenda(Agent, [subgoal(X, Y)|_]),
+    (   agenda_of(Agent, [subgoal(X, Y)|_]),
         memberchk(robot(RX, RY), Situation)
     ->  D is sqrt((X - RX)**2 + (Y - RY)**2),
         (   counter(Agent, best_wp, B)
@@ -1845,7 +1941,7 @@ shield_move(Agent, Situation, Move, Safe, Gap) :-
     wall_clip(UX0, RX, R, L, UX),
     wall_clip(UY0, RY, R, W, UY),
     VRX is UX * V, VRY is UY * V,
-    foldl(obstacle_gap(RX, RY, VRX, VRY, R, DT, H), Os, 1.0e9, Gap),
+    obstacles_gap(Os, RX, RY, VRX, VRY, R, DT, H, 1.0e9, Gap),
     ( Gap >= M -> Safe = true ; Safe = false ).
 
 wall_clip(U0, P, R, Size, U) :-
@@ -1871,6 +1967,18 @@ obstacle_gap(RX, RY, VRX, VRY, R, DT, H, o(X, Y, Ro, VX, VY), G0, G) :-
     DX is PX + WX * T, DY is PY + WY * T,
     G1 is sqrt(DX * DX + DY * DY) - Ro - R,
     G is min(G0, G1).
+
+%   obstacles_gap(+Os, +RX, +RY, +VRX, +VRY, +R, +DT, +H, +G0, -G): the
+%   fold of obstacle_gap/10 over Os, from G0, written out with the one
+%   clause compiled inline (inline_goal/1): no closure
+%   called for each sensed obstacle of each move the shield checks.
+
+inline_goal(obstacle_gap(_, _, _, _, _, _, _, _, _, _)).
+
+obstacles_gap([], _, _, _, _, _, _, _, G, G).
+obstacles_gap([O|Os], RX, RY, VRX, VRY, R, DT, H, G0, G) :-
+    obstacle_gap(RX, RY, VRX, VRY, R, DT, H, O, G0, G1),
+    obstacles_gap(Os, RX, RY, VRX, VRY, R, DT, H, G1, G).
 
 
                  /*******************************
@@ -2102,8 +2210,8 @@ heuristic(GI, GJ, Res, I, J, H) :-
 %   The one-clause predicates it calls for each neighbour (relax_straight/9,
 %   relax_diagonal/9, relax_cell/12, heuristic/6, heap_add/4, defined
 %   above) are compiled inline: their clause's body in place of the call
-%   (goal_expansion/2 below), the same goals without a call for each of a
-%   node's eight neighbours.
+%   (inline_goal/1), the same goals without a call for each of a node's
+%   eight neighbours.
 
 inline_goal(relax_straight(_, _, _, _, _, _, _, _, _)).
 inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _)).
@@ -2111,24 +2219,6 @@ inline_goal(relax_cell(_, _, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(heuristic(_, _, _, _, _, _)).
 inline_goal(heap_add(_, _, _, _)).
 
-goal_expansion(Goal, Inline) :-
-    inline_goal(Goal),
-    predicate_property(cognitive:Goal, number_of_clauses(1)),
-    functor(Goal, Name, Arity),
-    functor(Head, Name, Arity),
-    clause(cognitive:Head, Body),       % the head may hold the body's first unifications
-    Goal =.. [_|Args],
-    Head =.. [_|Params],
-    inline_args(Args, Params, Body, Inline).
-
-inline_args([], [], Body, Body).
-inline_args([A|As], [P|Ps], Body, Inline) :-
-    (   var(P)
-    ->  P = A,
-        inline_args(As, Ps, Body, Inline)
-    ;   Inline = (A = P, Inline1),
-        inline_args(As, Ps, Body, Inline1)
-    ).
 
 
 astar_loop(t(K, _, Sub), Ctx, GK) :-
