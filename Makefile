@@ -70,6 +70,9 @@ kbs: $(STAMP)
 	$(QLKB) train --quiet --task goto_ball --episodes 3000000 --seed 2 --epsilon 0.5 --side --second-obstacle \
 		--train-obstacles 12 --train-moving 6 --train-speed-max 0.45 --collision-band learn \
 		--out kbs/abstractions/goto_ball_side_q2_band_3000000.pl
+	$(QLKB) train --quiet --task goto_ball --episodes 2000000 --seed 1 --epsilon 0.5 --side --motion --rings 2 \
+		--rad-nz 0.45 --train-obstacles 12 --train-moving 6 --train-speed-max 0.45 --collision-band learn \
+		--out kbs/abstractions/goto_ball_side_motion_r2_nz45_band_2000000.pl
 	$(QLKB) lint --strict kbs/*.pl kbs/abstractions/*.pl
 
 # Speed: every figure against its target and against the pure-Python reference (docs/performance.md);

@@ -8,7 +8,9 @@ to ``--kb-dir`` and says whether its bytes are those of the shipped file in kbs/
 makes them); then it runs ``qlkb evaluate`` with the KB alone (``kb``) and under the cognitive level
 (``agent``), beside the potential field and ORCA, on the paper's grid (3-9 obstacles, 500
 scenarios), the dense grid (the ``suites`` target's: 12, 16, 20 obstacles, movers up to 0.45 m/s)
-and the hard-worlds suite (suites/hard). It writes
+and the hard-worlds suite (suites/hard): one ``qlkb evaluate`` per world the KBs record (a KB
+trained with other zones, such as a not-safe radius of 0.45 m, runs in a command of its own, on
+the same scenarios; the baselines, which do not sense zones, run with the first). It writes
 
 * ``--json`` (docs/results/abstractions.json): per abstraction its states, rules before and after
   merging, least-visited state and its visits; every evaluation row (success and its 95 % Wilson
@@ -92,7 +94,13 @@ ABSTRACTIONS = (
                 {"epsilon": 0.5, "side": True, "train_obstacles": 12, "train_moving": 6, "train_speed_max": 0.45,
                  "collision_band": "learn"},
                 "quadrants, the obstacle's side of the goal's direction, the collision band learned (the best of at"
-                " most 150 rules found)"),
+                " most 150 rules found with the paper's zones)"),
+    Abstraction("side_motion_rings2_nz45", "kbs/abstractions/goto_ball_side_motion_r2_nz45_band_2000000.pl",
+                2_000_000,
+                {"epsilon": 0.5, "side": True, "motion": True, "rings": 2, "rad_nz": 0.45, "train_obstacles": 12,
+                 "train_moving": 6, "train_speed_max": 0.45, "collision_band": "learn"},
+                "quadrants, the side, the closest obstacle's motion, 2 rings, the collision band learned, a"
+                " not-safe zone of 0.45 m (the KB of at most 150 rules found that meets the targets)"),
     Abstraction("side_second_band", "kbs/abstractions/goto_ball_side_q2_band_3000000.pl", 3_000_000,
                 {"epsilon": 0.5, "side": True, "second_obstacle": True, "train_obstacles": 12, "train_moving": 6,
                  "train_speed_max": 0.45, "collision_band": "learn"},
@@ -121,6 +129,8 @@ def train(abstraction: Abstraction, kb_dir: Path, episodes: int | None) -> dict:
     same = shipped is not None and shipped.is_file() and shipped.read_bytes() == path.read_bytes()
     states = int(meta.get("states", 16))
     least = run.result.least_visited()  # the paper's KBs do not record it in kb_meta
+    from qlkb.experiments.evaluate import WORLD_FIELDS
+
     return {
         "name": abstraction.name, "kb": abstraction.stem, "note": abstraction.note,
         "shipped": abstraction.shipped, "same_bytes_as_shipped": same if shipped is not None else None,
@@ -132,7 +142,7 @@ def train(abstraction: Abstraction, kb_dir: Path, episodes: int | None) -> dict:
         "least_visited_state": int(meta.get("least_visited_state", least[0])),
         "least_state_visits": int(meta.get("least_state_visits", least[1])),
         "states_never_visited": int(meta.get("states_never_visited", 0)),
-        "_path": str(path), "_seconds": seconds,
+        "_path": str(path), "_seconds": seconds, "_world": tuple(getattr(run.params, f) for f in WORLD_FIELDS),
     }
 
 
@@ -149,16 +159,17 @@ def grids(paper_scenarios: int, paper_obstacles: str, dense_scenarios: int, dens
     return out
 
 
-def evaluate(kbs: Sequence[str], grid: list[str], workers: int, out: Path) -> tuple[list[dict], str, float]:
+def evaluate(kbs: Sequence[str], grid: list[str], workers: int, out: Path,
+             baselines: Sequence[str] = BASELINES) -> tuple[list[dict], str, float]:
     """`qlkb evaluate` (in this process; with ``workers`` > 1 it starts its own) of the KBs alone
-    and under the cognitive level, with the baselines: its rows, its command (as the docs show
+    and under the cognitive level, with the ``baselines``: its rows, its command (as the docs show
     it) and its run time."""
     from click.testing import CliRunner
 
     from qlkb.cli import main as cli
 
     def command(paths: Sequence[str], options: Sequence[str]) -> list[str]:
-        return ["evaluate", "--kbs", *paths, "--controllers", "agent,kb", "--baselines", ",".join(BASELINES),
+        return ["evaluate", "--kbs", *paths, "--controllers", "agent,kb", "--baselines", ",".join(baselines),
                 *options, "--workers", str(workers), "--quiet", "--out", str(out)]
 
     args = command(kbs, grid)  # as shown: paths relative to the repository
@@ -170,7 +181,20 @@ def evaluate(kbs: Sequence[str], grid: list[str], workers: int, out: Path) -> tu
     if run.exit_code != 0:
         raise SystemExit(f"qlkb {' '.join(args)} failed:\n{run.output}")
     rows = json.loads(out.read_text(encoding="utf-8"))["rows"]
-    return rows, "qlkb " + " ".join(a for a in args[:-2] if a != "--quiet"), seconds
+    shown = [a for a in args[:-2] if a != "--quiet"]
+    if not baselines:
+        shown[shown.index("--baselines") + 1] = "''"
+    return rows, "qlkb " + " ".join(shown), seconds
+
+
+def worlds(trained: Sequence[dict]) -> list[list[dict]]:
+    """The trained KBs in groups that record one world each (the fields of
+    :data:`qlkb.experiments.evaluate.WORLD_FIELDS`, the zones among them: one `qlkb evaluate` runs
+    the KBs of one world only), in the order of their first KB."""
+    groups: dict[tuple, list[dict]] = {}
+    for t in trained:
+        groups.setdefault(t["_world"], []).append(t)
+    return list(groups.values())
 
 
 def collisions_in_the_band(records: Sequence[Mapping], kb_path: str, kb: str, sim: Mapping[str, object]) -> dict:
@@ -459,18 +483,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         for grid, options in grids(args.paper_scenarios, args.paper_obstacles, args.dense_scenarios,
                                    args.dense_obstacles, args.suite).items():
-            # a shipped KB trained again to the same bytes is evaluated from kbs/, the others from kb_dir
-            kbs = [t["shipped"] if t["same_bytes_as_shipped"] else os.path.relpath(t["_path"], ROOT) for t in trained]
-            got, command, seconds = evaluate(kbs, options, args.workers, Path(tmp) / f"{grid}.json")
-            rows[grid], commands[grid] = [_keep(r) for r in got], command
-            print(f"{grid}: {len(got)} rows in {seconds:.0f} s: {command}", flush=True)
-            if grid == "dense":
-                records = [json.loads(line) for line in
-                           (Path(tmp) / "dense.records.jsonl").read_text(encoding="utf-8").splitlines() if line]
-                for t in trained:
-                    if t["name"] != PAPER_NAME and t["rules_after_merging"] <= RULE_BUDGET:
-                        dense_collisions[t["kb"]] = collisions_in_the_band(
-                            records, t["_path"], t["kb"], {"obstacle_speed_max": 0.45, "clearance": 0.2})
+            rows[grid], shown = [], []
+            # one evaluation per world the KBs record (their zones); the baselines with the first
+            for g, group in enumerate(worlds(trained)):
+                # a shipped KB trained again to the same bytes is evaluated from kbs/, the others from kb_dir
+                kbs = [t["shipped"] if t["same_bytes_as_shipped"] else os.path.relpath(t["_path"], ROOT)
+                       for t in group]
+                got, command, seconds = evaluate(kbs, options, args.workers, Path(tmp) / f"{grid}_{g}.json",
+                                                 BASELINES if g == 0 else ())
+                rows[grid] += [_keep(r) for r in got]
+                shown.append(command)
+                print(f"{grid}: {len(got)} rows in {seconds:.0f} s: {command}", flush=True)
+                if grid == "dense":
+                    records = [json.loads(line) for line in (Path(tmp) / f"dense_{g}.records.jsonl").read_text(
+                        encoding="utf-8").splitlines() if line]
+                    for t in group:
+                        if t["name"] != PAPER_NAME and t["rules_after_merging"] <= RULE_BUDGET:
+                            dense_collisions[t["kb"]] = collisions_in_the_band(
+                                records, t["_path"], t["kb"], {"obstacle_speed_max": 0.45, "clearance": 0.2})
+            commands[grid] = "\n".join(shown)
     abstractions = [{k: v for k, v in t.items() if not k.startswith("_")} for t in trained]
     doc = {"format": 1, "abstractions": abstractions, "commands": commands, "rows": rows,
            "targets": targets(abstractions, rows), "dense_collisions": dense_collisions}

@@ -63,6 +63,29 @@ def test_make_abstractions_runs_and_writes_its_json_figure_and_doc_block(tmp_pat
     assert "| kb:goto_ball_s8_500000 | 67 |" in page and "#### The targets of issue 12" in page
 
 
+def test_make_abstractions_runs_a_kb_of_other_zones_in_an_evaluation_of_its_own(tmp_path):
+    """`qlkb evaluate` runs the KBs of one world (zones included) only: a KB trained with a not-safe
+    zone of 0.45 m gets a command of its own, without the baselines, which run once."""
+    script = _script()
+    out = tmp_path / "abstractions.json"
+    assert script.main(["--only", "paper,side_motion_rings2_nz45", "--episodes", "3000", "--kb-dir",
+                        str(tmp_path / "kbs"), "--json", str(out), "--plot", str(tmp_path / "a.png"),
+                        "--workers", "1", "--paper-scenarios", "2", "--paper-obstacles", "3",
+                        "--dense-scenarios", "1", "--dense-obstacles", "12", "--suite", ""]) == 0
+    result = json.loads(out.read_text())
+    assert set(result["rows"]) == {"paper", "dense"}
+    for grid, rows in result["rows"].items():
+        first, second = result["commands"][grid].split("\n")
+        assert "goto_ball_500000.pl" in first and "--baselines potential_field,orca" in first
+        assert "nz45" not in first
+        assert "goto_ball_side_motion_r2_nz45_band_2000000.pl" in second and "--baselines ''" in second
+        series = sorted((r["controller"], r["kb"]) for r in rows if r["obstacles"] == rows[0]["obstacles"])
+        assert series == [("agent", "goto_ball_500000"), ("agent", "goto_ball_side_motion_r2_nz45_band_2000000"),
+                          ("kb", "goto_ball_500000"), ("kb", "goto_ball_side_motion_r2_nz45_band_2000000"),
+                          ("orca", ""), ("potential_field", "")]
+    assert [t["kb"] for t in result["targets"]] == ["goto_ball_side_motion_r2_nz45_band_2000000"]
+
+
 def test_make_kbs_trains_the_shipped_abstraction_kbs_with_the_scripts_commands():
     """The Makefile's `make kbs` and scripts/abstractions.py name the same KBs and options."""
     run = subprocess.run(["make", "-n", "-s", "kbs", "STAMP="], cwd=ROOT, capture_output=True, text=True, timeout=60)
@@ -87,7 +110,7 @@ def shipped(engine):
 
 def test_each_shipped_abstraction_kb_has_one_rule_for_every_state_of_its_abstraction(shipped):
     """The whole state space: every not-safe state matched by exactly one rule (a partition)."""
-    assert len(shipped) == 6
+    assert len(shipped) == 7
     for kb, abstraction in shipped:
         assert abstraction.n_states == int(kb.meta["states"]) > 16
         assert len(kb.rules) == int(kb.meta["rules_after_merging"]) <= int(kb.meta["rules_before_merging"])
