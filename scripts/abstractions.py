@@ -100,7 +100,7 @@ ABSTRACTIONS = (
                 {"epsilon": 0.5, "side": True, "motion": True, "rings": 2, "rad_nz": 0.45, "train_obstacles": 12,
                  "train_moving": 6, "train_speed_max": 0.45, "collision_band": "learn"},
                 "quadrants, the side, the closest obstacle's motion, 2 rings, the collision band learned, a"
-                " not-safe zone of 0.45 m (the KB of at most 150 rules found that meets the targets)"),
+                " not-safe zone of 0.45 m (meets the targets, by one or two episodes of 500)"),
     Abstraction("side_second_band", "kbs/abstractions/goto_ball_side_q2_band_3000000.pl", 3_000_000,
                 {"epsilon": 0.5, "side": True, "second_obstacle": True, "train_obstacles": 12, "train_moving": 6,
                  "train_speed_max": 0.45, "collision_band": "learn"},
