@@ -34,7 +34,7 @@ def kbs_commands():
     # the KBs of other abstractions (kbs/abstractions/, 7-14 s of training each) are trained again
     # and compared byte for byte by `make abstractions`; tests/test_abstractions.py checks their commands
     paper = [c for c in commands if not any(a.startswith("kbs/abstractions/") for a in c)]
-    assert len(paper) == 3 and len(commands) == 9, run.stdout
+    assert len(paper) == 3 and len(commands) == 10, run.stdout
     return paper
 
 
