@@ -105,16 +105,19 @@ def test_the_memoised_fast_path_of_a_merged_kb_equals_the_per_tick_simulator(mer
     assert [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)] == per_tick
 
 
-def test_the_fast_path_of_the_side_kb_equals_the_per_tick_simulator(engine):
-    """The shipped KB with the side feature and a learned band: the compiled path (the side sensed
-    by sensing.side_feature in compiled code, the band decided per state) gives the per-tick
-    simulator's outcomes, where every decision is Prolog's decide/5 on the sensed facts."""
+@pytest.mark.parametrize("name, states", [("goto_ball_side_band_2000000", 32),
+                                          ("goto_ball_side_motion_r2_nz45_band_2000000", 192)])
+def test_the_fast_path_of_the_side_kb_equals_the_per_tick_simulator(engine, name, states):
+    """The shipped KBs with the side feature and a learned band (one with a not-safe zone of
+    0.45 m): the compiled path (the side sensed by sensing.side_feature in compiled code, the band
+    decided per state, the zones the KB's) gives the per-tick simulator's outcomes, where every
+    decision is Prolog's decide/5 on the sensed facts."""
     from qlkb.experiments.evaluate import ControllerSpec, build_controller, evaluation_scenario
     from qlkb.experiments.fast import OUTCOME_NAMES, abstraction_table, scenario_arrays, simulate_batch
     from qlkb.params import SimParams
     from qlkb.reactive.simulator import run_episode
 
-    path = ROOT / "kbs" / "abstractions" / "goto_ball_side_band_2000000.pl"
+    path = ROOT / "kbs" / "abstractions" / f"{name}.pl"
     sim = SimParams(max_time=20.0, obstacle_speed_max=0.45, clearance=0.2)
     kb = engine.load_kb(path)
     params = Params.from_meta(kb.meta)
@@ -123,12 +126,30 @@ def test_the_fast_path_of_the_side_kb_equals_the_per_tick_simulator(engine):
     scenarios = [evaluation_scenario(5, n, i, 0.5, params, sim) for n in (12, 20) for i in range(4)]
     episodes = [run_episode(s, controller, params, sim) for s in scenarios]
     table = abstraction_table(kb)
-    assert table.table.shape == (4, 32, 8)
+    assert table.table.shape == (4, states, 8)
     codes, ticks, *_ = simulate_batch(table, scenario_arrays(scenarios), params, sim, params.field_length,
                                       params.field_width)
     assert [(OUTCOME_NAMES[c], int(t)) for c, t in zip(codes, ticks)] == [(e.outcome, e.ticks) for e in episodes]
     fired = {r for e in episodes for r in e.rules if r}
     assert any(kb_rule.zone == "collision" for kb_rule in kb.rules if kb_rule.id in fired)  # the band decided
+
+
+@pytest.mark.parametrize("seed", ["1,9,482", "1,9,439"])
+def test_a_not_safe_zone_of_045_m_takes_the_kb_alone_past_an_obstacle_by_the_wall(seed):
+    """Paper-grid scenarios where the goal lies along the field's edge beyond an obstacle 0.45-0.49 m
+    off the wall: with eq. 2's 0.5 m zone the way past it is not safe and the learned rule pushes
+    the robot into the wall until the time is up; the KB trained and driven with a 0.45 m zone
+    goes by (docs/results.md, the 0.45 m zone)."""
+    import json
+
+    outcomes = {}
+    for name in ("goto_ball_side_band_2000000", "goto_ball_side_motion_r2_nz45_band_2000000"):
+        res = CliRunner().invoke(main, ["simulate", "--kb", str(ROOT / "kbs" / "abstractions" / f"{name}.pl"),
+                                        "--controller", "kb", "--seed", seed, "--obstacles", "9", "--dynamic", "4",
+                                        "--max-time", "20", "--json"])
+        assert res.exit_code == 0, res.output
+        outcomes[name] = json.loads(res.output)["outcome"]
+    assert outcomes == {"goto_ball_side_band_2000000": "timeout", "goto_ball_side_motion_r2_nz45_band_2000000": "success"}
 
 
 def test_the_agent_drives_a_kb_of_another_abstraction_batched_as_per_tick(merged_kb, tmp_path):
