@@ -117,6 +117,7 @@ ABSTRACTIONS = (
 def train(abstraction: Abstraction, kb_dir: Path, episodes: int | None) -> dict:
     """Train one KB (timed, in process), write it to ``kb_dir`` and read its kb_meta back."""
     import qlkb
+    from qlkb.experiments.evaluate import WORLD_FIELDS
 
     budget = abstraction.episodes if episodes is None else episodes
     start = time.perf_counter()
@@ -129,8 +130,6 @@ def train(abstraction: Abstraction, kb_dir: Path, episodes: int | None) -> dict:
     same = shipped is not None and shipped.is_file() and shipped.read_bytes() == path.read_bytes()
     states = int(meta.get("states", 16))
     least = run.result.least_visited()  # the paper's KBs do not record it in kb_meta
-    from qlkb.experiments.evaluate import WORLD_FIELDS
-
     return {
         "name": abstraction.name, "kb": abstraction.stem, "note": abstraction.note,
         "shipped": abstraction.shipped, "same_bytes_as_shipped": same if shipped is not None else None,
