@@ -26,6 +26,9 @@
 :- use_module(library(error), [must_be/2, existence_error/2]).
 :- use_module(library(lists), [append/2, append/3, member/2, nth1/3]).
 :- use_module(library(pairs), [pairs_values/2]).
+% Arithmetic compiled inline: decide/5's table key is computed every tick,
+% and an is/2 call costs some 0.4 us where the compiled form costs nothing.
+:- set_prolog_flag(optimise, true).
 
 % Libraries are imported with use_module/2 rather than autoload/2: the
 % hook user:prolog_load_file/2 below runs inside load_files/2, and
