@@ -819,6 +819,15 @@ target_percept(Agent, P0, Situation, P) :-
     memberchk(robot(RX, RY), Situation),
     !,
     DX is X - RX, DY is Y - RY,
+    (   P0 = [Zone, target(quadrant, _), Obstacle, target(direction, _)]
+    ->  region(DX, DY, Q),                  % the paper's percept: the two facts in place
+        compass(DX, DY, D),
+        P = [Zone, target(quadrant, Q), Obstacle, target(direction, D)]
+    ;   target_percept_facts(P0, DX, DY, P)
+    ).
+target_percept(_, P, _, P).
+
+target_percept_facts(P0, DX, DY, P) :-
     (   memberchk(target(sector, _), P0)    % a KB of eight sectors (qlkb train --sectors 8)
     ->  sector8(DX, DY, S),
         replace_fact(target(sector, _), target(sector, S), P0, P1)
@@ -827,7 +836,6 @@ target_percept(Agent, P0, Situation, P) :-
     ),
     compass(DX, DY, D),
     replace_fact(target(direction, _), target(direction, D), P1, P).
-target_percept(_, P, _, P).
 
 replace_fact(Old, New, P0, P) :-
     (   select(Old, P0, New, P1)
