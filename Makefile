@@ -92,6 +92,10 @@ bench: $(STAMP)
 	@echo "== bench/record_ticks.py, bench/replay_ticks.pl: the same batches' ticks replayed in plain swipl (no Python), with a hash of their commands"
 	$(PY) bench/record_ticks.py --agents 256 --scenarios 1024 --out $(OUT)/ticks.txt
 	swipl bench/replay_ticks.pl $(OUT)/ticks.txt
+	@echo "== bench/replay_instructions.sh: the instructions of 128 episodes' ticks (callgrind; not timed, so steady on a busy machine)"
+	$(PY) bench/record_ticks.py --agents 64 --scenarios 128 --out $(OUT)/ticks128.txt
+	@if command -v valgrind >/dev/null && command -v cc >/dev/null; then bench/replay_instructions.sh $(OUT)/ticks128.txt; \
+	else echo "skipped: needs valgrind and a C compiler (Debian: apt-get install valgrind gcc)"; fi
 	@echo "== bench/lookups.pl: what the cognitive level's lookups of settings, counters and the agenda cost"
 	swipl bench/lookups.pl
 	@echo "== bench/soak.py: $(SOAK_MINUTES) min of good and hostile UDP traffic against qlkb serve (RSS drift, decisions, faults)"

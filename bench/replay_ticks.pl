@@ -31,6 +31,17 @@
 :- use_module(library(yall)).
 :- use_module(library(aggregate), [aggregate_all/3]).
 
+%   With QLKB_REPLAY_SHIM naming the compiled bench/callgrind_shim.c
+%   (bench/replay_instructions.sh), cg_on/0 and cg_off/0 switch
+%   callgrind's count on and off around each batch:tick_all/4; else
+%   they do nothing.
+
+:- (   getenv('QLKB_REPLAY_SHIM', Shim)
+   ->  use_foreign_library(Shim)
+   ;   assertz((cg_on :- true)),
+       assertz((cg_off :- true))
+   ).
+
 main :-
     current_prolog_flag(argv, Argv),
     (   Argv = [File|Rest], ( Rest == [] -> Repeats = 3 ; Rest = [R0], atom_number(R0, Repeats), integer(Repeats), Repeats > 0 )
@@ -111,7 +122,9 @@ replay_call(tick(As, Ps, Ss)) :-
     garbage_collect,                    % each call starts with the same stacks
     statistics(inferences, I0),
     statistics(process_cputime, T0),
+    cg_on,
     tick_all(As, Ps, Ss, Commands),
+    cg_off,
     statistics(process_cputime, T1),
     statistics(inferences, I1),
     add(replay_seconds, T1 - T0),

@@ -9,6 +9,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -55,3 +57,37 @@ def test_the_replayer_runs_nothing_from_its_file_and_names_the_line_it_refuses(t
     out = _replay(broken, 1)
     assert out.returncode == 1 and "Traceback" not in out.stderr
     assert str(broken) in out.stderr
+
+
+def _can_count_instructions() -> bool:
+    import shutil
+    return all(shutil.which(t) for t in ("valgrind", "cc")) and Path("/usr/include/valgrind/callgrind.h").exists()
+
+
+@pytest.mark.skipif(not _can_count_instructions(), reason="needs valgrind and a C compiler")
+def test_the_instruction_count_covers_the_ticks_only_and_gives_the_replays_hash(tmp_path):
+    ticks = tmp_path / "ticks.txt"
+    rec = subprocess.run([sys.executable, str(ROOT / "bench" / "record_ticks.py"), "--agents", "3",
+                          "--scenarios", "3", "--obstacles", "3", "--out", str(ticks)],
+                         capture_output=True, text=True, timeout=300)
+    assert rec.returncode == 0, rec.stderr
+    plain = _replay(ticks, 1)
+    hash_ = re.findall(r"commands hash (\w+)", plain.stdout)[0]
+    n = int(re.search(r"([\d,]+) agent-ticks in", plain.stdout).group(1).replace(",", ""))
+    out = subprocess.run([str(ROOT / "bench" / "replay_instructions.sh"), str(ticks)],
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    m = re.search(r"(\d+) agent-ticks, (\d+) instructions inside batch:tick_all/4, (\d+) an agent-tick; "
+                  r"commands hash (\w+)", out.stdout)
+    assert m, out.stdout
+    assert int(m.group(1)) == n and m.group(4) == hash_
+    # the reading of the file and the mission starts are not counted: a tick is thousands of
+    # instructions, the whole replay hundreds of millions
+    assert 1_000 < int(m.group(3)) < 10_000_000
+    assert int(m.group(2)) < 100_000_000
+
+
+def test_the_instruction_count_refuses_a_missing_file_with_a_message(tmp_path):
+    out = subprocess.run([str(ROOT / "bench" / "replay_instructions.sh"), str(tmp_path / "none.txt")],
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2 and "cannot read" in out.stderr and "Traceback" not in out.stderr

@@ -1,0 +1,33 @@
+#!/bin/sh
+# bench/replay_instructions.sh FILE -- the machine instructions of a recorded lockstep run's ticks
+#
+# Replays FILE (written by bench/record_ticks.py) once under valgrind's callgrind, counting only
+# the instructions executed inside batch:tick_all/4 (bench/callgrind_shim.c switches the count
+# on and off around each call), and prints them per agent-tick with the replay's commands hash.
+# Unlike a time, the count does not depend on what else the machine is doing: two versions of
+# prolog/cognitive.pl compare exactly on the same file (a run takes about 4 s per 1,000
+# agent-ticks). Needs valgrind, a C compiler and SWI-Prolog's headers (Debian: valgrind, gcc,
+# swi-prolog-nox).
+set -eu
+if [ $# -ne 1 ]; then echo "usage: bench/replay_instructions.sh FILE" >&2; exit 2; fi
+file=$1
+[ -r "$file" ] || { echo "bench/replay_instructions.sh: cannot read $file" >&2; exit 2; }
+for tool in valgrind cc swipl; do
+    command -v "$tool" >/dev/null 2>&1 || { echo "bench/replay_instructions.sh: needs $tool (Debian: apt-get install valgrind gcc swi-prolog-nox)" >&2; exit 2; }
+done
+here=$(cd "$(dirname "$0")" && pwd)
+plbase=$(swipl --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";$/\1/p')
+[ -r "$plbase/include/SWI-Prolog.h" ] || { echo "bench/replay_instructions.sh: no SWI-Prolog.h under $plbase/include" >&2; exit 2; }
+[ -r /usr/include/valgrind/callgrind.h ] || { echo "bench/replay_instructions.sh: no valgrind/callgrind.h (Debian: valgrind)" >&2; exit 2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cc -shared -fPIC -O2 -I"$plbase/include" -o "$tmp/callgrind_shim.so" "$here/callgrind_shim.c"
+QLKB_REPLAY_SHIM="$tmp/callgrind_shim.so" valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no \
+    --cache-sim=no --callgrind-out-file="$tmp/callgrind.out" swipl "$here/replay_ticks.pl" "$file" 1 \
+    >"$tmp/replay.txt" 2>"$tmp/valgrind.txt" || { cat "$tmp/valgrind.txt" "$tmp/replay.txt" >&2; exit 1; }
+ticks=$(sed -n 's/^.*: \([0-9,]*\) agent-ticks in.*$/\1/p' "$tmp/replay.txt" | tr -d ,)
+hash=$(sed -n 's/^run 1: .*commands hash \([0-9a-f]*\)$/\1/p' "$tmp/replay.txt")
+total=$(sed -n 's/^==[0-9]*== Collected : \([0-9]*\)$/\1/p' "$tmp/valgrind.txt")
+[ -n "$ticks" ] && [ -n "$total" ] && [ -n "$hash" ] || { cat "$tmp/valgrind.txt" "$tmp/replay.txt" >&2; exit 1; }
+awk -v t="$total" -v n="$ticks" -v h="$hash" -v f="$file" 'BEGIN {
+    printf "%s: %d agent-ticks, %d instructions inside batch:tick_all/4, %.0f an agent-tick; commands hash %s\n", f, n, t, t / n, h }'
