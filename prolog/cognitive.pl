@@ -124,9 +124,7 @@ situation is a list of:
 */
 
 :- dynamic
-    agenda/2,             % Agent, [goal(Name, KB)|...]
-    mode/2,               % Agent, Mode
-    mission_store/2,      % Agent, Key of the global variable holding its counters and settings
+    mission_store/2,      % Agent, Key of the global variable holding its counters, settings, mode and agenda
     log_entry/4.          % Agent, Tick, MetaRule, What
 
 %!  user_meta_rule(?Priority, ?Name, +Agent, +Percept, +Situation, +Mode,
@@ -262,15 +260,13 @@ start_mission(Agent, Goals, Options0) :-
     ;   must_be(atom, Escape)
     ),
     end_mission(Agent),
-    assertz(agenda(Agent, Goals)),
-    assertz(mode(Agent, go)),
     Settings = [escape_kb-Escape, surround_quadrants-SQ, stop_patience-SP,
                 oscillation_window-OW, detour_ticks-DT, world-World1,
                 statics-Statics, shield-shield(SH, SM),
                 plan-plan(PR, PM, WR, PB), give_up_ticks-GU,
                 first_response-FR, efficiency-PE, plan_ahead-PA,
                 about_turn-AT, final_step_spare-FS],
-    new_counters(Agent, Settings).      % as reset_counters/1 leaves them, goal_index 0
+    new_counters(Agent, Settings, Goals).   % as reset_counters/1 leaves them, goal_index 0; mode go
 
 %   opt(+Name, +Options, +Default, -Value): option/3 for Name(Value)
 %   (the first Name(V) of Options, else the first Name = V, else
@@ -316,8 +312,6 @@ must_be_static(O) :-
 %   Forget everything about Agent's mission.
 
 end_mission(Agent) :-
-    retractall(agenda(Agent, _)),
-    retractall(mode(Agent, _)),
     forall(retract(mission_store(Agent, Key)), nb_delete(Key)),
     retractall(log_entry(Agent, _, _, _)).
 
@@ -388,69 +382,110 @@ setting(Agent, Name, Value) :-
 %   The mission's handle
 %
 %   A tick looks the agent's store up once and passes the handle
-%   '$mission'(Agent, Counters, Settings) where the predicates below it
+%   '$mission'(Agent, Counters, Settings, State) where the predicates below it
 %   take the agent: every counter and setting they read or change is
-%   then an arg/3 of the handle, with no lookup.  Everything that takes
-%   the agent takes either its name or its handle (counters/2,
-%   mission_terms/3, agent_name/2 and the accesses compiled inline below
-%   tell the two apart); the facts (agenda/2, mode/2, log_entry/4) and
-%   the user's meta-rules always have the name.
+%   then an arg/3 of the handle, with no lookup; so are the mode and the
+%   agenda, State = state(Mode, Goals), changed in place like the
+%   counters (set_mode/2, set_agenda/2): a tick asserts and retracts
+%   nothing.  Everything that takes the agent takes either its name or
+%   its handle (counters/2, mission_terms/3, mission_state_term/2,
+%   agent_name/2 and the accesses compiled inline below tell the two
+%   apart); the log (log_entry/4) and the user's meta-rules always have
+%   the name.
 
-mission_handle(Agent, '$mission'(Agent, Counters, Settings)) :-
+mission_handle(Agent, '$mission'(Agent, Counters, Settings, State)) :-
     mission_store(Agent, Key),
     !,
-    nb_getval(Key, mission(Counters, Settings)).
+    nb_getval(Key, mission(Counters, Settings, State)).
 
 %   agent_name(+Agent, -Name): the name of the agent or of its handle.
 
 agent_name(Agent, Name) :-
-    (   nonvar(Agent), Agent = '$mission'(Name0, _, _)
+    (   nonvar(Agent), Agent = '$mission'(Name0, _, _, _)
     ->  Name = Name0
     ;   Name = Agent
     ).
 
+%   mission_state_term(+Agent, -State): the state(Mode, Goals) of the
+%   agent's store; fails for an agent with no mission.
+
+mission_state_term(Agent, State) :-
+    (   nonvar(Agent), Agent = '$mission'(_, _, _, State0)
+    ->  State = State0
+    ;   mission_store(Agent, Key)
+    ->  nb_getval(Key, mission(_, _, State))
+    ).
+
+%   agenda(?Agent, ?Goals): the goals (and subgoals) Agent's mission
+%   still pursues, the current one first.  mode(?Agent, ?Mode): its
+%   mode.  (mission_state/2 gives both.)
+
+agenda(Agent, Goals) :-
+    (   var(Agent)
+    ->  mission_store(Agent, _)
+    ;   true
+    ),
+    mission_state_term(Agent, State),
+    arg(2, State, Goals).
+
+mode(Agent, Mode) :-
+    (   var(Agent)
+    ->  mission_store(Agent, _)
+    ;   true
+    ),
+    mission_state_term(Agent, State),
+    arg(1, State, Mode).
+
+%   set_agenda(+Agent, +Goals), set_mode(+Agent, +Mode): change them in
+%   the store (a copy, like every nb_setarg/3).
+
+set_agenda(Agent, Goals) :-
+    mission_state_term(Agent, State),
+    nb_setarg(2, State, Goals).
+
+set_mode(Agent, Mode) :-
+    mission_state_term(Agent, State),
+    (   arg(1, State, Mode0), Mode0 == Mode
+    ->  true
+    ;   nb_setarg(1, State, Mode)
+    ).
+
 agenda_of(Agent, Goals) :-
-    agent_name(Agent, Name),
-    agenda(Name, Goals).
+    mission_state_term(Agent, State),
+    arg(2, State, Goals).
 
 mode_of(Agent, Mode) :-
-    agent_name(Agent, Name),
-    mode(Name, Mode).
+    mission_state_term(Agent, State),
+    arg(1, State, Mode).
 
 goal_expansion(agent_name(Agent, Name),
-               (   nonvar(Agent), Agent = '$mission'(Name0, _, _)
+               (   nonvar(Agent), Agent = '$mission'(Name0, _, _, _)
                ->  Name = Name0
                ;   Name = Agent
                )).
-goal_expansion(agenda_of(Agent, Goals),
-               (   (   nonvar(Agent), Agent = '$mission'(Name, _, _)
-                   ->  true
-                   ;   Name = Agent
-                   ),
-                   agenda(Name, Goals)
+goal_expansion(mission_state_term(Agent, State),
+               (   nonvar(Agent), Agent = '$mission'(_, _, _, State)
+               ->  true
+               ;   mission_store(Agent, Key),
+                   nb_getval(Key, mission(_, _, State))
                )).
-goal_expansion(mode_of(Agent, Mode),
-               (   (   nonvar(Agent), Agent = '$mission'(Name, _, _)
-                   ->  true
-                   ;   Name = Agent
-                   ),
-                   mode(Name, Mode)
-               )).
+goal_expansion(agenda_of(Agent, Goals), ( mission_state_term(Agent, State), arg(2, State, Goals) )).
+goal_expansion(mode_of(Agent, Mode), ( mission_state_term(Agent, State), arg(1, State, Mode) )).
 
-new_counters(Agent, Settings) :-
+new_counters(Agent, Settings, Goals) :-
     atom_concat('$qlkb_cognitive_counters:', Agent, Key),
     functor(S, settings, 15),
     forall(member(Name-V, Settings), ( setting_slot(Name, I), nb_setarg(I, S, V) )),
     nb_setval(Key, mission(counters(0, 0, 0, 0, 0, 0, 0, '$unset', '$unset', '$unset', '$unset', '$unset',
                                     [], '$unset', '$unset'),
-                           S)),
+                           S, state(go, Goals))),
     assertz(mission_store(Agent, Key)).
 
 counters(Agent, Counters) :-
-    (   nonvar(Agent), Agent = '$mission'(_, Counters0, _)
+    (   nonvar(Agent), Agent = '$mission'(_, Counters0, _, _)
     ->  Counters = Counters0
     ;   mission_store(Agent, Key)
-    ->  nb_getval(Key, mission(Counters, _))
+    ->  nb_getval(Key, mission(Counters, _, _))
     ).
 
 %   counter(+Agent, +Name, ?Value): the counter Name is set, to Value.
@@ -501,10 +536,10 @@ bump_in(C, Name) :-
 %   (counter_in/3, setting_in/3).
 
 mission_terms(Agent, Counters, Settings) :-
-    (   nonvar(Agent), Agent = '$mission'(_, Counters0, Settings0)
+    (   nonvar(Agent), Agent = '$mission'(_, Counters0, Settings0, _)
     ->  Counters = Counters0, Settings = Settings0
     ;   mission_store(Agent, Key)
-    ->  nb_getval(Key, mission(Counters, Settings))
+    ->  nb_getval(Key, mission(Counters, Settings, _))
     ).
 setting_in(S, Name, Value) :-
     setting_slot(Name, I), arg(I, S, Value).
@@ -519,16 +554,16 @@ goal_expansion(bump_in(C, Name),
                ( arg(I, C, V0), ( V0 == '$unset' -> V = 1 ; V is V0 + 1 ), nb_setarg(I, C, V) )) :-
     atom(Name), counter_slot(Name, I).
 goal_expansion(counters(Agent, Counters),
-               (   nonvar(Agent), Agent = '$mission'(_, Counters, _)
+               (   nonvar(Agent), Agent = '$mission'(_, Counters, _, _)
                ->  true
                ;   mission_store(Agent, Key),
-                   nb_getval(Key, mission(Counters, _))
+                   nb_getval(Key, mission(Counters, _, _))
                )).
 goal_expansion(mission_terms(Agent, Counters, Settings),
-               (   nonvar(Agent), Agent = '$mission'(_, Counters, Settings)
+               (   nonvar(Agent), Agent = '$mission'(_, Counters, Settings, _)
                ->  true
                ;   mission_store(Agent, Key),
-                   nb_getval(Key, mission(Counters, Settings))
+                   nb_getval(Key, mission(Counters, Settings, _))
                )).
 goal_expansion(setting(Agent, Name, Value),
                ( mission_terms(Agent, _, S), arg(I, S, Value) )) :-
@@ -617,8 +652,7 @@ goal_reached(Agent, Index, Tick) :-
     (   I0 < Index,
         agenda(Agent, Goals),
         strip_subgoals(Goals, [goal(Name, _)|Rest])
-    ->  retractall(agenda(Agent, _)),
-        assertz(agenda(Agent, Rest)),
+    ->  set_agenda(Agent, Rest),
         I1 is I0 + 1,
         set_counter(Agent, goal_index, I1),
         reset_counters(Agent),
@@ -676,8 +710,8 @@ tick(Agent, Percept0, Situation, Command) :-
     ;   must_be(list, Percept0),
         must_be(list, Situation)
     ),
-    (   mode(Agent, Mode0)
-    ->  true
+    (   mission_handle(Agent, H)            % the store looked up once for the tick
+    ->  mode_of(H, Mode0)
     ;   existence_error(mission, Agent)
     ),
     (   memberchk(robot(zone, _), Percept0)
@@ -690,8 +724,7 @@ tick(Agent, Percept0, Situation, Command) :-
     ),
     (   ended(Mode0)
     ->  Command = command(stop, false, none, none, 0.0, Mode0, [])
-    ;   mission_handle(Agent, H),           % the store looked up once for the tick
-        target_percept(H, Percept0, Situation, Percept),
+    ;   target_percept(H, Percept0, Situation, Percept),
         update_counters(H, Percept, Situation),
         cycle(H, Percept0, Percept, Situation, Mode0, 0, [], Fired0, Decision0, Mode, Advance),
         (   Advance == false, \+ ended(Mode)
@@ -715,12 +748,6 @@ ended(done).
 ended(unreachable).
 ended(gave_up).
 
-set_mode(Agent, Mode) :-
-    (   mode_of(Agent, Mode0), Mode0 == Mode
-    ->  true
-    ;   agent_name(Agent, Name), retractall(mode(Name, _)),
-        assertz(mode(Name, Mode))
-    ).
 
 %   cycle(+Agent, +Percept0, ?Percept, +Situation, +Mode0, +Round, +Fired0,
 %         -Fired, -Decision, -Mode, -Advance)
@@ -1494,9 +1521,9 @@ other_side(right, left).
 %   apply_effect(+Effect, +Agent, -What, -Advance)
 
 apply_effect(advance(KB), Agent, What, true) :-
-    agent_name(Agent, AgentName), retract(agenda(AgentName, Goals)),
+    agenda_of(Agent, Goals),
     strip_subgoals(Goals, [goal(Name, _)|Rest]),
-    assertz(agenda(AgentName, Rest)),
+    set_agenda(Agent, Rest),
     counter(Agent, goal_index, I0),
     I1 is I0 + 1,
     set_counter(Agent, goal_index, I1),
@@ -1522,8 +1549,8 @@ apply_effect(escalate(Response), Agent, What, false) :-
 apply_effect(push_ahead(WPs), Agent, What, false) :-
     respond(push(WPs), Agent, What).
 apply_effect(pop_subgoal, Agent, What, false) :-
-    agent_name(Agent, AgentName), retract(agenda(AgentName, [subgoal(X, Y)|Rest])),
-    assertz(agenda(AgentName, Rest)),
+    agenda_of(Agent, [subgoal(X, Y)|Rest]),
+    set_agenda(Agent, Rest),
     restart_watch(Agent),
     clear_counter(Agent, best_wp),
     format(atom(What), 'subgoal (~2f, ~2f) reached', [X, Y]).
@@ -1547,10 +1574,10 @@ respond(outcome(_, Reason), _Agent, Reason).
 %   watch of progress towards a waypoint starts afresh.
 
 set_route(Agent, WPs) :-
-    agent_name(Agent, AgentName), retract(agenda(AgentName, Goals)),
+    agenda_of(Agent, Goals),
     strip_subgoals(Goals, Rest),
     subgoals(WPs, Rest, Agenda),
-    assertz(agenda(AgentName, Agenda)),
+    set_agenda(Agent, Agenda),
     clear_counter(Agent, best_wp).
 
 subgoals(WPs, Rest, Agenda) :-

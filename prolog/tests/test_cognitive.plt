@@ -1927,8 +1927,8 @@ test(subgoal_popped_once_movers_leave_the_way, [cleanup(end_mission(t1))]) :-
     % north, going north) and no static obstacle is near, the subgoal
     % is popped and the robot pursues the goal with its KB
     start_world(t1, [], []),
-    cognitive:retract(agenda(t1, Goals)),
-    cognitive:assertz(agenda(t1, [subgoal(1.5, 2.6)|Goals])),
+    cognitive:agenda(t1, Goals),
+    cognitive:set_agenda(t1, [subgoal(1.5, 2.6)|Goals]),
     cognitive:set_mode(t1, subgoal),
     at(1.0, 2.0, 3.0, 2.0, [o(1.6, 3.2, 0.09, 0.0, 0.3)], At),
     step(t1, safe(east), 0, At, C0),
@@ -1937,8 +1937,8 @@ test(subgoal_popped_once_movers_leave_the_way, [cleanup(end_mission(t1))]) :-
 test(subgoal_kept_while_a_mover_bars_the_way, [cleanup(end_mission(t1))]) :-
     % the mover crosses the straight way right ahead: the subgoal stays
     start_world(t1, [], []),
-    cognitive:retract(agenda(t1, Goals)),
-    cognitive:assertz(agenda(t1, [subgoal(1.5, 2.6)|Goals])),
+    cognitive:agenda(t1, Goals),
+    cognitive:set_agenda(t1, [subgoal(1.5, 2.6)|Goals]),
     cognitive:set_mode(t1, subgoal),
     at(1.0, 2.0, 3.0, 2.0, [o(1.3, 1.8, 0.09, 0.0, 0.2)], At),
     step(t1, safe(east), 0, At, C0),
@@ -2117,8 +2117,7 @@ test(subgoal_percept_of_an_eight_sector_kb, [cleanup(end_mission(t1))]) :-
     % not added, and the direction is the subgoal's
     start_world(t1, [], []),
     mission_goals(t1, Goals),
-    cognitive:assertz(agenda(t1, [subgoal(0.5, 2.5)|Goals])),
-    cognitive:retract(agenda(t1, Goals)),
+    cognitive:set_agenda(t1, [subgoal(0.5, 2.5)|Goals]),
     at(1.0, 2.0, 5.0, 2.0, [], At),
     situation(0, At, S),
     P0 = [robot(zone, safe), target(sector, s1), obstacle(sector, s5), target(direction, east)],
@@ -2194,8 +2193,8 @@ points_close([p(X, Y)|Ps], [p(X0, Y0)|Qs]) :-
 %   A mission in the world whose agenda starts with subgoal(SX, SY).
 start_with_subgoal(Agent, Statics, SX, SY) :-
     start_world(Agent, Statics, []),
-    cognitive:retract(agenda(Agent, Goals)),
-    cognitive:assertz(agenda(Agent, [subgoal(SX, SY)|Goals])).
+    cognitive:agenda(Agent, Goals),
+    cognitive:set_agenda(Agent, [subgoal(SX, SY)|Goals]).
 
 %   east_gap(+Obstacle, -Gap): obstacle_gap/10 of the robot at (1, 2)
 %   moving east at 0.5 m/s, tick 0.1 s, horizon 0.6 s.
