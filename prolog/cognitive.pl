@@ -2150,38 +2150,38 @@ free_cell_near(Grid, X, Y, Radius, c(I, J)) :-
 astar(Grid, c(SI, SJ), c(GI, GJ), Cells) :-
     Grid = grid(NX, Res, I0, I1, J0, J1, Blocked),
     functor(Blocked, _, N),
-    functor(Gs, g, N), functor(Parents, p, N), functor(Closed, c, N),
+    functor(Gs, g, N), functor(Parents, p, N),
     SK is SJ * NX + SI + 1,
     GK is GJ * NX + GI + 1,
     nb_setarg(SK, Gs, 0.0),
-    Ctx = ctx(NX, I0, I1, J0, J1, Blocked, Gs, Parents, Closed, GI, GJ, Res),
     heuristic(GI, GJ, Res, SI, SJ, H0),
-    astar_loop(t(SK, H0, []), Ctx, GK),
+    astar_loop(t(SK, H0, []), NX, I0, I1, J0, J1, Blocked, Gs, Parents, GI, GJ, Res, GK),
     path_cells(GK, SK, Parents, NX, [], Cells).
 
-relax_straight(Ctx, K, I, J, G, DI, DJ, H0, H) :-
-    Ctx = ctx(NX, I0, I1, J0, J1, B, Gs, Parents, Closed, GI, GJ, Res),
+%   The cells' marks in B: unbound a free cell, 1 an obstacle's
+%   (mark_disc/4), 2 a closed one (expanded by the search): a neighbour
+%   is open to relax when unbound; a corner a diagonal move cuts only
+%   has to be no obstacle's.
+
+relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, DI, DJ, H0, H) :-
     NI is I + DI, NJ is J + DJ,
     (   NI >= I0, NI =< I1, NJ >= J0, NJ =< J1,
         NK is NJ * NX + NI + 1,
-        arg(NK, B, V), var(V),
-        arg(NK, Closed, C), var(C)
+        arg(NK, B, V), var(V)
     ->  NG is G + 1.0 * Res,
         relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H)
     ;   H = H0
     ).
 
-relax_diagonal(Ctx, K, I, J, G, DI, DJ, H0, H) :-
-    Ctx = ctx(NX, I0, I1, J0, J1, B, Gs, Parents, Closed, GI, GJ, Res),
+relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, DI, DJ, H0, H) :-
     NI is I + DI, NJ is J + DJ,
     (   NI >= I0, NI =< I1, NJ >= J0, NJ =< J1,
         NK is NJ * NX + NI + 1,
         arg(NK, B, V), var(V),
-        arg(NK, Closed, C), var(C),
         KA is J * NX + NI + 1,          % (NI, J): I and J are inside the grid already
-        arg(KA, B, VA), var(VA),
+        arg(KA, B, VA), VA \== 1,
         KB is NJ * NX + I + 1,          % (I, NJ)
-        arg(KB, B, VB), var(VB)
+        arg(KB, B, VB), VB \== 1
     ->  NG is G + 1.4142135623730951 * Res,
         relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H)
     ;   H = H0
@@ -2189,7 +2189,10 @@ relax_diagonal(Ctx, K, I, J, G, DI, DJ, H0, H) :-
 
 relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H) :-
     arg(NK, Gs, Old),
-    (   ( var(Old) ; NG < Old )
+    (   (   var(Old)
+        ->  true
+        ;   NG < Old
+        )
     ->  nb_setarg(NK, Gs, NG),
         nb_setarg(NK, Parents, K),
         heuristic(GI, GJ, Res, NI, NJ, HN),
@@ -2248,36 +2251,32 @@ heuristic(GI, GJ, Res, I, J, H) :-
 %   (inline_goal/1), the same goals without a call for each of a node's
 %   eight neighbours.
 
-inline_goal(relax_straight(_, _, _, _, _, _, _, _, _)).
-inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _)).
+inline_goal(relax_straight(_, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _)).
+inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(relax_cell(_, _, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(heuristic(_, _, _, _, _, _)).
 inline_goal(heap_add(_, _, _, _)).
 
 
 
-astar_loop(t(K, _, Sub), Ctx, GK) :-
+astar_loop(t(K, _, Sub), NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, GK) :-
     heap_pairing(Sub, Heap1),
     (   K =:= GK
     ->  true
-    ;   arg(9, Ctx, Closed),
-        arg(K, Closed, C), nonvar(C)
-    ->  astar_loop(Heap1, Ctx, GK)
-    ;   arg(9, Ctx, Closed),
-        nb_setarg(K, Closed, 1),
-        arg(7, Ctx, Gs),
+    ;   arg(K, B, C), nonvar(C)             % closed already (a popped cell is never an obstacle's)
+    ->  astar_loop(Heap1, NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, GK)
+    ;   nb_setarg(K, B, 2),
         arg(K, Gs, G),
-        arg(1, Ctx, NX),
         I is (K - 1) mod NX, J is (K - 1) // NX,
-        relax_straight(Ctx, K, I, J, G, 1, 0, Heap1, H1),
-        relax_straight(Ctx, K, I, J, G, -1, 0, H1, H2),
-        relax_straight(Ctx, K, I, J, G, 0, 1, H2, H3),
-        relax_straight(Ctx, K, I, J, G, 0, -1, H3, H4),
-        relax_diagonal(Ctx, K, I, J, G, 1, 1, H4, H5),
-        relax_diagonal(Ctx, K, I, J, G, 1, -1, H5, H6),
-        relax_diagonal(Ctx, K, I, J, G, -1, 1, H6, H7),
-        relax_diagonal(Ctx, K, I, J, G, -1, -1, H7, Heap2),
-        astar_loop(Heap2, Ctx, GK)
+        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 1, 0, Heap1, H1),
+        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, -1, 0, H1, H2),
+        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 0, 1, H2, H3),
+        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 0, -1, H3, H4),
+        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 1, 1, H4, H5),
+        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 1, -1, H5, H6),
+        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, -1, 1, H6, H7),
+        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, -1, -1, H7, Heap2),
+        astar_loop(Heap2, NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, GK)
     ).
 
 path_cells(K, SK, _, NX, Acc, [c(I, J)|Acc]) :-
