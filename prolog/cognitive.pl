@@ -385,7 +385,7 @@ setting(Agent, Name, Value) :-
 %   '$mission'(Agent, Counters, Settings, State) where the predicates below it
 %   take the agent: every counter and setting they read or change is
 %   then an arg/3 of the handle, with no lookup; so are the mode and the
-%   agenda, State = state(Mode, Goals), changed in place like the
+%   agenda, State = state(Mode, Goals, Plan), changed in place like the
 %   counters (set_mode/2, set_agenda/2): a tick asserts and retracts
 %   nothing.  Everything that takes the agent takes either its name or
 %   its handle (counters/2, mission_terms/3, mission_state_term/2,
@@ -406,7 +406,7 @@ agent_name(Agent, Name) :-
     ;   Name = Agent
     ).
 
-%   mission_state_term(+Agent, -State): the state(Mode, Goals) of the
+%   mission_state_term(+Agent, -State): the state(Mode, Goals, Plan) of the
 %   agent's store; fails for an agent with no mission.
 
 mission_state_term(Agent, State) :-
@@ -478,7 +478,7 @@ new_counters(Agent, Settings, Goals) :-
     forall(member(Name-V, Settings), ( setting_slot(Name, I), nb_setarg(I, S, V) )),
     nb_setval(Key, mission(counters(0, 0, 0, 0, 0, 0, 0, '$unset', '$unset', '$unset', '$unset', '$unset',
                                     [], '$unset', '$unset'),
-                           S, state(go, Goals))),
+                           S, state(go, Goals, none))),
     assertz(mission_store(Agent, Key)).
 
 counters(Agent, Counters) :-
@@ -1867,12 +1867,34 @@ goal_verdict(Agent, Situation, V) :-
                [VZ, GX, GY, Col]),
         V = unreachable(Reason)
     ;   \+ line_clear(RX, RY, GX, GY, Os, R),
-        plan_route(Agent, Situation, [], 0.0, no_route(Why))
+        no_route_with_contact(Agent, Situation, Why)
     ->  atom_concat('unreachable: ', Why, Reason),
         V = unreachable(Reason)
     ;   in_band(GX, GY, OR, Col, Os)
     ->  V = approach
     ;   V = clear
+    ).
+
+%   no_route_with_contact(+Agent, +Situation, -Why): no route to the goal
+%   exists even with contact as the only limit (plan_route/5 with no
+%   extra obstacle and margin 0), Why saying what stops it.  With
+%   plan_ahead on, the straight way blocked here means the plan_ahead
+%   meta-rule will ask for a route with the plan's margin and the
+%   sensed movers (plan_with_fallback/4's first try), most often this
+%   very tick: that route is planned first (plan_route/5 keeps it for
+%   the meta-rule).  If it starts from the robot's own cell and ends in
+%   the goal's, a route with contact exists too (every cell free with
+%   the margin and the movers is free with neither, so the same cells
+%   connect the same two cells), and the plan with contact is not made;
+%   else it is.  The verdict is the same either way.
+
+no_route_with_contact(Agent, Situation, Why) :-
+    (   setting(Agent, plan_ahead, true),
+        setting(Agent, plan, plan(_, PM, _, _)),
+        movers_as_obstacles(Situation, Movers),
+        plan_route_own(Agent, Situation, Movers, PM, route(_), true)
+    ->  fail
+    ;   plan_route(Agent, Situation, [], 0.0, no_route(Why))
     ).
 
 %   victory_point(+GX, +GY, +VZ, +L, +W, +R, +OR, +Col, +Obstacles): the
@@ -2036,15 +2058,39 @@ obstacles_gap([O|Os], RX, RY, VRX, VRY, R, DT, H, G0, G) :-
 %   option or robot(X, Y) and goal(X, Y) in Situation.
 
 plan_route(Agent, Situation, Extra, Margin, Result) :-
+    plan_route_own(Agent, Situation, Extra, Margin, Result0, _),
+    Result = Result0.
+
+%   plan_route_own(+Agent, +Situation, +Extra, +Margin, -Result, -Own):
+%   plan_route/5, and Own is `true` if the route was searched from the
+%   robot's own cell to the goal's own cell (neither taken from a free
+%   cell near it), else `false`.  The mission's last plan is kept in its
+%   store (the state's third argument) with what it was made from
+%   besides the mission's world, statics and plan settings, which do not
+%   change: Extra, Margin, the robot's and the goal's position; a plan
+%   asked for again from the same is not made again (the goal verdict's
+%   and the plan_ahead meta-rule's, the same tick:
+%   no_route_with_contact/3).  One plan a mission: the store does not
+%   grow.
+
+plan_route_own(Agent, Situation, Extra, Margin, Result, Own) :-
     setting(Agent, world, world(L, W, R, _, _, _, _, _, NZ)),
     setting(Agent, plan, plan(Res, _, _, _)),
     setting(Agent, statics, Statics),
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
+    mission_state_term(Agent, State),
     !,
-    once(plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result)).
+    (   arg(3, State, plan(Extra0, Margin0, RX0, RY0, GX0, GY0, Result0, Own0)),
+        Extra0 == Extra, Margin0 == Margin,
+        RX0 == RX, RY0 == RY, GX0 == GX, GY0 == GY
+    ->  Result = Result0, Own = Own0
+    ;   once(plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result1, Own1)),
+        nb_setarg(3, State, plan(Extra, Margin, RX, RY, GX, GY, Result1, Own1)),
+        Result = Result1, Own = Own1
+    ).
 
-plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result) :-
+plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result, Own) :-
     append(Extra, Statics, Os),
     NX is max(1, floor(L / Res)), NY is max(1, floor(W / Res)),
     N is NX * NY,
@@ -2056,7 +2102,11 @@ plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result
            ( C is Ro + R + Margin, mark_disc(Grid, X, Y, C) )),
     (   free_cell_near(Grid, RX, RY, 0.6, Start)
     ->  (   free_cell_near(Grid, GX, GY, NZ, Goal)
-        ->  (   astar(Grid, Start, Goal, Cells)
+        ->  (   own_cell(Start, RX, RY, Res), own_cell(Goal, GX, GY, Res)
+            ->  Own = true
+            ;   Own = false
+            ),
+            (   astar(Grid, Start, Goal, Cells)
             ->  Clear is R + Margin / 2,
                 route_points(Grid, Cells, RX, RY, GX, GY, Points),
                 pull_string(Points, Os, Clear, [_|Pulled]),
@@ -2070,11 +2120,17 @@ plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result
                 Result = no_route(Why)
             )
         ;   format(atom(Why), 'the goal is enclosed: no free cell within ~2f m of it (margin ~2f m)', [NZ, Margin]),
-            Result = no_route(Why)
+            Result = no_route(Why), Own = false
         )
     ;   format(atom(Why), 'the robot is hemmed in: no free cell within 0.60 m (margin ~2f m)', [Margin]),
-        Result = no_route(Why)
+        Result = no_route(Why), Own = false
     ).
+
+%   own_cell(+Cell, +X, +Y, +Res): Cell is the one (X, Y) lies in.
+
+own_cell(c(I, J), X, Y, Res) :-
+    I =:= floor(X / Res),
+    J =:= floor(Y / Res).
 
 maplist_round([], []).
 maplist_round([p(X0, Y0)|Ps0], [p(X, Y)|Ps]) :-

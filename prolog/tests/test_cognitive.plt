@@ -2084,6 +2084,85 @@ test(bad_world_option, [error(domain_error(positive_number, -1))]) :-
     start_mission(t1, [goal(ball, goto_ball_500000)],
                   [world(6.05, 4.05, 0.09, 0.09, 0.05, 0.1, 0.1, 0.25, -1)]).
 
+%   The goal verdict's shortcut (no_route_with_contact/3): with plan_ahead
+%   on, a route with the plan's margin from the robot's own cell to the
+%   goal's stands for the route with contact.  Over random worlds of
+%   static obstacles (walls of them across the way, so that the straight
+%   way is often blocked) the verdict is the one the plan with contact
+%   alone gives.
+
+contact_verdict(Agent, S, V) :-
+    cognitive:setting(Agent, world, world(L, W, R, OR, _, _, VZ, Col, _)),
+    memberchk(goal(GX, GY), S), memberchk(robot(RX, RY), S),
+    cognitive:setting(Agent, statics, Os),
+    (   \+ cognitive:victory_point(GX, GY, VZ, L, W, R, OR, Col, Os)
+    ->  V = band
+    ;   \+ cognitive:line_clear(RX, RY, GX, GY, Os, R),
+        cognitive:plan_route(Agent, S, [], 0.0, no_route(Why))
+    ->  atom_concat('unreachable: ', Why, Reason),
+        V = unreachable(Reason)
+    ;   cognitive:in_band(GX, GY, OR, Col, Os)
+    ->  V = approach
+    ;   V = clear
+    ).
+
+verdict_kind(unreachable(Why), K) :-
+    !,
+    (   sub_atom(Why, _, _, _, 'victory zone')
+    ->  K = band
+    ;   K = unreachable(Why)
+    ).
+verdict_kind(V, V).
+
+random_wall_world(Seed, Statics, At) :-
+    % a wall across the field at X, from Y0 up, of N obstacles 0.17 m apart
+    % (from 26 on it closes the field: the goal unreachable), up to three
+    % others anywhere, and half the time one 0.19-0.25 m from the robot
+    % (its cell free with contact, not with the plan's margin)
+    set_random(seed(Seed)),
+    random_between(2, 30, N),
+    X is 1.5 + random_float * 3.0,
+    Y0 is random_float * 3.0 - 1.0,
+    findall(o(X, Y, 0.09), ( between(1, N, K), Y is Y0 + 0.17 * K ), Wall),
+    random_between(0, 3, M),
+    findall(o(OX, OY, 0.09), ( between(1, M, _), OX is 0.3 + random_float * 5.4, OY is 0.3 + random_float * 3.4 ), Others),
+    RY is 0.3 + random_float * 3.4, GY is 0.2 + random_float * 3.6,
+    (   random_float < 0.5
+    ->  D is 0.19 + random_float * 0.06, A is random_float * 2 * pi,
+        NX is 0.6 + D * cos(A), NY is RY + D * sin(A),
+        Near = [o(NX, NY, 0.09)]
+    ;   Near = []
+    ),
+    append([Wall, Others, Near], Statics),
+    at(0.6, RY, 5.4, GY, [], At).
+
+test(verdict_shortcut_is_the_contact_plans_verdict, [forall(between(1, 200, Seed)), cleanup(end_mission(v1))]) :-
+    random_wall_world(Seed, Statics, At),
+    world_option(World),
+    start_escape(v1, [World, static_obstacles(Statics), plan_ahead(true)]),
+    situation(0, At, S),
+    (   cognitive:goal_verdict(v1, S, V)
+    ->  true
+    ;   V = none
+    ),
+    contact_verdict(v1, S, V0),
+    verdict_kind(V, K), verdict_kind(V0, K0),
+    assertion(K == K0).
+
+test(plan_ahead_reuses_the_verdicts_plan, [cleanup(end_mission(p1))]) :-
+    % the wall across the straight way: the verdict plans with the margin,
+    % and plan_ahead takes that plan on the same tick (the one plan kept
+    % in the store is it)
+    wall_statics(Os),
+    world_option(World),
+    start_escape(p1, [World, static_obstacles(Os), plan_ahead(true)]),
+    at(1.0, 2.0, 5.0, 2.0, [], At),
+    step(p1, safe(east), 0, At, C0),
+    C0 = command(_, false, goto_ball_500000, _, _, subgoal, Events),
+    assertion(memberchk(event(plan_ahead, _), Events)),
+    cognitive:mission_state_term(p1, state(_, _, plan([], Margin, 1.0, 2.0, 5.0, 2.0, route(_), true))),
+    assertion(Margin =:= 0.08).
+
 :- end_tests(cognitive_deliberation).
 
 %   The deliberation's own quadrant and compass (cognitive:region/3,
