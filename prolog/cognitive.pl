@@ -421,20 +421,18 @@ mission_state_term(Agent, State) :-
 %   mode.  (mission_state/2 gives both.)
 
 agenda(Agent, Goals) :-
-    (   var(Agent)
-    ->  mission_store(Agent, _)
-    ;   true
-    ),
-    mission_state_term(Agent, State),
-    arg(2, State, Goals).
+    state_arg(Agent, 2, Goals).
 
 mode(Agent, Mode) :-
+    state_arg(Agent, 1, Mode).
+
+state_arg(Agent, I, Value) :-
     (   var(Agent)
     ->  mission_store(Agent, _)
     ;   true
     ),
     mission_state_term(Agent, State),
-    arg(1, State, Mode).
+    arg(I, State, Value).
 
 %   set_agenda(+Agent, +Goals), set_mode(+Agent, +Mode): change them in
 %   the store (a copy, like every nb_setarg/3).

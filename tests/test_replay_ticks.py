@@ -19,12 +19,17 @@ def _replay(path: Path, repeats: int = 2) -> subprocess.CompletedProcess:
                           capture_output=True, text=True, timeout=120)
 
 
-def test_a_recorded_run_replays_with_the_same_commands_each_time_and_a_changed_input_changes_the_hash(tmp_path):
+def _record(tmp_path: Path, agents: int, scenarios: int, obstacles: int) -> Path:
     ticks = tmp_path / "ticks.txt"
-    rec = subprocess.run([sys.executable, str(ROOT / "bench" / "record_ticks.py"), "--agents", "6",
-                          "--scenarios", "12", "--obstacles", "5", "--out", str(ticks)],
+    rec = subprocess.run([sys.executable, str(ROOT / "bench" / "record_ticks.py"), "--agents", str(agents),
+                          "--scenarios", str(scenarios), "--obstacles", str(obstacles), "--out", str(ticks)],
                          capture_output=True, text=True, timeout=300)
     assert rec.returncode == 0, rec.stderr
+    return ticks
+
+
+def test_a_recorded_run_replays_with_the_same_commands_each_time_and_a_changed_input_changes_the_hash(tmp_path):
+    ticks = _record(tmp_path, 6, 12, 5)
     text = ticks.read_text()
     assert text.startswith("kb(goto_ball_500000,") and text.count("start_mission(") == 12
     assert not list(tmp_path.glob("*.part"))
@@ -66,11 +71,7 @@ def _can_count_instructions() -> bool:
 
 @pytest.mark.skipif(not _can_count_instructions(), reason="needs valgrind and a C compiler")
 def test_the_instruction_count_covers_the_ticks_only_and_gives_the_replays_hash(tmp_path):
-    ticks = tmp_path / "ticks.txt"
-    rec = subprocess.run([sys.executable, str(ROOT / "bench" / "record_ticks.py"), "--agents", "3",
-                          "--scenarios", "3", "--obstacles", "3", "--out", str(ticks)],
-                         capture_output=True, text=True, timeout=300)
-    assert rec.returncode == 0, rec.stderr
+    ticks = _record(tmp_path, 3, 3, 3)
     plain = _replay(ticks, 1)
     hash_ = re.findall(r"commands hash (\w+)", plain.stdout)[0]
     n = int(re.search(r"([\d,]+) agent-ticks in", plain.stdout).group(1).replace(",", ""))
