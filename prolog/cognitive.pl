@@ -108,7 +108,9 @@ timeout.  See docs/agent.md.
 Every switch is logged with the meta-rule that fired (mission_log/2).
 
 The percept is the list of facts of the rules (instinctive.pl); the
-situation is a list of:
+situation is a list of the facts below, in any order (the reactive level
+sends robot(X, Y), goal(X, Y) and obstacles(Os) first: the meta-rules
+look them up most, and memberchk/2 then finds them at once):
 
   - `tick(T)`: the tick number;
   - `danger_quadrants(N)`: how many quadrants hold an obstacle in the

@@ -70,15 +70,18 @@ class TickInputs(NamedTuple):
     escape: PerceptValues | None
 
     def terms(self) -> tuple[list, list]:
-        situation = [
-            ("tick", self.tick), ("danger_quadrants", self.danger_quadrants), ("closest", self.closest),
-            ("approaching", self.approaching), ("progress", self.progress),
-            ("obstacle", "direction", self.obstacle_direction),
-        ]
+        # robot, goal and obstacles first: the meta-rules look them up most (memberchk/2 finds
+        # them at once); the order means nothing else
+        situation: list = []
         if self.where is not None:
             rx, ry, gx, gy, near = self.where
             situation += [("robot", rx, ry), ("goal", gx, gy),
                           ("obstacles", [("o", *(float(v) for v in row)) for row in near])]
+        situation += [
+            ("tick", self.tick), ("danger_quadrants", self.danger_quadrants), ("closest", self.closest),
+            ("approaching", self.approaching), ("progress", self.progress),
+            ("obstacle", "direction", self.obstacle_direction),
+        ]
         if self.escape is not None:
             situation.append(("escape", _percept_terms(self.escape)))
         return _percept_terms(self.percept), situation
