@@ -13,7 +13,7 @@
 :- use_module(instinctive, [decide/5]).
 % Arithmetic compiled inline (no is/2 calls): the planner and the geometry are most of a tick.
 :- set_prolog_flag(optimise, true).
-:- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2]).
+:- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2, max_list/2]).
 :- use_module(library(apply), [foldl/4, exclude/3]).
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
@@ -469,8 +469,8 @@ goal_expansion(mission_state_term(Agent, State),
                ;   mission_store(Agent, Key),
                    nb_getval(Key, mission(_, _, State))
                )).
-goal_expansion(agenda_of(Agent, Goals), ( mission_state_term(Agent, State), arg(2, State, Goals) )).
-goal_expansion(mode_of(Agent, Mode), ( mission_state_term(Agent, State), arg(1, State, Mode) )).
+goal_expansion(agenda_of(Agent, Goals), ( mission_state_term(Agent, State), State = state(_, Goals, _) )).
+goal_expansion(mode_of(Agent, Mode), ( mission_state_term(Agent, State), State = state(Mode, _, _) )).
 
 new_counters(Agent, Settings, Goals) :-
     atom_concat('$qlkb_cognitive_counters:', Agent, Key),
@@ -544,15 +544,33 @@ mission_terms(Agent, Counters, Settings) :-
 setting_in(S, Name, Value) :-
     setting_slot(Name, I), arg(I, S, Value).
 
-goal_expansion(setting_in(S, Name, Value), arg(I, S, Value)) :-
-    atom(Name), setting_slot(Name, I).
-goal_expansion(counter_in(C, Name, Value), ( arg(I, C, V), V \== '$unset', Value = V )) :-
-    atom(Name), counter_slot(Name, I).
+%   A slot read by a known name is compiled as a unification with a
+%   pattern of the term, slot_pattern/4 (settings(_, ..., Value, ..., _)):
+%   the same as arg/3 for the store's terms, without a call (arg/3 is a
+%   foreign predicate; a call costs as much as the unification of a
+%   fifteen-argument pattern many times over).
+
+slot_pattern(Name, I, Value, Pattern) :-
+    (   Name == counters
+    ->  findall(J, counter_slot(_, J), Js)
+    ;   findall(J, setting_slot(_, J), Js)
+    ),
+    max_list(Js, Arity),
+    functor(Pattern, Name, Arity),
+    arg(I, Pattern, Value).
+
+goal_expansion(setting_in(S, Name, Value), S = P) :-
+    atom(Name), setting_slot(Name, I),
+    slot_pattern(settings, I, Value, P).
+goal_expansion(counter_in(C, Name, Value), ( C = P, V \== '$unset', Value = V )) :-
+    atom(Name), counter_slot(Name, I),
+    slot_pattern(counters, I, V, P).
 goal_expansion(set_counter_in(C, Name, Value), nb_setarg(I, C, Value)) :-
     atom(Name), counter_slot(Name, I).
 goal_expansion(bump_in(C, Name),
-               ( arg(I, C, V0), ( V0 == '$unset' -> V = 1 ; V is V0 + 1 ), nb_setarg(I, C, V) )) :-
-    atom(Name), counter_slot(Name, I).
+               ( C = P, ( V0 == '$unset' -> V = 1 ; V is V0 + 1 ), nb_setarg(I, C, V) )) :-
+    atom(Name), counter_slot(Name, I),
+    slot_pattern(counters, I, V0, P).
 goal_expansion(counters(Agent, Counters),
                (   nonvar(Agent), Agent = '$mission'(_, Counters, _, _)
                ->  true
@@ -566,19 +584,22 @@ goal_expansion(mission_terms(Agent, Counters, Settings),
                    nb_getval(Key, mission(Counters, Settings, _))
                )).
 goal_expansion(setting(Agent, Name, Value),
-               ( mission_terms(Agent, _, S), arg(I, S, Value) )) :-
-    atom(Name), setting_slot(Name, I).
+               ( mission_terms(Agent, _, S), S = P )) :-
+    atom(Name), setting_slot(Name, I),
+    slot_pattern(settings, I, Value, P).
 goal_expansion(counter(Agent, Name, Value),
-               ( counters(Agent, C), arg(I, C, V), V \== '$unset', Value = V )) :-
-    atom(Name), counter_slot(Name, I).
+               ( counters(Agent, C), C = P, V \== '$unset', Value = V )) :-
+    atom(Name), counter_slot(Name, I),
+    slot_pattern(counters, I, V, P).
 goal_expansion(set_counter(Agent, Name, Value),
                ( counters(Agent, C), nb_setarg(I, C, Value) )) :-
     atom(Name), counter_slot(Name, I).
 goal_expansion(bump(Agent, Name),
-               ( counters(Agent, C), arg(I, C, V0),
+               ( counters(Agent, C), C = P,
                  ( V0 == '$unset' -> V = 1 ; V is V0 + 1 ),
                  nb_setarg(I, C, V) )) :-
-    atom(Name), counter_slot(Name, I).
+    atom(Name), counter_slot(Name, I),
+    slot_pattern(counters, I, V0, P).
 
 %   failed_side(+Agent, ?Side): a detour on Side failed for this goal.
 
