@@ -15,6 +15,7 @@
 :- set_prolog_flag(optimise, true).
 :- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2, max_list/2]).
 :- use_module(library(apply), [foldl/4, exclude/3]).
+:- use_module(library(lists), [append/3]).
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
 
@@ -29,13 +30,68 @@
 memberchk_tail(X, Tail) :-
     memberchk(X, Tail).
 
-goal_expansion(memberchk(X, L),
-               ( '$memberchk'(X, L, Tail),
-                 (   nonvar(Tail)
-                 ->  true
-                 ;   Tail = [_|_],
-                     memberchk_tail(X, Tail)
-                 ) )).
+%   A list written out in the clause (memberchk(Mode, [go, subgoal])) is
+%   searched by the unifications themselves, in the list's order, the
+%   first that succeeds committed: what memberchk/2 does, without its
+%   call.  Any other list is searched by '$memberchk'/3 (below).
+
+goal_expansion(memberchk(X, L), Goal) :-
+    is_list(L), L = [_|_],
+    memberchk_unifications(L, X, Goal).
+
+memberchk_unifications([E], X, X = E) :-
+    !.
+memberchk_unifications([E|Es], X, ( X = E -> true ; Goal )) :-
+    memberchk_unifications(Es, X, Goal).
+
+%   The percept and the situation come in a known order (the paper's
+%   percept, fact_order/1; the reactive level's situation, robot, goal and
+%   obstacles first): a fact looked for at its place there is tried
+%   there first, by unification.  The facts before it must each be of
+%   the kind the order puts there (checked without binding anything),
+%   none of which can unify with the fact looked for, so that the
+%   element found is the first that unifies, as memberchk/2's; if any
+%   test fails, the list is searched as ever.
+
+fact_order([robot(zone, _), target(quadrant, _), obstacle(quadrant, _), target(direction, _)]).
+fact_order([robot(_, _), goal(_, _), obstacles(_), tick(_), danger_quadrants(_), closest(_),
+            approaching(_), progress(_), obstacle(direction, _), escape(_)]).
+
+goal_expansion(memberchk(X, L), ( Fast -> true ; Search )) :-
+    nonvar(X), var(L),
+    fact_order(Order),
+    append(Before, [Skeleton|_], Order),
+    subsumes_term(Skeleton, X),
+    \+ ( member(B, Before), \+ X \= B ),
+    !,
+    length(Before, K),
+    length(Es, K),
+    append(Es, [E|_], Prefix),
+    foldl(kind_test, Es, Before, true, Tests),
+    Fast = ( L = Prefix, Tests, E = X ),
+    memberchk_search(X, L, Search).
+goal_expansion(memberchk(X, L), Search) :-
+    memberchk_search(X, L, Search).
+
+%   kind_test(+E, +Skeleton, +Goal0, -Goal): Goal0, then E is an instance
+%   of Skeleton's kind: its functor, and the atom of its first argument
+%   where Skeleton has one; tested without binding E or its arguments.
+
+kind_test(E, Skeleton, G0, ( G0, nonvar(E), E = Shape, Tests )) :-
+    functor(Skeleton, Name, Arity),
+    functor(Shape, Name, Arity),
+    (   arg(1, Skeleton, A), atom(A)
+    ->  arg(1, Shape, A1),
+        Tests = (A1 == A)
+    ;   Tests = true
+    ).
+
+memberchk_search(X, L, ( '$memberchk'(X, L, Tail),
+                         (   nonvar(Tail)
+                         ->  true
+                         ;   Tail = [_|_],
+                             memberchk_tail(X, Tail)
+                         ) )).
 
 %   inline_goal(?Goal): a call of Goal, a predicate of one clause defined
 %   above the call, is compiled as that clause's body (its head's

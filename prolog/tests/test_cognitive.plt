@@ -2508,3 +2508,127 @@ test(after_the_plan_budget_a_stall_gives_up_only_after_a_third_of_give_up_ticks,
     budget_stall(t1, 99, M2), assertion(M2 = detour(_, _)).
 
 :- end_tests(cognitive_boundaries).
+
+
+                 /*******************************
+                 *     MEMBERCHK EXPANSION      *
+                 *******************************/
+
+%   cognitive.pl compiles memberchk/2 of a list written in the clause as
+%   unifications, and memberchk/2 of a percept or situation fact as a
+%   try at its place first (goal_expansion/2).  Both must do exactly what
+%   memberchk/2 does: succeed or fail alike, with the same bindings of
+%   the fact and the list (compared as variants after the call), on
+%   lists in the order the reactive level sends, in other orders, with
+%   unbound elements, duplicates and partial lists.
+
+:- begin_tests(memberchk_expansion).
+
+pattern(robot(_, _)).
+pattern(robot(zone, _)).
+pattern(robot(zone, victory)).
+pattern(goal(_, _)).
+pattern(obstacles(_)).
+pattern(tick(_)).
+pattern(progress(true)).
+pattern(closest(static)).
+pattern(danger_quadrants(_)).
+pattern(obstacle(direction, _)).
+pattern(target(direction, _)).
+pattern(target(quadrant, _)).
+pattern(escape(_)).
+
+element(robot(1.0, 2.0)).
+element(robot(zone, safe)).
+element(robot(zone, victory)).
+element(robot(_, safe)).
+element(goal(5.0, 2.0)).
+element(goal(_, 3.0)).
+element(obstacles([])).
+element(tick(4)).
+element(tick(_)).
+element(progress(false)).
+element(progress(true)).
+element(closest(static)).
+element(danger_quadrants(2)).
+element(obstacle(direction, east)).
+element(obstacle(quadrant, r2)).
+element(target(quadrant, r1)).
+element(target(direction, west)).
+element(target(_, north)).
+element(escape([robot(zone, safe)])).
+element(_).
+
+canonical([robot(1.0, 2.0), goal(5.0, 2.0), obstacles([]), tick(4), danger_quadrants(0), closest(static),
+           approaching(false), progress(true), obstacle(direction, east), escape([])]).
+canonical([robot(zone, safe), target(quadrant, r1), obstacle(quadrant, r2), target(direction, west)]).
+
+random_list(Seed, L) :-
+    % a third of the lists: a canonical one with up to three elements
+    % replaced by others; the rest random; some partial
+    set_random(seed(Seed)),
+    findall(E, element(E), Pool),
+    (   Seed mod 3 =:= 0
+    ->  findall(C, canonical(C), Cs),
+        Which is Seed mod 2,
+        nth0(Which, Cs, L0),
+        random_between(0, 3, K),
+        replace_random(K, Pool, L0, L1)
+    ;   random_between(0, 8, N),
+        length(L1, N),
+        maplist([E]>>random_member(E, Pool), L1)
+    ),
+    (   Seed mod 5 =:= 0
+    ->  append(L1, _, L)
+    ;   L = L1
+    ).
+
+replace_random(0, _, L, L) :-
+    !.
+replace_random(K, Pool, L0, L) :-
+    length(L0, N),
+    random_between(1, N, I),
+    random_member(E, Pool),
+    length(Front, I), append(Front, [_|Back], [x|L0]), Front = [x|Front1],
+    append(Front1, [E|Back], L1),
+    K1 is K - 1,
+    replace_random(K1, Pool, L1, L).
+
+same_as_memberchk(X0, L0) :-
+    copy_term(X0-L0, X1-L1),
+    copy_term(X0-L0, X2-L2),
+    % the list unknown when the clause is compiled (as the percept and
+    % the situation are), the fact's shape known, as in cognitive.pl
+    (   is_list(L0), ground(L0), var(X0)
+    ->  expand_goal(cognitive:memberchk(X1, L1), Expanded)      % a list written out
+    ;   expand_goal(cognitive:memberchk(X1, LV), Expanded), LV = L1
+    ),
+    assertion(Expanded \= cognitive:memberchk(_, _)),
+    (   lists:memberchk(X2, L2) -> R2 = yes(X2-L2) ; R2 = no ),
+    (   call(Expanded) -> R1 = yes(X1-L1) ; R1 = no ),
+    (   R1 = yes(_), R2 = yes(_) -> assertion(R1 =@= R2) ; assertion(R1 == R2) ).
+
+test(situation_and_percept_facts_as_memberchk, [forall(between(1, 400, Seed))]) :-
+    random_list(Seed, L),
+    forall(pattern(P), same_as_memberchk(P, L)).
+
+test(canonical_lists_take_the_fast_path_and_agree) :-
+    forall(( canonical(L), pattern(P) ), same_as_memberchk(P, L)).
+
+test(earlier_facts_that_could_unify_are_not_skipped) :-
+    % an element before the fact's place that could unify with it (an
+    % unbound argument where the order has an atom, an unbound element)
+    % is memberchk/2's answer, not the fact at its place
+    forall(member(P-L, [ target(direction, _)-[robot(zone, safe), target(_, north), obstacle(quadrant, r2), target(direction, west)],
+                         target(direction, _)-[robot(zone, safe), _, obstacle(quadrant, r2), target(direction, west)],
+                         obstacle(direction, _)-[robot(1.0, 2.0), goal(5.0, 2.0), obstacles([]), tick(4), danger_quadrants(0),
+                                                  closest(static), approaching(false), obstacle(_, north), obstacle(direction, east)],
+                         goal(_, _)-[robot(1.0, 2.0), _, goal(5.0, 2.0)],
+                         robot(zone, _)-[robot(_, safe), target(quadrant, r1)] ]),
+           same_as_memberchk(P, L)).
+
+test(written_out_lists_as_memberchk, [forall(member(X, [go, subgoal, wait, escape, detour(left, 3), _, detour(_, _)]))]) :-
+    forall(member(L, [[go, subgoal, detour(_, _)], [go], [wait, go, subgoal], [north, east]]),
+           same_as_memberchk(X, L)).
+
+:- end_tests(memberchk_expansion).
