@@ -501,7 +501,7 @@ set_agenda(Agent, Goals) :-
 
 set_mode(Agent, Mode) :-
     mission_state_term(Agent, State),
-    (   arg(1, State, Mode0), Mode0 == Mode
+    (   State = state(Mode0, _, _), Mode0 == Mode
     ->  true
     ;   nb_setarg(1, State, Mode)
     ).
