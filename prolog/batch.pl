@@ -3,7 +3,6 @@
             tick_all_timed/5            % +Agents, +Percepts, +Situations, -Commands, -Seconds
           ]).
 :- use_module(cognitive, [tick/4]).
-:- use_module(library(apply), [maplist/5]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
 
 /** <module> Lockstep batches of the cognitive level
@@ -34,7 +33,16 @@ tick_all(Agents, Percepts, Situations, Commands) :-
     ->  true
     ;   domain_error(batch_of_equal_lengths, lengths(Agents, Percepts, Situations))
     ),
-    maplist(tick, Agents, Percepts, Situations, Commands).
+    ticks(Agents, Percepts, Situations, Commands).
+
+%   ticks(+Agents, +Percepts, +Situations, -Commands): maplist/5 of
+%   tick/4 written out (a call of tick/4 for each agent, not a meta-call
+%   of it).
+
+ticks([], [], [], []).
+ticks([A|As], [P|Ps], [S|Ss], [C|Cs]) :-
+    tick(A, P, S, C),
+    ticks(As, Ps, Ss, Cs).
 
 %!  tick_all_timed(+Agents, +Percepts, +Situations, -Commands, -Seconds) is det.
 %
