@@ -284,16 +284,6 @@ store_decisions(Name) :-
 decision_key_range(N, Lo, Hi) :-
     Lo is N * 512, Hi is Lo + 511.
 
-%   decision_key(+KB, +Zone, +TQ, +OQ, +Direction, -Key) is semidet:
-%   the key of the percept's answer; fails if KB has no table or a value
-%   is not one the table holds.
-
-decision_key(KB, Z, T, O, D, Key) :-
-    atom(Z), atom(T), atom(O), atom(D),
-    kb_number_(KB, N),
-    zone_index(Z, A), quadrant_index(T, B), quadrant_index(O, C), direction_index(D, E),
-    Key is (((N * 4 + A) * 4 + B) * 4 + C) * 8 + E.
-
 zone_index(safe, 0).
 zone_index(not_safe, 1).
 zone_index(victory, 2).
@@ -312,6 +302,33 @@ direction_index(south, 4).
 direction_index(southwest, 5).
 direction_index(west, 6).
 direction_index(northwest, 7).
+
+%   In decision_key/6 the three tables are compiled as chains of
+%   unifications with their atoms (the values are atoms already), which
+%   cost less than a call of each table: the same answers, the same
+%   failure for an atom that is no key.
+
+goal_expansion(index_of(Table, Value, Index), Chain) :-
+    findall(V-I, call(Table, V, I), Pairs),
+    index_chain(Pairs, Value, Index, Chain).
+
+index_chain([V-I], X, J, ( X = V, J = I )) :-
+    !.
+index_chain([V-I|Pairs], X, J, ( X = V -> J = I ; Chain )) :-
+    index_chain(Pairs, X, J, Chain).
+
+%   decision_key(+KB, +Zone, +TQ, +OQ, +Direction, -Key) is semidet:
+%   the key of the percept's answer; fails if KB has no table or a value
+%   is not one the table holds.
+
+decision_key(KB, Z, T, O, D, Key) :-
+    atom(Z), atom(T), atom(O), atom(D),
+    kb_number_(KB, N),
+    index_of(zone_index, Z, A),
+    index_of(quadrant_index, T, B),
+    index_of(quadrant_index, O, C),
+    index_of(direction_index, D, E),
+    Key is (((N * 4 + A) * 4 + B) * 4 + C) * 8 + E.
 
 %   kb_index(+Rules, -Ranked, -Table) is det.
 %
