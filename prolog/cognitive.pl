@@ -121,6 +121,15 @@ inline_args([A|As], [P|Ps], Body, Inline) :-
         inline_args(As, Ps, Body, Inline1)
     ).
 
+%   distance(+X1, +Y1, +X2, +Y2, -D): the Euclidean distance, compiled
+%   inline wherever it is called below.
+
+distance(X1, Y1, X2, Y2, D) :-
+    DX is X2 - X1, DY is Y2 - Y1,
+    D is sqrt(DX * DX + DY * DY).
+
+inline_goal(distance(_, _, _, _, _)).
+
 /** <module> Cognitive level: meta-rules that switch goals and knowledge bases
 
 The cognitive level of the paper's Concurrent Autonomous Agent.  Each tick
@@ -1772,6 +1781,13 @@ watch_efficiency(Agent, Situation) :-
         ;   set_counter_in(C, slow, '$unset')     % clear_counter/2
         ),
         set_counter_in(C, window, window(0, Best, Best))
+    ;   N0 > 0,                                   % the window's term, changed in place
+        counter_in(C, window, Window)
+    ->  nb_setarg(1, Window, N),
+        (   Best == Best0
+        ->  true
+        ;   nb_setarg(3, Window, Best)
+        )
     ;   set_counter_in(C, window, window(N, B0, Best))
     ).
 watch_efficiency(_, _).
@@ -1821,9 +1837,8 @@ tangent(OD, Side, Dir) :-
 %   static obstacles (o(X, Y, R)), in metres, with the field's origin at
 %   its south-west corner.
 
-distance(X1, Y1, X2, Y2, D) :-
-    DX is X2 - X1, DY is Y2 - Y1,
-    D is sqrt(DX * DX + DY * DY).
+%   distance/5 is defined at the top of the file, to be compiled inline
+%   everywhere (inline_goal/1).
 
 %   region(+DX, +DY, -Quadrant): the quadrant r1..r4 of a vector, as
 %   qlkb.learning.abstraction.region (half-open by angle).
