@@ -956,6 +956,21 @@ replace_fact(Old, New, P0, P) :-
     ;   P = P0
     ).
 
+decide_or_stop(KB, Percept, A, CF, R) :-
+    (   decide(KB, Percept, A, CF, R)
+    ->  true
+    ;   A = stop, CF = 0.0, R = no_rule
+    ).
+
+current_goal(Agent, Goal) :-
+    agenda_of(Agent, Goals),
+    strip_subgoals(Goals, [Goal|_]).
+
+%   Both are compiled inline where a tick calls them (inline_goal/1).
+
+inline_goal(decide_or_stop(_, _, _, _, _)).
+inline_goal(current_goal(_, _)).
+
 %   instinct(+Agent, +Mode, +Percept, +Situation, -Decision)
 %
 %   The instinctive level's decision in Mode: decision(Action, KB, Rule, CF).
@@ -975,21 +990,11 @@ instinct(Agent, _Mode, Percept, _Situation, decision(A, KB, R, CF)) :-
     current_goal(Agent, goal(_, KB)),
     decide_or_stop(KB, Percept, A, CF, R).
 
-decide_or_stop(KB, Percept, A, CF, R) :-
-    (   decide(KB, Percept, A, CF, R)
-    ->  true
-    ;   A = stop, CF = 0.0, R = no_rule
-    ).
-
 collision_as_not_safe(P0, P) :-
     (   select(robot(zone, collision), P0, robot(zone, not_safe), P1)
     ->  P = P1
     ;   P = P0
     ).
-
-current_goal(Agent, Goal) :-
-    agenda_of(Agent, Goals),
-    strip_subgoals(Goals, [Goal|_]).
 
 %   behaviour(+Agent, +Percept, +Situation, +Mode0, +Decision0, -Mode, -Decision)
 %
