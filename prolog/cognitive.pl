@@ -2209,7 +2209,8 @@ astar(Grid, c(SI, SJ), c(GI, GJ), Cells) :-
     GK is GJ * NX + GI + 1,
     nb_setarg(SK, Gs, 0.0),
     heuristic(GI, GJ, Res, SI, SJ, H0),
-    astar_loop(t(SK, H0, []), NX, I0, I1, J0, J1, Blocked, Gs, Parents, GI, GJ, Res, GK),
+    SR is 1.0 * Res, SD is 1.4142135623730951 * Res,    % a step's cost, straight and diagonal
+    astar_loop(t(SK, H0, []), NX, I0, I1, J0, J1, Blocked, Gs, Parents, GI, GJ, Res, SR, SD, GK),
     path_cells(GK, SK, Parents, NX, [], Cells).
 
 %   The cells' marks in B: unbound a free cell, 1 an obstacle's
@@ -2217,17 +2218,17 @@ astar(Grid, c(SI, SJ), c(GI, GJ), Cells) :-
 %   is open to relax when unbound; a corner a diagonal move cuts only
 %   has to be no obstacle's.
 
-relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, DI, DJ, H0, H) :-
+relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, S, K, I, J, G, DI, DJ, H0, H) :-
     NI is I + DI, NJ is J + DJ,
     (   NI >= I0, NI =< I1, NJ >= J0, NJ =< J1,
         NK is NJ * NX + NI + 1,
         arg(NK, B, V), var(V)
-    ->  NG is G + 1.0 * Res,
+    ->  NG is G + S,
         relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H)
     ;   H = H0
     ).
 
-relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, DI, DJ, H0, H) :-
+relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, S, K, I, J, G, DI, DJ, H0, H) :-
     NI is I + DI, NJ is J + DJ,
     (   NI >= I0, NI =< I1, NJ >= J0, NJ =< J1,
         NK is NJ * NX + NI + 1,
@@ -2236,7 +2237,7 @@ relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, DI, 
         arg(KA, B, VA), VA \== 1,
         KB is NJ * NX + I + 1,          % (I, NJ)
         arg(KB, B, VB), VB \== 1
-    ->  NG is G + 1.4142135623730951 * Res,
+    ->  NG is G + S,
         relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H)
     ;   H = H0
     ).
@@ -2305,32 +2306,32 @@ heuristic(GI, GJ, Res, I, J, H) :-
 %   (inline_goal/1), the same goals without a call for each of a node's
 %   eight neighbours.
 
-inline_goal(relax_straight(_, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _)).
-inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _)).
+inline_goal(relax_straight(_, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _)).
+inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(relax_cell(_, _, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(heuristic(_, _, _, _, _, _)).
 inline_goal(heap_add(_, _, _, _)).
 
 
 
-astar_loop(t(K, _, Sub), NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, GK) :-
+astar_loop(t(K, _, Sub), NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, SD, GK) :-
     heap_pairing(Sub, Heap1),
     (   K =:= GK
     ->  true
     ;   arg(K, B, C), nonvar(C)             % closed already (a popped cell is never an obstacle's)
-    ->  astar_loop(Heap1, NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, GK)
+    ->  astar_loop(Heap1, NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, SD, GK)
     ;   nb_setarg(K, B, 2),
         arg(K, Gs, G),
         I is (K - 1) mod NX, J is (K - 1) // NX,
-        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 1, 0, Heap1, H1),
-        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, -1, 0, H1, H2),
-        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 0, 1, H2, H3),
-        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 0, -1, H3, H4),
-        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 1, 1, H4, H5),
-        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, 1, -1, H5, H6),
-        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, -1, 1, H6, H7),
-        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, K, I, J, G, -1, -1, H7, Heap2),
-        astar_loop(Heap2, NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, GK)
+        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, K, I, J, G, 1, 0, Heap1, H1),
+        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, K, I, J, G, -1, 0, H1, H2),
+        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, K, I, J, G, 0, 1, H2, H3),
+        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, K, I, J, G, 0, -1, H3, H4),
+        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SD, K, I, J, G, 1, 1, H4, H5),
+        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SD, K, I, J, G, 1, -1, H5, H6),
+        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SD, K, I, J, G, -1, 1, H6, H7),
+        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SD, K, I, J, G, -1, -1, H7, Heap2),
+        astar_loop(Heap2, NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, SD, GK)
     ).
 
 path_cells(K, SK, _, NX, Acc, [c(I, J)|Acc]) :-
