@@ -2091,11 +2091,9 @@ plan_route_own(Agent, Situation, Extra, Margin, Result, Own) :-
 plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result, Own) :-
     append(Extra, Statics, Os),
     NX is max(1, floor(L / Res)), NY is max(1, floor(W / Res)),
-    N is NX * NY,
-    functor(Blocked, cells, N),
     I0 is max(0, ceiling(R / Res - 0.5)), I1 is min(NX - 1, floor((L - R) / Res - 0.5)),
     J0 is max(0, ceiling(R / Res - 0.5)), J1 is min(NY - 1, floor((W - R) / Res - 0.5)),
-    Grid = grid(NX, Res, I0, I1, J0, J1, Blocked),
+    new_grid(Res, I0, I1, J0, J1, Grid),
     forall(member(o(X, Y, Ro), Os),
            ( C is Ro + R + Margin, mark_disc(Grid, X, Y, C) )),
     (   free_cell_near(Grid, RX, RY, 0.6, Start)
@@ -2136,53 +2134,111 @@ maplist_round([p(X0, Y0)|Ps0], [p(X, Y)|Ps]) :-
     Y is round(Y0 * 1000) / 1000,
     maplist_round(Ps0, Ps).
 
-mark_disc(grid(NX, Res, I0, I1, J0, J1, B), X, Y, C) :-
+%   new_grid(+Res, +I0, +I1, +J0, +J1, -Grid): the planner's grid of
+%   Res cells, grid(W, Off, Res, I0, I1, J0, J1, B), the cells (I, J)
+%   the robot fits in, I0 =< I =< I1, J0 =< J =< J1, all free.  Cell
+%   (I, J) is B's argument K = J * W + I + Off (cell_key/4): the box of
+%   those cells in rows of W, (I0, J0) at K = W + 2, inside a frame of
+%   cells marked 1, an obstacle's mark: a neighbour the search looks at
+%   outside the box is a frame cell, closed to it as an obstacle's cell
+%   is, so the search tests no bounds and finds a neighbour's key by
+%   adding the same offset to every cell's (+-1, +-W).  W is at least
+%   twice the box's width less one, so that K - GK, a cell's key less
+%   the goal's, names the cell's offset from the goal (the heuristic's
+%   table, heuristic_table/3).  The cells' marks in B: unbound a free
+%   cell, 1 an obstacle's (mark_disc/4) or the frame's; during the
+%   search, a float an open cell's cost so far (its g), 2 a closed one.
+
+new_grid(Res, I0, I1, J0, J1, grid(W, Off, Res, I0, I1, J0, J1, B)) :-
+    BW is max(1, I1 - I0 + 1), BH is max(1, J1 - J0 + 1),
+    W is max(BW + 2, 2 * BW - 1),
+    Off is (1 - J0) * W - I0 + 2,
+    N is (BH + 2) * W,
+    functor(B, cells, N),
+    Top is (BH + 1) * W,
+    frame_row(1, BW + 2, B),                    % row 0, below the box
+    TopA is Top + 1, TopB is Top + BW + 2,
+    frame_row(TopA, TopB, B),                   % the row above it
+    frame_sides(1, BH, W, BW, B).               % the columns either side
+
+frame_row(K, KB, B) :-
+    (   K > KB
+    ->  true
+    ;   nb_setarg(K, B, 1),
+        K1 is K + 1,
+        frame_row(K1, KB, B)
+    ).
+
+frame_sides(R, BH, W, BW, B) :-
+    (   R > BH
+    ->  true
+    ;   KA is R * W + 1, KB is KA + BW + 1,
+        nb_setarg(KA, B, 1), nb_setarg(KB, B, 1),
+        R1 is R + 1,
+        frame_sides(R1, BH, W, BW, B)
+    ).
+
+%   cell_key(+Grid, +I, +J, -K): the argument of Grid's marks that is
+%   cell (I, J)'s.
+
+cell_key(grid(W, Off, _, _, _, _, _, _), I, J, K) :-
+    K is J * W + I + Off.
+
+%   key_cell(+Grid, +K, -I, -J): the cell whose argument K is.
+
+key_cell(grid(W, _, _, I0, _, J0, _, _), K, I, J) :-
+    I is (K - 2) mod W + I0,
+    J is (K - 2) // W - 1 + J0.
+
+mark_disc(grid(W, Off, Res, I0, I1, J0, J1, B), X, Y, C) :-
     IA is max(I0, floor((X - C) / Res)), IB is min(I1, floor((X + C) / Res)),
     JA is max(J0, floor((Y - C) / Res)), JB is min(J1, floor((Y + C) / Res)),
     C2 is C * C,
-    mark_columns(IA, IB, JA, JB, NX, Res, X, Y, C2, B).
+    mark_columns(IA, IB, JA, JB, W, Off, Res, X, Y, C2, B).
 
 %   The cells (I, J), IA =< I =< IB, JA =< J =< JB, whose centre is
 %   closer than sqrt(C2) to (X, Y), marked: loops written out (no
 %   between/3 and forall/2, whose arithmetic would be called, not
 %   compiled).
 
-mark_columns(I, IB, JA, JB, NX, Res, X, Y, C2, B) :-
+mark_columns(I, IB, JA, JB, W, Off, Res, X, Y, C2, B) :-
     (   I > IB
     ->  true
     ;   CX is (I + 0.5) * Res - X,
-        mark_cells(JA, JB, I, CX, NX, Res, Y, C2, B),
+        KI is I + Off,
+        mark_cells(JA, JB, KI, CX, W, Res, Y, C2, B),
         I1 is I + 1,
-        mark_columns(I1, IB, JA, JB, NX, Res, X, Y, C2, B)
+        mark_columns(I1, IB, JA, JB, W, Off, Res, X, Y, C2, B)
     ).
 
-mark_cells(J, JB, I, CX, NX, Res, Y, C2, B) :-
+mark_cells(J, JB, KI, CX, W, Res, Y, C2, B) :-
     (   J > JB
     ->  true
     ;   CY is (J + 0.5) * Res - Y,
         (   CX * CX + CY * CY < C2
-        ->  K is J * NX + I + 1,
+        ->  K is J * W + KI,
             nb_setarg(K, B, 1)
         ;   true
         ),
         J1 is J + 1,
-        mark_cells(J1, JB, I, CX, NX, Res, Y, C2, B)
+        mark_cells(J1, JB, KI, CX, W, Res, Y, C2, B)
     ).
 
-cell_free(grid(NX, _, I0, I1, J0, J1, B), I, J) :-
+cell_free(Grid, I, J) :-
+    Grid = grid(_, _, _, I0, I1, J0, J1, B),
     I >= I0, I =< I1, J >= J0, J =< J1,
-    K is J * NX + I + 1,
+    cell_key(Grid, I, J, K),
     arg(K, B, V),
     var(V).
 
-cell_centre(grid(_, Res, _, _, _, _, _), I, J, X, Y) :-
+cell_centre(grid(_, _, Res, _, _, _, _, _), I, J, X, Y) :-
     X is (I + 0.5) * Res, Y is (J + 0.5) * Res.
 
 %   free_cell_near(+Grid, +X, +Y, +Radius, -Cell): the point's own cell
 %   if it is free, else the free cell nearest to it within Radius.
 
 free_cell_near(Grid, X, Y, Radius, c(I, J)) :-
-    Grid = grid(_, Res, _, _, _, _, _),
+    Grid = grid(_, _, Res, _, _, _, _, _),
     I00 is floor(X / Res), J00 is floor(Y / Res),
     (   cell_free(Grid, I00, J00)
     ->  I = I00, J = J00
@@ -2201,58 +2257,108 @@ free_cell_near(Grid, X, Y, Radius, c(I, J)) :-
 %   astar(+Grid, +Start, +Goal, -Cells): the cells c(I, J) of a shortest
 %   8-connected path from Start to Goal, both included.
 
-astar(Grid, c(SI, SJ), c(GI, GJ), Cells) :-
-    Grid = grid(NX, Res, I0, I1, J0, J1, Blocked),
-    functor(Blocked, _, N),
-    functor(Gs, g, N), functor(Parents, p, N),
-    SK is SJ * NX + SI + 1,
-    GK is GJ * NX + GI + 1,
-    nb_setarg(SK, Gs, 0.0),
+astar(Grid, Start, Goal, Cells) :-
+    astar_search(Grid, Start, Goal, SK, GK, Parents),
+    path_cells(GK, SK, Parents, Grid, [], Cells).
+
+%   astar_search(+Grid, +Start, +Goal, -SK, -GK, -Parents): the search,
+%   which leaves its marks in Grid's cells (2 the closed ones, a float
+%   an open one's g) and each reached cell's parent's key in Parents;
+%   SK and GK are Start's and Goal's keys.
+
+astar_search(Grid, c(SI, SJ), c(GI, GJ), SK, GK, Parents) :-
+    Grid = grid(W, _, Res, _, _, _, _, B),
+    functor(B, _, N),
+    functor(Parents, p, N),
+    cell_key(Grid, SI, SJ, SK),
+    cell_key(Grid, GI, GJ, GK),
+    heuristic_table(Grid, HT, HX, Centre),
+    HC is Centre - GK,
+    nb_setarg(SK, B, 0.0),
     heuristic(GI, GJ, Res, SI, SJ, H0),
     SR is 1.0 * Res, SD is 1.4142135623730951 * Res,    % a step's cost, straight and diagonal
-    astar_loop(t(SK, H0, []), NX, I0, I1, J0, J1, Blocked, Gs, Parents, GI, GJ, Res, SR, SD, GK),
-    path_cells(GK, SK, Parents, NX, [], Cells).
+    astar_loop(t(SK, H0, []), W, B, Parents, HT, HC, HX, SR, SD, GK).
 
-%   The cells' marks in B: unbound a free cell, 1 an obstacle's
-%   (mark_disc/4), 2 a closed one (expanded by the search): a neighbour
-%   is open to relax when unbound; a corner a diagonal move cuts only
-%   has to be no obstacle's.
+%   heuristic_table(+Grid, -HT, -HX, -Centre): the heuristic's table of
+%   Grid's geometry: HT's argument Centre + DY * W + DX is the heuristic
+%   (heuristic/6) of a cell DX columns and DY rows off the goal, |DX|
+%   and |DY| less than the box's width and height, or unbound until it
+%   is first needed (heuristic_entry/4 computes it then, with HX).  So
+%   the search finds a cell K's heuristic as HT's argument K + Centre -
+%   GK (GK the goal's key): the same float heuristic/6 gives, computed
+%   once per offset from the goal instead of once each time a cell's g
+%   improves.  The table depends on Res and the grid's shape only, not
+%   on the obstacles or the goal: it is kept (a global variable, in
+%   each thread its own) for the next plan on a grid of the same shape.
 
-relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, S, K, I, J, G, DI, DJ, H0, H) :-
-    NI is I + DI, NJ is J + DJ,
-    (   NI >= I0, NI =< I1, NJ >= J0, NJ =< J1,
-        NK is NJ * NX + NI + 1,
-        arg(NK, B, V), var(V)
-    ->  NG is G + S,
-        relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H)
+heuristic_table(grid(W, _, Res, I0, I1, J0, J1, _), HT, HX, Centre) :-
+    BW is max(1, I1 - I0 + 1), BH is max(1, J1 - J0 + 1),
+    HX = hx(Res, W, BW, BH),
+    Centre is (BH - 1) * W + BW,
+    (   nb_current(cognitive_planner_heuristic, h(HX0, HT0)),
+        HX0 == HX
+    ->  HT = HT0
+    ;   N is (2 * BH - 1) * W,
+        functor(HT1, h, N),
+        nb_setval(cognitive_planner_heuristic, h(HX, HT1)),
+        nb_getval(cognitive_planner_heuristic, h(_, HT))   % the stored copy, to fill in place
+    ).
+
+%   heuristic_entry(+HX, +HT, +HK, -H): H is HT's argument HK, the
+%   heuristic of the cell DX columns and DY rows off the goal, computed
+%   as heuristic/6 does (of the same integers |DX|, |DY|) and stored.
+
+heuristic_entry(hx(Res, W, BW, BH), HT, HK, H) :-
+    DX is (HK - 1) mod W - (BW - 1),
+    DY is (HK - 1) // W - (BH - 1),
+    heuristic(0, 0, Res, DX, DY, H),
+    nb_setarg(HK, HT, H).
+
+%   improve(+NK, +K, +NG, ...): cell NK's g is NG now, reached from K:
+%   NG and K stored, and NK added to the open set with NG plus its
+%   heuristic.
+
+improve(NK, K, NG, B, Parents, HT, HC, HX, H0, H) :-
+    nb_setarg(NK, B, NG),
+    nb_setarg(NK, Parents, K),
+    HK is NK + HC,
+    arg(HK, HT, HN0),
+    (   var(HN0)
+    ->  heuristic_entry(HX, HT, HK, HN)
+    ;   HN = HN0
+    ),
+    F is NG + HN,
+    heap_add(H0, F, NK, H).
+
+%   relax_straight(+NK, +V, ...): the straight neighbour NK, its mark V,
+%   of the cell K being expanded, its g G: open to relax when V is
+%   unbound (first reached) or a float (its g so far) greater than G
+%   plus the step's cost S; an obstacle's, the frame's and a closed cell
+%   (1, 2) are not.
+
+relax_straight(NK, V, K, NG, B, Parents, HT, HC, HX, H0, H) :-
+    (   var(V)
+    ->  improve(NK, K, NG, B, Parents, HT, HC, HX, H0, H)
+    ;   float(V),
+        NG < V
+    ->  improve(NK, K, NG, B, Parents, HT, HC, HX, H0, H)
     ;   H = H0
     ).
 
-relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, S, K, I, J, G, DI, DJ, H0, H) :-
-    NI is I + DI, NJ is J + DJ,
-    (   NI >= I0, NI =< I1, NJ >= J0, NJ =< J1,
-        NK is NJ * NX + NI + 1,
-        arg(NK, B, V), var(V),
-        KA is J * NX + NI + 1,          % (NI, J): I and J are inside the grid already
-        arg(KA, B, VA), VA \== 1,
-        KB is NJ * NX + I + 1,          % (I, NJ)
-        arg(KB, B, VB), VB \== 1
-    ->  NG is G + S,
-        relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H)
-    ;   H = H0
-    ).
+%   relax_diagonal(+NK, +VA, +VB, ...): the same for a diagonal
+%   neighbour, which the move reaches only if neither cell whose corner
+%   it cuts, their marks VA and VB, is an obstacle's (a corner is always
+%   in the box when NK is).
 
-relax_cell(NK, NI, NJ, K, NG, Gs, Parents, GI, GJ, Res, H0, H) :-
-    arg(NK, Gs, Old),
-    (   (   var(Old)
-        ->  true
-        ;   NG < Old
-        )
-    ->  nb_setarg(NK, Gs, NG),
-        nb_setarg(NK, Parents, K),
-        heuristic(GI, GJ, Res, NI, NJ, HN),
-        F is NG + HN,
-        heap_add(H0, F, NK, H)
+relax_diagonal(NK, VA, VB, K, NG, B, Parents, HT, HC, HX, H0, H) :-
+    arg(NK, B, V),
+    (   var(V),
+        VA \== 1, VB \== 1
+    ->  improve(NK, K, NG, B, Parents, HT, HC, HX, H0, H)
+    ;   float(V),
+        VA \== 1, VB \== 1,
+        NG < V
+    ->  improve(NK, K, NG, B, Parents, HT, HC, HX, H0, H)
     ;   H = H0
     ).
 
@@ -2271,6 +2377,14 @@ heap_add(H0, P, X, Q) :-
     ;   Q = t(X, P, [])                 % H0 is nil
     ).
 
+heap_meld(L, R, Q) :-
+    L = t(X, Px, SubL),
+    R = t(Y, Py, SubR),
+    (   Px < Py
+    ->  Q = t(X, Px, [R|SubL])
+    ;   Q = t(Y, Py, [L|SubR])
+    ).
+
 heap_pairing([], nil).
 heap_pairing([Q0|Qs], Q) :-
     heap_pairing_(Qs, Q0, Q).
@@ -2284,14 +2398,6 @@ heap_pairing_([Q1|Qs], Q0, Q) :-
         heap_meld(Q2, Q3, Q)
     ).
 
-heap_meld(L, R, Q) :-
-    L = t(X, Px, SubL),
-    R = t(Y, Py, SubR),
-    (   Px < Py
-    ->  Q = t(X, Px, [R|SubL])
-    ;   Q = t(Y, Py, [L|SubR])
-    ).
-
 heuristic(GI, GJ, Res, I, J, H) :-
     DX is abs(I - GI), DY is abs(J - GJ),
     H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)).
@@ -2300,55 +2406,64 @@ heuristic(GI, GJ, Res, I, J, H) :-
 %   eight neighbours are relaxed in the same order as ever (east, west,
 %   north, south, then the diagonals), each test inline; the arithmetic
 %   is the same, so the heap sees the same entries in the same order.
-%   The one-clause predicates it calls for each neighbour (relax_straight/9,
-%   relax_diagonal/9, relax_cell/12, heuristic/6, heap_add/4, defined
-%   above) are compiled inline: their clause's body in place of the call
-%   (inline_goal/1), the same goals without a call for each of a node's
-%   eight neighbours.
+%   The one-clause predicates it calls for each neighbour (relax_straight/12,
+%   relax_diagonal/13, improve/10, heap_add/4, defined above) are compiled
+%   inline: their clause's body in place of the call (inline_goal/1), the
+%   same goals without a call for each of a node's eight neighbours.  A
+%   popped cell is expanded by expand_cell/12, a clause of its own, so
+%   that the loop's other branches (the goal, a cell closed already) do
+%   not set the expansion's many variables.  The marks of the four
+%   straight neighbours, read before they are relaxed, are the corners'
+%   of the diagonal moves: relaxing a cell does not make it an
+%   obstacle's, so they are the marks the corner test would read.
 
-inline_goal(relax_straight(_, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _)).
-inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _)).
-inline_goal(relax_cell(_, _, _, _, _, _, _, _, _, _, _, _)).
-inline_goal(heuristic(_, _, _, _, _, _)).
+inline_goal(improve(_, _, _, _, _, _, _, _, _, _)).
+inline_goal(relax_straight(_, _, _, _, _, _, _, _, _, _, _)).
+inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(heap_add(_, _, _, _)).
+inline_goal(heap_meld(_, _, _)).
 
-
-
-astar_loop(t(K, _, Sub), NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, SD, GK) :-
+astar_loop(t(K, _, Sub), W, B, Parents, HT, HC, HX, SR, SD, GK) :-
     heap_pairing(Sub, Heap1),
     (   K =:= GK
     ->  true
-    ;   arg(K, B, C), nonvar(C)             % closed already (a popped cell is never an obstacle's)
-    ->  astar_loop(Heap1, NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, SD, GK)
-    ;   nb_setarg(K, B, 2),
-        arg(K, Gs, G),
-        I is (K - 1) mod NX, J is (K - 1) // NX,
-        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, K, I, J, G, 1, 0, Heap1, H1),
-        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, K, I, J, G, -1, 0, H1, H2),
-        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, K, I, J, G, 0, 1, H2, H3),
-        relax_straight(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, K, I, J, G, 0, -1, H3, H4),
-        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SD, K, I, J, G, 1, 1, H4, H5),
-        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SD, K, I, J, G, 1, -1, H5, H6),
-        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SD, K, I, J, G, -1, 1, H6, H7),
-        relax_diagonal(NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SD, K, I, J, G, -1, -1, H7, Heap2),
-        astar_loop(Heap2, NX, I0, I1, J0, J1, B, Gs, Parents, GI, GJ, Res, SR, SD, GK)
+    ;   arg(K, B, G), float(G)          % open: its g (2 once closed, a popped cell is never an obstacle's)
+    ->  nb_setarg(K, B, 2),
+        expand_cell(K, G, W, B, Parents, HT, HC, HX, SR, SD, GK, Heap1)
+    ;   astar_loop(Heap1, W, B, Parents, HT, HC, HX, SR, SD, GK)
     ).
 
-path_cells(K, SK, _, NX, Acc, [c(I, J)|Acc]) :-
+expand_cell(K, G, W, B, Parents, HT, HC, HX, SR, SD, GK, Heap1) :-
+    KE is K + 1, KW is K - 1, KN is K + W, KS is K - W,
+    arg(KE, B, VE), arg(KW, B, VW), arg(KN, B, VN), arg(KS, B, VS),
+    GS is G + SR,                       % a straight neighbour's g through K
+    relax_straight(KE, VE, K, GS, B, Parents, HT, HC, HX, Heap1, H1),
+    relax_straight(KW, VW, K, GS, B, Parents, HT, HC, HX, H1, H2),
+    relax_straight(KN, VN, K, GS, B, Parents, HT, HC, HX, H2, H3),
+    relax_straight(KS, VS, K, GS, B, Parents, HT, HC, HX, H3, H4),
+    KNE is KN + 1, KSE is KS + 1, KNW is KN - 1, KSW is KS - 1,
+    GD is G + SD,                       % a diagonal one's
+    relax_diagonal(KNE, VE, VN, K, GD, B, Parents, HT, HC, HX, H4, H5),
+    relax_diagonal(KSE, VE, VS, K, GD, B, Parents, HT, HC, HX, H5, H6),
+    relax_diagonal(KNW, VW, VN, K, GD, B, Parents, HT, HC, HX, H6, H7),
+    relax_diagonal(KSW, VW, VS, K, GD, B, Parents, HT, HC, HX, H7, Heap2),
+    astar_loop(Heap2, W, B, Parents, HT, HC, HX, SR, SD, GK).
+
+path_cells(K, SK, _, Grid, Acc, [c(I, J)|Acc]) :-
     K =:= SK,
     !,
-    I is (K - 1) mod NX, J is (K - 1) // NX.
-path_cells(K, SK, Parents, NX, Acc, Cells) :-
-    I is (K - 1) mod NX, J is (K - 1) // NX,
+    key_cell(Grid, K, I, J).
+path_cells(K, SK, Parents, Grid, Acc, Cells) :-
+    key_cell(Grid, K, I, J),
     arg(K, Parents, P),
-    path_cells(P, SK, Parents, NX, [c(I, J)|Acc], Cells).
+    path_cells(P, SK, Parents, Grid, [c(I, J)|Acc], Cells).
 
 %   route_points(+Grid, +Cells, +RX, +RY, +GX, +GY, -Points): the robot,
 %   the centres of the path's cells after its own, and the goal in place
 %   of its own cell's centre.
 
 route_points(Grid, [c(SI, SJ)|Cells], RX, RY, GX, GY, [p(RX, RY)|Points]) :-
-    Grid = grid(_, Res, _, _, _, _, _),
+    Grid = grid(_, _, Res, _, _, _, _, _),
     (   SI =:= floor(RX / Res), SJ =:= floor(RY / Res)
     ->  Rest = Cells
     ;   Rest = [c(SI, SJ)|Cells]
@@ -2358,7 +2473,7 @@ route_points(Grid, [c(SI, SJ)|Cells], RX, RY, GX, GY, [p(RX, RY)|Points]) :-
 cells_points(_, [], GX, GY, [p(GX, GY)]).
 cells_points(Grid, [c(I, J)], GX, GY, Points) :-
     !,
-    Grid = grid(_, Res, _, _, _, _, _),
+    Grid = grid(_, _, Res, _, _, _, _, _),
     (   I =:= floor(GX / Res), J =:= floor(GY / Res)
     ->  Points = [p(GX, GY)]
     ;   cell_centre(Grid, I, J, X, Y),

@@ -2247,6 +2247,159 @@ own_op(pop, H0-O0, H-O) :-
     ;   H = H0, O0 = [empty|O]
     ).
 
+test(planner_search_finds_the_reference_searchs_paths) :-
+    % the planner's A* (astar/4: a frame of blocked cells round the box
+    % instead of bounds tests, the g in the cells' marks, the heuristic
+    % from a table, the open set library(heaps)' pairing heap written out)
+    % is the search it replaced, kept below as ref_astar/12: on 300
+    % random grids (shapes, boxes, cell sizes, obstacles from none to
+    % dense, so equal routes and no route at all), the same path, or no
+    % path in both, and every cell of the box left in the same state:
+    % never reached, closed, or open with the same g (the same float),
+    % with the same parent (the cells closed when the goal is popped, and
+    % the parents, depend on the order of every pop)
+    set_random(seed(11)),
+    forall(between(1, 300, _),
+           ( random_search_world(Res, I0, I1, J0, J1, NX, Blocked, Start, Goal),
+             cognitive:new_grid(Res, I0, I1, J0, J1, G),
+             forall(member(c(I, J), Blocked), block_cell(G, I, J)),
+             ref_grid(NX, I0, I1, J0, J1, Blocked, B),
+             (   cognitive:astar_search(G, Start, Goal, SK, GK, Ps),
+                 cognitive:path_cells(GK, SK, Ps, G, [], Cells0)
+             ->  Cells = Cells0
+             ;   Cells = none
+             ),
+             (   ref_astar(NX, I0, I1, J0, J1, B, Res, Start, Goal, Ref, Gs, RPs)
+             ->  true
+             ;   Ref = none
+             ),
+             assertion(Cells == Ref),
+             (   Ref \== none
+             ->  search_states(G, Ps, I0, I1, J0, J1, States),
+                 ref_states(NX, B, Gs, RPs, I0, I1, J0, J1, RefStates),
+                 assertion(States == RefStates)
+             ;   true
+             ) )).
+
+%   search_states(+Grid, +Parents, +I0, +I1, +J0, +J1, -States): each
+%   cell of the box after the search: free (never reached), obstacle,
+%   open(G, Parent) or closed(Parent), Parent a cell c(I, J).
+search_states(G, Ps, I0, I1, J0, J1, States) :-
+    arg(8, G, B),
+    findall(S, ( between(J0, J1, J), between(I0, I1, I),
+                 cognitive:cell_key(G, I, J, K), arg(K, B, V), arg(K, Ps, P),
+                 (   var(P) -> PC = none ; cognitive:key_cell(G, P, PI, PJ), PC = c(PI, PJ) ),
+                 (   var(V) -> S = free
+                 ;   V == 1 -> S = obstacle
+                 ;   V == 2 -> S = closed(PC)
+                 ;   S = open(V, PC)
+                 ) ),
+            States).
+
+ref_states(NX, B, Gs, Ps, I0, I1, J0, J1, States) :-
+    findall(S, ( between(J0, J1, J), between(I0, I1, I),
+                 K is J * NX + I + 1, arg(K, B, V), arg(K, Gs, GV), arg(K, Ps, P),
+                 (   var(P) -> PC = none ; PI is (P - 1) mod NX, PJ is (P - 1) // NX, PC = c(PI, PJ) ),
+                 (   V == 1 -> S = obstacle
+                 ;   V == 2 -> S = closed(PC)
+                 ;   var(GV) -> S = free
+                 ;   S = open(GV, PC)
+                 ) ),
+            States).
+
+%   random_search_world(-Res, -I0, -I1, -J0, -J1, -NX, -Blocked, -Start, -Goal):
+%   a random grid NX cells wide, its box I0..I1 x J0..J1, the blocked
+%   cells of the box, and two free cells of it.
+random_search_world(Res, I0, I1, J0, J1, NX, Blocked, Start, Goal) :-
+    repeat,
+    random_member(Res, [0.1, 0.05, 0.2, 0.15]),
+    random_between(3, 24, NX), random_between(3, 24, NY),
+    random_between(0, 2, I0), random_between(0, 2, DI), I1 is NX - 1 - DI,
+    random_between(0, 2, J0), random_between(0, 2, DJ), J1 is NY - 1 - DJ,
+    random_member(P, [0.0, 0.05, 0.15, 0.3, 0.45]),
+    findall(c(I, J), ( between(I0, I1, I), between(J0, J1, J), maybe(P) ), Blocked),
+    findall(c(I, J), ( between(I0, I1, I), between(J0, J1, J), \+ memberchk(c(I, J), Blocked) ), Free),
+    Free \== [],                        % else another
+    !,
+    random_member(Start, Free), random_member(Goal, Free).
+
+%   The reference: the planner's A* as it was before the search was
+%   rewritten for speed (the cells K = J * NX + I + 1 of the whole
+%   grid, Blocked's marks unbound, 1 an obstacle's, 2 closed, the g and
+%   the parents in terms of their own, the bounds tested and the
+%   heuristic computed for each neighbour), with library(heaps).
+
+ref_grid(NX, _, I1, _, J1, Blocked, B) :-
+    N is NX * (J1 + 3),
+    functor(B, cells, N),
+    forall(member(c(I, J), Blocked),
+           ( K is J * NX + I + 1, nb_setarg(K, B, 1) )),
+    I1 < NX.
+
+ref_astar(NX, I0, I1, J0, J1, B, Res, c(SI, SJ), c(GI, GJ), Cells, Gs, Ps) :-
+    functor(B, _, N),
+    functor(Gs, g, N), functor(Ps, p, N),
+    SK is SJ * NX + SI + 1, GK is GJ * NX + GI + 1,
+    nb_setarg(SK, Gs, 0.0),
+    ref_heuristic(GI, GJ, Res, SI, SJ, H0),
+    empty_heap(E), add_to_heap(E, H0, SK, Heap),
+    Ctx = ctx(NX, I0, I1, J0, J1, B, Gs, Ps, GI, GJ, Res),
+    ref_loop(Heap, Ctx, GK),
+    ref_path(GK, SK, Ps, NX, [], Cells).
+
+ref_loop(Heap0, Ctx, GK) :-
+    get_from_heap(Heap0, _, K, Heap1),
+    Ctx = ctx(NX, _, _, _, _, B, Gs, _, _, _, _),
+    (   K =:= GK
+    ->  true
+    ;   arg(K, B, C), nonvar(C)
+    ->  ref_loop(Heap1, Ctx, GK)
+    ;   nb_setarg(K, B, 2),
+        arg(K, Gs, G),
+        I is (K - 1) mod NX, J is (K - 1) // NX,
+        foldl(ref_relax(Ctx, K, I, J, G),
+              [1-0, (-1)-0, 0-1, 0-(-1), 1-1, 1-(-1), (-1)-1, (-1)-(-1)],
+              Heap1, Heap2),
+        ref_loop(Heap2, Ctx, GK)
+    ).
+
+ref_relax(ctx(NX, I0, I1, J0, J1, B, Gs, Ps, GI, GJ, Res), K, I, J, G, DI-DJ, H0, H) :-
+    NI is I + DI, NJ is J + DJ,
+    (   NI >= I0, NI =< I1, NJ >= J0, NJ =< J1,
+        NK is NJ * NX + NI + 1,
+        arg(NK, B, V), var(V),
+        (   ( DI =:= 0 ; DJ =:= 0 )
+        ->  NG is G + 1.0 * Res
+        ;   KA is J * NX + NI + 1, arg(KA, B, VA), VA \== 1,
+            KB is NJ * NX + I + 1, arg(KB, B, VB), VB \== 1,
+            NG is G + 1.4142135623730951 * Res
+        ),
+        arg(NK, Gs, Old),
+        (   var(Old)
+        ->  true
+        ;   NG < Old
+        )
+    ->  nb_setarg(NK, Gs, NG),
+        nb_setarg(NK, Ps, K),
+        ref_heuristic(GI, GJ, Res, NI, NJ, HN),
+        F is NG + HN,
+        add_to_heap(H0, F, NK, H)
+    ;   H = H0
+    ).
+
+ref_heuristic(GI, GJ, Res, I, J, H) :-
+    DX is abs(I - GI), DY is abs(J - GJ),
+    H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)).
+
+ref_path(K, SK, _, NX, Acc, [c(I, J)|Acc]) :-
+    K =:= SK,
+    !,
+    I is (K - 1) mod NX, J is (K - 1) // NX.
+ref_path(K, SK, Ps, NX, Acc, Cells) :-
+    I is (K - 1) mod NX, J is (K - 1) // NX,
+    arg(K, Ps, P),
+    ref_path(P, SK, Ps, NX, [c(I, J)|Acc], Cells).
+
 :- end_tests(cognitive_geometry).
 
 
@@ -2261,8 +2414,14 @@ own_op(pop, H0-O0, H-O) :-
 %   0.09, one move 0.05 m a tick of 0.1 s, zones 0.10, 0.25, 0.50.
 
 %   An empty 10 x 10 grid of 0.1 m cells, every cell inside the field.
-empty_grid(grid(10, 0.1, 0, 9, 0, 9, B)) :-
-    functor(B, cells, 100).
+empty_grid(G) :-
+    cognitive:new_grid(0.1, 0, 9, 0, 9, G).
+
+%   block_cell(+Grid, +I, +J): cell (I, J) marked as an obstacle's.
+block_cell(G, I, J) :-
+    cognitive:cell_key(G, I, J, K),
+    arg(8, G, B),
+    nb_setarg(K, B, 1).
 
 points_close([], []).
 points_close([p(X, Y)|Ps], [p(X0, Y0)|Qs]) :-
@@ -2396,8 +2555,7 @@ test(astar_round_a_wall_takes_a_shortest_path) :-
     % north end, 3 straight and 3 diagonal steps (the south way is as
     % long; the first found is kept)
     empty_grid(G),
-    G = grid(_, _, _, _, _, _, B),
-    forall(member(J, [2, 3, 4]), ( K is J * 10 + 4 + 1, nb_setarg(K, B, 1) )),
+    forall(member(J, [2, 3, 4]), block_cell(G, 4, J)),
     cognitive:astar(G, c(2, 3), c(7, 3), Cells),
     assertion(Cells == [c(2, 3), c(3, 4), c(3, 5), c(4, 5), c(5, 5), c(6, 4), c(7, 3)]).
 
