@@ -2385,17 +2385,22 @@ heap_meld(L, R, Q) :-
     ;   Q = t(Y, Py, [L|SubR])
     ).
 
+inline_goal(heap_meld(_, _, _)).
+
+%   heap_pairing(+SubHeaps, -Heap): library(heaps)' pairing: the first
+%   two melded, melded with the pairing of the rest (one call for each
+%   two sub-heaps, the melds inline).
+
 heap_pairing([], nil).
 heap_pairing([Q0|Qs], Q) :-
-    heap_pairing_(Qs, Q0, Q).
-
-heap_pairing_([], Q, Q).
-heap_pairing_([Q1|Qs], Q0, Q) :-
-    heap_meld(Q0, Q1, Q2),
-    (   Qs == []
-    ->  Q = Q2
-    ;   heap_pairing(Qs, Q3),
-        heap_meld(Q2, Q3, Q)
+    (   Qs = [Q1|Qs1]
+    ->  heap_meld(Q0, Q1, Q2),
+        (   Qs1 == []
+        ->  Q = Q2
+        ;   heap_pairing(Qs1, Q3),
+            heap_meld(Q2, Q3, Q)
+        )
+    ;   Q = Q0
     ).
 
 heuristic(GI, GJ, Res, I, J, H) :-
@@ -2421,7 +2426,6 @@ inline_goal(improve(_, _, _, _, _, _, _, _, _, _)).
 inline_goal(relax_straight(_, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(heap_add(_, _, _, _)).
-inline_goal(heap_meld(_, _, _)).
 
 astar_loop(t(K, _, Sub), W, B, Parents, HT, HC, HX, SR, SD, GK) :-
     heap_pairing(Sub, Heap1),
