@@ -2488,17 +2488,52 @@ cells_points(Grid, [c(I, J)|Cells], GX, GY, [p(X, Y)|Points]) :-
     cells_points(Grid, Cells, GX, GY, Points).
 
 %   pull_string(+Points, +Obstacles, +Clear, -Pulled): the first point,
-%   then only the corners the straight way cannot cut, then the last.
+%   then only the corners the straight way cannot cut, then the last:
+%   from each corner kept, A, the next point is dropped while the
+%   segment from A to the one after it is clear (line_clear/6, written
+%   out below).
 
 pull_string([P], _, _, [P]) :- !.
 pull_string([P0|Ps], Os, Clear, [P0|Pulled]) :-
-    pull(P0, Ps, Os, Clear, Pulled).
+    bands(Os, Clear, Bs),
+    P0 = p(AX, AY),
+    pull(AX, AY, Ps, Bs, Pulled).
 
-pull(_, [P], _, _, [P]) :- !.
-pull(p(AX, AY), [P1, P2|Ps], Os, Clear, Out) :-
-    P2 = p(BX, BY),
-    (   line_clear(AX, AY, BX, BY, Os, Clear)
-    ->  pull(p(AX, AY), [P2|Ps], Os, Clear, Out)
+%   bands(+Obstacles, +Clear, -Bands): each o(X, Y, R) as b(X, Y, L), L
+%   the square line_clear/6 compares a segment's squared gap with,
+%   (R + Clear) * (R + Clear): the same float, computed once per
+%   obstacle instead of once per obstacle and segment.
+
+bands([], _, []).
+bands([O|Os], Clear, Bs) :-
+    (   O = o(X, Y, R)
+    ->  L is (R + Clear) * (R + Clear),
+        Bs = [b(X, Y, L)|Bs1]
+    ;   Bs = Bs1                        % line_clear/6's member/2 skips it
+    ),
+    bands(Os, Clear, Bs1).
+
+pull(_, _, [P], _, [P]) :- !.
+pull(AX, AY, [P1|Ps], Bs, Out) :-
+    Ps = [p(BX, BY)|_],
+    DX is BX - AX, DY is BY - AY,
+    L2 is DX * DX + DY * DY,
+    (   bands_clear(Bs, AX, AY, DX, DY, L2)
+    ->  pull(AX, AY, Ps, Bs, Out)
     ;   Out = [P1|Out1],
-        pull(P1, [P2|Ps], Os, Clear, Out1)
+        P1 = p(X1, Y1),
+        pull(X1, Y1, Ps, Bs, Out1)
     ).
+
+%   bands_clear(+Bands, +AX, +AY, +DX, +DY, +L2): line_clear/6 of the
+%   segment from (AX, AY) by (DX, DY), L2 its squared length: no band
+%   whose centre's squared gap to it, segment_gap2/8 (compiled inline),
+%   is less than its L.
+
+inline_goal(segment_gap2(_, _, _, _, _, _, _, _)).
+
+bands_clear([], _, _, _, _, _).
+bands_clear([b(X, Y, L)|Bs], AX, AY, DX, DY, L2) :-
+    segment_gap2(AX, AY, DX, DY, L2, X, Y, D2),
+    \+ D2 < L,
+    bands_clear(Bs, AX, AY, DX, DY, L2).
