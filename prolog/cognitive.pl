@@ -2194,35 +2194,47 @@ mark_disc(grid(W, Off, Res, I0, I1, J0, J1, B), X, Y, C) :-
     IA is max(I0, floor((X - C) / Res)), IB is min(I1, floor((X + C) / Res)),
     JA is max(J0, floor((Y - C) / Res)), JB is min(J1, floor((Y + C) / Res)),
     C2 is C * C,
-    mark_columns(IA, IB, JA, JB, W, Off, Res, X, Y, C2, B).
+    rows_squares(JA, JB, Res, Y, CY2s),
+    mark_columns(IA, IB, JA, CY2s, W, Off, Res, X, C2, B).
 
 %   The cells (I, J), IA =< I =< IB, JA =< J =< JB, whose centre is
 %   closer than sqrt(C2) to (X, Y), marked: loops written out (no
 %   between/3 and forall/2, whose arithmetic would be called, not
-%   compiled).
+%   compiled).  A cell's test is CX * CX + CY * CY < C2, CX and CY its
+%   centre's offsets from (X, Y); CY * CY is computed once per row
+%   (rows_squares/5) and CX * CX once per column, the same products the
+%   test would compute for each cell, so the same sums.
 
-mark_columns(I, IB, JA, JB, W, Off, Res, X, Y, C2, B) :-
+rows_squares(J, JB, Res, Y, CY2s) :-
+    (   J > JB
+    ->  CY2s = []
+    ;   CY is (J + 0.5) * Res - Y,
+        CY2 is CY * CY,
+        CY2s = [CY2|CY2s1],
+        J1 is J + 1,
+        rows_squares(J1, JB, Res, Y, CY2s1)
+    ).
+
+mark_columns(I, IB, JA, CY2s, W, Off, Res, X, C2, B) :-
     (   I > IB
     ->  true
     ;   CX is (I + 0.5) * Res - X,
+        CX2 is CX * CX,
         KI is I + Off,
-        mark_cells(JA, JB, KI, CX, W, Res, Y, C2, B),
+        mark_cells(CY2s, JA, KI, CX2, W, C2, B),
         I1 is I + 1,
-        mark_columns(I1, IB, JA, JB, W, Off, Res, X, Y, C2, B)
+        mark_columns(I1, IB, JA, CY2s, W, Off, Res, X, C2, B)
     ).
 
-mark_cells(J, JB, KI, CX, W, Res, Y, C2, B) :-
-    (   J > JB
-    ->  true
-    ;   CY is (J + 0.5) * Res - Y,
-        (   CX * CX + CY * CY < C2
-        ->  K is J * W + KI,
-            nb_setarg(K, B, 1)
-        ;   true
-        ),
-        J1 is J + 1,
-        mark_cells(J1, JB, KI, CX, W, Res, Y, C2, B)
-    ).
+mark_cells([], _, _, _, _, _, _).
+mark_cells([CY2|CY2s], J, KI, CX2, W, C2, B) :-
+    (   CX2 + CY2 < C2
+    ->  K is J * W + KI,
+        nb_setarg(K, B, 1)
+    ;   true
+    ),
+    J1 is J + 1,
+    mark_cells(CY2s, J1, KI, CX2, W, C2, B).
 
 cell_free(Grid, I, J) :-
     Grid = grid(_, _, _, I0, I1, J0, J1, B),
