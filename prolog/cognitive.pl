@@ -2094,8 +2094,7 @@ plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result
     I0 is max(0, ceiling(R / Res - 0.5)), I1 is min(NX - 1, floor((L - R) / Res - 0.5)),
     J0 is max(0, ceiling(R / Res - 0.5)), J1 is min(NY - 1, floor((W - R) / Res - 0.5)),
     new_grid(Res, I0, I1, J0, J1, Grid),
-    forall(member(o(X, Y, Ro), Os),
-           ( C is Ro + R + Margin, mark_disc(Grid, X, Y, C) )),
+    mark_discs(Os, Grid, R, Margin),
     (   free_cell_near(Grid, RX, RY, 0.6, Start)
     ->  (   free_cell_near(Grid, GX, GY, NZ, Goal)
         ->  (   own_cell(Start, RX, RY, Res), own_cell(Goal, GX, GY, Res)
@@ -2156,7 +2155,8 @@ new_grid(Res, I0, I1, J0, J1, grid(W, Off, Res, I0, I1, J0, J1, B)) :-
     N is (BH + 2) * W,
     functor(B, cells, N),
     Top is (BH + 1) * W,
-    frame_row(1, BW + 2, B),                    % row 0, below the box
+    Row0B is BW + 2,
+    frame_row(1, Row0B, B),                     % row 0, below the box
     TopA is Top + 1, TopB is Top + BW + 2,
     frame_row(TopA, TopB, B),                   % the row above it
     frame_sides(1, BH, W, BW, B).               % the columns either side
@@ -2164,7 +2164,7 @@ new_grid(Res, I0, I1, J0, J1, grid(W, Off, Res, I0, I1, J0, J1, B)) :-
 frame_row(K, KB, B) :-
     (   K > KB
     ->  true
-    ;   nb_setarg(K, B, 1),
+    ;   arg(K, B, 1),
         K1 is K + 1,
         frame_row(K1, KB, B)
     ).
@@ -2173,7 +2173,7 @@ frame_sides(R, BH, W, BW, B) :-
     (   R > BH
     ->  true
     ;   KA is R * W + 1, KB is KA + BW + 1,
-        nb_setarg(KA, B, 1), nb_setarg(KB, B, 1),
+        arg(KA, B, 1), arg(KB, B, 1),
         R1 is R + 1,
         frame_sides(R1, BH, W, BW, B)
     ).
@@ -2189,6 +2189,22 @@ cell_key(grid(W, Off, _, _, _, _, _, _), I, J, K) :-
 key_cell(grid(W, _, _, I0, _, J0, _, _), K, I, J) :-
     I is (K - 2) mod W + I0,
     J is (K - 2) // W - 1 + J0.
+
+%   mark_discs(+Obstacles, +Grid, +R, +Margin): the cells closer than
+%   R + Margin to an obstacle's surface marked.  The marks (1) here and
+%   the frame's (new_grid/6) bind free cells (no nb_setarg/3, which
+%   copies and is a call each), in a plain recursion, not forall/2,
+%   which would undo them: they are made before any choice point of the
+%   plan, and are never changed (the search changes free cells only).
+
+mark_discs([], _, _, _).
+mark_discs([o(X, Y, Ro)|Os], Grid, R, Margin) :-
+    !,
+    C is Ro + R + Margin,
+    mark_disc(Grid, X, Y, C),
+    mark_discs(Os, Grid, R, Margin).
+mark_discs([_|Os], Grid, R, Margin) :-      % not an o/3: member/2 skipped it
+    mark_discs(Os, Grid, R, Margin).
 
 mark_disc(grid(W, Off, Res, I0, I1, J0, J1, B), X, Y, C) :-
     IA is max(I0, floor((X - C) / Res)), IB is min(I1, floor((X + C) / Res)),
@@ -2230,7 +2246,7 @@ mark_cells([], _, _, _, _, _, _).
 mark_cells([CY2|CY2s], J, KI, CX2, W, C2, B) :-
     (   CX2 + CY2 < C2
     ->  K is J * W + KI,
-        nb_setarg(K, B, 1)
+        arg(K, B, 1)                    % free, or 1 already
     ;   true
     ),
     J1 is J + 1,
