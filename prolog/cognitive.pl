@@ -2439,14 +2439,16 @@ heuristic(GI, GJ, Res, I, J, H) :-
 %   eight neighbours are relaxed in the same order as ever (east, west,
 %   north, south, then the diagonals), each test inline; the arithmetic
 %   is the same, so the heap sees the same entries in the same order.
-%   The one-clause predicates it calls for each neighbour (relax_straight/12,
-%   relax_diagonal/13, improve/10, heap_add/4, defined above) are compiled
+%   The one-clause predicates it calls for each neighbour (relax_straight/11,
+%   relax_diagonal/12, improve/10, heap_add/4, defined above) are compiled
 %   inline: their clause's body in place of the call (inline_goal/1), the
-%   same goals without a call for each of a node's eight neighbours.  A
-%   popped cell is expanded by expand_cell/12, a clause of its own, so
-%   that the loop's other branches (the goal, a cell closed already) do
-%   not set the expansion's many variables.  The marks of the four
-%   straight neighbours, read before they are relaxed, are the corners'
+%   same goals without a call for each of a node's eight neighbours.  So
+%   is expand_cell/12, the expansion of a popped cell, below, into the
+%   loop, astar_loop/10: the loop's other branches (the goal, a cell
+%   closed already, a few pops a plan) then set the expansion's many
+%   variables, which costs less than a call for each expansion.  The
+%   marks of the four straight neighbours, read before they are
+%   relaxed, are the corners'
 %   of the diagonal moves: relaxing a cell does not make it an
 %   obstacle's, so they are the marks the corner test would read.
 
@@ -2454,16 +2456,6 @@ inline_goal(improve(_, _, _, _, _, _, _, _, _, _)).
 inline_goal(relax_straight(_, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(relax_diagonal(_, _, _, _, _, _, _, _, _, _, _, _)).
 inline_goal(heap_add(_, _, _, _)).
-
-astar_loop(t(K, _, Sub), W, B, Parents, HT, HC, HX, SR, SD, GK) :-
-    heap_pairing(Sub, Heap1),
-    (   K =:= GK
-    ->  true
-    ;   arg(K, B, G), float(G)          % open: its g (2 once closed, a popped cell is never an obstacle's)
-    ->  nb_setarg(K, B, 2),
-        expand_cell(K, G, W, B, Parents, HT, HC, HX, SR, SD, GK, Heap1)
-    ;   astar_loop(Heap1, W, B, Parents, HT, HC, HX, SR, SD, GK)
-    ).
 
 expand_cell(K, G, W, B, Parents, HT, HC, HX, SR, SD, GK, Heap1) :-
     KE is K + 1, KW is K - 1, KN is K + W, KS is K - W,
@@ -2480,6 +2472,18 @@ expand_cell(K, G, W, B, Parents, HT, HC, HX, SR, SD, GK, Heap1) :-
     relax_diagonal(KNW, VW, VN, K, GD, B, Parents, HT, HC, HX, H6, H7),
     relax_diagonal(KSW, VW, VS, K, GD, B, Parents, HT, HC, HX, H7, Heap2),
     astar_loop(Heap2, W, B, Parents, HT, HC, HX, SR, SD, GK).
+
+inline_goal(expand_cell(_, _, _, _, _, _, _, _, _, _, _, _)).
+
+astar_loop(t(K, _, Sub), W, B, Parents, HT, HC, HX, SR, SD, GK) :-
+    heap_pairing(Sub, Heap1),
+    (   K =:= GK
+    ->  true
+    ;   arg(K, B, G), float(G)          % open: its g (2 once closed, a popped cell is never an obstacle's)
+    ->  nb_setarg(K, B, 2),
+        expand_cell(K, G, W, B, Parents, HT, HC, HX, SR, SD, GK, Heap1)
+    ;   astar_loop(Heap1, W, B, Parents, HT, HC, HX, SR, SD, GK)
+    ).
 
 path_cells(K, SK, _, Grid, Acc, [c(I, J)|Acc]) :-
     K =:= SK,
