@@ -2307,6 +2307,36 @@ ref_states(NX, B, Gs, Ps, I0, I1, J0, J1, States) :-
                  ) ),
             States).
 
+test(planner_marks_the_cells_within_each_disc) :-
+    % mark_discs/4 (rows' and columns' squares computed once, marks bound)
+    % marks exactly the box's cells whose centre is closer than
+    % Ro + R + Margin to a disc's centre, as the test of each cell,
+    % CX * CX + CY * CY < C * C, would, and no cell outside the box
+    set_random(seed(5)),
+    forall(between(1, 100, _),
+           ( random_member(Res, [0.1, 0.05, 0.2]),
+             random_between(0, 2, I0), random_between(5, 20, I1),
+             random_between(0, 2, J0), random_between(5, 20, J1),
+             findall(o(X, Y, Ro),
+                     ( between(1, 3, _), random(0.0, 2.5, X), random(0.0, 2.5, Y),
+                       random(0.0, 0.4, Ro) ),
+                     Os),
+             cognitive:new_grid(Res, I0, I1, J0, J1, G),
+             cognitive:mark_discs(Os, G, 0.09, 0.08),
+             forall(( between(I0, I1, I), between(J0, J1, J) ),
+                    ( (   member(o(X, Y, Ro), Os),
+                          C is Ro + 0.09 + 0.08,
+                          CX is (I + 0.5) * Res - X, CY is (J + 0.5) * Res - Y,
+                          CX * CX + CY * CY < C * C
+                      ->  Expected = blocked
+                      ;   Expected = free
+                      ),
+                      (   cognitive:cell_free(G, I, J) -> Got = free ; Got = blocked ),
+                      assertion(Got == Expected) )),
+             IOut is I1 + 1, JOut is J1 + 1,
+             assertion(\+ cognitive:cell_free(G, IOut, J0)),
+             assertion(\+ cognitive:cell_free(G, I0, JOut)) )).
+
 %   random_search_world(-Res, -I0, -I1, -J0, -J1, -NX, -Blocked, -Start, -Goal):
 %   a random grid NX cells wide, its box I0..I1 x J0..J1, the blocked
 %   cells of the box, and two free cells of it.
