@@ -2559,13 +2559,17 @@ pull(AX, AY, [P1|Ps], Bs, Out) :-
 
 %   bands_clear(+Bands, +AX, +AY, +DX, +DY, +L2): line_clear/6 of the
 %   segment from (AX, AY) by (DX, DY), L2 its squared length: no band
-%   whose centre's squared gap to it, segment_gap2/8 (compiled inline),
-%   is less than its L.
-
-inline_goal(segment_gap2(_, _, _, _, _, _, _, _)).
+%   whose centre's squared gap to it is less than its L.  The gap is
+%   segment_gap2/8's, its steps' arithmetic fused into fewer is/2 (the
+%   same float operations in the same order, fewer floats stored).
 
 bands_clear([], _, _, _, _, _).
 bands_clear([b(X, Y, L)|Bs], AX, AY, DX, DY, L2) :-
-    segment_gap2(AX, AY, DX, DY, L2, X, Y, D2),
-    \+ D2 < L,
+    (   L2 =:= 0
+    ->  T = 0.0
+    ;   T is max(0.0, min(1.0, ((X - AX) * DX + (Y - AY) * DY) / L2))
+    ),
+    PX is AX + T * DX - X,
+    PY is AY + T * DY - Y,
+    \+ PX * PX + PY * PY < L,
     bands_clear(Bs, AX, AY, DX, DY, L2).
