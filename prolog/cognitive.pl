@@ -2144,7 +2144,7 @@ maplist_round([p(X0, Y0)|Ps0], [p(X, Y)|Ps]) :-
 %   adding the same offset to every cell's (+-1, +-W).  W is at least
 %   twice the box's width less one, so that K - GK, a cell's key less
 %   the goal's, names the cell's offset from the goal (the heuristic's
-%   table, heuristic_table/3).  The cells' marks in B: unbound a free
+%   table, heuristic_table/4).  The cells' marks in B: unbound a free
 %   cell, 1 an obstacle's (mark_disc/4) or the frame's; during the
 %   search, a float an open cell's cost so far (its g), 2 a closed one.
 
