@@ -2422,13 +2422,13 @@ heuristic_table(grid(W, _, Res, I0, I1, J0, J1, _), HT, HX, Centre) :-
     BW is max(1, I1 - I0 + 1), BH is max(1, J1 - J0 + 1),
     HX = hx(Res, W, BW, BH),
     Centre is (BH - 1) * W + BW,
-    (   nb_current(cognitive_planner_heuristic, h(HX0, HT0)),
+    (   nb_current('$qlkb_cognitive_heuristic', h(HX0, HT0)),
         HX0 == HX
     ->  HT = HT0
     ;   N is (2 * BH - 1) * W,
         functor(HT1, h, N),
-        nb_setval(cognitive_planner_heuristic, h(HX, HT1)),
-        nb_getval(cognitive_planner_heuristic, h(_, HT))   % the stored copy, to fill in place
+        nb_setval('$qlkb_cognitive_heuristic', h(HX, HT1)),
+        nb_getval('$qlkb_cognitive_heuristic', h(_, HT))   % the stored copy, to fill in place
     ).
 
 %   heuristic_entry(+HX, +HT, +HK, -H): H is HT's argument HK, the
