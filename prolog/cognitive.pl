@@ -54,8 +54,8 @@ memberchk_unifications([E|Es], X, ( X = E -> true ; Goal )) :-
 %   test fails, the list is searched as ever.
 
 fact_order([robot(zone, _), target(quadrant, _), obstacle(quadrant, _), target(direction, _)]).
-fact_order([robot(_, _), goal(_, _), obstacles(_), tick(_), danger_quadrants(_), closest(_),
-            approaching(_), progress(_), obstacle(direction, _), escape(_)]).
+fact_order([robot(_, _), goal(_, _), obstacles(_), progress(_), tick(_), danger_quadrants(_),
+            closest(_), approaching(_), obstacle(direction, _), escape(_)]).
 
 goal_expansion(memberchk(X, L), ( Fast -> true ; Search )) :-
     nonvar(X), var(L),
@@ -174,8 +174,10 @@ Every switch is logged with the meta-rule that fired (mission_log/2).
 
 The percept is the list of facts of the rules (instinctive.pl); the
 situation is a list of the facts below, in any order (the reactive level
-sends robot(X, Y), goal(X, Y) and obstacles(Os) first: the meta-rules
-look them up most, and memberchk/2 then finds them at once):
+sends robot(X, Y), goal(X, Y), obstacles(Os) and progress(B) first, then
+tick, danger_quadrants, closest, approaching, obstacle(direction, D) and
+escape: memberchk/2 in this module tries a fact at that place first,
+fact_order/1):
 
   - `tick(T)`: the tick number;
   - `danger_quadrants(N)`: how many quadrants hold an obstacle in the

@@ -2747,8 +2747,8 @@ element(target(_, north)).
 element(escape([robot(zone, safe)])).
 element(_).
 
-canonical([robot(1.0, 2.0), goal(5.0, 2.0), obstacles([]), tick(4), danger_quadrants(0), closest(static),
-           approaching(false), progress(true), obstacle(direction, east), escape([])]).
+canonical([robot(1.0, 2.0), goal(5.0, 2.0), obstacles([]), progress(true), tick(4), danger_quadrants(0),
+           closest(static), approaching(false), obstacle(direction, east), escape([])]).
 canonical([robot(zone, safe), target(quadrant, r1), obstacle(quadrant, r2), target(direction, west)]).
 
 random_list(Seed, L) :-
@@ -2809,8 +2809,8 @@ test(earlier_facts_that_could_unify_are_not_skipped) :-
     % is memberchk/2's answer, not the fact at its place
     forall(member(P-L, [ target(direction, _)-[robot(zone, safe), target(_, north), obstacle(quadrant, r2), target(direction, west)],
                          target(direction, _)-[robot(zone, safe), _, obstacle(quadrant, r2), target(direction, west)],
-                         obstacle(direction, _)-[robot(1.0, 2.0), goal(5.0, 2.0), obstacles([]), tick(4), danger_quadrants(0),
-                                                  closest(static), approaching(false), obstacle(_, north), obstacle(direction, east)],
+                         obstacle(direction, _)-[robot(1.0, 2.0), goal(5.0, 2.0), obstacles([]), progress(true), tick(4),
+                                                  danger_quadrants(0), closest(static), obstacle(_, north), obstacle(direction, east)],
                          goal(_, _)-[robot(1.0, 2.0), _, goal(5.0, 2.0)],
                          robot(zone, _)-[robot(_, safe), target(quadrant, r1)] ]),
            same_as_memberchk(P, L)).

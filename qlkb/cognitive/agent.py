@@ -70,16 +70,17 @@ class TickInputs(NamedTuple):
     escape: PerceptValues | None
 
     def terms(self) -> tuple[list, list]:
-        # robot, goal and obstacles first: the meta-rules look them up most (memberchk/2 finds
-        # them at once); the order means nothing else
+        # robot, goal, obstacles and progress first: the meta-rules look them up most
+        # (cognitive.pl's memberchk/2 tries a fact at its place in this order first: fact_order/1);
+        # the order means nothing else
         situation: list = []
         if self.where is not None:
             rx, ry, gx, gy, near = self.where
             situation += [("robot", rx, ry), ("goal", gx, gy),
                           ("obstacles", [("o", *(float(v) for v in row)) for row in near])]
         situation += [
-            ("tick", self.tick), ("danger_quadrants", self.danger_quadrants), ("closest", self.closest),
-            ("approaching", self.approaching), ("progress", self.progress),
+            ("progress", self.progress), ("tick", self.tick), ("danger_quadrants", self.danger_quadrants),
+            ("closest", self.closest), ("approaching", self.approaching),
             ("obstacle", "direction", self.obstacle_direction),
         ]
         if self.escape is not None:

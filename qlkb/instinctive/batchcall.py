@@ -126,16 +126,14 @@ def _build(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, coun
         _cons_list(t, h, t)
         _percept(item, h, percepts[i], counts[i])
         _cons_list(t + 1, item, t + 1)
-        # the situation, built from its end: [robot, goal, obstacles, tick, danger, closest,
-        # approaching, progress, obstacle(direction, D), escape] (TickInputs.terms' order)
+        # the situation, built from its end: [robot, goal, obstacles, progress, tick, danger,
+        # closest, approaching, obstacle(direction, D), escape] (TickInputs.terms' order)
         _put_nil(item)
         if escape_counts[i]:
             _percept(inner, h, escapes[i], escape_counts[i])
             _cons(h, F[F_ESCAPE], inner)
             _cons_list(item, h, item)
         _fact(h, F[F_OBSTACLE], F[A_DIRECTION], atoms[i, 3])
-        _cons_list(item, h, item)
-        _one(h, F[F_PROGRESS], atoms[i, 2])
         _cons_list(item, h, item)
         _one(h, F[F_APPROACHING], atoms[i, 1])
         _cons_list(item, h, item)
@@ -148,6 +146,8 @@ def _build(t: int, F: np.ndarray, agents: np.ndarray, percepts: np.ndarray, coun
         a = _new_refs(1)
         _put_int(a, ints[i, 0])
         _cons(h, F[F_TICK], a)
+        _cons_list(item, h, item)
+        _one(h, F[F_PROGRESS], atoms[i, 2])
         _cons_list(item, h, item)
         if has_where[i]:
             _put_nil(inner)
