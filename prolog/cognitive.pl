@@ -1941,14 +1941,15 @@ in_band(X, Y, OR, Col, Os) :-
 shield(Agent, Situation, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
     memberchk(obstacles(Os), Situation),
     Os \== [],
-    memberchk(A, [north, northeast, east, southeast, south, southwest, west, northwest, stop]),
-    shield_move(Agent, Situation, A, Safe, _),
+    move_vector(A, _, _),                       % a compass move or stop
+    shield_context(Agent, Situation, Os, Ctx),
+    shield_gap(Ctx, A, Safe, _),
     !,
     (   Safe == true
     ->  Decision = decision(A, KB, Rule, CF), Fired = Fired0
     ;   findall(K-(Mv-G),
                 ( move_vector(Mv, _, _), Mv \== A,
-                  shield_move(Agent, Situation, Mv, S, G),
+                  shield_gap(Ctx, Mv, S, G),
                   rank(A, Mv, S, G, K)
                 ),
                 Pairs),
@@ -1987,12 +1988,28 @@ rank(A, Mv, Safe, G, k(S, D, NG)) :-
 %   the wall, as the reactive level clips it.
 
 shield_move(Agent, Situation, Move, Safe, Gap) :-
+    memberchk(obstacles(Os), Situation),
+    shield_context(Agent, Situation, Os, Ctx),
+    shield_gap(Ctx, Move, Safe, Gap).
+
+%   shield_context(+Agent, +Situation, +Os, -Context) is semidet: what
+%   shield_gap/4 needs of the mission's settings and of the situation
+%   (the robot, and Os, its sensed obstacles), read once for all the
+%   moves a predicate checks: each lookup in the situation is a scan of
+%   its list.  Fails without the world option or robot(X, Y).
+
+shield_context(Agent, Situation, Os, shield_context(RX, RY, Os, L, W, R, V, DT, H, M)) :-
     setting(Agent, world, world(L, W, R, _, Step, DT, _, _, _)),
     memberchk(robot(RX, RY), Situation),
-    memberchk(obstacles(Os), Situation),
     setting(Agent, shield, shield(H, M)),
+    V is Step / DT.
+
+%   shield_gap(+Context, +Move, -Safe, -Gap) is semidet: shield_move/5
+%   on a context of shield_context/4 (fails for a Move that is not a
+%   compass move or stop).
+
+shield_gap(shield_context(RX, RY, Os, L, W, R, V, DT, H, M), Move, Safe, Gap) :-
     move_vector(Move, UX0, UY0),
-    V is Step / DT,
     wall_clip(UX0, RX, R, L, UX),
     wall_clip(UY0, RY, R, W, UY),
     VRX is UX * V, VRY is UY * V,
