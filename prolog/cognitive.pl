@@ -1018,7 +1018,8 @@ reaim(Agent, Percept, Situation, A0, D) :-
     A0 \== stop, A0 \== success,
     memberchk(target(direction, D0), Percept),
     compass_gap(A0, D0, Gap), Gap >= 2,
-    setting(Agent, world, world(_, _, R, OR, _, _, _, Col, NZ)),
+    setting(Agent, world, World),
+    World = world(L, W, R, OR, _, _, _, Col, NZ),
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
     setting(Agent, statics, Os),
@@ -1028,14 +1029,15 @@ reaim(Agent, Percept, Situation, A0, D) :-
     Zone is NZ - OR,
     exclude(holds_robot(RX, RY, Zone), Os, Far),
     line_clear(RX, RY, GX, GY, Far, Zone),
+    shield_context(Agent, World, RX, RY, Sensed, Ctx),
     findall(K-Mv,
             ( move_vector(Mv, _, _),
               (   Mv == stop
               ->  K0 = 1.5
               ;   compass_gap(Mv, D0, K0), K0 =< Gap, K0 =< 2,
-                  \+ walled(Agent, Situation, Mv)
+                  \+ walled_at(RX, RY, L, W, R, Mv)
               ),
-              shield_move(Agent, Situation, Mv, _, G),
+              shield_gap(Ctx, Mv, _, G),
               G >= Band,
               K = k(K0, NG), NG is -G
             ),
@@ -1102,6 +1104,12 @@ mover_sensed(Situation) :-
 walled(Agent, Situation, Move) :-
     setting(Agent, world, world(L, W, R, _, _, _, _, _, _)),
     memberchk(robot(RX, RY), Situation),
+    walled_at(RX, RY, L, W, R, Move).
+
+%   walled_at(+RX, +RY, +L, +W, +R, +Move): walled/3 for the robot (of
+%   radius R) at (RX, RY) in the L x W field.
+
+walled_at(RX, RY, L, W, R, Move) :-
     move_vector(Move, UX0, UY0),
     wall_clip(UX0, RX, R, L, UX),
     wall_clip(UY0, RY, R, W, UY),
@@ -1998,9 +2006,16 @@ shield_move(Agent, Situation, Move, Safe, Gap) :-
 %   moves a predicate checks: each lookup in the situation is a scan of
 %   its list.  Fails without the world option or robot(X, Y).
 
-shield_context(Agent, Situation, Os, shield_context(RX, RY, Os, L, W, R, V, DT, H, M)) :-
-    setting(Agent, world, world(L, W, R, _, Step, DT, _, _, _)),
+shield_context(Agent, Situation, Os, Context) :-
+    setting(Agent, world, World),
     memberchk(robot(RX, RY), Situation),
+    shield_context(Agent, World, RX, RY, Os, Context).
+
+%   shield_context(+Agent, +World, +RX, +RY, +Os, -Context): the same
+%   for a predicate that has read the world setting and the robot.
+
+shield_context(Agent, world(L, W, R, _, Step, DT, _, _, _), RX, RY, Os,
+               shield_context(RX, RY, Os, L, W, R, V, DT, H, M)) :-
     setting(Agent, shield, shield(H, M)),
     V is Step / DT.
 
