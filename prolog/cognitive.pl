@@ -1019,7 +1019,7 @@ reaim(Agent, Percept, Situation, A0, D) :-
     memberchk(target(direction, D0), Percept),
     compass_gap(A0, D0, Gap), Gap >= 2,
     setting(Agent, world, World),
-    World = world(L, W, R, OR, _, _, _, Col, NZ),
+    World = world(_, _, R, OR, _, _, _, Col, NZ),
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
     setting(Agent, statics, Os),
@@ -1031,13 +1031,14 @@ reaim(Agent, Percept, Situation, A0, D) :-
     line_clear(RX, RY, GX, GY, Far, Zone),
     shield_context(Agent, World, RX, RY, Sensed, Ctx),
     findall(K-Mv,
-            ( move_vector(Mv, _, _),
+            ( move_vector(Mv, UX0, UY0),
               (   Mv == stop
               ->  K0 = 1.5
-              ;   compass_gap(Mv, D0, K0), K0 =< Gap, K0 =< 2,
-                  \+ walled_at(RX, RY, L, W, R, Mv)
+              ;   compass_gap(Mv, D0, K0), K0 =< Gap, K0 =< 2
               ),
-              shield_gap(Ctx, Mv, _, G),
+              clip_move(Ctx, UX0, UY0, UX, UY),
+              UX =:= UX0, UY =:= UY0,               % not into a wall the robot touches
+              vector_gap(Ctx, UX, UY, _, G),
               G >= Band,
               K = k(K0, NG), NG is -G
             ),
@@ -1104,12 +1105,6 @@ mover_sensed(Situation) :-
 walled(Agent, Situation, Move) :-
     setting(Agent, world, world(L, W, R, _, _, _, _, _, _)),
     memberchk(robot(RX, RY), Situation),
-    walled_at(RX, RY, L, W, R, Move).
-
-%   walled_at(+RX, +RY, +L, +W, +R, +Move): walled/3 for the robot (of
-%   radius R) at (RX, RY) in the L x W field.
-
-walled_at(RX, RY, L, W, R, Move) :-
     move_vector(Move, UX0, UY0),
     wall_clip(UX0, RX, R, L, UX),
     wall_clip(UY0, RY, R, W, UY),
@@ -2023,10 +2018,23 @@ shield_context(Agent, world(L, W, R, _, Step, DT, _, _, _), RX, RY, Os,
 %   on a context of shield_context/4 (fails for a Move that is not a
 %   compass move or stop).
 
-shield_gap(shield_context(RX, RY, Os, L, W, R, V, DT, H, M), Move, Safe, Gap) :-
+shield_gap(Context, Move, Safe, Gap) :-
     move_vector(Move, UX0, UY0),
+    clip_move(Context, UX0, UY0, UX, UY),
+    vector_gap(Context, UX, UY, Safe, Gap).
+
+%   clip_move(+Context, +UX0, +UY0, -UX, -UY): what the walls the robot
+%   touches leave of the unit vector (UX0, UY0) (wall_clip/5 on each
+%   axis): (UX, UY) is (UX0, UY0) itself unless the move heads into one.
+
+clip_move(shield_context(RX, RY, _, L, W, R, _, _, _, _), UX0, UY0, UX, UY) :-
     wall_clip(UX0, RX, R, L, UX),
-    wall_clip(UY0, RY, R, W, UY),
+    wall_clip(UY0, RY, R, W, UY).
+
+%   vector_gap(+Context, +UX, +UY, -Safe, -Gap): shield_gap/4 for the
+%   robot moving along the clipped unit vector (UX, UY).
+
+vector_gap(shield_context(RX, RY, Os, _, _, R, V, DT, H, M), UX, UY, Safe, Gap) :-
     VRX is UX * V, VRY is UY * V,
     obstacles_gap(Os, RX, RY, VRX, VRY, R, DT, H, 1.0e9, Gap),
     ( Gap >= M -> Safe = true ; Safe = false ).
