@@ -1030,21 +1030,33 @@ reaim(Agent, Percept, Situation, A0, D) :-
     exclude(holds_robot(RX, RY, Zone), Os, Far),
     line_clear(RX, RY, GX, GY, Far, Zone),
     shield_context(Agent, World, RX, RY, Sensed, Ctx),
-    findall(K-Mv,
-            ( move_vector(Mv, UX0, UY0),
-              (   Mv == stop
-              ->  K0 = 1.5
-              ;   compass_gap(Mv, D0, K0), K0 =< Gap, K0 =< 2
-              ),
-              clip_move(Ctx, UX0, UY0, UX, UY),
-              UX =:= UX0, UY =:= UY0,               % not into a wall the robot touches
-              vector_gap(Ctx, UX, UY, _, G),
-              G >= Band,
-              K = k(K0, NG), NG is -G
-            ),
-            Safe),
+    moves(Moves),
+    reaim_keyed(Moves, Ctx, D0, Gap, Band, Safe),
     keysort(Safe, [_-D|_]),
     D \== A0.
+
+%   reaim_keyed(+Moves, +Context, +D0, +Gap, +Band, -Keyed): K-Mv for
+%   each Mv of Moves, in their order, that keeps Band of surface gap (G)
+%   and is stop (K = k(1.5, -G)) or a move within 90 degrees of D0 and
+%   not further off it than the KB's move (Gap compass steps), not into
+%   a wall the robot touches (K = k(Steps off D0, -G)).
+
+reaim_keyed([], _, _, _, _, []).
+reaim_keyed([Mv|Mvs], Ctx, D0, Gap, Band, Keyed) :-
+    (   move_vector(Mv, UX0, UY0),
+        (   Mv == stop
+        ->  K0 = 1.5
+        ;   compass_gap(Mv, D0, K0), K0 =< Gap, K0 =< 2
+        ),
+        clip_move(Ctx, UX0, UY0, UX, UY),
+        UX =:= UX0, UY =:= UY0,                 % not into a wall the robot touches
+        vector_gap(Ctx, UX, UY, _, G),
+        G >= Band
+    ->  NG is -G,
+        Keyed = [k(K0, NG)-Mv|Keyed1]
+    ;   Keyed = Keyed1
+    ),
+    reaim_keyed(Mvs, Ctx, D0, Gap, Band, Keyed1).
 
 %   steady(+Agent, +Situation, +Mode, +Decision0, -Decision, +Fired0, -Fired)
 %
@@ -1793,6 +1805,10 @@ compass(DX, DY, D) :-
     ->  D = northwest
     ;   D = southwest
     ).
+
+%   moves(-Moves): the compass moves and stop, in move_vector/3's order.
+
+moves([north, northeast, east, southeast, south, southwest, west, northwest, stop]).
 
 %   move_vector(?Move, -UX, -UY): the unit vector of a compass move (0 for stop).
 

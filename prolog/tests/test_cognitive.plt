@@ -2172,6 +2172,14 @@ test(plan_ahead_reuses_the_verdicts_plan, [cleanup(end_mission(p1))]) :-
 
 :- begin_tests(cognitive_geometry).
 
+test(moves_are_move_vector_order) :-
+    % the move checks (the re-aim, the final step, the shield's veto)
+    % walk moves/1 instead of backtracking into move_vector/3: the same
+    % candidates in the same order, so the same ties break the same way
+    cognitive:moves(Moves),
+    findall(M, cognitive:move_vector(M, _, _), Vs),
+    assertion(Moves == Vs).
+
 test(region_on_axes_and_diagonals, Rs == [r1, r1, r2, r2, r3, r3, r4, r4, r1]) :-
     findall(R, ( member(DX-DY, [1-0, 1-1, 0-1, (-1)-1, (-1)-0, (-1)-(-1), 0-(-1), 1-(-1), 0-0]),
                  cognitive:region(DX, DY, R) ), Rs).
