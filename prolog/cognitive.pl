@@ -1966,12 +1966,8 @@ shield(Agent, Situation, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
     !,
     (   Safe == true
     ->  Decision = decision(A, KB, Rule, CF), Fired = Fired0
-    ;   findall(K-(Mv-G),
-                ( move_vector(Mv, _, _), Mv \== A,
-                  shield_gap(Ctx, Mv, S, G),
-                  rank(A, Mv, S, G, K)
-                ),
-                Pairs),
+    ;   moves(Moves),
+        shield_ranked(Moves, Ctx, A, Pairs),
         keysort(Pairs, [_-(Best-BestGap)|_]),
         setting(Agent, shield, shield(H, M)),
         (   BestGap >= M
@@ -1984,6 +1980,19 @@ shield(Agent, Situation, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
         Fired = [event(shield, What)|Fired0]
     ).
 shield(_, _, Decision, Decision, Fired, Fired).
+
+%   shield_ranked(+Moves, +Context, +Vetoed, -Pairs): Key-(Mv-Gap) for
+%   each Mv of Moves but Vetoed, in their order, ranked by rank/5.
+
+shield_ranked([], _, _, []).
+shield_ranked([Mv|Mvs], Ctx, A, Pairs) :-
+    (   Mv \== A,
+        shield_gap(Ctx, Mv, S, G)
+    ->  rank(A, Mv, S, G, K),
+        Pairs = [K-(Mv-G)|Pairs1]
+    ;   Pairs = Pairs1
+    ),
+    shield_ranked(Mvs, Ctx, A, Pairs1).
 
 %   rank(+Vetoed, +Move, +Safe, +Gap, -Key): the smaller Key, the better.
 
