@@ -965,34 +965,50 @@ behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) 
 %   position after the move.
 
 final_step(Agent, Situation, A0, D) :-
-    setting(Agent, world, world(_, _, _, _, Step, _, VZ, _, _)),
+    setting(Agent, world, World),
+    World = world(_, _, _, _, Step, _, VZ, _, _),
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
     distance(RX, RY, GX, GY, DG),
     DG =< VZ + Step,
     setting(Agent, final_step_spare, Spare),
     Reach is VZ - Spare,
-    \+ steps_into(Agent, Situation, A0, RX, RY, GX, GY, Step, Reach),
-    findall(NG-Mv,
-            ( move_vector(Mv, _, _), Mv \== stop,
-              steps_into(Agent, Situation, Mv, RX, RY, GX, GY, Step, Reach),
-              (   memberchk(obstacles(Os), Situation), Os \== []
-              ->  shield_move(Agent, Situation, Mv, true, G)
-              ;   G = 1.0e9
-              ),
-              NG is -G
-            ),
-            Moves),
-    keysort(Moves, [_-D|_]).
+    To = to(World, RX, RY, GX, GY, Step, Reach),
+    \+ steps_into(To, A0),
+    (   memberchk(obstacles(Os), Situation), Os \== []
+    ->  shield_context(Agent, World, RX, RY, Os, Ctx)
+    ;   Ctx = none                              % no obstacle sensed: gap 1.0e9
+    ),
+    moves(Moves),
+    final_steps(Moves, To, Ctx, Steps),
+    keysort(Steps, [_-D|_]).
 
-%   steps_into(+Agent, +Situation, +Move, +RX, +RY, +GX, +GY, +Step, +Reach):
-%   Move (a compass move, not into a wall the robot touches) ends within
-%   Reach of the goal.
+%   final_steps(+Moves, +To, +Context, -Steps): NG-Mv for each Mv of
+%   Moves, in their order, that steps into the victory zone
+%   (steps_into/2) and that the shield finds safe, NG the negated gap.
 
-steps_into(Agent, Situation, Move, RX, RY, GX, GY, Step, Reach) :-
+final_steps([], _, _, []).
+final_steps([Mv|Mvs], To, Ctx, Steps) :-
+    (   steps_into(To, Mv),
+        (   Ctx == none
+        ->  G = 1.0e9
+        ;   shield_gap(Ctx, Mv, true, G)
+        )
+    ->  NG is -G,
+        Steps = [NG-Mv|Steps1]
+    ;   Steps = Steps1
+    ),
+    final_steps(Mvs, To, Ctx, Steps1).
+
+%   steps_into(+To, +Move): Move (a compass move, not into a wall the
+%   robot touches) ends within Reach of the goal, To being
+%   to(World, RX, RY, GX, GY, Step, Reach): the world setting, the
+%   robot, the goal, the step length.
+
+steps_into(to(World, RX, RY, GX, GY, Step, Reach), Move) :-
     move_vector(Move, UX, UY),
     Move \== stop,
-    \+ walled(Agent, Situation, Move),
+    \+ walled_vector(World, RX, RY, UX, UY),
     PX is RX + UX * Step, PY is RY + UY * Step,
     distance(PX, PY, GX, GY, D),
     D =< Reach.
@@ -1115,9 +1131,15 @@ mover_sensed(Situation) :-
 %   component along the wall (a diagonal) or nothing (a straight move).
 
 walled(Agent, Situation, Move) :-
-    setting(Agent, world, world(L, W, R, _, _, _, _, _, _)),
+    setting(Agent, world, World),
     memberchk(robot(RX, RY), Situation),
     move_vector(Move, UX0, UY0),
+    walled_vector(World, RX, RY, UX0, UY0).
+
+%   walled_vector(+World, +RX, +RY, +UX0, +UY0): walled/3 for the unit
+%   vector (UX0, UY0) of the robot at (RX, RY), World the world setting.
+
+walled_vector(world(L, W, R, _, _, _, _, _, _), RX, RY, UX0, UY0) :-
     wall_clip(UX0, RX, R, L, UX),
     wall_clip(UY0, RY, R, W, UY),
     ( UX =\= UX0 ; UY =\= UY0 ),
