@@ -1094,7 +1094,7 @@ reaim_keyed([Mv|Mvs], Ctx, D0, Gap, Band, Keyed) :-
 %   holds for long on this rule.
 
 steady(Agent, Situation, Mode, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
-    memberchk(Mode, [go, subgoal]),
+    ( Mode == go -> true ; Mode == subgoal ),
     A \== stop,
     counter(Agent, last_move, A0), A0 \== stop,
     compass_gap(A, A0, Turn),
