@@ -1046,7 +1046,7 @@ reaim(Agent, Percept, Situation, A0, D) :-
     !,
     A0 \== stop, A0 \== success,
     memberchk(target(direction, D0), Percept),
-    compass_gap(A0, D0, Gap), Gap >= 2,
+    compass_turn(A0, D0, Gap), Gap >= 2,
     setting(Agent, world, World),
     World = world(_, _, R, OR, _, _, _, Col, NZ),
     memberchk(robot(RX, RY), Situation),
@@ -1075,7 +1075,7 @@ reaim_keyed([Mv|Mvs], Ctx, D0, Gap, Band, Keyed) :-
     (   move_vector(Mv, UX0, UY0),
         (   Mv == stop
         ->  K0 = 1.5
-        ;   compass_gap(Mv, D0, K0), K0 =< Gap, K0 =< 2
+        ;   compass_turn(Mv, D0, K0), K0 =< Gap, K0 =< 2
         ),
         clip_move(Ctx, UX0, UY0, UX, UY),
         UX =:= UX0, UY =:= UY0,                 % not into a wall the robot touches
@@ -1110,7 +1110,7 @@ steady(Agent, Situation, Mode, decision(A, KB, Rule, CF), Decision, Fired0, Fire
     ( Mode == go -> true ; Mode == subgoal ),
     A \== stop,
     counter(Agent, last_move, A0), A0 \== stop,
-    compass_gap(A, A0, Turn),
+    compass_turn(A, A0, Turn),
     setting(Agent, about_turn, About), Turn * 45 >= About,
     mover_sensed(Situation),
     steady_move(Agent, Situation, A0, Move),
@@ -2037,9 +2037,21 @@ rank(A, Mv, Safe, G, k(S, D, NG)) :-
     ->  D = 0
     ;   Mv == stop
     ->  D = 2
-    ;   compass_gap(A, Mv, D)
+    ;   compass_turn(A, Mv, D)
     ),
     NG is -G.
+
+%   compass_turn(?A, ?B, ?Gap): compass_gap/3 as the table of its 64
+%   answers, made when this file is compiled: the move checks' turn
+%   tests are one indexed lookup instead of compass_gap/3's three calls
+%   and its arithmetic.
+
+term_expansion(compass_turn_table, Table) :-
+    findall(compass_turn(A, B, Gap),
+            ( compass_index(A, _), compass_index(B, _), compass_gap(A, B, Gap) ),
+            Table).
+
+compass_turn_table.
 
 %!  shield_move(+Agent, +Situation, +Move, -Safe, -Gap) is semidet.
 %

@@ -2184,6 +2184,16 @@ test(robot_and_goal_finds_what_memberchk_finds) :-
     assertion(\+ cognitive:robot_and_goal([goal(3.0, 4.0)], _, _, _, _)),
     assertion(\+ cognitive:robot_and_goal([], _, _, _, _)).
 
+test(compass_turn_is_compass_gap) :-
+    % the table the move checks use has compass_gap/3's answer for each
+    % of the 64 pairs of compass moves, and none for stop
+    forall(( cognitive:compass_index(A, _), cognitive:compass_index(B, _) ),
+           ( cognitive:compass_gap(A, B, G),
+             assertion(cognitive:compass_turn(A, B, G)) )),
+    aggregate_all(count, cognitive:compass_turn(_, _, _), N),
+    assertion(N == 64),
+    assertion(\+ cognitive:compass_turn(stop, _, _)).
+
 test(moves_are_move_vector_order) :-
     % the move checks (the re-aim, the final step, the shield's veto)
     % walk moves/1 instead of backtracking into move_vector/3: the same
