@@ -1041,12 +1041,11 @@ steps_into(to(World, RX, RY, GX, GY, Step, Reach), Move) :-
 %   every mover in its not-safe zone would be pushed along by it.
 
 reaim(Agent, Percept, Situation, A0, D) :-
-    memberchk(obstacles(Sensed), Situation),
-    memberchk(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
-    !,
     A0 \== stop, A0 \== success,
     memberchk(target(direction, D0), Percept),
-    compass_turn(A0, D0, Gap), Gap >= 2,
+    compass_turn(A0, D0, Gap), Gap >= 2,       % first: the cheaper test, and 1 KB move in 16 passes it
+    memberchk(obstacles(Sensed), Situation),
+    memberchk(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
     setting(Agent, world, World),
     World = world(_, _, R, OR, _, _, _, Col, NZ),
     memberchk(robot(RX, RY), Situation),
