@@ -1840,10 +1840,6 @@ compass(DX, DY, D) :-
     ;   D = southwest
     ).
 
-%   moves(-Moves): the compass moves and stop, in move_vector/3's order.
-
-moves([north, northeast, east, southeast, south, southwest, west, northwest, stop]).
-
 %   move_vector(?Move, -UX, -UY): the unit vector of a compass move (0 for stop).
 
 move_vector(north, 0.0, 1.0).
@@ -2051,6 +2047,12 @@ term_expansion(compass_turn_table, Table) :-
             Table).
 
 compass_turn_table.
+
+%   moves(-Moves): the compass moves and stop, in move_vector/3's order:
+%   the candidates the move checks walk (the shield's, the re-aim's, the
+%   final step's).
+
+moves([north, northeast, east, southeast, south, southwest, west, northwest, stop]).
 
 %!  shield_move(+Agent, +Situation, +Move, -Safe, -Gap) is semidet.
 %
