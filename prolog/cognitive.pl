@@ -1060,34 +1060,63 @@ behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) 
 %   position after the move.
 
 final_step(Agent, Situation, A0, D) :-
-    setting(Agent, world, world(_, _, _, _, Step, _, VZ, _, _)),
-    memberchk(robot(RX, RY), Situation),
-    memberchk(goal(GX, GY), Situation),
+    setting(Agent, world, World),
+    World = world(_, _, _, _, Step, _, VZ, _, _),
+    robot_and_goal(Situation, RX, RY, GX, GY),
     distance(RX, RY, GX, GY, DG),
     DG =< VZ + Step,
     setting(Agent, final_step_spare, Spare),
     Reach is VZ - Spare,
-    \+ steps_into(Agent, Situation, A0, RX, RY, GX, GY, Step, Reach),
-    findall(NG-Mv,
-            ( move_vector(Mv, _, _), Mv \== stop,
-              steps_into(Agent, Situation, Mv, RX, RY, GX, GY, Step, Reach),
-              (   memberchk(obstacles(Os), Situation), Os \== []
-              ->  shield_move(Agent, Situation, Mv, true, G)
-              ;   G = 1.0e9
-              ),
-              NG is -G
-            ),
-            Moves),
-    keysort(Moves, [_-D|_]).
+    To = to(World, RX, RY, GX, GY, Step, Reach),
+    \+ steps_into(To, A0),
+    (   memberchk(obstacles(Os), Situation), Os \== []
+    ->  shield_context(Agent, World, RX, RY, Os, Ctx)
+    ;   Ctx = none                              % no obstacle sensed: gap 1.0e9
+    ),
+    moves(Moves),
+    final_steps(Moves, To, Ctx, Steps),
+    keysort(Steps, [_-D|_]).
 
-%   steps_into(+Agent, +Situation, +Move, +RX, +RY, +GX, +GY, +Step, +Reach):
-%   Move (a compass move, not into a wall the robot touches) ends within
-%   Reach of the goal.
+%   robot_and_goal(+Situation, -RX, -RY, -GX, -GY): the situation's
+%   robot(RX, RY) and goal(GX, GY) (the first of each, as memberchk/2
+%   finds them) in one walk of the list, not two.
 
-steps_into(Agent, Situation, Move, RX, RY, GX, GY, Step, Reach) :-
+robot_and_goal([E|Es], RX, RY, GX, GY) :-
+    (   E = robot(X, Y)
+    ->  RX = X, RY = Y,
+        memberchk(goal(GX, GY), Es)
+    ;   E = goal(X, Y)
+    ->  GX = X, GY = Y,
+        memberchk(robot(RX, RY), Es)
+    ;   robot_and_goal(Es, RX, RY, GX, GY)
+    ).
+
+%   final_steps(+Moves, +To, +Context, -Steps): NG-Mv for each Mv of
+%   Moves, in their order, that steps into the victory zone
+%   (steps_into/2) and that the shield finds safe, NG the negated gap.
+
+final_steps([], _, _, []).
+final_steps([Mv|Mvs], To, Ctx, Steps) :-
+    (   steps_into(To, Mv),
+        (   Ctx == none
+        ->  G = 1.0e9
+        ;   shield_gap(Ctx, Mv, true, G)
+        )
+    ->  NG is -G,
+        Steps = [NG-Mv|Steps1]
+    ;   Steps = Steps1
+    ),
+    final_steps(Mvs, To, Ctx, Steps1).
+
+%   steps_into(+To, +Move): Move (a compass move, not into a wall the
+%   robot touches) ends within Reach of the goal, To being
+%   to(World, RX, RY, GX, GY, Step, Reach): the world setting, the
+%   robot, the goal, the step length.
+
+steps_into(to(World, RX, RY, GX, GY, Step, Reach), Move) :-
     move_vector(Move, UX, UY),
     Move \== stop,
-    \+ walled(Agent, Situation, Move),
+    \+ walled_vector(World, RX, RY, UX, UY),
     PX is RX + UX * Step, PY is RY + UY * Step,
     distance(PX, PY, GX, GY, D),
     D =< Reach.
@@ -1107,13 +1136,13 @@ steps_into(Agent, Situation, Move, RX, RY, GX, GY, Step, Reach) :-
 %   every mover in its not-safe zone would be pushed along by it.
 
 reaim(Agent, Percept, Situation, A0, D) :-
-    memberchk(obstacles(Sensed), Situation),
-    memberchk(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
-    !,
     A0 \== stop, A0 \== success,
     memberchk(target(direction, D0), Percept),
-    compass_gap(A0, D0, Gap), Gap >= 2,
-    setting(Agent, world, world(_, _, R, OR, _, _, _, Col, NZ)),
+    compass_turn(A0, D0, Gap), Gap >= 2,       % first: the cheaper test, and 1 KB move in 16 passes it
+    memberchk(obstacles(Sensed), Situation),
+    memberchk(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
+    setting(Agent, world, World),
+    World = world(_, _, R, OR, _, _, _, Col, NZ),
     memberchk(robot(RX, RY), Situation),
     memberchk(goal(GX, GY), Situation),
     setting(Agent, statics, Os),
@@ -1123,20 +1152,34 @@ reaim(Agent, Percept, Situation, A0, D) :-
     Zone is NZ - OR,
     exclude(holds_robot(RX, RY, Zone), Os, Far),
     line_clear(RX, RY, GX, GY, Far, Zone),
-    findall(K-Mv,
-            ( move_vector(Mv, _, _),
-              (   Mv == stop
-              ->  K0 = 1.5
-              ;   compass_gap(Mv, D0, K0), K0 =< Gap, K0 =< 2,
-                  \+ walled(Agent, Situation, Mv)
-              ),
-              shield_move(Agent, Situation, Mv, _, G),
-              G >= Band,
-              K = k(K0, NG), NG is -G
-            ),
-            Safe),
+    shield_context(Agent, World, RX, RY, Sensed, Ctx),
+    moves(Moves),
+    reaim_keyed(Moves, Ctx, D0, Gap, Band, Safe),
     keysort(Safe, [_-D|_]),
     D \== A0.
+
+%   reaim_keyed(+Moves, +Context, +D0, +Gap, +Band, -Keyed): K-Mv for
+%   each Mv of Moves, in their order, that keeps Band of surface gap (G)
+%   and is stop (K = k(1.5, -G)) or a move within 90 degrees of D0 and
+%   not further off it than the KB's move (Gap compass steps), not into
+%   a wall the robot touches (K = k(Steps off D0, -G)).
+
+reaim_keyed([], _, _, _, _, []).
+reaim_keyed([Mv|Mvs], Ctx, D0, Gap, Band, Keyed) :-
+    (   move_vector(Mv, UX0, UY0),
+        (   Mv == stop
+        ->  K0 = 1.5
+        ;   compass_turn(Mv, D0, K0), K0 =< Gap, K0 =< 2
+        ),
+        clip_move(Ctx, UX0, UY0, UX, UY),
+        UX =:= UX0, UY =:= UY0,                 % not into a wall the robot touches
+        vector_gap(Ctx, UX, UY, _, G),
+        G >= Band
+    ->  NG is -G,
+        Keyed = [k(K0, NG)-Mv|Keyed1]
+    ;   Keyed = Keyed1
+    ),
+    reaim_keyed(Mvs, Ctx, D0, Gap, Band, Keyed1).
 
 %   steady(+Agent, +Situation, +Mode, +Decision0, -Decision, +Fired0, -Fired)
 %
@@ -1158,10 +1201,10 @@ reaim(Agent, Percept, Situation, A0, D) :-
 %   holds for long on this rule.
 
 steady(Agent, Situation, Mode, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
-    memberchk(Mode, [go, subgoal]),
+    ( Mode == go -> true ; Mode == subgoal ),
     A \== stop,
     counter(Agent, last_move, A0), A0 \== stop,
-    compass_gap(A, A0, Turn),
+    compass_turn(A, A0, Turn),
     setting(Agent, about_turn, About), Turn * 45 >= About,
     mover_sensed(Situation),
     steady_move(Agent, Situation, A0, Move),
@@ -1195,9 +1238,15 @@ mover_sensed(Situation) :-
 %   component along the wall (a diagonal) or nothing (a straight move).
 
 walled(Agent, Situation, Move) :-
-    setting(Agent, world, world(L, W, R, _, _, _, _, _, _)),
+    setting(Agent, world, World),
     memberchk(robot(RX, RY), Situation),
     move_vector(Move, UX0, UY0),
+    walled_vector(World, RX, RY, UX0, UY0).
+
+%   walled_vector(+World, +RX, +RY, +UX0, +UY0): walled/3 for the unit
+%   vector (UX0, UY0) of the robot at (RX, RY), World the world setting.
+
+walled_vector(world(L, W, R, _, _, _, _, _, _), RX, RY, UX0, UY0) :-
     wall_clip(UX0, RX, R, L, UX),
     wall_clip(UY0, RY, R, W, UY),
     ( UX =\= UX0 ; UY =\= UY0 ),
@@ -2042,17 +2091,14 @@ in_band(X, Y, OR, Col, Os) :-
 shield(Agent, Situation, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
     memberchk(obstacles(Os), Situation),
     Os \== [],
-    memberchk(A, [north, northeast, east, southeast, south, southwest, west, northwest, stop]),
-    shield_move(Agent, Situation, A, Safe, _),
+    move_vector(A, _, _),                       % a compass move or stop
+    shield_context(Agent, Situation, Os, Ctx),
+    shield_gap(Ctx, A, Safe, _),
     !,
     (   Safe == true
     ->  Decision = decision(A, KB, Rule, CF), Fired = Fired0
-    ;   findall(K-(Mv-G),
-                ( move_vector(Mv, _, _), Mv \== A,
-                  shield_move(Agent, Situation, Mv, S, G),
-                  rank(A, Mv, S, G, K)
-                ),
-                Pairs),
+    ;   moves(Moves),
+        shield_ranked(Moves, Ctx, A, Pairs),
         keysort(Pairs, [_-(Best-BestGap)|_]),
         setting(Agent, shield, shield(H, M)),
         (   BestGap >= M
@@ -2066,6 +2112,19 @@ shield(Agent, Situation, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
     ).
 shield(_, _, Decision, Decision, Fired, Fired).
 
+%   shield_ranked(+Moves, +Context, +Vetoed, -Pairs): Key-(Mv-Gap) for
+%   each Mv of Moves but Vetoed, in their order, ranked by rank/5.
+
+shield_ranked([], _, _, []).
+shield_ranked([Mv|Mvs], Ctx, A, Pairs) :-
+    (   Mv \== A,
+        shield_gap(Ctx, Mv, S, G)
+    ->  rank(A, Mv, S, G, K),
+        Pairs = [K-(Mv-G)|Pairs1]
+    ;   Pairs = Pairs1
+    ),
+    shield_ranked(Mvs, Ctx, A, Pairs1).
+
 %   rank(+Vetoed, +Move, +Safe, +Gap, -Key): the smaller Key, the better.
 
 rank(A, Mv, Safe, G, k(S, D, NG)) :-
@@ -2074,9 +2133,27 @@ rank(A, Mv, Safe, G, k(S, D, NG)) :-
     ->  D = 0
     ;   Mv == stop
     ->  D = 2
-    ;   compass_gap(A, Mv, D)
+    ;   compass_turn(A, Mv, D)
     ),
     NG is -G.
+
+%   compass_turn(?A, ?B, ?Gap): compass_gap/3 as the table of its 64
+%   answers, made when this file is compiled: the move checks' turn
+%   tests are one indexed lookup instead of compass_gap/3's three calls
+%   and its arithmetic.
+
+term_expansion(compass_turn_table, Table) :-
+    findall(compass_turn(A, B, Gap),
+            ( compass_index(A, _), compass_index(B, _), compass_gap(A, B, Gap) ),
+            Table).
+
+compass_turn_table.
+
+%   moves(-Moves): the compass moves and stop, in move_vector/3's order:
+%   the candidates the move checks walk (the shield's, the re-aim's, the
+%   final step's).
+
+moves([north, northeast, east, southeast, south, southwest, west, northwest, stop]).
 
 %!  shield_move(+Agent, +Situation, +Move, -Safe, -Gap) is semidet.
 %
@@ -2088,14 +2165,50 @@ rank(A, Mv, Safe, G, k(S, D, NG)) :-
 %   the wall, as the reactive level clips it.
 
 shield_move(Agent, Situation, Move, Safe, Gap) :-
-    setting(Agent, world, world(L, W, R, _, Step, DT, _, _, _)),
-    memberchk(robot(RX, RY), Situation),
     memberchk(obstacles(Os), Situation),
+    shield_context(Agent, Situation, Os, Ctx),
+    shield_gap(Ctx, Move, Safe, Gap).
+
+%   shield_context(+Agent, +Situation, +Os, -Context) is semidet: what
+%   shield_gap/4 needs of the mission's settings and of the situation
+%   (the robot, and Os, its sensed obstacles), read once for all the
+%   moves a predicate checks: each lookup in the situation is a scan of
+%   its list.  Fails without the world option or robot(X, Y).
+
+shield_context(Agent, Situation, Os, Context) :-
+    setting(Agent, world, World),
+    memberchk(robot(RX, RY), Situation),
+    shield_context(Agent, World, RX, RY, Os, Context).
+
+%   shield_context(+Agent, +World, +RX, +RY, +Os, -Context): the same
+%   for a predicate that has read the world setting and the robot.
+
+shield_context(Agent, world(L, W, R, _, Step, DT, _, _, _), RX, RY, Os,
+               shield_context(RX, RY, Os, L, W, R, V, DT, H, M)) :-
     setting(Agent, shield, shield(H, M)),
+    V is Step / DT.
+
+%   shield_gap(+Context, +Move, -Safe, -Gap) is semidet: shield_move/5
+%   on a context of shield_context/4 (fails for a Move that is not a
+%   compass move or stop).
+
+shield_gap(Context, Move, Safe, Gap) :-
     move_vector(Move, UX0, UY0),
-    V is Step / DT,
+    clip_move(Context, UX0, UY0, UX, UY),
+    vector_gap(Context, UX, UY, Safe, Gap).
+
+%   clip_move(+Context, +UX0, +UY0, -UX, -UY): what the walls the robot
+%   touches leave of the unit vector (UX0, UY0) (wall_clip/5 on each
+%   axis): (UX, UY) is (UX0, UY0) itself unless the move heads into one.
+
+clip_move(shield_context(RX, RY, _, L, W, R, _, _, _, _), UX0, UY0, UX, UY) :-
     wall_clip(UX0, RX, R, L, UX),
-    wall_clip(UY0, RY, R, W, UY),
+    wall_clip(UY0, RY, R, W, UY).
+
+%   vector_gap(+Context, +UX, +UY, -Safe, -Gap): shield_gap/4 for the
+%   robot moving along the clipped unit vector (UX, UY).
+
+vector_gap(shield_context(RX, RY, Os, _, _, R, V, DT, H, M), UX, UY, Safe, Gap) :-
     VRX is UX * V, VRY is UY * V,
     obstacles_gap(Os, RX, RY, VRX, VRY, R, DT, H, 1.0e9, Gap),
     ( Gap >= M -> Safe = true ; Safe = false ).
