@@ -1062,7 +1062,8 @@ behaviour(_, _, _, Mode, decision(A0, KB, R, CF), Mode, decision(A, KB, R, CF)) 
 final_step(Agent, Situation, A0, D) :-
     setting(Agent, world, World),
     World = world(_, _, _, _, Step, _, VZ, _, _),
-    robot_and_goal(Situation, RX, RY, GX, GY),
+    memberchk(robot(RX, RY), Situation),
+    memberchk(goal(GX, GY), Situation),
     distance(RX, RY, GX, GY, DG),
     DG =< VZ + Step,
     setting(Agent, final_step_spare, Spare),
@@ -1076,20 +1077,6 @@ final_step(Agent, Situation, A0, D) :-
     moves(Moves),
     final_steps(Moves, To, Ctx, Steps),
     keysort(Steps, [_-D|_]).
-
-%   robot_and_goal(+Situation, -RX, -RY, -GX, -GY): the situation's
-%   robot(RX, RY) and goal(GX, GY) (the first of each, as memberchk/2
-%   finds them) in one walk of the list, not two.
-
-robot_and_goal([E|Es], RX, RY, GX, GY) :-
-    (   E = robot(X, Y)
-    ->  RX = X, RY = Y,
-        memberchk(goal(GX, GY), Es)
-    ;   E = goal(X, Y)
-    ->  GX = X, GY = Y,
-        memberchk(robot(RX, RY), Es)
-    ;   robot_and_goal(Es, RX, RY, GX, GY)
-    ).
 
 %   final_steps(+Moves, +To, +Context, -Steps): NG-Mv for each Mv of
 %   Moves, in their order, that steps into the victory zone

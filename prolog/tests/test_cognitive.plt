@@ -2172,18 +2172,6 @@ test(plan_ahead_reuses_the_verdicts_plan, [cleanup(end_mission(p1))]) :-
 
 :- begin_tests(cognitive_geometry).
 
-test(robot_and_goal_finds_what_memberchk_finds) :-
-    % the first robot/2 and the first goal/2, in either order, as two
-    % memberchk/2 would; no answer without one of them
-    forall(member(S, [[tick(0), robot(1.0, 2.0), goal(3.0, 4.0), robot(9.0, 9.0)],
-                      [goal(3.0, 4.0), tick(0), goal(8.0, 8.0), robot(1.0, 2.0)],
-                      [robot(1.0, 2.0), goal(3.0, 4.0)]]),
-           ( cognitive:robot_and_goal(S, RX, RY, GX, GY),
-             assertion(RX-RY-GX-GY == 1.0-2.0-3.0-4.0) )),
-    assertion(\+ cognitive:robot_and_goal([tick(0), robot(1.0, 2.0)], _, _, _, _)),
-    assertion(\+ cognitive:robot_and_goal([goal(3.0, 4.0)], _, _, _, _)),
-    assertion(\+ cognitive:robot_and_goal([], _, _, _, _)).
-
 test(compass_turn_is_compass_gap) :-
     % the table the move checks use has compass_gap/3's answer for each
     % of the 64 pairs of compass moves, and none for stop
