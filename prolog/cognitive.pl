@@ -13,9 +13,8 @@
 :- use_module(instinctive, [decide/5]).
 % Arithmetic compiled inline (no is/2 calls): the planner and the geometry are most of a tick.
 :- set_prolog_flag(optimise, true).
-:- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2, max_list/2]).
+:- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2, max_list/2, append/3]).
 :- use_module(library(apply), [foldl/4, exclude/3]).
-:- use_module(library(lists), [append/3]).
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
 
