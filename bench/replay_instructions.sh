@@ -30,4 +30,4 @@ hash=$(sed -n 's/^run 1: .*commands hash \([0-9a-f]*\)$/\1/p' "$tmp/replay.txt")
 total=$(sed -n 's/^==[0-9]*== Collected : \([0-9]*\)$/\1/p' "$tmp/valgrind.txt")
 [ -n "$ticks" ] && [ -n "$total" ] && [ -n "$hash" ] || { cat "$tmp/valgrind.txt" "$tmp/replay.txt" >&2; exit 1; }
 awk -v t="$total" -v n="$ticks" -v h="$hash" -v f="$file" 'BEGIN {
-    printf "%s: %d agent-ticks, %d instructions inside batch:tick_all/4, %.0f an agent-tick; commands hash %s\n", f, n, t, t / n, h }'
+    printf "%s: %d agent-ticks, %.0f instructions inside batch:tick_all/4, %.0f an agent-tick; commands hash %s\n", f, n, t, t / n, h }'

@@ -2502,7 +2502,7 @@ astar_search(Grid, c(SI, SJ), c(GI, GJ), SK, GK, Parents) :-
     cell_key(Grid, GI, GJ, GK),
     heuristic_table(Grid, HT, HX, Centre),
     HC is Centre - GK,
-    nb_setarg(SK, B, 0.0),
+    setarg(SK, B, 0.0),
     heuristic(GI, GJ, Res, SI, SJ, H0),
     SR is 1.0 * Res, SD is 1.4142135623730951 * Res,    % a step's cost, straight and diagonal
     astar_loop(t(SK, H0, []), W, B, Parents, HT, HC, HX, SR, SD, GK).
@@ -2545,10 +2545,17 @@ heuristic_entry(hx(Res, W, BW, BH), HT, HK, H) :-
 %   improve(+NK, +K, +NG, ...): cell NK's g is NG now, reached from K:
 %   NG and K stored, and NK added to the open set with NG plus its
 %   heuristic.
+%   The search's marks and parents are changed with setarg/3, not
+%   nb_setarg/3: no copy of each float g, and none of it left for the
+%   garbage collector (nb_setarg/3's copies cannot be reclaimed by
+%   backtracking).  Nothing backtracks into the search: astar/4 runs
+%   forward to the goal, and its caller reads the parents before
+%   anything fails (the changes would be undone only for a search that
+%   fails, whose marks nothing reads).
 
 improve(NK, K, NG, B, Parents, HT, HC, HX, H0, H) :-
-    nb_setarg(NK, B, NG),
-    nb_setarg(NK, Parents, K),
+    setarg(NK, B, NG),
+    setarg(NK, Parents, K),
     HK is NK + HC,
     arg(HK, HT, HN0),
     (   var(HN0)
@@ -2680,7 +2687,7 @@ astar_loop(t(K, _, Sub), W, B, Parents, HT, HC, HX, SR, SD, GK) :-
     (   K =:= GK
     ->  true
     ;   arg(K, B, G), float(G)          % open: its g (2 once closed, a popped cell is never an obstacle's)
-    ->  nb_setarg(K, B, 2),
+    ->  setarg(K, B, 2),
         expand_cell(K, G, W, B, Parents, HT, HC, HX, SR, SD, GK, Heap1)
     ;   astar_loop(Heap1, W, B, Parents, HT, HC, HX, SR, SD, GK)
     ).

@@ -34,6 +34,13 @@ ENGINE_FILE = PROLOG_DIR / "instinctive.pl"
 COGNITIVE_FILE = PROLOG_DIR / "cognitive.pl"
 BATCH_FILE = PROLOG_DIR / "batch.pl"
 USER_META_FILE = PROLOG_DIR / "user_meta.pl"
+#: SWI-Prolog collects its global stack's garbage when the stack has grown to this many times what
+#: the last collection left (set_prolog_stack/2's factor; SWI-Prolog's own default is 3). A lockstep
+#: batch leaves a few kB of garbage an agent-tick (the batch's terms, floats) over a live store of
+#: every agent's mission, so fewer, larger collections cost less in all: 21 collections instead of
+#: 59 in bench/batch.py's 1,024 episodes, 29-31 ms of collection instead of 51-58, 16 MB more peak
+#: memory (docs/performance.md). It changes when memory is reclaimed, never what a tick decides.
+GC_STACK_FACTOR = 12
 _REQUIRED = {
     ENGINE_FILE: ("instinctive", ("decide/5", "load_kb_result/3", "check_kb/3", "kb_summary/3", "unload_kb/1")),
     COGNITIVE_FILE: ("cognitive", ("start_mission/3", "tick/4", "mission_log/2", "end_mission/1",
@@ -124,6 +131,7 @@ class Engine:
         self._thread = threading.get_ident()
         Prolog()  # starts the one embedded SWI-Prolog of this process
         self._pl = FastProlog()
+        self._pl.call("system", "set_prolog_stack", ["global", ("factor", GC_STACK_FACTOR)], 0)
         self._call_error = PrologCallError
         self._batch: Any = None  # the compiled builder of lockstep batches' terms, made on first use
         self._cwd = os.getcwd()  # SWI-Prolog's working directory, as it was at its start
