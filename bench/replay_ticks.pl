@@ -34,13 +34,38 @@
 %   With QLKB_REPLAY_SHIM naming the compiled bench/callgrind_shim.c
 %   (bench/replay_instructions.sh), cg_on/0 and cg_off/0 switch
 %   callgrind's count on and off around each batch:tick_all/4; else
-%   they do nothing.
+%   they do nothing.  With QLKB_REPLAY_WITHOUT too, a comma-separated
+%   list of Module:Name/Arity (bench/replay_instructions.sh --without),
+%   each call of those predicates inside the ticks is left out of the
+%   count: each is wrapped (wrap_predicate/4) in cg_pause/0 and
+%   cg_resume/0, which makes its calls deterministic -- the commands
+%   hash says whether that changed anything.
 
 :- (   getenv('QLKB_REPLAY_SHIM', Shim)
    ->  use_foreign_library(Shim)
    ;   assertz((cg_on :- true)),
-       assertz((cg_off :- true))
+       assertz((cg_off :- true)),
+       assertz((cg_pause :- true)),
+       assertz((cg_resume :- true))
    ).
+
+without_predicates :-
+    (   getenv('QLKB_REPLAY_WITHOUT', Spec), Spec \== ''
+    ->  atomic_list_concat(Specs, ',', Spec),
+        forall(member(S, Specs), without(S))
+    ;   true
+    ).
+
+without(S) :-
+    (   catch(term_to_atom(M:N/A, S), _, fail),
+        atom(M), atom(N), integer(A), A >= 0,
+        functor(Head, N, A),
+        current_predicate(M:N/A)
+    ->  wrap_predicate(M:Head, qlkb_replay_without, W,
+                       ( cg_pause, ( W -> cg_resume ; cg_resume, fail ) ))
+    ;   format(user_error, "--without ~w: not a defined Module:Name/Arity~n", [S]),
+        halt(2)
+    ).
 
 main :-
     current_prolog_flag(argv, Argv),
@@ -50,6 +75,7 @@ main :-
         halt(2)
     ),
     catch(read_calls(File, Calls), E, (print_message(error, E), halt(1))),
+    without_predicates,
     include([C]>>(C = tick(As, _, _), As \== []), Calls, Ticks),
     aggregate_all(sum(N), ( member(tick(As, _, _), Ticks), length(As, N) ), AgentTicks),
     length(Ticks, NCalls),

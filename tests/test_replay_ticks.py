@@ -86,6 +86,20 @@ def test_the_instruction_count_covers_the_ticks_only_and_gives_the_replays_hash(
     # instructions, the whole replay hundreds of millions
     assert 1_000 < int(m.group(3)) < 10_000_000
     assert int(m.group(2)) < 100_000_000
+    # --without leaves the calls of a predicate (and what they call) out of the count, and says so;
+    # the same decisions: the same hash
+    out = subprocess.run([str(ROOT / "bench" / "replay_instructions.sh"), "--without",
+                          "cognitive:update_counters/3,cognitive:instinct/5", str(ticks)],
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    w = re.search(r"(\d+) instructions inside batch:tick_all/4 without cognitive:update_counters/3,"
+                  r"cognitive:instinct/5, (\d+) an agent-tick; commands hash (\w+)", out.stdout)
+    assert w, out.stdout
+    assert w.group(3) == hash_
+    assert 0 < int(w.group(1)) < int(m.group(2)) * 0.95
+    bad = subprocess.run([str(ROOT / "bench" / "replay_instructions.sh"), "--without", "cognitive:nope/3",
+                          str(ticks)], capture_output=True, text=True, timeout=600)
+    assert bad.returncode == 2 and "--without cognitive:nope/3: not a defined" in bad.stderr
 
 
 def test_the_instruction_count_refuses_a_missing_file_with_a_message(tmp_path):
