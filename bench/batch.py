@@ -28,7 +28,7 @@ sys.path.insert(0, str(ROOT))
 from qlkb.experiments.batch import agent_pool, run_lockstep  # noqa: E402
 from qlkb.experiments.evaluate import Grid  # noqa: E402
 from qlkb.instinctive.batchcall import warm_up_lockstep  # noqa: E402
-from qlkb.instinctive.engine import engine  # noqa: E402
+from qlkb.instinctive.engine import GC_STACK_FACTOR, engine  # noqa: E402
 from qlkb.params import Params, SimParams  # noqa: E402
 
 KB = str(ROOT / "kbs" / "goto_ball_500000.pl")
@@ -62,10 +62,16 @@ def main() -> None:
     ap.add_argument("--agents", type=int, default=256, help="episodes in flight at once (the batch)")
     ap.add_argument("--scenarios", type=int, default=512, help="episodes in all, spread over the obstacle counts")
     ap.add_argument("--obstacles", default="3-9")
+    ap.add_argument("--gc-factor", type=int, default=GC_STACK_FACTOR, metavar="F",
+                    help="collect Prolog's global stack at F times its size after the last collection "
+                         f"(the engine's GC_STACK_FACTOR, {GC_STACK_FACTOR}; SWI-Prolog's own default is 3)")
     ap.add_argument("--compare", type=int, metavar="N",
                     help="instead: N scenarios per obstacle count 3-9 per tick and batched; identical rows and "
                          "records, and the time of each")
     args = ap.parse_args()
+    if args.gc_factor < 1:
+        ap.error("--gc-factor must be at least 1")
+    engine()._pl.call("system", "set_prolog_stack", ["global", ("factor", args.gc_factor)], 0)
     if args.compare:
         compare(args.compare)
         return
@@ -85,9 +91,11 @@ def main() -> None:
     def done(i, run):
         outcomes[run.outcome] = outcomes.get(run.outcome, 0) + 1
 
+    gc0 = _collections()
     t0, c0 = time.perf_counter(), os.times()
     calls = run_lockstep(agents, scenarios, p, sim, done, timing=timing)
     wall, c1 = time.perf_counter() - t0, os.times()
+    gc1 = _collections()
     cpu = (c1.user - c0.user) + (c1.system - c0.system)
     n = timing["agent_ticks"]
     print(f"{len(scenarios)} episodes, {n:,} agent-ticks in {calls:,} calls of {n / calls:.0f} agents on average; "
@@ -108,6 +116,15 @@ def main() -> None:
     for name, seconds in rows:
         print(f"{name:<52} {1e6 * seconds / n:>8.1f}")
     print(f"peak memory {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB")
+    print(f"Prolog's garbage collections during the run: {gc1[0] - gc0[0]} (global stack factor "
+          f"{args.gc_factor}), {gc1[1] - gc0[1]} ms, {(gc1[2] - gc0[2]) / 1e6:.0f} MB collected")
+
+
+def _collections() -> tuple[int, int, int]:
+    """SWI-Prolog's count of global stack collections, their time (ms) and the bytes they freed."""
+    (stats,) = engine()._pl.call("system", "statistics", ["garbage_collection"], 1)
+    count, freed, ms = stats[:3]
+    return int(count), int(ms), int(freed)
 
 
 if __name__ == "__main__":

@@ -96,3 +96,13 @@ def test_a_relative_kb_path_is_read_from_the_directory_changed_to_after_prolog_s
     monkeypatch.chdir(tmp_path)
     assert engine.check_kb("here.pl") == [] and engine.lint_kb("here.pl", strict=True) == ([], [])
     assert engine.load_kb("here.pl").meta["episodes"] == 10000
+
+
+
+def test_the_engine_collects_the_global_stack_at_its_named_factor(engine):
+    from qlkb.instinctive.engine import GC_STACK_FACTOR
+
+    def factor_is(f):
+        return engine._pl.call("system", "prolog_stack_property", ["global", ("factor", f)], 0) is not None
+
+    assert factor_is(GC_STACK_FACTOR) and not factor_is(GC_STACK_FACTOR + 1)

@@ -37,9 +37,10 @@ USER_META_FILE = PROLOG_DIR / "user_meta.pl"
 #: SWI-Prolog collects its global stack's garbage when the stack has grown to this many times what
 #: the last collection left (set_prolog_stack/2's factor; SWI-Prolog's own default is 3). A lockstep
 #: batch leaves a few kB of garbage an agent-tick (the batch's terms, floats) over a live store of
-#: every agent's mission, so fewer, larger collections cost less in all: 21 collections instead of
-#: 59 in bench/batch.py's 1,024 episodes, 29-31 ms of collection instead of 51-58, 16 MB more peak
-#: memory (docs/performance.md). It changes when memory is reclaimed, never what a tick decides.
+#: every agent's mission, so fewer, larger collections cost less in all: in bench/batch.py's 1,024
+#: episodes 12 collections instead of 49, 32-34 ms instead of 56-57, 16 MB more peak memory
+#: (``bench/batch.py --gc-factor 3`` against the default; docs/performance.md). It changes when
+#: memory is reclaimed, never what a tick decides.
 GC_STACK_FACTOR = 12
 _REQUIRED = {
     ENGINE_FILE: ("instinctive", ("decide/5", "load_kb_result/3", "check_kb/3", "kb_summary/3", "unload_kb/1")),
