@@ -1946,6 +1946,23 @@ target_point(goal(_, _), Situation, X, Y) :-
 plan_obstacles(Agent, _Situation, Os) :-
     setting(Agent, statics, Os).
 
+%   near_line(+AX, +AY, +DX, +DY, +L2, +X, +Y, +M): the point (X, Y) is
+%   within M of the line through (AX, AY) along (DX, DY), L2 the
+%   vector's squared length (the cross product's square against
+%   M * M * L2; any point when L2 is 0).  The segment lies on the line,
+%   so a point farther than M from the line is farther than M from the
+%   segment: with M a micrometre more than the band, such an obstacle
+%   passes segment_gap2/8's exact test for certain (in a field of some
+%   metres the floats' errors in either are below 1.0e-13 m), and that
+%   test, three times the work, is not made.  The decision is the exact
+%   test's either way.
+
+near_line(AX, AY, DX, DY, L2, X, Y, M) :-
+    C is DX * (Y - AY) - DY * (X - AX),
+    C * C =< M * M * L2.
+
+inline_goal(near_line(_, _, _, _, _, _, _, _)).
+
 %   line_clear(+AX, +AY, +BX, +BY, +Obstacles, +Clear)
 %
 %   The segment from A to B keeps at least Clear (m) from the surface of
@@ -1955,6 +1972,7 @@ line_clear(AX, AY, BX, BY, Os, Clear) :-
     DX is BX - AX, DY is BY - AY,
     L2 is DX * DX + DY * DY,
     \+ ( member(o(X, Y, R), Os),
+         near_line(AX, AY, DX, DY, L2, X, Y, R + Clear + 1.0e-6),
          segment_gap2(AX, AY, DX, DY, L2, X, Y, D2),
          D2 < (R + Clear) * (R + Clear)
        ).
@@ -2738,16 +2756,18 @@ pull_string([P0|Ps], Os, Clear, [P0|Pulled]) :-
     P0 = p(AX, AY),
     pull(AX, AY, Ps, Bs, Pulled).
 
-%   bands(+Obstacles, +Clear, -Bands): each o(X, Y, R) as b(X, Y, L), L
+%   bands(+Obstacles, +Clear, -Bands): each o(X, Y, R) as b(X, Y, L, M2), L
 %   the square line_clear/6 compares a segment's squared gap with,
 %   (R + Clear) * (R + Clear): the same float, computed once per
-%   obstacle instead of once per obstacle and segment.
+%   obstacle instead of once per obstacle and segment; M2 the square of
+%   near_line/8's bound, R + Clear and a micrometre.
 
 bands([], _, []).
 bands([O|Os], Clear, Bs) :-
     (   O = o(X, Y, R)
     ->  L is (R + Clear) * (R + Clear),
-        Bs = [b(X, Y, L)|Bs1]
+        M2 is (R + Clear + 1.0e-6) * (R + Clear + 1.0e-6),
+        Bs = [b(X, Y, L, M2)|Bs1]
     ;   Bs = Bs1                        % line_clear/6's member/2 skips it
     ),
     bands(Os, Clear, Bs1).
@@ -2771,12 +2791,16 @@ pull(AX, AY, [P1|Ps], Bs, Out) :-
 %   same float operations in the same order, fewer floats stored).
 
 bands_clear([], _, _, _, _, _).
-bands_clear([b(X, Y, L)|Bs], AX, AY, DX, DY, L2) :-
-    (   L2 =:= 0
-    ->  T = 0.0
-    ;   T is max(0.0, min(1.0, ((X - AX) * DX + (Y - AY) * DY) / L2))
+bands_clear([b(X, Y, L, M2)|Bs], AX, AY, DX, DY, L2) :-
+    C is DX * (Y - AY) - DY * (X - AX),
+    (   C * C > M2 * L2                 % farther from the line than the band and a micrometre (near_line/8)
+    ->  true
+    ;   (   L2 =:= 0
+        ->  T = 0.0
+        ;   T is max(0.0, min(1.0, ((X - AX) * DX + (Y - AY) * DY) / L2))
+        ),
+        PX is AX + T * DX - X,
+        PY is AY + T * DY - Y,
+        \+ PX * PX + PY * PY < L
     ),
-    PX is AX + T * DX - X,
-    PY is AY + T * DY - Y,
-    \+ PX * PX + PY * PY < L,
     bands_clear(Bs, AX, AY, DX, DY, L2).

@@ -2448,6 +2448,71 @@ ref_path(K, SK, Ps, NX, Acc, Cells) :-
     arg(K, Ps, P),
     ref_path(P, SK, Ps, NX, [c(I, J)|Acc], Cells).
 
+test(line_tests_skip_only_what_the_exact_test_clears) :-
+    % line_clear/6 and the string pulling's bands_clear/6 leave out the
+    % exact segment test for an obstacle farther from the segment's line
+    % than its band and a micrometre (near_line/8): the same answer as
+    % the exact test alone, here on 3,000 random segments (some of them
+    % points) against obstacles placed at random and at the band's very
+    % edge, within some nanometres either side of it, seen from the
+    % segment's line (a prefilter a nanometre too eager fails here)
+    set_random(seed(20261215)),
+    forall(between(1, 3000, _),
+           ( random_segment(AX, AY, BX, BY),
+             random_between(1, 4, N),
+             length(Os, N),
+             maplist(random_obstacle(AX, AY, BX, BY), Os),
+             random_member(Clear, [0.0, 0.03, 0.09, 0.12]),
+             (   exact_line_clear(AX, AY, BX, BY, Os, Clear)
+             ->  assertion(cognitive:line_clear(AX, AY, BX, BY, Os, Clear)),
+                 cognitive:bands(Os, Clear, Bs),
+                 DX is BX - AX, DY is BY - AY, L2 is DX * DX + DY * DY,
+                 assertion(cognitive:bands_clear(Bs, AX, AY, DX, DY, L2))
+             ;   assertion(\+ cognitive:line_clear(AX, AY, BX, BY, Os, Clear)),
+                 cognitive:bands(Os, Clear, Bs),
+                 DX is BX - AX, DY is BY - AY, L2 is DX * DX + DY * DY,
+                 assertion(\+ cognitive:bands_clear(Bs, AX, AY, DX, DY, L2))
+             ) )).
+
+random_segment(AX, AY, BX, BY) :-
+    AX is random_float * 6, AY is random_float * 4,
+    (   maybe(0.05)
+    ->  BX = AX, BY = AY                    % a point
+    ;   BX is random_float * 6, BY is random_float * 4
+    ).
+
+%   An obstacle anywhere, or off a random point of the segment, at its
+%   band's edge from the line (0.09 being the largest Clear but one, and
+%   the band R + Clear judged with each Clear alike only at random).
+
+random_obstacle(AX, AY, BX, BY, o(X, Y, R)) :-
+    R is 0.1 + random_float * 0.3,
+    (   maybe(0.5)
+    ->  X is random_float * 6, Y is random_float * 4
+    ;   T is random_float, random_member(Clear, [0.0, 0.03, 0.09, 0.12]),
+        (   maybe(0.3)
+        ->  E is (random_float - 0.5) * 2.0e-8
+        ;   random_member(E, [-1.0e-9, -5.0e-10, 0.0, 5.0e-10, 1.0e-9, 1.0e-6, 0.01])
+        ),
+        DX is BX - AX, DY is BY - AY, L is sqrt(DX * DX + DY * DY),
+        (   L =:= 0
+        ->  NX = 0.0, NY = 1.0
+        ;   NX is -DY / L, NY is DX / L
+        ),
+        Off is R + Clear + E,
+        X is AX + T * DX + Off * NX, Y is AY + T * DY + Off * NY
+    ).
+
+%   The exact test alone (line_clear/6 before the line's prefilter).
+
+exact_line_clear(AX, AY, BX, BY, Os, Clear) :-
+    DX is BX - AX, DY is BY - AY,
+    L2 is DX * DX + DY * DY,
+    \+ ( member(o(X, Y, R), Os),
+         cognitive:segment_gap2(AX, AY, DX, DY, L2, X, Y, D2),
+         D2 < (R + Clear) * (R + Clear)
+       ).
+
 :- end_tests(cognitive_geometry).
 
 
