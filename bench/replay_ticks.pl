@@ -62,7 +62,7 @@ without(S) :-
         functor(Head, N, A),
         current_predicate(M:N/A)
     ->  wrap_predicate(M:Head, qlkb_replay_without, W,
-                       ( cg_pause, ( W -> cg_resume ; cg_resume, fail ) ))
+                       ( user:cg_pause, ( W -> user:cg_resume ; user:cg_resume, fail ) ))
     ;   format(user_error, "--without ~w: not a defined Module:Name/Arity~n", [S]),
         halt(2)
     ).
