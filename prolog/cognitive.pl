@@ -19,6 +19,7 @@
 :- use_module(library(error), [must_be/2, domain_error/2]).
 
 :- discontiguous goal_expansion/2.
+:- discontiguous term_expansion/2.
 
 %   memberchk/2 is library(lists)' two calls (memberchk/2, then the C
 %   search '$memberchk'/3, then a test of the tail for a partial list);
@@ -49,17 +50,22 @@ memberchk_unifications([E|Es], X, ( X = E -> true ; Goal )) :-
 %   there first, by unification.  The facts before it must each be of
 %   the kind the order puts there (checked without binding anything),
 %   none of which can unify with the fact looked for, so that the
-%   element found is the first that unifies, as memberchk/2's; if any
-%   test fails, the list is searched as ever.
+%   element found is the first that unifies, as memberchk/2's.  When
+%   the fact at its place is of its kind but does not unify
+%   (progress(false) for progress(true)), and the list is the order's
+%   whole (closed, every element of its kind, none of which can unify
+%   with the fact), no element can: memberchk/2 fails, without the
+%   search that would scan the list to its end to say so.  If any test
+%   fails, the list is searched as ever.
 
 fact_order([robot(zone, _), target(quadrant, _), obstacle(quadrant, _), target(direction, _)]).
 fact_order([robot(_, _), goal(_, _), obstacles(_), progress(_), tick(_), danger_quadrants(_),
             closest(_), approaching(_), obstacle(direction, _), escape(_)]).
 
-goal_expansion(memberchk(X, L), ( Fast -> true ; Search )) :-
+goal_expansion(memberchk(X, L), Goal) :-
     nonvar(X), var(L),
     fact_order(Order),
-    append(Before, [Skeleton|_], Order),
+    append(Before, [Skeleton|After], Order),
     subsumes_term(Skeleton, X),
     \+ ( member(B, Before), \+ X \= B ),
     !,
@@ -68,7 +74,14 @@ goal_expansion(memberchk(X, L), ( Fast -> true ; Search )) :-
     append(Es, [E|_], Prefix),
     foldl(kind_test, Es, Before, true, Tests),
     Fast = ( L = Prefix, Tests, E = X ),
-    memberchk_search(X, L, Search).
+    memberchk_search(X, L, Search),
+    (   \+ ( member(A, After), \+ X \= A )
+    ->  findall(O, fact_order(O), Orders),
+        nth1(I, Orders, O1), O1 =@= Order,
+        Goal = ( Fast -> true ; whole_order(I, L) -> fail ; Search )
+    ;   Goal = ( Fast -> true ; Search )
+    ).
+
 goal_expansion(memberchk(X, L), Search) :-
     memberchk_search(X, L, Search).
 
@@ -84,6 +97,23 @@ kind_test(E, Skeleton, G0, ( G0, nonvar(E), E = Shape, Tests )) :-
         Tests = (A1 == A)
     ;   Tests = true
     ).
+
+%   whole_order(+I, +List): List is a proper list of the length of the
+%   I-th fact_order/1, each element of the kind it puts there (kind_test/4), tested
+%   without binding anything: one clause for each fact_order/1, made
+%   when this file is compiled, and called only when the fact at its
+%   place did not unify (a call costs less than the variables a test
+%   written in place would add to every clause that looks a fact up).
+
+term_expansion(whole_order_clauses, Clauses) :-
+    findall((whole_order(I, L) :- is_list(L), L = Es, Tests),
+            ( findall(O, fact_order(O), Orders),
+              nth1(I, Orders, Order),
+              length(Order, N), length(Es, N),
+              foldl(kind_test, Es, Order, true, Tests) ),
+            Clauses).
+
+whole_order_clauses.
 
 memberchk_search(X, L, ( '$memberchk'(X, L, Tail),
                          (   nonvar(Tail)

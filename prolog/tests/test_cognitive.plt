@@ -2898,6 +2898,23 @@ test(earlier_facts_that_could_unify_are_not_skipped) :-
                          robot(zone, _)-[robot(_, safe), target(quadrant, r1)] ]),
            same_as_memberchk(P, L)).
 
+test(a_fact_of_its_kind_that_does_not_unify_ends_the_search_only_in_a_whole_list) :-
+    % the fact at its place is of its kind but another value: in a list
+    % that is the order's whole, memberchk/2 fails (whole_order/2, no
+    % search); with the fact again after the order's end, or in a
+    % partial list, the search finds it (or binds the tail) as ever
+    findall(C, canonical(C), [Situation, Percept]),
+    forall(member(P-L0, [ progress(false)-Situation, closest(moving)-Situation, approaching(true)-Situation,
+                          robot(zone, victory)-Percept, target(direction, north)-Percept ]),
+           ( assertion(\+ lists:memberchk(P, L0)),
+             same_as_memberchk(P, L0),
+             append(L0, [P], L1), same_as_memberchk(P, L1),
+             append(L0, _, L2), same_as_memberchk(P, L2) )),
+    assertion(cognitive:whole_order(2, Situation)),
+    assertion(cognitive:whole_order(1, Percept)),
+    append(Situation, [tick(5)], Longer),
+    assertion(\+ cognitive:whole_order(2, Longer)).
+
 test(written_out_lists_as_memberchk, [forall(member(X, [go, subgoal, wait, escape, detour(left, 3), _, detour(_, _)]))]) :-
     forall(member(L, [[go, subgoal, detour(_, _)], [go], [wait, go, subgoal], [north, east]]),
            same_as_memberchk(X, L)).
