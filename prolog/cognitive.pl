@@ -492,9 +492,14 @@ setting(Agent, Name, Value) :-
 %   the name.
 
 mission_handle(Agent, '$mission'(Agent, Counters, Settings, State)) :-
-    mission_store(Agent, Key),
-    !,
+    mission_store(Agent, Key),          % one store an agent (start_mission/3)
     nb_getval(Key, mission(Counters, Settings, State)).
+
+%   Both are compiled inline in tick/4, which calls each once a tick (the
+%   handle in the condition of an if-then-else, which keeps the first
+%   answer as the cut did).
+
+inline_goal(mission_handle(_, _)).
 
 %   agent_name(+Agent, -Name): the name of the agent or of its handle.
 
@@ -545,6 +550,8 @@ set_mode(Agent, Mode) :-
     ->  true
     ;   nb_setarg(1, State, Mode)
     ).
+
+inline_goal(set_mode(_, _)).
 
 agenda_of(Agent, Goals) :-
     mission_state_term(Agent, State),
