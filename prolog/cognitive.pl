@@ -795,6 +795,85 @@ strip_subgoals([subgoal(_, _)|Gs], Rest) :-
     strip_subgoals(Gs, Rest).
 strip_subgoals(Gs, Gs).
 
+%   target_progress(+Agent, +Situation, +GoalProgress)
+%
+%   The robot got closer to its target: to the subgoal heading the
+%   agenda than ever since it became the target, else to the goal.
+
+target_progress(Agent, Situation, GoalProgress) :-
+    (   agenda_of(Agent, [subgoal(X, Y)|_]),
+        memberchk(robot(RX, RY), Situation)
+    ->  D is sqrt((X - RX)**2 + (Y - RY)**2),
+        (   counter(Agent, best_wp, B)
+        ->  true
+        ;   B = 1.0e10
+        ),
+        (   D < B - 1.0e-9
+        ->  set_counter(Agent, best_wp, D)
+        ;   set_counter(Agent, best_wp, B),
+            fail
+        )
+    ;   GoalProgress == true
+    ).
+
+%   update_counters(+Agent, +Percept, +Situation)
+%
+%   stop_ticks: consecutive ticks in the collision zone; flat_ticks:
+%   ticks since the robot last got closer to its target (the goal, or
+%   the subgoal heading the agenda); flips: changes between the safe,
+%   not-safe and collision zones in that time; stale: ticks since the
+%   robot last got closer to its goal than ever before, whatever it
+%   did.  Only progress, a new goal, the end of a detour and a response
+%   to a stall reset flat_ticks and flips: a switch of KB or mode does
+%   not, so that a loop through several meta-rules (go, stop, evade,
+%   escape, safe, go ...) is seen as the oscillation it is.  On the
+%   first tick of a goal, its verdict (clear, approach or unreachable)
+%   is made (goal_verdict/3).
+
+update_counters(Agent, Percept, Situation) :-
+    memberchk(robot(zone, Z), Percept),
+    counters(Agent, C),                 % the store, looked up once for the tick's updates
+    (   Z == collision
+    ->  bump_in(C, stop_ticks)
+    ;   set_counter_in(C, stop_ticks, 0)
+    ),
+    (   memberchk(progress(true), Situation)
+    ->  GoalProgress = true,
+        set_counter_in(C, stale, 0)
+    ;   GoalProgress = false,
+        bump_in(C, stale)
+    ),
+    (   target_progress(Agent, Situation, GoalProgress)
+    ->  set_counter_in(C, flat_ticks, 0),
+        set_counter_in(C, flips, 0)
+    ;   bump_in(C, flat_ticks)
+    ),
+    (   counter_in(C, last_zone, Z0), Z0 \== Z,
+        memberchk(Z0, [safe, not_safe, collision]),
+        memberchk(Z, [safe, not_safe, collision])
+    ->  bump_in(C, flips)
+    ;   true
+    ),
+    set_counter_in(C, last_zone, Z),
+    watch_efficiency(Agent, Situation),
+    (   counter_in(C, verdict, _)
+    ->  true
+    ;   goal_verdict(Agent, Situation, V)
+    ->  set_counter_in(C, verdict, V),
+        (   V \= unreachable(_),
+            setting(Agent, plan_ahead, true),
+            way_blocked(Agent, Situation)
+        ->  set_counter_in(C, ahead, pending)
+        ;   true
+        )
+    ;   true
+    ).
+
+%   Both are compiled inline where they are called (once a tick each).
+
+inline_goal(target_progress(_, _, _)).
+inline_goal(update_counters(_, _, _)).
+
 %!  tick(+Agent, +Percept, +Situation, -Command) is det.
 %
 %   One cycle of the cognitive level.  Command is
@@ -1765,59 +1844,6 @@ restart_watch(Agent) :-
     clear_counter(Agent, slow),
     clear_counter(Agent, window).
 
-%   update_counters(+Agent, +Percept, +Situation)
-%
-%   stop_ticks: consecutive ticks in the collision zone; flat_ticks:
-%   ticks since the robot last got closer to its target (the goal, or
-%   the subgoal heading the agenda); flips: changes between the safe,
-%   not-safe and collision zones in that time; stale: ticks since the
-%   robot last got closer to its goal than ever before, whatever it
-%   did.  Only progress, a new goal, the end of a detour and a response
-%   to a stall reset flat_ticks and flips: a switch of KB or mode does
-%   not, so that a loop through several meta-rules (go, stop, evade,
-%   escape, safe, go ...) is seen as the oscillation it is.  On the
-%   first tick of a goal, its verdict (clear, approach or unreachable)
-%   is made (goal_verdict/3).
-
-update_counters(Agent, Percept, Situation) :-
-    memberchk(robot(zone, Z), Percept),
-    counters(Agent, C),                 % the store, looked up once for the tick's updates
-    (   Z == collision
-    ->  bump_in(C, stop_ticks)
-    ;   set_counter_in(C, stop_ticks, 0)
-    ),
-    (   memberchk(progress(true), Situation)
-    ->  GoalProgress = true,
-        set_counter_in(C, stale, 0)
-    ;   GoalProgress = false,
-        bump_in(C, stale)
-    ),
-    (   target_progress(Agent, Situation, GoalProgress)
-    ->  set_counter_in(C, flat_ticks, 0),
-        set_counter_in(C, flips, 0)
-    ;   bump_in(C, flat_ticks)
-    ),
-    (   counter_in(C, last_zone, Z0), Z0 \== Z,
-        memberchk(Z0, [safe, not_safe, collision]),
-        memberchk(Z, [safe, not_safe, collision])
-    ->  bump_in(C, flips)
-    ;   true
-    ),
-    set_counter_in(C, last_zone, Z),
-    watch_efficiency(Agent, Situation),
-    (   counter_in(C, verdict, _)
-    ->  true
-    ;   goal_verdict(Agent, Situation, V)
-    ->  set_counter_in(C, verdict, V),
-        (   V \= unreachable(_),
-            setting(Agent, plan_ahead, true),
-            way_blocked(Agent, Situation)
-        ->  set_counter_in(C, ahead, pending)
-        ;   true
-        )
-    ;   true
-    ).
-
 %   way_blocked(+Agent, +Situation): the straight way from the robot to
 %   the goal passes through a static obstacle's collision band, or
 %   through the not-safe zone of one the robot is not already in (the
@@ -1878,27 +1904,6 @@ watch_efficiency(Agent, Situation) :-
     ;   set_counter_in(C, window, window(N, B0, Best))
     ).
 watch_efficiency(_, _).
-
-%   target_progress(+Agent, +Situation, +GoalProgress)
-%
-%   The robot got closer to its target: to the subgoal heading the
-%   agenda than ever since it became the target, else to the goal.
-
-target_progress(Agent, Situation, GoalProgress) :-
-    (   agenda_of(Agent, [subgoal(X, Y)|_]),
-        memberchk(robot(RX, RY), Situation)
-    ->  D is sqrt((X - RX)**2 + (Y - RY)**2),
-        (   counter(Agent, best_wp, B)
-        ->  true
-        ;   B = 1.0e10
-        ),
-        (   D < B - 1.0e-9
-        ->  set_counter(Agent, best_wp, D)
-        ;   set_counter(Agent, best_wp, B),
-            fail
-        )
-    ;   GoalProgress == true
-    ).
 
 %   tangent(+ObstacleDirection, +Side, -Direction)
 %
