@@ -495,9 +495,9 @@ mission_handle(Agent, '$mission'(Agent, Counters, Settings, State)) :-
     mission_store(Agent, Key),          % one store an agent (start_mission/3)
     nb_getval(Key, mission(Counters, Settings, State)).
 
-%   Both are compiled inline in tick/4, which calls each once a tick (the
-%   handle in the condition of an if-then-else, which keeps the first
-%   answer as the cut did).
+%   Compiled inline in tick/4, which looks the handle up once a tick in
+%   the condition of an if-then-else: the first store found is the one
+%   taken, and no choice point is left.
 
 inline_goal(mission_handle(_, _)).
 
