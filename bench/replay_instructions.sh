@@ -6,8 +6,8 @@
 # the instructions executed inside batch:tick_all/4 (bench/callgrind_shim.c switches the count
 # on and off around each call), and prints them per agent-tick with the replay's commands hash.
 # Unlike a time, the count does not depend on what else the machine is doing: two versions of
-# prolog/cognitive.pl compare exactly on the same file (a run takes about 4 s per 1,000
-# agent-ticks). With --without, a comma-separated list of Module:Name/Arity, the calls of those
+# prolog/cognitive.pl compare on the same file to within the count's own spread, up to 0.7 %
+# between repeated runs of one version (a run takes about 4 s per 1,000 agent-ticks). With --without, a comma-separated list of Module:Name/Arity, the calls of those
 # predicates inside the ticks are not counted (nested ones neither): the difference from the
 # plain count is what they cost, less a few hundred instructions a call for the wrapper that
 # pauses the count (bench/replay_ticks.pl; the wrapper makes each call deterministic, and the
