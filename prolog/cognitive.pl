@@ -2539,16 +2539,49 @@ free_cell_near(Grid, X, Y, Radius, c(I, J)) :-
     I00 is floor(X / Res), J00 is floor(Y / Res),
     (   cell_free(Grid, I00, J00)
     ->  I = I00, J = J00
-    ;   Rc is ceiling(Radius / Res), NRc is -Rc,
-        findall(D-c(CI, CJ),
-                ( between(NRc, Rc, DI), between(NRc, Rc, DJ),
-                  CI is I00 + DI, CJ is J00 + DJ,
-                  cell_free(Grid, CI, CJ),
-                  cell_centre(Grid, CI, CJ, CX, CY),
-                  distance(X, Y, CX, CY, D), D =< Radius
-                ),
-                Near),
-        keysort(Near, [_-c(I, J)|_])
+    ;   Grid = grid(W, Off, _, I0, I1, J0, J1, B),
+        Rc is ceiling(Radius / Res),
+        IA is max(I0, I00 - Rc), IB is min(I1, I00 + Rc),
+        JA is max(J0, J00 - Rc), JB is min(J1, J00 + Rc),
+        near_columns(IA, IB, JA, JB, W, Off, Res, B, X, Y, Radius, none, b(_, c(I, J)))
+    ).
+
+%   near_columns(+I, +IB, +JA, +JB, +W, +Off, +Res, +B, +X, +Y, +Radius,
+%   +Best0, -Best): the free cells (cell_free/3) of columns I..IB, rows
+%   JA..JB, all inside the grid's box, whose centre is within Radius of
+%   (X, Y), looked at column by column, each column row by row: Best is
+%   b(D, Cell), the nearest, D its distance, the first looked at of
+%   those equally near (as a stable sort of them all by distance would
+%   give), or Best0 (`none`) if none is nearer.  Loops written out, the
+%   arithmetic compiled (no findall/3 of between/3, whose goals are
+%   called), the cells' keys as cell_key/4's.
+
+near_columns(I, IB, JA, JB, W, Off, Res, B, X, Y, Radius, Best0, Best) :-
+    (   I > IB
+    ->  Best = Best0
+    ;   KI is I + Off,
+        near_rows(JA, JB, I, KI, W, Res, B, X, Y, Radius, Best0, Best1),
+        I1 is I + 1,
+        near_columns(I1, IB, JA, JB, W, Off, Res, B, X, Y, Radius, Best1, Best)
+    ).
+
+near_rows(J, JB, I, KI, W, Res, B, X, Y, Radius, Best0, Best) :-
+    (   J > JB
+    ->  Best = Best0
+    ;   K is J * W + KI,
+        arg(K, B, V),
+        (   var(V),
+            CX is (I + 0.5) * Res, CY is (J + 0.5) * Res,
+            distance(X, Y, CX, CY, D), D =< Radius,
+            (   Best0 = b(D0, _)
+            ->  D < D0
+            ;   true
+            )
+        ->  Best1 = b(D, c(I, J))
+        ;   Best1 = Best0
+        ),
+        J1 is J + 1,
+        near_rows(J1, JB, I, KI, W, Res, B, X, Y, Radius, Best1, Best)
     ).
 
 %   astar(+Grid, +Start, +Goal, -Cells): the cells c(I, J) of a shortest
@@ -2707,9 +2740,25 @@ heap_pairing([Q0|Qs], Q) :-
     ;   Q = Q0
     ).
 
+%   heuristic(+GI, +GJ, +Res, +I, +J, -H): the search's estimate of the
+%   cost from cell (I, J) to the goal's (GI, GJ): the octile distance
+%   (the length of the shortest 8-connected way with nothing in it),
+%   made a millionth larger, so that of two open cells with the same
+%   g + octile distance the one nearer the goal (the larger g) is
+%   popped first.  On an 8-connected grid the cells with equal f are
+%   many (every shortest way is one), and the plain octile distance
+%   pops most of them; the millionth breaks the ties towards the goal,
+%   and the search pops about a third as many cells (bench: 125 to 37 a
+%   plan on the lockstep runs' plans).  The route stays a shortest one:
+%   the search (which reopens no closed cell) finds a way at most a
+%   millionth of the estimate longer than the shortest, 7.3 um on the
+%   F180 field's diagonal, and two ways' lengths differ by
+%   Res * |A + B * sqrt(2)|, A and B whole numbers of steps, at least
+%   0.005 Res (0.5 mm) for ways of up to a hundred diagonal steps.
+
 heuristic(GI, GJ, Res, I, J, H) :-
     DX is abs(I - GI), DY is abs(J - GJ),
-    H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)).
+    H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)) * 1.000001.
 
 %   The search, written out for speed (it is most of a plan's time): the
 %   eight neighbours are relaxed in the same order as ever (east, west,

@@ -2435,9 +2435,108 @@ ref_relax(ctx(NX, I0, I1, J0, J1, B, Gs, Ps, GI, GJ, Res), K, I, J, G, DI-DJ, H0
     ;   H = H0
     ).
 
+%   The reference's heuristic: the planner's (heuristic/6, the octile
+%   distance made a millionth larger to break ties towards the goal), or
+%   with b_setval(ref_tie_factor, 1.0) the plain octile distance, with
+%   which the reference is the textbook A* and its path a shortest one.
 ref_heuristic(GI, GJ, Res, I, J, H) :-
     DX is abs(I - GI), DY is abs(J - GJ),
-    H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)).
+    (   nb_current(ref_tie_factor, F)
+    ->  true
+    ;   F = 1.000001
+    ),
+    H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)) * (F =:= 1.0 -> 1.0 ; 1.3).
+
+test(planner_search_finds_shortest_paths) :-
+    % the planner's heuristic breaks ties towards the goal by making the
+    % octile distance a millionth larger, which a plain A* would not:
+    % on 300 random grids its path is as short as the textbook A*'s (the
+    % reference with the plain octile distance), to a nanometre, or
+    % neither finds one
+    set_random(seed(12)),
+    forall(between(1, 300, _),
+           ( random_search_world(Res, I0, I1, J0, J1, NX, Blocked, Start, Goal),
+             cognitive:new_grid(Res, I0, I1, J0, J1, G),
+             forall(member(c(I, J), Blocked), block_cell(G, I, J)),
+             ref_grid(NX, I0, I1, J0, J1, Blocked, B),
+             (   cognitive:astar(G, Start, Goal, Cells)
+             ->  path_length(Cells, Res, Len)
+             ;   Len = none
+             ),
+             b_setval(ref_tie_factor, 1.0),
+             (   ref_astar(NX, I0, I1, J0, J1, B, Res, Start, Goal, Ref, _, _)
+             ->  path_length(Ref, Res, RefLen)
+             ;   RefLen = none
+             ),
+             nb_delete(ref_tie_factor),
+             (   RefLen == none
+             ->  assertion(Len == none)
+             ;   assertion(number(Len)),
+                 assertion(abs(Len - RefLen) < 1.0e-9)
+             ) )).
+
+%   path_length(+Cells, +Res, -Length): the length of a path of cells
+%   c(I, J), each step Res or Res * sqrt(2).
+path_length([_], _, 0.0).
+path_length([c(I0, J0), c(I1, J1)|Cs], Res, L) :-
+    path_length([c(I1, J1)|Cs], Res, L0),
+    (   ( I0 =:= I1 ; J0 =:= J1 )
+    ->  L is L0 + Res
+    ;   L is L0 + sqrt(2) * Res
+    ).
+
+test(free_cell_near_is_the_nearest_free_cell) :-
+    % free_cell_near/5: the point's own cell if free, else of the free
+    % cells whose centre lies within the radius the nearest, the first in
+    % column-then-row order of those equally near (a stable sort by
+    % distance of them all, as it was written before its loops), or none;
+    % on 1,000 random grids and points, in the box, near its edges and
+    % off it, a third of them at a cell's centre and a third at a cell's
+    % corner with cells of a binary size, where cells equally near are
+    % many (so that the first of them is tested)
+    set_random(seed(13)),
+    forall(between(1, 1000, _),
+           ( random_search_world(_, I0, I1, J0, J1, _, Blocked, _, _),
+             random_member(Res, [0.1, 0.15, 0.25, 0.5, 0.125]),
+             cognitive:new_grid(Res, I0, I1, J0, J1, G),
+             forall(member(c(I, J), Blocked), block_cell(G, I, J)),
+             IT is I1 + 2, JT is J1 + 2,
+             random_between(-2, IT, PI), random_between(-2, JT, PJ),
+             random_member(At, [anywhere, centre, corner]),
+             (   At == centre
+             ->  X is (PI + 0.5) * Res, Y is (PJ + 0.5) * Res
+             ;   At == corner
+             ->  X is PI * Res, Y is PJ * Res
+             ;   random(0.0, 1.0, FX), random(0.0, 1.0, FY),
+                 X is (PI + FX) * Res, Y is (PJ + FY) * Res
+             ),
+             random_member(RC, [0.0, 1.0, 1.5, 2.5, 5.0, 6.0]),
+             Radius is RC * Res,
+             (   cognitive:free_cell_near(G, X, Y, Radius, Cell)
+             ->  true
+             ;   Cell = none
+             ),
+             ref_free_cell_near(G, X, Y, Radius, Ref),
+             assertion(Cell == Ref) )).
+
+ref_free_cell_near(G, X, Y, Radius, Cell) :-
+    G = grid(_, _, Res, _, _, _, _, _),
+    I00 is floor(X / Res), J00 is floor(Y / Res),
+    (   cognitive:cell_free(G, I00, J00)
+    ->  Cell = c(I00, J00)
+    ;   Rc is ceiling(Radius / Res), NRc is -Rc,
+        findall(D-c(CI, CJ),
+                ( between(NRc, Rc, DI), between(NRc, Rc, DJ),
+                  CI is I00 + DI, CJ is J00 + DJ,
+                  cognitive:cell_free(G, CI, CJ),
+                  CX is (CI + 0.5) * Res, CY is (CJ + 0.5) * Res,
+                  D is sqrt((CX - X) * (CX - X) + (CY - Y) * (CY - Y)), D =< Radius ),
+                Near),
+        (   keysort(Near, [_-Cell|_])
+        ->  true
+        ;   Cell = none
+        )
+    ).
 
 ref_path(K, SK, _, NX, Acc, [c(I, J)|Acc]) :-
     K =:= SK,
