@@ -125,10 +125,14 @@ def test_walking_into_a_wall_stops_it_against_the_wall():
 
 
 #: The outcome and ticks of the agent walking as the humanoid in random scenarios 0..5 (deterministic).
+#: Since the planner breaks ties towards the goal (prolog/cognitive.pl, heuristic/6), scenarios 2 and 3
+#: of (3, 1) give up: the walker cannot follow the route's first waypoint, and each plan from near it
+#: gives the same one (over seeds 0..39 of (3, 1), (5, 2), (7, 2), (9, 3): 141 successes of 160, 142
+#: before; 12 gave up, 8 before; 7 collisions, 10 before).
 HUMANOID_EPISODES = {
-    (3, 1): [("success", 340), ("success", 110), ("success", 263), ("success", 357), ("success", 117),
+    (3, 1): [("success", 340), ("success", 110), ("gave_up", 346), ("gave_up", 350), ("success", 117),
              ("success", 149)],
-    (5, 2): [("success", 340), ("success", 110), ("success", 235), ("success", 282), ("success", 117),
+    (5, 2): [("success", 340), ("success", 110), ("success", 244), ("success", 282), ("success", 117),
              ("success", 143)],
 }
 

@@ -2445,7 +2445,7 @@ ref_heuristic(GI, GJ, Res, I, J, H) :-
     ->  true
     ;   F = 1.000001
     ),
-    H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)) * (F =:= 1.0 -> 1.0 ; 1.3).
+    H is Res * (max(DX, DY) + 0.41421356237309503 * min(DX, DY)) * F.
 
 test(planner_search_finds_shortest_paths) :-
     % the planner's heuristic breaks ties towards the goal by making the
