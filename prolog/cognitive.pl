@@ -2352,17 +2352,32 @@ plan_route_own(Agent, Situation, Extra, Margin, Result, Own) :-
         Extra0 == Extra, Margin0 == Margin,
         RX0 == RX, RY0 == RY, GX0 == GX, GY0 == GY
     ->  Result = Result0, Own = Own0
-    ;   once(plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result1, Own1)),
+    ;   plan_undone(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result1, Own1),
         nb_setarg(3, State, plan(Extra, Margin, RX, RY, GX, GY, Result1, Own1)),
         Result = Result1, Own = Own1
     ).
+
+%   plan_undone(+Extra, +Statics, ..., -Result, -Own): plan_grid_route/14
+%   on the shared grid of the field's shape (shared_grid/6), every mark
+%   it makes in the grid undone when it is done: the plan runs inside
+%   findall/3, which copies out the result and backtracks over the
+%   marks (bound cells and setarg/3, both trailed); catch/3 undoes them
+%   as well before an error goes on.  So the grid is left as it was
+%   made, free but for its frame, for the next plan.
+
+plan_undone(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result, Own) :-
+    catch(findall(Result0-Own0,
+                  once(plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY,
+                                       Result0, Own0)),
+                  [Result-Own]),
+          E, throw(E)).
 
 plan_grid_route(Extra, Statics, L, W, R, NZ, Res, Margin, RX, RY, GX, GY, Result, Own) :-
     append(Extra, Statics, Os),
     NX is max(1, floor(L / Res)), NY is max(1, floor(W / Res)),
     I0 is max(0, ceiling(R / Res - 0.5)), I1 is min(NX - 1, floor((L - R) / Res - 0.5)),
     J0 is max(0, ceiling(R / Res - 0.5)), J1 is min(NY - 1, floor((W - R) / Res - 0.5)),
-    new_grid(Res, I0, I1, J0, J1, Grid),
+    shared_grid(Res, I0, I1, J0, J1, Grid),
     mark_discs(Os, Grid, R, Margin),
     (   free_cell_near(Grid, RX, RY, 0.6, Start)
     ->  (   free_cell_near(Grid, GX, GY, NZ, Goal)
@@ -2445,6 +2460,23 @@ frame_sides(R, BH, W, BW, B) :-
         arg(KA, B, 1), arg(KB, B, 1),
         R1 is R + 1,
         frame_sides(R1, BH, W, BW, B)
+    ).
+
+%   shared_grid(+Res, +I0, +I1, +J0, +J1, -Grid): new_grid/6's grid,
+%   made once for each shape and kept (a global variable, in each thread
+%   its own), not copied: a plan on it must undo its marks (plan_undone/14).
+%   A plan of the same field then finds its frame made: the frame's some
+%   three hundred marks are most of the cost of a grid (functor/3 of its
+%   cells is a fraction of a microsecond).
+
+shared_grid(Res, I0, I1, J0, J1, Grid) :-
+    Shape = shape(Res, I0, I1, J0, J1),
+    (   nb_current('$qlkb_cognitive_grid', g(Shape0, Grid0)),
+        Shape0 == Shape
+    ->  Grid = Grid0
+    ;   new_grid(Res, I0, I1, J0, J1, Grid1),
+        nb_setval('$qlkb_cognitive_grid', g(Shape, Grid1)),
+        nb_getval('$qlkb_cognitive_grid', g(_, Grid))     % the stored copy
     ).
 
 %   cell_key(+Grid, +I, +J, -K): the argument of Grid's marks that is

@@ -1738,6 +1738,34 @@ test(plan_route_round_wall, [cleanup(end_mission(t1))]) :-
     forall(append(_, [p(AX, AY), p(BX, BY)|_], Points),
            assertion(cognitive:line_clear(AX, AY, BX, BY, Wall, 0.09))).
 
+test(plans_leave_the_shared_grid_as_it_was_made, [cleanup(end_mission(t1))]) :-
+    % the planner's grid is made once for the field's shape and shared by
+    % every plan (shared_grid/6): each plan's marks (the obstacles', the
+    % search's g, closed cells) are undone when it ends, with a route, with
+    % none, and when the plan is stopped by an error, so that the next
+    % plan starts on a grid with nothing but the frame in it, the same
+    % term new_grid/6 makes; and the same plan gives the same route
+    wall_statics(Wall),
+    start_world(t1, Wall, []),
+    at(1.0, 2.0, 5.0, 2.0, [], At),
+    plan_route(t1, At, [], 0.08, route(WPs)),
+    assertion(shared_grid_fresh),
+    ring_statics(Ring),
+    cognitive:plan_undone([], Ring, 6.05, 4.05, 0.09, 0.5, 0.1, 0.0, 1.0, 2.0, 3.0, 2.0, R2, _),
+    assertion(R2 = no_route(_)),
+    assertion(shared_grid_fresh),
+    catch(cognitive:plan_undone([o(3.0, 2.0, 0.09), o(x, 2.0, 0.09)], Wall, 6.05, 4.05, 0.09, 0.5, 0.1, 0.08,
+                                1.0, 2.0, 5.0, 2.0, _, _),
+          error(type_error(evaluable, x/0), _), true),
+    assertion(shared_grid_fresh),
+    cognitive:plan_undone([], Wall, 6.05, 4.05, 0.09, 0.5, 0.1, 0.08, 1.0, 2.0, 5.0, 2.0, R3, _),
+    assertion(R3 == route(WPs)).
+
+shared_grid_fresh :-
+    nb_getval('$qlkb_cognitive_grid', g(shape(Res, I0, I1, J0, J1), Grid)),
+    cognitive:new_grid(Res, I0, I1, J0, J1, Fresh),
+    Grid =@= Fresh.
+
 test(plan_route_sealed_ring, [cleanup(end_mission(t1))]) :-
     ring_statics(Ring),
     start_world(t1, Ring, []),
