@@ -1257,33 +1257,45 @@ reaim(Agent, Percept, Situation, A0, D) :-
     exclude(holds_robot(RX, RY, Zone), Os, Far),
     line_clear(RX, RY, GX, GY, Far, Zone),
     shield_context(Agent, World, RX, RY, Sensed, Ctx),
-    moves(Moves),
-    reaim_keyed(Moves, Ctx, D0, Gap, Band, Safe),
-    keysort(Safe, [_-D|_]),
+    reaim_levels(D0, Levels),
+    reaim_pick(Levels, Ctx, Band, D),
     D \== A0.
 
-%   reaim_keyed(+Moves, +Context, +D0, +Gap, +Band, -Keyed): K-Mv for
-%   each Mv of Moves, in their order, that keeps Band of surface gap (G)
-%   and is stop (K = k(1.5, -G)) or a move within 90 degrees of D0 and
-%   not further off it than the KB's move (Gap compass steps), not into
-%   a wall the robot touches (K = k(Steps off D0, -G)).
+%   reaim_pick(+Levels, +Context, +Band, -Move): the re-aim's move: of the
+%   moves that keep Band of surface gap (G) and do not head into a wall
+%   the robot touches, the one least turned off the goal's direction D0
+%   -- D0 itself, then its two neighbours, then stop, then the two at 90
+%   degrees (reaim_levels/2: each level's moves in moves/1's order) --
+%   and of those of the same level the one with the largest G, the first
+%   in that order of those with the same G.  Fails if none keeps Band.
+%   The levels are looked at in turn and the gaps of a level are computed
+%   only if no move of the levels before keeps Band: the first of the
+%   candidates sorted by k(Level, -G) (keysort/2, stable) without the
+%   gaps of the levels after it, each a fold over the sensed obstacles.
+%   (Every candidate's turn is within the KB's move's, which turns 90
+%   degrees or more off D0: reaim/5.)
 
-reaim_keyed([], _, _, _, _, []).
-reaim_keyed([Mv|Mvs], Ctx, D0, Gap, Band, Keyed) :-
+reaim_pick([Level|Levels], Ctx, Band, D) :-
+    (   level_best(Level, Ctx, Band, none, b(_, D0))
+    ->  D = D0
+    ;   reaim_pick(Levels, Ctx, Band, D)
+    ).
+
+level_best([], _, _, Best, Best).
+level_best([Mv|Mvs], Ctx, Band, Best0, Best) :-
     (   move_vector(Mv, UX0, UY0),
-        (   Mv == stop
-        ->  K0 = 1.5
-        ;   compass_turn(Mv, D0, K0), K0 =< Gap, K0 =< 2
-        ),
         clip_move(Ctx, UX0, UY0, UX, UY),
         UX =:= UX0, UY =:= UY0,                 % not into a wall the robot touches
         vector_gap(Ctx, UX, UY, _, G),
-        G >= Band
-    ->  NG is -G,
-        Keyed = [k(K0, NG)-Mv|Keyed1]
-    ;   Keyed = Keyed1
+        G >= Band,
+        (   Best0 = b(G0, _)
+        ->  G > G0
+        ;   true
+        )
+    ->  Best1 = b(G, Mv)
+    ;   Best1 = Best0
     ),
-    reaim_keyed(Mvs, Ctx, D0, Gap, Band, Keyed1).
+    level_best(Mvs, Ctx, Band, Best1, Best).
 
 %   steady(+Agent, +Situation, +Mode, +Decision0, -Decision, +Fired0, -Fired)
 %
@@ -2209,6 +2221,22 @@ compass_turn_table.
 %   final step's).
 
 moves([north, northeast, east, southeast, south, southwest, west, northwest, stop]).
+
+%   reaim_levels(?D0, ?Levels): the re-aim's candidates for the goal's
+%   direction D0 (reaim_pick/4), level by level: the compass moves 0, then
+%   1 compass step off D0, then stop, then the moves 2 steps off, each
+%   level in moves/1's order; a table made when this file is compiled.
+
+term_expansion(reaim_levels_table, Table) :-
+    moves(Moves),
+    findall(reaim_levels(D0, [L0, L1, [stop], L2]),
+            ( compass_index(D0, _),
+              findall(Mv, ( member(Mv, Moves), Mv \== stop, compass_gap(Mv, D0, 0) ), L0),
+              findall(Mv, ( member(Mv, Moves), Mv \== stop, compass_gap(Mv, D0, 1) ), L1),
+              findall(Mv, ( member(Mv, Moves), Mv \== stop, compass_gap(Mv, D0, 2) ), L2) ),
+            Table).
+
+reaim_levels_table.
 
 %!  shield_move(+Agent, +Situation, +Move, -Safe, -Gap) is semidet.
 %

@@ -2575,6 +2575,92 @@ ref_path(K, SK, Ps, NX, Acc, Cells) :-
     arg(K, Ps, P),
     ref_path(P, SK, Ps, NX, [c(I, J)|Acc], Cells).
 
+test(reaim_picks_the_first_of_all_candidates_sorted) :-
+    % the re-aim computes the gaps of a level of candidates only when no
+    % move of the levels before keeps the band (reaim_pick/4): the same
+    % move as the first of every candidate, keyed k(Level, -Gap) and
+    % keysorted (ref_reaim_keyed/6, as it was written before), or none in
+    % both; on 3,000 random robots, sensed obstacles (static and moving,
+    % some near), goal directions, bands, and robots against a wall, a
+    % third of them with the obstacles in pairs mirrored across the goal's
+    % direction (so that two moves of a level tie on their gap, exactly)
+    set_random(seed(14)),
+    forall(between(1, 3000, _),
+           ( (   maybe(0.33)
+             ->  RX = 2.0, RY = 2.0,
+                 random_member(D0, [north, south]),
+                 random_between(1, 3, N2),
+                 length(Os0, N2),
+                 maplist(random_mirrored, Os0, Pairs),
+                 append(Pairs, Os1),
+                 (   maybe(0.5)                 % one on the axis, ahead: the level before blocked
+                 ->  random_member(AY, [2.25, 1.75]),
+                     Os = [o(2.0, AY, 0.125, 0.0, 0.0)|Os1]
+                 ;   Os = Os1
+                 )
+             ;   random_member(RX, [0.09, 0.5, 1.7, 3.0, 5.96]),
+                 random_member(RY, [0.09, 0.8, 2.0, 3.96]),
+                 random_between(1, 6, N),
+                 length(Os, N),
+                 maplist(random_sensed(RX, RY), Os),
+                 random_member(D0, [north, northeast, east, southeast, south, southwest, west, northwest])
+             ),
+             random_member(H, [0.5, 1.0, 2.0]),
+             random_member(Band, [0.0, 0.03, 0.07, 0.15]),
+             Ctx = shield_context(RX, RY, Os, 6.05, 4.05, 0.09, 0.5, 0.1, H, 0.03),
+             random_between(2, 4, Gap),
+             (   cognitive:reaim_levels(D0, Levels),
+                 cognitive:reaim_pick(Levels, Ctx, Band, D)
+             ->  true
+             ;   D = none
+             ),
+             cognitive:moves(Moves),
+             ref_reaim_keyed(Moves, Ctx, D0, Gap, Band, Keyed),
+             (   keysort(Keyed, [_-Ref|_])
+             ->  true
+             ;   Ref = none
+             ),
+             assertion(D == Ref) )).
+
+%   random_mirrored(-O, -Pair): two sensed obstacles near (2.0, 2.0), the
+%   second the first mirrored across x = 2.0, on binary fractions (so the
+%   mirror's offsets are the first's negated, exactly).
+random_mirrored(_, [o(X1, Y, 0.125, VX, VY), o(X2, Y, 0.125, NVX, VY)]) :-
+    random_member(DX, [0.25, 0.375, 0.5]), random_member(DY, [-0.25, 0.0, 0.25, 0.5]),
+    X1 is 2.0 + DX, X2 is 2.0 - DX, Y is 2.0 + DY,
+    random_member(VX-VY, [0.0-0.0, 0.25-0.0, 0.0-(-0.25), 0.125-0.25]),
+    NVX is -VX.
+
+random_sensed(RX, RY, o(X, Y, 0.09, VX, VY)) :-
+    random(-0.6, 0.6, DX), random(-0.6, 0.6, DY),
+    X is RX + DX, Y is RY + DY,
+    (   maybe(0.5)
+    ->  VX = 0.0, VY = 0.0
+    ;   random(-0.5, 0.5, VX), random(-0.5, 0.5, VY)
+    ).
+
+%   The re-aim's candidates as they were ranked before reaim_pick/4:
+%   K-Mv for each Mv of Moves, in their order, that keeps Band of surface
+%   gap (G) and is stop (K = k(1.5, -G)) or a move within 90 degrees of D0
+%   and not further off it than Gap compass steps, not into a wall the
+%   robot touches (K = k(Steps off D0, -G)).
+ref_reaim_keyed([], _, _, _, _, []).
+ref_reaim_keyed([Mv|Mvs], Ctx, D0, Gap, Band, Keyed) :-
+    (   cognitive:move_vector(Mv, UX0, UY0),
+        (   Mv == stop
+        ->  K0 = 1.5
+        ;   cognitive:compass_turn(Mv, D0, K0), K0 =< Gap, K0 =< 2
+        ),
+        cognitive:clip_move(Ctx, UX0, UY0, UX, UY),
+        UX =:= UX0, UY =:= UY0,
+        cognitive:vector_gap(Ctx, UX, UY, _, G),
+        G >= Band
+    ->  NG is -G,
+        Keyed = [k(K0, NG)-Mv|Keyed1]
+    ;   Keyed = Keyed1
+    ),
+    ref_reaim_keyed(Mvs, Ctx, D0, Gap, Band, Keyed1).
+
 test(line_tests_skip_only_what_the_exact_test_clears) :-
     % line_clear/6 and the string pulling's bands_clear/6 leave out the
     % exact segment test for an obstacle farther from the segment's line
