@@ -2163,10 +2163,9 @@ shield(Agent, Situation, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
     !,
     (   Safe == true
     ->  Decision = decision(A, KB, Rule, CF), Fired = Fired0
-    ;   moves(Moves),
-        shield_ranked(Moves, Ctx, A, Pairs),
-        keysort(Pairs, [_-(Best-BestGap)|_]),
-        setting(Agent, shield, shield(H, M)),
+    ;   Ctx = shield_context(_, _, _, _, _, _, _, _, H, M),
+        shield_levels(A, Levels),
+        shield_pick(Levels, Ctx, M, none, Best, BestGap),
         (   BestGap >= M
         ->  Note = ''
         ;   Note = ' (no safe move: the largest gap)'
@@ -2178,30 +2177,50 @@ shield(Agent, Situation, decision(A, KB, Rule, CF), Decision, Fired0, Fired) :-
     ).
 shield(_, _, Decision, Decision, Fired, Fired).
 
-%   shield_ranked(+Moves, +Context, +Vetoed, -Pairs): Key-(Mv-Gap) for
-%   each Mv of Moves but Vetoed, in their order, ranked by rank/5.
+%   shield_pick(+Levels, +Context, +Margin, +Fallback0, -Move, -Gap): the
+%   shield's replacement for a vetoed move A, Levels its candidates
+%   (shield_levels/2): the moves 1 compass step off A, then 2 (stop
+%   among them), 3 and 4, each level in moves/1's order (for A = stop,
+%   one level of the eight compass moves).  The first level with a safe
+%   move (Gap >= Margin) gives the safe one with the largest gap, the
+%   first in that order of those with the same; if no move of any level
+%   is safe, the move with the largest gap of all, the first in moves/1's
+%   order of those with the same (Fallback, f(Gap, Index, Move), kept
+%   over the levels looked at).  The gaps of a level are computed only
+%   if no level before has a safe move: the first of every candidate
+%   keyed k(Safe ? 0 : 1, Steps off A (0 for A = stop or an unsafe
+%   move), -Gap) and keysorted (stable), without the gaps of the levels
+%   after it.  (For A = stop the two agree as well: the move with the
+%   largest gap is safe if any is.)
 
-shield_ranked([], _, _, []).
-shield_ranked([Mv|Mvs], Ctx, A, Pairs) :-
-    (   Mv \== A,
-        shield_gap(Ctx, Mv, S, G)
-    ->  rank(A, Mv, S, G, K),
-        Pairs = [K-(Mv-G)|Pairs1]
-    ;   Pairs = Pairs1
+shield_pick([], _, _, f(Gap, _, Move), Move, Gap).
+shield_pick([Level|Levels], Ctx, M, F0, Move, Gap) :-
+    level_gaps(Level, Ctx, M, none, Safe, F0, F1),
+    (   Safe = b(G, Mv)
+    ->  Move = Mv, Gap = G
+    ;   shield_pick(Levels, Ctx, M, F1, Move, Gap)
+    ).
+
+level_gaps([], _, _, Safe, Safe, F, F).
+level_gaps([I-Mv|Mvs], Ctx, M, Safe0, Safe, F0, F) :-
+    shield_gap(Ctx, Mv, _, G),
+    (   G >= M,
+        (   Safe0 = b(G0, _)
+        ->  G > G0
+        ;   true
+        )
+    ->  Safe1 = b(G, Mv)
+    ;   Safe1 = Safe0
     ),
-    shield_ranked(Mvs, Ctx, A, Pairs1).
-
-%   rank(+Vetoed, +Move, +Safe, +Gap, -Key): the smaller Key, the better.
-
-rank(A, Mv, Safe, G, k(S, D, NG)) :-
-    ( Safe == true -> S = 0 ; S = 1 ),
-    (   ( S =:= 1 ; A == stop )
-    ->  D = 0
-    ;   Mv == stop
-    ->  D = 2
-    ;   compass_turn(A, Mv, D)
+    (   F0 = f(FG, FI, _),
+        (   G < FG
+        ->  true
+        ;   G =:= FG, I > FI
+        )
+    ->  F1 = F0
+    ;   F1 = f(G, I, Mv)
     ),
-    NG is -G.
+    level_gaps(Mvs, Ctx, M, Safe1, Safe, F1, F).
 
 %   compass_turn(?A, ?B, ?Gap): compass_gap/3 as the table of its 64
 %   answers, made when this file is compiled: the move checks' and a
@@ -2237,6 +2256,35 @@ term_expansion(reaim_levels_table, Table) :-
             Table).
 
 reaim_levels_table.
+
+%   shield_levels(?A, ?Levels): the shield's candidates in place of a
+%   vetoed A (shield_pick/6), as I-Move, I the move's place in moves/1:
+%   for a compass move A, the moves 1, 2 (and stop), 3 and 4 compass
+%   steps off it, each level in moves/1's order; for stop, the eight
+%   compass moves.  A table made when this file is compiled.
+
+term_expansion(shield_levels_table, Table) :-
+    moves(Moves),
+    findall(I-Mv, nth1(I, Moves, Mv), Indexed),
+    findall(shield_levels(A, Levels),
+            (   compass_index(A, _),
+                findall(Level,
+                        ( between(1, 4, D),
+                          findall(I-Mv,
+                                  ( member(I-Mv, Indexed),
+                                    (   Mv == stop
+                                    ->  D =:= 2
+                                    ;   compass_gap(A, Mv, D)
+                                    ) ),
+                                  Level) ),
+                        Levels)
+            ;   A = stop,
+                findall(I-Mv, ( member(I-Mv, Indexed), Mv \== stop ), All),
+                Levels = [All]
+            ),
+            Table).
+
+shield_levels_table.
 
 %!  shield_move(+Agent, +Situation, +Move, -Safe, -Gap) is semidet.
 %

@@ -2631,6 +2631,69 @@ random_mirrored(_, [o(X1, Y, 0.125, VX, VY), o(X2, Y, 0.125, NVX, VY)]) :-
     random_member(VX-VY, [0.0-0.0, 0.25-0.0, 0.0-(-0.25), 0.125-0.25]),
     NVX is -VX.
 
+test(shield_picks_the_first_of_all_candidates_sorted) :-
+    % the shield's replacement for a vetoed move computes the gaps of a
+    % level of candidates only when no level before has a safe move
+    % (shield_pick/6): the same move and gap as the first of every
+    % candidate ranked as before (ref_shield_ranked/4, keysorted); on
+    % 3,000 random contexts as the re-aim's test's (mirrored obstacles
+    % and exact ties among them), every vetoed move and stop, margins
+    % from none to more than any gap
+    set_random(seed(15)),
+    forall(between(1, 3000, _),
+           ( (   maybe(0.33)
+             ->  RX = 2.0, RY = 2.0,
+                 random_between(1, 3, N2),
+                 length(Os0, N2),
+                 maplist(random_mirrored, Os0, Pairs),
+                 append(Pairs, Os1),
+                 (   maybe(0.5)
+                 ->  random_member(AY, [2.25, 1.75]),
+                     Os = [o(2.0, AY, 0.125, 0.0, 0.0)|Os1]
+                 ;   Os = Os1
+                 ),
+                 random_member(A, [north, south, stop])
+             ;   random_member(RX, [0.09, 0.5, 1.7, 3.0, 5.96]),
+                 random_member(RY, [0.09, 0.8, 2.0, 3.96]),
+                 random_between(1, 6, N),
+                 length(Os, N),
+                 maplist(random_sensed(RX, RY), Os),
+                 random_member(A, [north, northeast, east, southeast, south, southwest, west, northwest, stop])
+             ),
+             random_member(H, [0.5, 1.0, 2.0]),
+             random_member(M, [0.0, 0.03, 0.07, 0.15, 0.6]),
+             Ctx = shield_context(RX, RY, Os, 6.05, 4.05, 0.09, 0.5, 0.1, H, M),
+             cognitive:shield_levels(A, Levels),
+             cognitive:shield_pick(Levels, Ctx, M, none, Move, Gap),
+             cognitive:moves(Moves),
+             ref_shield_ranked(Moves, Ctx, A, Ranked),
+             keysort(Ranked, [_-(Ref-RefGap)|_]),
+             assertion(Move-Gap == Ref-RefGap) )).
+
+%   The shield's candidates as they were ranked before shield_pick/6:
+%   Key-(Mv-Gap) for each Mv of Moves but the vetoed A, in their order,
+%   Key k(Safe ? 0 : 1, Steps off A (0 for A = stop or an unsafe move, 2
+%   for stop), -Gap).
+ref_shield_ranked([], _, _, []).
+ref_shield_ranked([Mv|Mvs], Ctx, A, Pairs) :-
+    (   Mv \== A,
+        cognitive:shield_gap(Ctx, Mv, S, G)
+    ->  ref_rank(A, Mv, S, G, K),
+        Pairs = [K-(Mv-G)|Pairs1]
+    ;   Pairs = Pairs1
+    ),
+    ref_shield_ranked(Mvs, Ctx, A, Pairs1).
+
+ref_rank(A, Mv, Safe, G, k(S, D, NG)) :-
+    ( Safe == true -> S = 0 ; S = 1 ),
+    (   ( S =:= 1 ; A == stop )
+    ->  D = 0
+    ;   Mv == stop
+    ->  D = 2
+    ;   cognitive:compass_turn(A, Mv, D)
+    ),
+    NG is -G.
+
 random_sensed(RX, RY, o(X, Y, 0.09, VX, VY)) :-
     random(-0.6, 0.6, DX), random(-0.6, 0.6, DY),
     X is RX + DX, Y is RY + DY,
