@@ -2899,11 +2899,20 @@ test(obstacle_gap_of_static_and_moving_obstacles) :-
     east_gap(o(1.0, 2.5, 0.09, 0.0, 1.0), G3), G3x is sqrt(0.05**2 + 0.6**2) - 0.18,
     assertion(approx(G3, G3x)).
 
-test(rank_orders_safe_moves_by_direction_then_gap) :-
-    cognitive:rank(east, northeast, true, 0.1, K1), assertion(K1 == k(0, 1, -0.1)),
-    cognitive:rank(east, stop, true, 0.1, K2),      assertion(K2 == k(0, 2, -0.1)),
-    cognitive:rank(east, west, false, 0.2, K3),     assertion(K3 == k(1, 0, -0.2)),
-    cognitive:rank(stop, north, true, 0.3, K4),     assertion(K4 == k(0, 0, -0.3)).
+test(shield_levels_order_moves_by_direction_from_the_vetoed_one) :-
+    % a vetoed east is replaced by a safe move 1 compass step off it, else
+    % 2 (stop among them), 3, 4, each level in moves/1's order (with its
+    % place there); a vetoed stop by any compass move
+    cognitive:shield_levels(east, L1),
+    assertion(L1 == [[2-northeast, 4-southeast], [1-north, 5-south, 9-stop],
+                     [6-southwest, 8-northwest], [7-west]]),
+    cognitive:shield_levels(stop, L2),
+    assertion(L2 == [[1-north, 2-northeast, 3-east, 4-southeast, 5-south, 6-southwest,
+                      7-west, 8-northwest]]),
+    forall(cognitive:shield_levels(A, Ls),
+           ( append(Ls, All), pairs_values(All, Mvs), msort(Mvs, Sorted),
+             cognitive:moves(Moves), subtract(Moves, [A], Others), msort(Others, Expected),
+             assertion(Sorted == Expected) )).
 
 test(shield_notes_when_no_move_is_safe, [cleanup(end_mission(t1))]) :-
     % movers close on every side: every move leaves less than the margin
