@@ -2033,11 +2033,22 @@ inline_goal(near_line(_, _, _, _, _, _, _, _)).
 line_clear(AX, AY, BX, BY, Os, Clear) :-
     DX is BX - AX, DY is BY - AY,
     L2 is DX * DX + DY * DY,
-    \+ ( member(o(X, Y, R), Os),
-         near_line(AX, AY, DX, DY, L2, X, Y, R + Clear + 1.0e-6),
-         segment_gap2(AX, AY, DX, DY, L2, X, Y, D2),
-         D2 < (R + Clear) * (R + Clear)
-       ).
+    obstacles_clear(Os, AX, AY, DX, DY, L2, Clear).
+
+%   obstacles_clear(+Os, +AX, +AY, +DX, +DY, +L2, +Clear): no o(X, Y, R)
+%   of Os (other terms are skipped) comes closer than R + Clear to the
+%   segment: a deterministic loop, not the negation of member/2 and the
+%   test, which leaves and retries a choice point for each obstacle.
+
+obstacles_clear([], _, _, _, _, _, _).
+obstacles_clear([O|Os], AX, AY, DX, DY, L2, Clear) :-
+    (   O = o(X, Y, R),
+        near_line(AX, AY, DX, DY, L2, X, Y, R + Clear + 1.0e-6),
+        segment_gap2(AX, AY, DX, DY, L2, X, Y, D2),
+        D2 < (R + Clear) * (R + Clear)
+    ->  fail
+    ;   obstacles_clear(Os, AX, AY, DX, DY, L2, Clear)
+    ).
 
 segment_gap2(AX, AY, DX, DY, L2, X, Y, D2) :-
     (   L2 =:= 0
