@@ -1435,6 +1435,17 @@ meta_rule_doc(world_goal_reached,
 %   effects, so the same answers; 1,000 instructions an agent-tick less
 %   for the surrounded meta-rule alone).
 
+%   A meta-rule's effect (its head's last argument) is unified when its
+%   body has succeeded, not on entry: the caller (any_meta_rule/8) asks
+%   with the effect unbound, and most ticks every meta-rule fails, each
+%   having built its effect's term for nothing.  The clauses read as
+%   written; the one below moves each effect that is a term to the end
+%   of its body (the same answers: the body does not read the effect).
+
+term_expansion((meta_rule(N, A, P, S, M, D, NM, E0) :- B),
+               (meta_rule(N, A, P, S, M, D, NM, E) :- B, E = E0)) :-
+    nonvar(E0).
+
 meta_rule(goal_reached, Agent, Percept, _, Mode, decision(success, KB, _, _), NewMode, advance(KB)) :-
     Mode \== escape,
     memberchk(robot(zone, victory), Percept),
