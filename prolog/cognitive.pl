@@ -2986,18 +2986,21 @@ pull_string([P0|Ps], Os, Clear, [P0|Pulled]) :-
     P0 = p(AX, AY),
     pull(AX, AY, Ps, Bs, Pulled).
 
-%   bands(+Obstacles, +Clear, -Bands): each o(X, Y, R) as b(X, Y, L, M2), L
-%   the square line_clear/6 compares a segment's squared gap with,
-%   (R + Clear) * (R + Clear): the same float, computed once per
-%   obstacle instead of once per obstacle and segment; M2 the square of
-%   near_line/8's bound, R + Clear and a micrometre.
+%   bands(+Obstacles, +Clear, -Bands): each o(X, Y, R) as b(X, Y, L, M2,
+%   XL, XH, YL, YH), L the square line_clear/6 compares a segment's
+%   squared gap with, (R + Clear) * (R + Clear): the same float, computed
+%   once per obstacle instead of once per obstacle and segment; M2 the
+%   square of near_line/8's bound M, R + Clear and a micrometre; XL..YH
+%   the box of half-width M round the obstacle's centre.
 
 bands([], _, []).
 bands([O|Os], Clear, Bs) :-
     (   O = o(X, Y, R)
     ->  L is (R + Clear) * (R + Clear),
-        M2 is (R + Clear + 1.0e-6) * (R + Clear + 1.0e-6),
-        Bs = [b(X, Y, L, M2)|Bs1]
+        M is R + Clear + 1.0e-6,
+        M2 is M * M,
+        XL is X - M, XH is X + M, YL is Y - M, YH is Y + M,
+        Bs = [b(X, Y, L, M2, XL, XH, YL, YH)|Bs1]
     ;   Bs = Bs1                        % line_clear/6's member/2 skips it
     ),
     bands(Os, Clear, Bs1).
@@ -3007,23 +3010,33 @@ pull(AX, AY, [P1|Ps], Bs, Out) :-
     Ps = [p(BX, BY)|_],
     DX is BX - AX, DY is BY - AY,
     L2 is DX * DX + DY * DY,
-    (   bands_clear(Bs, AX, AY, DX, DY, L2)
+    (   bands_clear(Bs, AX, AY, BX, BY, DX, DY, L2)
     ->  pull(AX, AY, Ps, Bs, Out)
     ;   Out = [P1|Out1],
         P1 = p(X1, Y1),
         pull(X1, Y1, Ps, Bs, Out1)
     ).
 
-%   bands_clear(+Bands, +AX, +AY, +DX, +DY, +L2): line_clear/6 of the
-%   segment from (AX, AY) by (DX, DY), L2 its squared length: no band
-%   whose centre's squared gap to it is less than its L.  The gap is
-%   segment_gap2/8's, its steps' arithmetic fused into fewer is/2 (the
-%   same float operations in the same order, fewer floats stored).
+%   bands_clear(+Bands, +AX, +AY, +BX, +BY, +DX, +DY, +L2): line_clear/6
+%   of the segment from (AX, AY) to (BX, BY), by (DX, DY), L2 its squared
+%   length: no band whose centre's squared gap to it is less than its L.
+%   The gap is segment_gap2/8's, its steps' arithmetic fused into fewer
+%   is/2 (the same float operations in the same order, fewer floats
+%   stored).  A band whose box lies beyond both ends on an axis, or whose
+%   centre is farther from the segment's line than its band and a
+%   micrometre (near_line/8), is clear for certain and not tested: the
+%   box by comparisons alone, the line by a cross product.
 
-bands_clear([], _, _, _, _, _).
-bands_clear([b(X, Y, L, M2)|Bs], AX, AY, DX, DY, L2) :-
-    C is DX * (Y - AY) - DY * (X - AX),
-    (   C * C > M2 * L2                 % farther from the line than the band and a micrometre (near_line/8)
+bands_clear([], _, _, _, _, _, _, _).
+bands_clear([b(X, Y, L, M2, XL, XH, YL, YH)|Bs], AX, AY, BX, BY, DX, DY, L2) :-
+    (   (   XH < AX, XH < BX            % the box beyond both ends: west, east, south, north
+        ;   XL > AX, XL > BX
+        ;   YH < AY, YH < BY
+        ;   YL > AY, YL > BY
+        )
+    ->  true
+    ;   C is DX * (Y - AY) - DY * (X - AX),
+        C * C > M2 * L2                 % farther from the line than the band and a micrometre (near_line/8)
     ->  true
     ;   (   L2 =:= 0
         ->  T = 0.0
@@ -3033,4 +3046,4 @@ bands_clear([b(X, Y, L, M2)|Bs], AX, AY, DX, DY, L2) :-
         PY is AY + T * DY - Y,
         \+ PX * PX + PY * PY < L
     ),
-    bands_clear(Bs, AX, AY, DX, DY, L2).
+    bands_clear(Bs, AX, AY, BX, BY, DX, DY, L2).

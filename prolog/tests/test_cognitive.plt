@@ -2725,13 +2725,15 @@ ref_reaim_keyed([Mv|Mvs], Ctx, D0, Gap, Band, Keyed) :-
     ref_reaim_keyed(Mvs, Ctx, D0, Gap, Band, Keyed1).
 
 test(line_tests_skip_only_what_the_exact_test_clears) :-
-    % line_clear/6 and the string pulling's bands_clear/6 leave out the
+    % line_clear/6 and the string pulling's bands_clear/8 leave out the
     % exact segment test for an obstacle farther from the segment's line
-    % than its band and a micrometre (near_line/8): the same answer as
-    % the exact test alone, here on 3,000 random segments (some of them
-    % points) against obstacles placed at random and at the band's very
-    % edge, within some nanometres either side of it, seen from the
-    % segment's line (a prefilter a nanometre too eager fails here)
+    % than its band and a micrometre (near_line/8), and bands_clear/8 for
+    % one whose band's box lies beyond both ends of the segment on an
+    % axis: the same answer as the exact test alone, here on 3,000 random
+    % segments (some of them points) against obstacles placed at random,
+    % at the band's very edge seen from the segment's line, and off an
+    % end along an axis, within some nanometres either side of the band
+    % (a prefilter a nanometre too eager fails here)
     set_random(seed(20261215)),
     forall(between(1, 3000, _),
            ( random_segment(AX, AY, BX, BY),
@@ -2743,11 +2745,11 @@ test(line_tests_skip_only_what_the_exact_test_clears) :-
              ->  assertion(cognitive:line_clear(AX, AY, BX, BY, Os, Clear)),
                  cognitive:bands(Os, Clear, Bs),
                  DX is BX - AX, DY is BY - AY, L2 is DX * DX + DY * DY,
-                 assertion(cognitive:bands_clear(Bs, AX, AY, DX, DY, L2))
+                 assertion(cognitive:bands_clear(Bs, AX, AY, BX, BY, DX, DY, L2))
              ;   assertion(\+ cognitive:line_clear(AX, AY, BX, BY, Os, Clear)),
                  cognitive:bands(Os, Clear, Bs),
                  DX is BX - AX, DY is BY - AY, L2 is DX * DX + DY * DY,
-                 assertion(\+ cognitive:bands_clear(Bs, AX, AY, DX, DY, L2))
+                 assertion(\+ cognitive:bands_clear(Bs, AX, AY, BX, BY, DX, DY, L2))
              ) )).
 
 random_segment(AX, AY, BX, BY) :-
@@ -2763,8 +2765,19 @@ random_segment(AX, AY, BX, BY) :-
 
 random_obstacle(AX, AY, BX, BY, o(X, Y, R)) :-
     R is 0.1 + random_float * 0.3,
-    (   maybe(0.5)
+    (   maybe(0.4)
     ->  X is random_float * 6, Y is random_float * 4
+    ;   maybe(0.35)                     % off an end along an axis, at the band's edge: the box's test
+    ->  random_member(PX-PY, [AX-AY, BX-BY]),
+        random_member(Clear, [0.0, 0.03, 0.09, 0.12]),
+        random_member(E, [-1.0e-9, -5.0e-10, 0.0, 5.0e-10, 1.0e-9, 1.0e-6, 2.0e-6, 0.01]),
+        Off is R + Clear + E,
+        random_member(SX-SY, [1-0, (-1)-0, 0-1, 0-(-1)]),
+        random(-0.3, 0.3, Along),
+        (   SY =:= 0
+        ->  X is PX + SX * Off, Y is PY + Along * Off
+        ;   X is PX + Along * Off, Y is PY + SY * Off
+        )
     ;   T is random_float, random_member(Clear, [0.0, 0.03, 0.09, 0.12]),
         (   maybe(0.3)
         ->  E is (random_float - 0.5) * 2.0e-8
