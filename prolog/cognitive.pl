@@ -2878,8 +2878,8 @@ heap_pairing([Q0|Qs], Q) :-
 %   popped first.  On an 8-connected grid the cells with equal f are
 %   many (every shortest way is one), and the plain octile distance
 %   pops most of them; the millionth breaks the ties towards the goal,
-%   and the search pops about a third as many cells (bench: 125 to 37 a
-%   plan on the lockstep runs' plans).  The route stays a shortest one:
+%   and the search pops about a third as many cells (125 to 37 a plan
+%   on the 40 plans of a lockstep replay, a scratch count).  The route stays a shortest one:
 %   the search (which reopens no closed cell) finds a way at most a
 %   millionth of the estimate longer than the shortest, 7.3 um on the
 %   F180 field's diagonal, and two ways' lengths differ by
