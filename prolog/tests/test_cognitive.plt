@@ -2586,24 +2586,10 @@ test(reaim_picks_the_first_of_all_candidates_sorted) :-
     % direction (so that two moves of a level tie on their gap, exactly)
     set_random(seed(14)),
     forall(between(1, 3000, _),
-           ( (   maybe(0.33)
-             ->  RX = 2.0, RY = 2.0,
-                 random_member(D0, [north, south]),
-                 random_between(1, 3, N2),
-                 length(Os0, N2),
-                 maplist(random_mirrored, Os0, Pairs),
-                 append(Pairs, Os1),
-                 (   maybe(0.5)                 % one on the axis, ahead: the level before blocked
-                 ->  random_member(AY, [2.25, 1.75]),
-                     Os = [o(2.0, AY, 0.125, 0.0, 0.0)|Os1]
-                 ;   Os = Os1
-                 )
-             ;   random_member(RX, [0.09, 0.5, 1.7, 3.0, 5.96]),
-                 random_member(RY, [0.09, 0.8, 2.0, 3.96]),
-                 random_between(1, 6, N),
-                 length(Os, N),
-                 maplist(random_sensed(RX, RY), Os),
-                 random_member(D0, [north, northeast, east, southeast, south, southwest, west, northwest])
+           ( random_move_world(RX, RY, Os, Kind),
+             (   Kind == mirrored
+             ->  random_member(D0, [north, south])
+             ;   random_member(D0, [north, northeast, east, southeast, south, southwest, west, northwest])
              ),
              random_member(H, [0.5, 1.0, 2.0]),
              random_member(Band, [0.0, 0.03, 0.07, 0.15]),
@@ -2621,6 +2607,35 @@ test(reaim_picks_the_first_of_all_candidates_sorted) :-
              ;   Ref = none
              ),
              assertion(D == Ref) )).
+
+%   random_move_world(-RX, -RY, -Os, -Kind): a robot and its sensed
+%   obstacles for the move checks' tests: a third of the time (Kind
+%   `mirrored`) the robot at (2.0, 2.0) among pairs of obstacles mirrored
+%   across x = 2.0, and half of those with one on that axis, ahead or
+%   behind, so that the moves either side of north or south tie on their
+%   gap exactly and the level before them may be blocked; else (Kind
+%   `random`) a robot in the field or against a wall among one to six
+%   obstacles, at rest or moving, near it.
+random_move_world(RX, RY, Os, Kind) :-
+    (   maybe(0.33)
+    ->  Kind = mirrored,
+        RX = 2.0, RY = 2.0,
+        random_between(1, 3, N2),
+        length(Os0, N2),
+        maplist(random_mirrored, Os0, Pairs),
+        append(Pairs, Os1),
+        (   maybe(0.5)
+        ->  random_member(AY, [2.25, 1.75]),
+            Os = [o(2.0, AY, 0.125, 0.0, 0.0)|Os1]
+        ;   Os = Os1
+        )
+    ;   Kind = random,
+        random_member(RX, [0.09, 0.5, 1.7, 3.0, 5.96]),
+        random_member(RY, [0.09, 0.8, 2.0, 3.96]),
+        random_between(1, 6, N),
+        length(Os, N),
+        maplist(random_sensed(RX, RY), Os)
+    ).
 
 %   random_mirrored(-O, -Pair): two sensed obstacles near (2.0, 2.0), the
 %   second the first mirrored across x = 2.0, on binary fractions (so the
@@ -2641,24 +2656,10 @@ test(shield_picks_the_first_of_all_candidates_sorted) :-
     % from none to more than any gap
     set_random(seed(15)),
     forall(between(1, 3000, _),
-           ( (   maybe(0.33)
-             ->  RX = 2.0, RY = 2.0,
-                 random_between(1, 3, N2),
-                 length(Os0, N2),
-                 maplist(random_mirrored, Os0, Pairs),
-                 append(Pairs, Os1),
-                 (   maybe(0.5)
-                 ->  random_member(AY, [2.25, 1.75]),
-                     Os = [o(2.0, AY, 0.125, 0.0, 0.0)|Os1]
-                 ;   Os = Os1
-                 ),
-                 random_member(A, [north, south, stop])
-             ;   random_member(RX, [0.09, 0.5, 1.7, 3.0, 5.96]),
-                 random_member(RY, [0.09, 0.8, 2.0, 3.96]),
-                 random_between(1, 6, N),
-                 length(Os, N),
-                 maplist(random_sensed(RX, RY), Os),
-                 random_member(A, [north, northeast, east, southeast, south, southwest, west, northwest, stop])
+           ( random_move_world(RX, RY, Os, Kind),
+             (   Kind == mirrored
+             ->  random_member(A, [north, south, stop])
+             ;   random_member(A, [north, northeast, east, southeast, south, southwest, west, northwest, stop])
              ),
              random_member(H, [0.5, 1.0, 2.0]),
              random_member(M, [0.0, 0.03, 0.07, 0.15, 0.6]),
