@@ -13,7 +13,7 @@
 :- use_module(instinctive, [decide/5]).
 % Arithmetic compiled inline (no is/2 calls): the planner and the geometry are most of a tick.
 :- set_prolog_flag(optimise, true).
-:- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2, max_list/2, append/3]).
+:- use_module(library(lists), [member/2, nth0/3, reverse/2, select/3, last/2, max_list/2, append/3, list_to_set/2]).
 :- use_module(library(apply), [foldl/4, exclude/3]).
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
@@ -686,6 +686,34 @@ goal_expansion(mission_terms(Agent, Counters, Settings),
                ;   mission_store(Agent, Key),
                    nb_getval(Key, mission(Counters, Settings, _))
                )).
+%   counter_values_in(+Counters, +Pairs) and setting_values_in(+Settings,
+%   +Pairs), compiled inline where Pairs is a list of Name-Value with the
+%   names known: one unification of the term with a pattern that has each
+%   Value at its Name's slot.  The values are as stored: a counter that is
+%   not set gives '$unset' (counter_in/3 fails for it).
+
+goal_expansion(counter_values_in(C, Pairs), C = P) :-
+    slot_values_pattern(counters, Pairs, P).
+goal_expansion(setting_values_in(S, Pairs), S = P) :-
+    slot_values_pattern(settings, Pairs, P).
+
+slot_values_pattern(Name, Pairs, Pattern) :-
+    is_list(Pairs),
+    slot_pattern(Name, 1, _, Pattern0),
+    functor(Pattern0, Name, Arity),
+    functor(Pattern, Name, Arity),
+    forall(member(Slot-_, Pairs), atom(Slot)),
+    slot_values(Pairs, Name, Pattern).
+
+slot_values([], _, _).
+slot_values([Slot-Value|Pairs], Name, Pattern) :-
+    (   Name == counters
+    ->  counter_slot(Slot, I)
+    ;   setting_slot(Slot, I)
+    ),
+    arg(I, Pattern, Value),
+    slot_values(Pairs, Name, Pattern).
+
 goal_expansion(setting(Agent, Name, Value),
                ( mission_terms(Agent, _, S), S = P )) :-
     atom(Name), setting_slot(Name, I),
@@ -1008,7 +1036,11 @@ any_meta_rule(Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect) 
     agent_name(Agent, AgentName),       % the user's meta-rules see the robot's name
     (   user_meta_rule(first, Name, AgentName, Percept, Situation, Mode, Decision, NewMode, Effect),
         user_effect_checked(Name, NewMode, Effect)
-    ;   meta_rule(Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect)
+    ;   (   quiet_tick(Mode, Agent, Situation, Decision, Names)
+        ->  member(Name, Names)         % the meta-rules a quiet tick does not refute
+        ;   true
+        ),
+        meta_rule(Name, Agent, Percept, Situation, Mode, Decision, NewMode, Effect)
     ;   user_meta_rule(last, Name, AgentName, Percept, Situation, Mode, Decision, NewMode, Effect),
         user_effect_checked(Name, NewMode, Effect)
     ).
@@ -1585,6 +1617,98 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
         add_failed_side(Agent, Side)
     ),
     pursue_mode(Agent, Mode).
+
+%   Quiet ticks
+%
+%   On most ticks no meta-rule fires: the robot pursues its goal (mode
+%   go) or a subgoal (mode subgoal) with a KB move, and every meta-rule
+%   above, tried in its turn, is refuted by its head or its first tests.
+%   Trying them one by one, each clause with its lookups and its choice
+%   point, cost a tenth of the tick.  A quiet tick is one where a few
+%   tests made together refute at once the meta-rules quiet_refutes/2
+%   names for its mode:
+%
+%     - the decision is a KB move, neither success nor stop
+%       (goal_reached, false_claim, evade, wait_for_mover);
+%     - the mode is go with the goal heading the agenda, or subgoal
+%       (escape_done, give_up_waiting, cleared, detour_done; in go,
+%       subgoal_reached and subgoal_blocked, which need a subgoal at the
+%       head; in subgoal, plan_ahead, which needs go);
+%     - the goal's verdict is clear (unreachable_goal, final_approach);
+%     - stale < give_up_ticks (give_up);
+%     - 0 =< flat_ticks < oscillation_window (oscillation, and stuck at
+%       three windows);
+%     - slow is not set (slow_progress), ahead is not pending
+%       (plan_ahead);
+%     - fewer danger quadrants than surround_quadrants, or none sensed
+%       (surrounded).
+%
+%   any_meta_rule/8 then tries only the other meta-rules, in their order
+%   (quiet_candidates/2): none on a quiet tick in go, subgoal_reached and
+%   subgoal_blocked in subgoal.  The decisions are those of trying every
+%   meta-rule, because each one refuted fails there without an effect
+%   or an error: plunit checks it for each, on random ticks placed at
+%   the bounds of these tests.  Who changes a meta-rule's first tests
+%   changes its refutation here too; a meta-rule added above and not
+%   named in quiet_refutes/2 is tried on every tick, quiet or not.  A
+%   tick that is not quiet (a value not an integer included) tries them
+%   all, as before.
+
+quiet_tick(go, Agent, Situation, decision(Action, _, _, _), Names) :-
+    nonvar(Agent), Agent = '$mission'(_, C, S, state(_, [goal(_, _)|_], _)),
+    quiet_counters(Action, C, S, Situation),
+    quiet_candidates(go, Names).
+quiet_tick(subgoal, Agent, Situation, decision(Action, _, _, _), Names) :-
+    nonvar(Agent), Agent = '$mission'(_, C, S, _),
+    quiet_counters(Action, C, S, Situation),
+    quiet_candidates(subgoal, Names).
+
+quiet_counters(Action, C, S, Situation) :-
+    Action \== success, Action \== stop,
+    counter_values_in(C, [verdict-Verdict, stale-Stale, flat_ticks-Flat, slow-Slow, ahead-Ahead]),
+    Verdict == clear,
+    setting_values_in(S, [give_up_ticks-GiveUp, oscillation_window-Window, surround_quadrants-K]),
+    integer(Stale), integer(GiveUp), Stale < GiveUp,
+    integer(Flat), integer(Window), Flat >= 0, Flat < Window,
+    Slow \== true, Ahead \== pending,
+    (   memberchk(danger_quadrants(N), Situation)
+    ->  integer(N), integer(K), N < K
+    ;   true
+    ).
+
+%   quiet_refutes(?Mode, ?Names): the meta-rules a quiet tick in Mode
+%   refutes (the tests above).
+
+quiet_refutes(go, [goal_reached, false_claim, unreachable_goal, give_up, escape_done,
+                   subgoal_reached, subgoal_blocked, final_approach, surrounded, evade,
+                   give_up_waiting, wait_for_mover, cleared, plan_ahead, oscillation, stuck,
+                   slow_progress, detour_done]).
+quiet_refutes(subgoal, [goal_reached, false_claim, unreachable_goal, give_up, escape_done,
+                        final_approach, surrounded, evade, give_up_waiting, wait_for_mover,
+                        cleared, plan_ahead, oscillation, stuck, slow_progress, detour_done]).
+
+%   quiet_candidates(?Mode, ?Names): the meta-rules a quiet tick in Mode
+%   tries, in their order: every meta-rule quiet_refutes/2 does not name.
+%   Made when this file is compiled, from the clauses of meta_rule/8
+%   above; a name in quiet_refutes/2 that is no meta-rule is an error
+%   then.
+
+term_expansion(quiet_candidates_table, Clauses) :-
+    findall(Name, clause(meta_rule(Name, _, _, _, _, _, _, _), _), Names0),
+    list_to_set(Names0, Names),
+    findall(quiet_candidates(Mode, Candidates),
+            ( quiet_refutes(Mode, Refuted),
+              (   member(R, Refuted), \+ memberchk(R, Names)
+              ->  domain_error(meta_rule_name, R)
+              ;   true
+              ),
+              exclude(refuted_by(Refuted), Names, Candidates) ),
+            Clauses).
+
+refuted_by(Refuted, Name) :-
+    memberchk(Name, Refuted).
+
+quiet_candidates_table.
 
 %   movers_leave_way(+Agent, +Situation, +RX, +RY, +NX, +NY)
 %

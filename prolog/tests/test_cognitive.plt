@@ -2191,6 +2191,124 @@ test(plan_ahead_reuses_the_verdicts_plan, [cleanup(end_mission(p1))]) :-
     cognitive:mission_state_term(p1, state(_, _, plan([], Margin, 1.0, 2.0, 5.0, 2.0, route(_), true))),
     assertion(Margin =:= 0.08).
 
+test(quiet_ticks_refute_the_meta_rules_they_skip, [cleanup(end_mission(q1))]) :-
+    % on a quiet tick (quiet_tick/5) any_meta_rule/8 tries only the
+    % meta-rules quiet_refutes/2 does not name: each one it names must
+    % fail there, and raise nothing, or the decisions would change.  On
+    % 3,000 random ticks, each a quiet one with one of its tests pushed
+    % to the bound or past it (or none): the decision success or stop,
+    % another mode, the other head of the agenda, another verdict, stale
+    % at give_up_ticks, flat_ticks at one window or three, slow set, ahead
+    % pending, the danger quadrants at surround_quadrants; the robot
+    % sometimes near its goal or subgoal, with flips, static obstacles and
+    % movers, so that a meta-rule the tests left unrefuted would fire.
+    set_random(seed(16)),
+    findall(N, clause(cognitive:meta_rule(N, _, _, _, _, _, _, _), _), Names0),
+    list_to_set(Names0, Names),
+    forall(between(1, 3000, _), quiet_tick_checked(Names)),
+    % not vacuous: most ticks were quiet, in both modes, and most pushes
+    % made them not quiet
+    aggregate_all(count, quiet_seen(_, none, true), QuietPlain),
+    aggregate_all(count, quiet_seen(_, _, false), NotQuiet),
+    aggregate_all(count, ( quiet_seen(subgoal, _, true) ), QuietSubgoal),
+    retractall(quiet_seen(_, _, _)),
+    assertion(QuietPlain > 150),
+    assertion(QuietSubgoal > 100),
+    assertion(NotQuiet > 2000).
+
+:- dynamic quiet_seen/3.
+
+quiet_tick_checked(Names) :-
+    world_option(World),
+    random_member(GiveUp, [5, 450]),
+    random_member(Window, [3, 24]),
+    random_member(K, [1, 2, 3, 4]),
+    random_member(Statics, [[], [o(3.0, 2.0, 0.09)], [o(2.2, 2.0, 0.09), o(3.0, 2.6, 0.09)]]),
+    end_mission(q1),
+    start_escape(q1, [World, static_obstacles(Statics), plan_ahead(true), give_up_ticks(GiveUp),
+                      oscillation_window(Window), surround_quadrants(K)]),
+    cognitive:mission_handle(q1, H),
+    random_member(Mode0, [go, subgoal]),
+    random_member(GX-GY, [5.0-2.0, 1.4-2.3, 3.3-2.0]),
+    random_member(RX-RY, [1.0-2.0, 1.3-2.1, 3.2-2.2, 2.0-2.0]),
+    SX is RX + 0.1, SY is RY + 0.05,
+    (   Mode0 == go
+    ->  Agenda0 = [goal(ball, goto_ball_500000)]
+    ;   random_member(Agenda0, [[subgoal(SX, SY), goal(ball, goto_ball_500000)],
+                                [subgoal(2.5, 3.0), subgoal(SX, SY), goal(ball, goto_ball_500000)],
+                                [subgoal(GX, GY), goal(ball, goto_ball_500000)]])
+    ),
+    Stale0 is random(GiveUp), Flat0 is random(Window),
+    random_member(Flips, [0, 1, 2, 3]),
+    random_member(Ahead0, ['$unset', done]),
+    random_member(Level, [0, 1, 2]),
+    random_member(A0, [north, east, southwest, west]),
+    Danger0 is random(K),
+    random_member(Push, [none, none, success, stop, mode, agenda, unreachable, approach, unset,
+                         stale, flat, stuck, slow, ahead, danger]),
+    quiet_push(Push, A0, Mode0, Agenda0, clear, Stale0, Flat0, Ahead0, '$unset', Danger0,
+               GiveUp, Window, K, A, Mode, Agenda, Verdict, Stale, Flat, Ahead, Slow, Danger),
+    cognitive:set_mode(H, Mode),
+    cognitive:set_agenda(H, Agenda),
+    forall(member(C-V, [verdict-Verdict, stale-Stale, flat_ticks-Flat, flips-Flips, ahead-Ahead,
+                        slow-Slow, level-Level]),
+           cognitive:set_counter(H, C, V)),
+    random_member(Zone, [safe, not_safe, victory, collision]),
+    Percept = [robot(zone, Zone), target(quadrant, r1), obstacle(quadrant, r3),
+               target(direction, east)],
+    quiet_sensed(RX, RY, O1), quiet_sensed(RX, RY, O2),
+    random_member(Sensed, [[], [O1], [O1, O2], [o(SX, SY, 0.09, 0.3, 0.0)]]),
+    random_member(Closest, [static, moving]),
+    random_member(Approaching, [true, false]),
+    situation(0, [danger_quadrants(Danger), closest(Closest), approaching(Approaching),
+                  robot(RX, RY), goal(GX, GY), obstacles(Sensed)], Situation),
+    Decision = decision(A, goto_ball_500000, rule_17, 0.5),
+    (   cognitive:quiet_tick(Mode, H, Situation, Decision, Candidates)
+    ->  assertz(quiet_seen(Mode, Push, true)),
+        forall(( member(N, Names), \+ memberchk(N, Candidates) ),
+               assertion(\+ catch(cognitive:meta_rule(N, H, Percept, Situation, Mode, Decision, _, _),
+                                  _, true)))
+    ;   assertz(quiet_seen(Mode, Push, false))
+    ).
+
+quiet_sensed(RX, RY, o(X, Y, 0.09, VX, VY)) :-
+    random(-0.6, 0.6, DX), random(-0.6, 0.6, DY),
+    X is RX + DX, Y is RY + DY,
+    random_member(VX-VY, [0.0-0.0, 0.0-0.0, 0.3-0.0, -0.2-0.25]).
+
+%   quiet_push(+Push, +A0, +Mode0, +Agenda0, +Verdict0, +Stale0, +Flat0,
+%              +Ahead0, +Slow0, +Danger0, +GiveUp, +Window, +K,
+%              -A, -Mode, -Agenda, -Verdict, -Stale, -Flat, -Ahead, -Slow, -Danger)
+%   One test of a quiet tick pushed to its bound or past it.
+quiet_push(Push, A0, M0, G0, V0, St0, F0, Ah0, Sl0, D0, GiveUp, W, K,
+           A, M, G, V, St, F, Ah, Sl, D) :-
+    Def = v(A0, M0, G0, V0, St0, F0, Ah0, Sl0, D0),
+    push_value(Push, Def, GiveUp, W, K, v(A, M, G, V, St, F, Ah, Sl, D)).
+
+push_value(none, V, _, _, _, V).
+push_value(success, v(_, M, G, V, St, F, Ah, Sl, D), _, _, _, v(success, M, G, V, St, F, Ah, Sl, D)).
+push_value(stop, v(_, M, G, V, St, F, Ah, Sl, D), _, _, _, v(stop, M, G, V, St, F, Ah, Sl, D)).
+push_value(mode, v(A, _, G, V, St, F, Ah, Sl, D), _, _, _, v(A, M, G, V, St, F, Ah, Sl, D)) :-
+    random_member(M, [escape, wait, approach, detour(left, 0), detour(right, 10)]).
+push_value(agenda, v(A, go, _, V, St, F, Ah, Sl, D), _, _, _,
+           v(A, go, [subgoal(1.1, 2.0), goal(ball, goto_ball_500000)], V, St, F, Ah, Sl, D)) :- !.
+push_value(agenda, v(A, subgoal, _, V, St, F, Ah, Sl, D), _, _, _,
+           v(A, subgoal, [goal(ball, goto_ball_500000)], V, St, F, Ah, Sl, D)).
+push_value(unreachable, v(A, M, G, _, St, F, Ah, Sl, D), _, _, _,
+           v(A, M, G, unreachable('no route'), St, F, Ah, Sl, D)).
+push_value(approach, v(A, M, G, _, St, F, Ah, Sl, D), _, _, _, v(A, M, G, approach, St, F, Ah, Sl, D)).
+push_value(unset, v(A, M, G, _, St, F, Ah, Sl, D), _, _, _, v(A, M, G, '$unset', St, F, Ah, Sl, D)).
+push_value(stale, v(A, M, G, V, _, F, Ah, Sl, D), GiveUp, _, _, v(A, M, G, V, St, F, Ah, Sl, D)) :-
+    St is GiveUp + random(2).
+push_value(flat, v(A, M, G, V, St, _, Ah, Sl, D), _, W, _, v(A, M, G, V, St, F, Ah, Sl, D)) :-
+    F is W + random(2).
+push_value(stuck, v(A, M, G, V, St, _, Ah, Sl, D), _, W, _, v(A, M, G, V, St, F, Ah, Sl, D)) :-
+    F is 3 * W + random(2).
+push_value(slow, v(A, M, G, V, St, F, Ah, _, D), _, _, _, v(A, M, G, V, St, F, Ah, true, D)).
+push_value(ahead, v(A, M, G, V, St, F, _, Sl, D), _, _, _, v(A, M, G, V, St, F, pending, Sl, D)).
+push_value(danger, v(A, M, G, V, St, F, Ah, Sl, _), _, _, K, v(A, M, G, V, St, F, Ah, Sl, D)) :-
+    D is K + random(5 - K).
+
 :- end_tests(cognitive_deliberation).
 
 %   The deliberation's own quadrant and compass (cognitive:region/3,
