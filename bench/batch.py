@@ -113,7 +113,13 @@ def main() -> None:
             ("outside the parts above", cpu - timing["call"] - timing["prepare"] - timing["apply"]
              - timing["start"]),
             ("all (CPU, user+sys of the process)", cpu)]
-    for name, seconds in rows:
+    for name, seconds in rows[:1]:
+        print(f"{name:<52} {1e6 * seconds / n:>8.1f}")
+    full = timing.get("agent_ticks_full", 0)
+    if full:  # the calls before the last episodes drain the batch
+        print(f"{f'  in the calls of all {args.agents} agents ({full:,} agent-ticks)':<52} "
+              f"{1e6 * timing['prolog_full'] / full:>8.1f}")
+    for name, seconds in rows[1:]:
         print(f"{name:<52} {1e6 * seconds / n:>8.1f}")
     print(f"peak memory {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB")
     print(f"Prolog's garbage collections during the run: {gc1[0] - gc0[0]} (global stack factor "

@@ -106,6 +106,22 @@ def test_compiled_loop_on_the_hard_suite_gives_the_episode_runs_results():
     assert "success" in outcomes and outcomes & {"unreachable", "gave_up"}
 
 
+def test_both_loops_count_the_agent_ticks_of_the_whole_batchs_calls_alike():
+    """bench/batch.py's figure for the calls that tick the whole batch: both loops count the same
+    agent-ticks, those of the calls with every agent in flight, a part of all of them."""
+    scenarios = [s for n in (3, 7) for s, _ in Grid(n, 5, 0.5).scenarios(0, 6, P, SIM)]
+    agents = agent_pool(KB, ESCAPE, 4)
+    counts = []
+    for run in (run_episodes, run_compiled):
+        timing: dict[str, float] = {}
+        calls = run(agents, list(enumerate(scenarios)), P, SIM, lambda i, r: None, timing)
+        full = timing["agent_ticks_full"]
+        assert full % 4 == 0 and 0 < full < timing["agent_ticks"] <= 4 * calls
+        assert 0.0 < timing["prolog_full"] <= timing["prolog"]
+        counts.append((calls, timing["agent_ticks"], full))
+    assert counts[0] == counts[1]
+
+
 def test_episodes_that_end_at_the_start_are_given_back_as_the_episode_run_gives_them():
     at_goal = Scenario(6.05, 4.05, (1.0, 1.0), (Goal(1.05, 1.0),), (Obstacle(1.3, 1.0), Obstacle(3.0, 2.0, 0.2)),
                        name="at_goal")

@@ -148,7 +148,9 @@ def run_lockstep(agents: Sequence[KBAgent], scenarios: Sequence[Scenario], param
     Prolog, crossing included), ``prolog`` (the ticks' CPU time inside Prolog), ``apply``
     (executing, stepping the worlds, ending episodes), and ``agent_ticks``; the compiled loop
     also ``build`` and ``read`` (building the batch's terms, reading its answers: parts of
-    ``call``) and ``mission`` (the calls of ``start_mission/3``, part of ``start``)."""
+    ``call``) and ``mission`` (the calls of ``start_mission/3``, part of ``start``); and
+    ``prolog_full``, ``agent_ticks_full``: ``prolog`` and ``agent_ticks`` of the calls that tick
+    the whole batch (``width`` agents, before the last episodes drain it)."""
     from qlkb.experiments.lockstep import agent_ok, compiled_ok, run_compiled, senses_alike
 
     width = len(agents) if width is None else min(width, len(agents))
@@ -222,6 +224,9 @@ def run_episodes(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
         if timing is not None:
             timing["prolog"] = timing.get("prolog", 0.0) + inside
             timing["agent_ticks"] = timing.get("agent_ticks", 0) + len(active)
+            if len(active) == len(agents):  # a call of the whole batch
+                timing["prolog_full"] = timing.get("prolog_full", 0.0) + inside
+                timing["agent_ticks_full"] = timing.get("agent_ticks_full", 0) + len(active)
         t3 = clock() if clock else 0.0
         calls += 1
         still = []

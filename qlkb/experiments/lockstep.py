@@ -541,6 +541,9 @@ def run_compiled(agents: Sequence[KBAgent], jobs: Sequence[tuple[int, Scenario]]
         if timing is not None:
             timing["prolog"] = timing.get("prolog", 0.0) + inside
             timing["agent_ticks"] = timing.get("agent_ticks", 0) + n
+            if n == width:  # a call of the whole batch
+                timing["prolog_full"] = timing.get("prolog_full", 0.0) + inside
+                timing["agent_ticks_full"] = timing.get("agent_ticks_full", 0) + n
             t4 = clock()
             for key, seconds in (("start", t1 - t0), ("prepare", t2 - t1), ("call", t3 - t2), ("apply", t4 - t3)):
                 timing[key] = timing.get(key, 0.0) + seconds
