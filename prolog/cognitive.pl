@@ -1648,7 +1648,9 @@ meta_rule(detour_done, Agent, Percept, Situation, detour(Side, Left), decision(_
 %   subgoal_blocked in subgoal.  The decisions are those of trying every
 %   meta-rule, because each one refuted fails there without an effect
 %   or an error: plunit checks it for each, on random ticks placed at
-%   the bounds of these tests.  Who changes a meta-rule's first tests
+%   the bounds of these tests.  (The tests are made once, before the
+%   candidates are tried; what a candidate changes, a plan kept in the
+%   store, is nothing they read.)  Who changes a meta-rule's first tests
 %   changes its refutation here too; a meta-rule added above and not
 %   named in quiet_refutes/2 is tried on every tick, quiet or not.  A
 %   tick that is not quiet (a value not an integer included) tries them
