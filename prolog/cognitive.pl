@@ -1276,7 +1276,7 @@ reaim(Agent, Percept, Situation, A0, D) :-
     memberchk(target(direction, D0), Percept),
     compass_turn(A0, D0, Gap), Gap >= 2,       % first: the cheaper test, and 1 KB move in 16 passes it
     memberchk(obstacles(Sensed), Situation),
-    memberchk(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0),
+    once(( member(o(_, _, _, VX, VY), Sensed), \+ (VX =:= 0, VY =:= 0) )),   % a mover sensed
     setting(Agent, world, World),
     World = world(_, _, R, OR, _, _, _, Col, NZ),
     memberchk(robot(RX, RY), Situation),

@@ -1919,6 +1919,18 @@ test(reaim_when_the_mover_leaves_the_way_free, [cleanup(end_mission(t1))]) :-
     step(t1, not_safe(r1, r3, west), 0, [closest(moving)|At], C0),
     assertion(C0 = command(west, false, goto_ball_500000, reaim, _, go, [])).
 
+test(reaim_when_a_static_obstacle_is_sensed_before_the_mover, [cleanup(end_mission(t1))]) :-
+    % as above, with a static obstacle north-east of the robot, off the
+    % way, sensed first: a mover is sensed all the same (the re-aim once
+    % looked at the first sensed obstacle's motion only, and kept the
+    % KB's east here)
+    Static = o(1.6, 2.6, 0.09),
+    start_world(t1, [Static], []),
+    Mover = o(1.25, 1.75, 0.09, 0.3, 0.0),
+    at(1.0, 2.0, 0.3, 2.0, [o(1.6, 2.6, 0.09, 0.0, 0.0), Mover], At),
+    step(t1, not_safe(r1, r3, west), 0, [closest(moving)|At], C0),
+    assertion(C0 = command(west, false, goto_ball_500000, reaim, _, go, [])).
+
 test(reaim_sidesteps_to_a_move_within_90_degrees, [cleanup(end_mission(t1))]) :-
     % the goal west, a mover coming east along the way: west, northwest
     % and southwest bring it close, so the KB's east is replaced by the
