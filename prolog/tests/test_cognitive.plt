@@ -2215,6 +2215,7 @@ test(quiet_ticks_refute_the_meta_rules_they_skip, [cleanup(end_mission(q1))]) :-
     % sometimes near its goal or subgoal, with flips, static obstacles and
     % movers, so that a meta-rule the tests left unrefuted would fire.
     set_random(seed(16)),
+    retractall(quiet_seen(_, _, _)),
     findall(N, clause(cognitive:meta_rule(N, _, _, _, _, _, _, _), _), Names0),
     list_to_set(Names0, Names),
     forall(between(1, 3000, _), quiet_tick_checked(Names)),
