@@ -130,8 +130,8 @@ def test_walking_into_a_wall_stops_it_against_the_wall():
 #: gives the same one (over seeds 0..39 of (3, 1), (5, 2), (7, 2), (9, 3): 141 successes of 160, 142
 #: before; 12 gave up, 8 before; 7 collisions, 10 before).
 HUMANOID_EPISODES = {
-    (3, 1): [("success", 340), ("success", 110), ("gave_up", 346), ("gave_up", 350), ("success", 117),
-             ("success", 149)],
+    (3, 1): [("success", 340), ("success", 110), ("gave_up", 346), ("success", 297), ("success", 117),
+             ("success", 143)],
     (5, 2): [("success", 340), ("success", 110), ("success", 244), ("success", 282), ("success", 117),
              ("success", 143)],
 }
@@ -154,3 +154,25 @@ def test_the_shipped_kbs_drive_the_humanoid_unchanged(kbs, n_obstacles, n_dynami
             walked = math.dist(scenario.robot, (ball.x, ball.y)) - P.rad_vz
             assert ep.time >= walked / h.max_speed - P.dt
     assert outcomes == HUMANOID_EPISODES[n_obstacles, n_dynamic]
+
+
+def test_the_controller_is_given_the_walkers_top_speed():
+    """The cognitive level's one move is the body's (Body.controller_params): the walker's
+    max_speed * dt, everything else as given; the omnidirectional robot's params unchanged."""
+    from qlkb.reactive.bodies import OmniBody
+
+    h = HumanoidParams(max_speed=0.15)
+    given = HumanoidBody(h).controller_params(P)
+    assert given.speed == 0.15 and given.step_length == pytest.approx(0.015)
+    assert given.replace(speed=P.speed) == P
+    assert OmniBody().controller_params(P) is P
+
+
+def test_the_walker_walking_straight_at_the_goal_is_not_slow(kbs):
+    """Walking straight at the goal across an open field, no stall watch fires: the efficiency
+    watch expects of a tick what the walker covers (once it expected the omnidirectional robot's
+    move, 2.5 times as long, and slow_progress fired on every window, planning again and again)."""
+    kb, escape = kbs
+    ep = run_episode(open_field((1.0, 1.0), (5.0, 3.0)), KBAgent(kb, escape), P, SIM, body=HumanoidBody())
+    assert ep.outcome == "success"
+    assert [m for _, m, _ in ep.events] == ["goal_reached"]

@@ -30,6 +30,13 @@ class Body(Protocol):
         """Execute ``action`` (a compass index or STOP) for ``dt`` seconds; return the new position."""
         ...
 
+    def controller_params(self, params: Params) -> Params:
+        """The parameters the controller that drives this body is given: ``params`` with this
+        body's top speed as ``speed`` (so one move covers ``speed * dt``), for what the cognitive
+        level expects of one move (the efficiency watch, the shield's prediction, the final step).
+        Optional: :func:`qlkb.reactive.simulator.run_episode` gives ``params`` to a body without it."""
+        ...
+
 
 class OmniBody:
     """The omnidirectional robot of the paper (AxeBot, F180): one compass move of speed · dt a tick.
@@ -44,6 +51,9 @@ class OmniBody:
         self.params, self.scenario = params, scenario
         self.position = np.array(scenario.robot, dtype=np.float64)
         return self.position
+
+    def controller_params(self, params: Params) -> Params:
+        return params  # one compass move of speed * dt: the robot every KB was trained for
 
     def execute(self, action: int, dt: float) -> np.ndarray:
         if action != STOP:

@@ -102,6 +102,13 @@ class HumanoidBody:
         self.speed = 0.0
         self.clipped = False  # the last tick ended against a wall
 
+    def controller_params(self, params: Params) -> Params:
+        """``params`` with the walker's top speed: the cognitive level then expects of one move
+        what the walker covers in a tick at most (``max_speed * dt``), not the omnidirectional
+        robot's ``speed * dt``, 2.5 times as far by default, which its efficiency watch would
+        find too slow on every window, even walking straight at the goal."""
+        return params.replace(speed=self.humanoid.max_speed)
+
     def reset(self, scenario: Scenario, params: Params) -> np.ndarray:
         self.params, self.scenario = params, scenario
         self.position = np.array(scenario.robot, dtype=np.float64)

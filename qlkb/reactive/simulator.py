@@ -243,7 +243,8 @@ def run_episode(scenario: Scenario, controller: Controller, params: Params, sim:
     """Run ``controller`` in ``scenario`` with ``body`` (default: the omnidirectional robot)
     until success, collision, timeout, or the controller's honest ``unreachable``/``gave_up``."""
     body = body or OmniBody()
-    controller.reset(scenario, params, sim)
+    controller_params = getattr(body, "controller_params", None)
+    controller.reset(scenario, controller_params(params) if controller_params else params, sim)
     obstacles = ObstacleField(scenario)
     goals = [np.array([g.x, g.y], dtype=np.float64) for g in scenario.goals]
     goal_vel = [np.array([g.vx, g.vy], dtype=np.float64) for g in scenario.goals]
