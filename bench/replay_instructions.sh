@@ -11,7 +11,8 @@
 # predicates inside the ticks are not counted (nested ones neither): the difference from the
 # plain count is what they cost, less a few hundred instructions a call for the wrapper that
 # pauses the count (bench/replay_ticks.pl; the wrapper makes each call deterministic, and the
-# commands hash says whether that changed a decision). The replay collects garbage before each
+# commands hash says whether that changed a decision); a predicate never called inside the ticks (one
+# compiled inline where it is called, cognitive.pl's inline_goal/1) is refused, not counted as free. The replay collects garbage before each
 # call of the ticks, so neither count includes the collector's work. Needs valgrind, a C
 # compiler and SWI-Prolog's headers (Debian: valgrind, gcc, swi-prolog-nox).
 set -eu

@@ -61,11 +61,29 @@ without(S) :-
         atom(M), atom(N), integer(A), A >= 0,
         functor(Head, N, A),
         current_predicate(M:N/A)
-    ->  wrap_predicate(M:Head, qlkb_replay_without, W,
-                       ( user:cg_pause, ( W -> user:cg_resume ; user:cg_resume, fail ) ))
+    ->  assertz(without_spec(S)),
+        wrap_predicate(M:Head, qlkb_replay_without, W,
+                       ( user:cg_pause, flag(without_calls(S), C, C + 1),
+                         ( W -> user:cg_resume ; user:cg_resume, fail ) ))
     ;   format(user_error, "--without ~w: not a defined Module:Name/Arity~n", [S]),
         halt(2)
     ).
+
+:- dynamic without_spec/1.
+
+%   without_called: every predicate left out was called during the
+%   ticks.  One that never was is compiled inline where it is called
+%   (cognitive.pl's inline_goal/1: its clause's body stands in its
+%   callers, and the wrapper is never reached) or is not on the ticks'
+%   path: its count would be the plain count, and is refused.
+
+without_called :-
+    forall(without_spec(S),
+           (   flag(without_calls(S), N, N), N > 0
+           ->  true
+           ;   format(user_error, "--without ~w: never called inside the ticks (compiled inline where it is called, or not on their path), so nothing would be left out~n", [S]),
+               halt(2)
+           )).
 
 main :-
     current_prolog_flag(argv, Argv),
@@ -87,7 +105,8 @@ main :-
              nb_getval(replay_start_seconds, SS), nb_getval(replay_starts, NS),
              Start is SS * 1.0e6 / max(1, NS),
              format("run ~w: ~2f us and ~1f inferences an agent-tick inside Prolog (CPU), ~1f us a mission start; commands hash ~w~n",
-                    [I, Us, Inf, Start, Hash]) )).
+                    [I, Us, Inf, Start, Hash]) )),
+    without_called.
 
 %   read_calls(+File, -Calls): the file's terms, checked, as kb/2,
 %   start/3, goal/3, end/1 and tick/3 (KBs loaded as they are read).

@@ -89,10 +89,10 @@ def test_the_instruction_count_covers_the_ticks_only_and_gives_the_replays_hash(
     # --without leaves the calls of a predicate (and what they call) out of the count, and says so;
     # the same decisions: the same hash
     out = subprocess.run([str(ROOT / "bench" / "replay_instructions.sh"), "--without",
-                          "cognitive:update_counters/3,cognitive:instinct/5", str(ticks)],
+                          "cognitive:watch_efficiency/2,cognitive:instinct/5", str(ticks)],
                          capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr
-    w = re.search(r"(\d+) instructions inside batch:tick_all/4 without cognitive:update_counters/3,"
+    w = re.search(r"(\d+) instructions inside batch:tick_all/4 without cognitive:watch_efficiency/2,"
                   r"cognitive:instinct/5, (\d+) an agent-tick; commands hash (\w+)", out.stdout)
     assert w, out.stdout
     assert w.group(3) == hash_
@@ -100,6 +100,11 @@ def test_the_instruction_count_covers_the_ticks_only_and_gives_the_replays_hash(
     bad = subprocess.run([str(ROOT / "bench" / "replay_instructions.sh"), "--without", "cognitive:nope/3",
                           str(ticks)], capture_output=True, text=True, timeout=600)
     assert bad.returncode == 2 and "--without cognitive:nope/3: not a defined" in bad.stderr
+    # a predicate compiled inline where it is called is never reached through its wrapper: refused,
+    # not counted as costing nothing
+    inline = subprocess.run([str(ROOT / "bench" / "replay_instructions.sh"), "--without",
+                             "cognitive:update_counters/3", str(ticks)], capture_output=True, text=True, timeout=600)
+    assert inline.returncode == 2 and "--without cognitive:update_counters/3: never called" in inline.stderr
 
 
 def test_the_instruction_count_refuses_a_missing_file_with_a_message(tmp_path):
